@@ -1,0 +1,132 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gw/safetensors.hpp"
+
+namespace gw {
+
+inline constexpr int kSceneFormatVersion = 1;
+
+enum class AgentClass {
+  Car,
+  Truck,
+  Bus,
+  Trailer,
+  ConstructionVehicle,
+  Bicycle,
+  Motorcycle,
+  Pedestrian,
+  Barrier,
+  TrafficCone,
+  Other
+};
+inline constexpr int kAgentClassCount = 11;
+
+enum class Command { Left, Straight, Right };
+
+enum class MapElementType { LaneCenterline, LaneDivider, RoadBoundary, Crosswalk, StopLine };
+inline constexpr int kMapElementTypeCount = 5;
+
+std::string_view to_string(AgentClass c);
+std::string_view to_string(Command c);
+std::string_view to_string(MapElementType t);
+std::optional<AgentClass> parse_agent_class(std::string_view s);
+std::optional<Command> parse_command(std::string_view s);
+std::optional<MapElementType> parse_map_element_type(std::string_view s);
+
+struct Point2 {
+  double x = 0, y = 0;
+  bool operator==(const Point2&) const = default;
+};
+
+// Position and heading in the scene-fixed frame (metres, radians, counter-clockwise from +x).
+struct Pose {
+  double x = 0, y = 0, yaw = 0;
+  bool operator==(const Pose&) const = default;
+};
+
+struct BoxSize {
+  double length = 0, width = 0, height = 0;
+  bool operator==(const BoxSize&) const = default;
+};
+
+struct AgentState {
+  std::int64_t id = 0;  // stable track id across frames
+  AgentClass cls = AgentClass::Car;
+  BoxSize size;
+  Pose pose;
+  double vx = 0, vy = 0;                 // scene frame, m/s
+  std::optional<double> score;           // detection score in [0, 1] when the agents are detections
+  std::vector<Pose> future;              // up to Scene::future_steps poses at t + k·period, k = 1..
+  bool operator==(const AgentState&) const = default;
+};
+
+struct EgoState {
+  Pose pose;
+  double vx = 0, vy = 0;  // scene frame, m/s
+  double ax = 0, ay = 0;  // scene frame, m/s²
+  std::vector<Pose> future;  // ground truth; fewer than future_steps near the end of a recording
+  bool operator==(const EgoState&) const = default;
+};
+
+struct Frame {
+  double timestamp = 0;  // seconds
+  Command command = Command::Straight;
+  EgoState ego;
+  std::vector<AgentState> agents;
+  bool operator==(const Frame&) const = default;
+
+  const AgentState* find_agent(std::int64_t id) const;
+};
+
+struct MapElement {
+  std::int64_t id = 0;
+  MapElementType type = MapElementType::LaneCenterline;
+  std::vector<Point2> points;  // polyline; crosswalks are closed polygons (last point != first)
+  bool operator==(const MapElement&) const = default;
+};
+
+// Names of the optional per-frame tensors recorded from a user's model, and their shapes.
+// N = agents in the frame (row i is frame.agents[i]), C, M, M_ego, P, T consistent across frames.
+namespace tensor_names {
+inline constexpr std::string_view kInstanceFeatures = "instance_features";  // [N, C]
+inline constexpr std::string_view kMotionQueries = "motion_queries";        // [N, M, C]
+inline constexpr std::string_view kPlanningQueries = "planning_queries";    // [M_ego, C]
+inline constexpr std::string_view kEgoFeature = "ego_feature";              // [C]
+inline constexpr std::string_view kMapEmbedding = "map_embedding";          // [P, C]
+inline constexpr std::string_view kRecordedPlan = "recorded.plan";          // [M_ego, T, 2]
+inline constexpr std::string_view kRecordedPlanConfidence = "recorded.plan_confidence";  // [M_ego]
+inline constexpr std::string_view kRecordedAttention = "recorded.attention";  // [M_ego, N]
+inline constexpr std::string_view kRecordedAlpha = "recorded.alpha";          // [N, M]
+}  // namespace tensor_names
+
+// Full name of a per-frame tensor inside the safetensors part: "frames.<index>.<name>".
+std::string frame_tensor_name(std::size_t frame, std::string_view name);
+
+struct Scene {
+  int version = kSceneFormatVersion;
+  std::string name;
+  std::string description;
+  double period = 0.5;    // seconds between frames
+  int future_steps = 12;  // T: ground-truth future length (6 s at 2 Hz)
+  BoxSize ego_size{4.084, 1.85, 1.56};
+  std::string source;       // free text: "generator", "scenarionet:nuscenes", ...
+  std::string provenance;   // compact JSON text describing how the scene was made (may be empty)
+  std::vector<MapElement> map;
+  std::vector<Frame> frames;
+
+  // Present when the scene has a tensor part; views stay valid while the scene lives.
+  std::shared_ptr<const SafeTensorsFile> tensors;
+  std::string json_path;     // where it was loaded from (empty for a scene built in memory)
+
+  const TensorView* frame_tensor(std::size_t frame, std::string_view name) const;
+  bool same_content(const Scene& other) const;  // everything but paths and tensors
+};
+
+}  // namespace gw

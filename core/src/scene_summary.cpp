@@ -1,0 +1,96 @@
+#include "gw/scene_summary.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace gw {
+
+namespace {
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+std::string summarize_scene(const Scene& s) {
+  std::ostringstream out;
+  out << "scene      " << s.name << "\n";
+  if (!s.description.empty()) out << "about      " << s.description << "\n";
+  if (!s.source.empty()) out << "source     " << s.source << "\n";
+  const double duration = s.frames.back().timestamp - s.frames.front().timestamp + s.period;
+  out << "frames     " << s.frames.size() << " at " << fixed(s.period, 3) << " s ("
+      << fixed(1.0 / s.period, 1) << " Hz), " << fixed(duration, 1) << " s\n";
+  out << "future     " << s.future_steps << " steps (" << fixed(s.future_steps * s.period, 1)
+      << " s)";
+  std::size_t complete = 0;
+  for (const auto& f : s.frames) {
+    if (f.ego.future.size() == static_cast<std::size_t>(s.future_steps)) ++complete;
+  }
+  out << ", complete ego future in " << complete << " of " << s.frames.size() << " frames\n";
+
+  // Distinct tracks per class over the whole scene, and the busiest frame.
+  std::array<std::set<std::int64_t>, kAgentClassCount> tracks;
+  std::size_t max_agents = 0;
+  double ego_distance = 0;
+  for (std::size_t i = 0; i < s.frames.size(); ++i) {
+    const auto& f = s.frames[i];
+    max_agents = std::max(max_agents, f.agents.size());
+    for (const auto& a : f.agents) tracks[static_cast<int>(a.cls)].insert(a.id);
+    if (i > 0) {
+      const auto& p = s.frames[i - 1].ego.pose;
+      ego_distance += std::hypot(f.ego.pose.x - p.x, f.ego.pose.y - p.y);
+    }
+  }
+  std::size_t total = 0;
+  for (const auto& t : tracks) total += t.size();
+  out << "agents     " << total << " tracks, up to " << max_agents << " in one frame:";
+  for (int c = 0; c < kAgentClassCount; ++c) {
+    if (!tracks[c].empty()) out << " " << to_string(static_cast<AgentClass>(c)) << " " << tracks[c].size();
+  }
+  out << "\n";
+  out << "ego        drives " << fixed(ego_distance, 1) << " m, size " << fixed(s.ego_size.length, 2)
+      << " x " << fixed(s.ego_size.width, 2) << " m\n";
+  std::map<std::string_view, int> commands;
+  for (const auto& f : s.frames) ++commands[to_string(f.command)];
+  out << "commands  ";
+  for (const auto& [name, n] : commands) out << " " << name << " " << n;
+  out << "\n";
+
+  std::array<int, kMapElementTypeCount> map_counts{};
+  for (const auto& m : s.map) ++map_counts[static_cast<int>(m.type)];
+  out << "map        " << s.map.size() << " elements:";
+  for (int t = 0; t < kMapElementTypeCount; ++t) {
+    if (map_counts[t]) out << " " << to_string(static_cast<MapElementType>(t)) << " " << map_counts[t];
+  }
+  out << "\n";
+
+  if (!s.tensors) {
+    out << "tensors    none (states only)\n";
+  } else {
+    std::map<std::string, std::pair<int, std::string>> kinds;  // kind -> frames, example shape
+    for (const auto& t : s.tensors->tensors()) {
+      std::string kind = t.name;
+      if (kind.rfind("frames.", 0) == 0) {
+        const auto dot = kind.find('.', 7);
+        kind = kind.substr(dot + 1);
+      }
+      auto& k = kinds[kind];
+      ++k.first;
+      if (k.second.empty()) k.second = std::string(dtype_name(t.dtype)) + " " + t.shape_string();
+    }
+    out << "tensors    " << s.tensors->tensors().size() << " in " << s.tensors->path() << "\n";
+    for (const auto& [kind, info] : kinds) {
+      out << "           " << kind << ": " << info.first << " frames, e.g. " << info.second << "\n";
+    }
+  }
+  return out.str();
+}
+
+}  // namespace gw

@@ -1,0 +1,216 @@
+#include "gw/scene_validation.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "gw/load_error.hpp"
+
+namespace gw {
+
+namespace {
+
+std::string idx(const std::string& base, std::size_t i) {
+  return base + "[" + std::to_string(i) + "]";
+}
+
+void check_size(const BoxSize& s, const std::string& file, const std::string& field) {
+  if (!(s.length > 0 && s.width > 0 && s.height >= 0) || s.length > 100 || s.width > 100) {
+    throw LoadError(file, field, "expected length and width in (0, 100] m and height >= 0");
+  }
+}
+
+void check_future(const std::vector<Pose>& future, int steps, const std::string& file,
+                  const std::string& field) {
+  if (future.size() > static_cast<std::size_t>(steps)) {
+    throw LoadError(file, field, "has " + std::to_string(future.size()) +
+                                     " poses, more than future_steps = " + std::to_string(steps));
+  }
+}
+
+}  // namespace
+
+void validate_scene(const Scene& s, const std::string& file) {
+  if (s.name.empty()) throw LoadError(file, "name", "must not be empty");
+  if (!(s.period > 0 && s.period <= 10)) {
+    throw LoadError(file, "period", "expected seconds between frames in (0, 10]");
+  }
+  if (s.future_steps < 1 || s.future_steps > 200) {
+    throw LoadError(file, "future_steps", "expected an integer in [1, 200]");
+  }
+  check_size(s.ego_size, file, "ego_size");
+  if (s.frames.empty()) throw LoadError(file, "frames", "expected at least one frame");
+
+  std::set<std::int64_t> map_ids;
+  for (std::size_t i = 0; i < s.map.size(); ++i) {
+    const auto& m = s.map[i];
+    const std::string field = idx("map", i);
+    if (!map_ids.insert(m.id).second) {
+      throw LoadError(file, field + ".id", "duplicate map element id " + std::to_string(m.id));
+    }
+    const std::size_t min_points = m.type == MapElementType::Crosswalk ? 3 : 2;
+    if (m.points.size() < min_points) {
+      throw LoadError(file, field + ".points",
+                      "expected at least " + std::to_string(min_points) + " points for a " +
+                          std::string(to_string(m.type)) + ", found " +
+                          std::to_string(m.points.size()));
+    }
+  }
+
+  for (std::size_t fi = 0; fi < s.frames.size(); ++fi) {
+    const Frame& f = s.frames[fi];
+    const std::string field = idx("frames", fi);
+    if (fi > 0) {
+      const double dt = f.timestamp - s.frames[fi - 1].timestamp;
+      if (!(dt > 0)) {
+        throw LoadError(file, field + ".timestamp",
+                        "timestamps must increase: " + std::to_string(f.timestamp) + " after " +
+                            std::to_string(s.frames[fi - 1].timestamp));
+      }
+      if (std::fabs(dt - s.period) > 0.1 * s.period) {
+        throw LoadError(file, field + ".timestamp",
+                        "expected one period (" + std::to_string(s.period) +
+                            " s) after the previous frame, found " + std::to_string(dt) + " s");
+      }
+    }
+    check_future(f.ego.future, s.future_steps, file, field + ".ego.future");
+    std::set<std::int64_t> ids;
+    for (std::size_t ai = 0; ai < f.agents.size(); ++ai) {
+      const AgentState& a = f.agents[ai];
+      const std::string af = idx(field + ".agents", ai);
+      if (!ids.insert(a.id).second) {
+        throw LoadError(file, af + ".id", "duplicate track id " + std::to_string(a.id) + " in frame " +
+                                              std::to_string(fi));
+      }
+      check_size(a.size, file, af + ".size");
+      if (a.score && !(*a.score >= 0 && *a.score <= 1)) {
+        throw LoadError(file, af + ".score", "expected a detection score in [0, 1]");
+      }
+      check_future(a.future, s.future_steps, file, af + ".future");
+    }
+  }
+}
+
+namespace {
+
+struct TensorName {
+  std::size_t frame;
+  std::string kind;
+};
+
+std::optional<TensorName> split_frame_tensor_name(const std::string& name) {
+  constexpr std::string_view prefix = "frames.";
+  if (name.rfind(prefix, 0) != 0) return std::nullopt;
+  const char* begin = name.data() + prefix.size();
+  const char* end = name.data() + name.size();
+  std::size_t frame = 0;
+  auto [ptr, ec] = std::from_chars(begin, end, frame);
+  if (ec != std::errc() || ptr == begin || ptr == end || *ptr != '.') return std::nullopt;
+  return TensorName{frame, std::string(ptr + 1, end)};
+}
+
+// Dimensions shared by all frames, fixed the first time each is seen.
+class SharedDims {
+ public:
+  SharedDims(const std::string& file) : file_(file) {}
+  void bind(const std::string& dim, std::int64_t value, const TensorView& t) {
+    auto [it, inserted] = dims_.emplace(dim, std::make_pair(value, t.name));
+    if (!inserted && it->second.first != value) {
+      throw LoadError(file_, "tensor '" + t.name + "'",
+                      "shape " + t.shape_string() + " has " + dim + " = " + std::to_string(value) +
+                          " but tensor '" + it->second.second + "' has " + dim + " = " +
+                          std::to_string(it->second.first));
+    }
+  }
+
+ private:
+  std::string file_;
+  std::map<std::string, std::pair<std::int64_t, std::string>> dims_;
+};
+
+struct ShapeRule {
+  std::string_view kind;
+  std::vector<std::string_view> dims;  // "N" is the frame's agent count, others shared
+};
+
+const std::vector<ShapeRule>& shape_rules() {
+  using namespace tensor_names;
+  static const std::vector<ShapeRule> rules = {
+      {kInstanceFeatures, {"N", "C"}},       {kMotionQueries, {"N", "M", "C"}},
+      {kPlanningQueries, {"M_ego", "C"}},    {kEgoFeature, {"C"}},
+      {kMapEmbedding, {"P", "C"}},           {kRecordedPlan, {"M_ego", "T", "2"}},
+      {kRecordedPlanConfidence, {"M_ego"}},  {kRecordedAttention, {"M_ego", "N"}},
+      {kRecordedAlpha, {"N", "M"}},
+  };
+  return rules;
+}
+
+std::string expected_shape(const ShapeRule& rule) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < rule.dims.size(); ++i) {
+    if (i) s += ", ";
+    s += rule.dims[i];
+  }
+  return s + "]";
+}
+
+}  // namespace
+
+void validate_scene_tensors(const Scene& s, const SafeTensorsFile& tensors) {
+  const std::string& file = tensors.path();
+  SharedDims shared(file);
+  for (const TensorView& t : tensors.tensors()) {
+    const std::string field = "tensor '" + t.name + "'";
+    if (t.name.rfind("extra.", 0) == 0) continue;
+    auto parsed = split_frame_tensor_name(t.name);
+    if (!parsed) {
+      throw LoadError(file, field, "unknown tensor name (expected frames.<index>.<name> or extra.<name>)");
+    }
+    if (parsed->frame >= s.frames.size()) {
+      throw LoadError(file, field, "frame index " + std::to_string(parsed->frame) +
+                                       " but the scene has " + std::to_string(s.frames.size()) +
+                                       " frames");
+    }
+    const ShapeRule* rule = nullptr;
+    for (const auto& r : shape_rules()) {
+      if (r.kind == parsed->kind) rule = &r;
+    }
+    if (!rule) {
+      throw LoadError(file, field, "unknown per-frame tensor '" + parsed->kind +
+                                       "' (see docs/scene-format.md for the names)");
+    }
+    if (t.shape.size() != rule->dims.size()) {
+      throw LoadError(file, field, "expected shape " + expected_shape(*rule) + ", found " +
+                                       t.shape_string());
+    }
+    const auto n_agents = static_cast<std::int64_t>(s.frames[parsed->frame].agents.size());
+    for (std::size_t d = 0; d < rule->dims.size(); ++d) {
+      const std::string_view dim = rule->dims[d];
+      if (dim == "N") {
+        if (t.shape[d] != n_agents) {
+          throw LoadError(file, field, "expected shape " + expected_shape(*rule) + " with N = " +
+                                           std::to_string(n_agents) + " agents of frame " +
+                                           std::to_string(parsed->frame) + ", found " +
+                                           t.shape_string());
+        }
+      } else if (dim == "2") {
+        if (t.shape[d] != 2) {
+          throw LoadError(file, field, "expected shape " + expected_shape(*rule) + ", found " + t.shape_string());
+        }
+      } else {
+        if (t.shape[d] == 0 && dim != "P") {
+          throw LoadError(file, field, std::string(dim) + " must be positive, found " + t.shape_string());
+        }
+        shared.bind(std::string(dim), t.shape[d], t);
+      }
+    }
+    if (auto bad = t.first_non_finite()) {
+      throw LoadError(file, field, "element " + std::to_string(*bad) + " is " +
+                                       (std::isnan(t.at(*bad)) ? "NaN" : "infinite"));
+    }
+  }
+}
+
+}  // namespace gw

@@ -1,0 +1,98 @@
+#include <algorithm>
+#include <cmath>
+
+#include "scenarios.hpp"
+
+namespace gw::gen {
+
+// A dense two-way urban street lined with parked cars. The queue ahead of the ego stops and
+// starts (a bus stop and a signal further on), oncoming traffic is dense, and a pedestrian
+// steps out between parked cars while the queue is stopped.
+Scene build_urban_stop_and_go(const ScenarioRequest& r) {
+  Rng rng(r.seed);
+  const double lane_w = 3.5, parking = 2.3;
+  std::map<std::string, double> k;
+  k["bend"] = r.randomized ? rng.uniform(-0.5, 0.5) : 0.3;
+  k["cycle"] = r.randomized ? rng.uniform(4, 9) : 6;
+  k["queue_length"] = r.randomized ? rng.integer(3, 9) : 6;
+  k["parked_share"] = r.randomized ? rng.uniform(0.3, 0.9) : 0.7;
+  k["jaywalker"] = r.randomized ? (rng.chance(0.5) ? 1 : 0) : 1;
+
+  Simulation sim;
+  sim.paths.push_back(PathBuilder(0, 0, 0, 1.0).straight(120).arc(220, k["bend"]).straight(380).build());
+  sim.paths.push_back(reversed_offset(sim.paths[0], lane_w));
+  const Path& east = sim.paths[0];
+  Ids ids;
+  const double ego_s = 40;
+  sim.vehicles.push_back(make_ego(0, ego_s, 0, 5, 12));
+
+  // The queue ahead; its head stops and goes on a fixed cycle.
+  double s = ego_s + 4.6 + rng.uniform(5, 8);
+  const int queue = static_cast<int>(k["queue_length"]);
+  for (int i = 0; i < queue; ++i) {
+    const AgentClass cls = i == queue / 2 ? AgentClass::Bus : sample_vehicle_class(rng, 0.05);
+    Vehicle v = make_vehicle(rng, ids, cls, 0, 0, 0, 11);
+    v.s = s + v.size.length / 2;
+    v.v = 5;
+    s += v.size.length + rng.uniform(5, 9);
+    if (i == queue - 1) {
+      const double c = k["cycle"];
+      for (int j = 0; j < 4; ++j) {
+        v.speed_events.push_back({1.5 + j * 1.8 * c, 0});
+        v.speed_events.push_back({1.5 + j * 1.8 * c + 0.8 * c, 9.0 + j});
+      }
+    }
+    sim.vehicles.push_back(v);
+  }
+  Vehicle behind = make_vehicle(rng, ids, AgentClass::Car, 0, ego_s - 12, 0, 11);
+  behind.v = 5;
+  sim.vehicles.push_back(behind);
+  populate_lane(sim, rng, ids, {1, 0, -200, sim.paths[1].length() - 30, 6, 16, 9, 1.5, 0.08, {}, {}, 0});
+
+  // Parked cars along both kerbs, with gaps.
+  const double park_d = -(lane_w / 2 + parking / 2);
+  for (int side = 0; side < 2; ++side) {
+    const int p = side;
+    double ps = 10;
+    while (ps < sim.paths[p].length() - 10) {
+      if (rng.chance(k["parked_share"])) {
+        Vehicle v = make_parked(rng, ids, p, ps, park_d);
+        ps += v.size.length + rng.uniform(1.0, 2.5);
+        sim.vehicles.push_back(v);
+      } else {
+        ps += rng.uniform(5, 12);
+      }
+    }
+  }
+  for (int i = 0; i < 6; ++i) {
+    const double d = (i % 2 ? 1 : -1) * rng.uniform(0, 1) + (i % 2 ? lane_w * 1.5 + parking + 1.5 : -(lane_w / 2 + parking + 1.5));
+    const double s0 = rng.uniform(0, 300);
+    std::vector<Point2> route = east.offset_points(d, s0, s0 + 50, 2.0);
+    if (rng.chance(0.5)) std::reverse(route.begin(), route.end());
+    sim.pedestrians.push_back(make_pedestrian(rng, ids, route, -1, 0, rng.uniform(1.0, 1.5)));
+  }
+  if (k["jaywalker"] > 0.5) {
+    const double js = ego_s + 45;
+    std::vector<Point2> route = {{east.pose_at(js, -(lane_w / 2 + parking + 1.0)).x, east.pose_at(js, -(lane_w / 2 + parking + 1.0)).y},
+                                 {east.pose_at(js, -lane_w / 2 - 0.3).x, east.pose_at(js, -lane_w / 2 - 0.3).y},
+                                 {east.pose_at(js + 2, 1.5 * lane_w + parking + 1.0).x, east.pose_at(js + 2, 1.5 * lane_w + parking + 1.0).y}};
+    Pedestrian p = make_pedestrian(rng, ids, route, parking + 0.7 - 0.3, 2.2 * k["cycle"], 1.4);
+    sim.pedestrians.push_back(p);
+  }
+
+  MapBuilder map;
+  map.centerline(east, 0, 0, east.length());
+  map.centerline(sim.paths[1], 0, 0, sim.paths[1].length());
+  map.divider(east, lane_w / 2, 0, east.length());
+  map.divider(east, -lane_w / 2, 0, east.length());
+  map.divider(east, 1.5 * lane_w, 0, east.length());
+  map.boundary(east, -(lane_w / 2 + parking), 0, east.length());
+  map.boundary(east, 1.5 * lane_w + parking, 0, east.length());
+  RecordingSpec spec;
+  spec.name = r.name;
+  spec.description = r.description;
+  spec.provenance = provenance("urban_stop_and_go", r.seed, r.randomized, k);
+  return record_scene(sim, spec, map.take());
+}
+
+}  // namespace gw::gen
