@@ -2,6 +2,7 @@ add_library(gwcore STATIC
   src/driving_command.cpp
   src/dtype.cpp
   src/mapped_file.cpp
+  src/oriented_box.cpp
   src/safetensors.cpp
   src/scene.cpp
   src/scene_json.cpp

@@ -1,1 +1,52 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(gwcore_tests
+  core/test_driving_command.cpp
+  core/test_dtype.cpp
+  core/test_oriented_box.cpp
+  core/test_safetensors.cpp
+  core/test_scene_fuzz.cpp
+  core/test_scene_io.cpp
+  core/test_scene_validation.cpp
+)
+target_link_libraries(gwcore_tests PRIVATE gwcore GTest::gtest_main)
+gtest_discover_tests(gwcore_tests DISCOVERY_MODE PRE_TEST)
+
+add_executable(gwscenes_tests scenes/test_generator.cpp)
+target_link_libraries(gwscenes_tests PRIVATE gwscenegen GTest::gtest_main)
+target_compile_definitions(gwscenes_tests PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(gwscenes_tests DISCOVERY_MODE PRE_TEST)
+
+# Python writer -> C++ reader.
+set(GW_PY_SCENE_DIR ${CMAKE_CURRENT_BINARY_DIR}/python_scene)
+add_test(NAME python_writer_writes_scene
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/interop/write_python_scene.py ${GW_PY_SCENE_DIR})
+set_tests_properties(python_writer_writes_scene PROPERTIES FIXTURES_SETUP python_scene)
+add_executable(gwinterop_tests interop/test_python_scene.cpp)
+target_link_libraries(gwinterop_tests PRIVATE gwcore GTest::gtest_main)
+add_test(NAME cpp_reads_python_scene COMMAND gwinterop_tests)
+set_tests_properties(cpp_reads_python_scene PROPERTIES FIXTURES_REQUIRED python_scene
+                     ENVIRONMENT GW_PYTHON_SCENE_DIR=${GW_PY_SCENE_DIR})
+
+# Command-line behaviour: exit codes and one-line errors naming the file and field.
+function(gw_cli_test name code regex)
+  add_test(NAME cli_${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh ${code} ${regex} $<TARGET_FILE:gwdebug> ${ARGN})
+endfunction()
+set(BUILTIN ${PROJECT_SOURCE_DIR}/scenes/builtin)
+set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
+gw_cli_test(info_builtin 0 "frames +40 at 0.500 s" info ${BUILTIN}/highway_cut_in.gwscene.json)
+gw_cli_test(open_builtin 0 "scene +unprotected_left_turn" ${BUILTIN}/unprotected_left_turn.gwscene.json)
+gw_cli_test(info_all_builtin 0 "overtake_slow_vehicle" info ${BUILTIN}/highway_cut_in.gwscene.json
+            ${BUILTIN}/unprotected_left_turn.gwscene.json ${BUILTIN}/pedestrian_crossing.gwscene.json
+            ${BUILTIN}/highway_merge.gwscene.json ${BUILTIN}/urban_stop_and_go.gwscene.json
+            ${BUILTIN}/overtake_slow_vehicle.gwscene.json)
+gw_cli_test(info_missing_file 2 "scene: File does not exist" info /nonexistent.gwscene.json)
+gw_cli_test(unknown_option 2 "--frobnicate" info --frobnicate ${BUILTIN}/highway_cut_in.gwscene.json)
+gw_cli_test(unknown_subcommand_file 1 "cannot open" no-such-scene.gwscene.json)
+gw_cli_test(info_truncated 1 "^error: .*truncated.gwscene.json: not valid JSON" info ${BAD}/truncated.gwscene.json)
+gw_cli_test(info_bad_version 1 "^error: .*bad_version.gwscene.json: version: unsupported version 7" info ${BAD}/bad_version.gwscene.json)
+gw_cli_test(info_duplicate_id 1 "frames\\[1\\].agents\\[1\\].id: duplicate track id 4" info ${BAD}/duplicate_id.gwscene.json)
+gw_cli_test(info_bad_tensor 1 "tensor 'frames.0.instance_features': expected shape \\[N, C\\] with N = 1" info ${BAD}/bad_tensor.gwscene.json)
+gw_cli_test(generate_bad_only 2 "no built-in scene named 'nope'" generate builtin -o ${CMAKE_CURRENT_BINARY_DIR}/gen --only nope)
+gw_cli_test(generate_corpus 0 "generated 4/4" generate corpus --count 4 --seed 1000 -o ${CMAKE_CURRENT_BINARY_DIR}/corpus)

@@ -175,7 +175,7 @@ Scene parse_scene_json(const std::string& text, const std::string& file) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for e.g. 1e999
     throw LoadError(file, "", std::string("not valid JSON: ") + e.what());
   }
   Reader r(file);

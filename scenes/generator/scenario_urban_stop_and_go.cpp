@@ -6,16 +6,17 @@
 namespace gw::gen {
 
 // A dense two-way urban street lined with parked cars. The queue ahead of the ego stops and
-// starts (a bus stop and a signal further on), oncoming traffic is dense, and a pedestrian
+// starts at two traffic signals, oncoming traffic is dense, and a pedestrian
 // steps out between parked cars while the queue is stopped.
 Scene build_urban_stop_and_go(const ScenarioRequest& r) {
   Rng rng(r.seed);
   const double lane_w = 3.5, parking = 2.3;
   std::map<std::string, double> k;
   k["bend"] = r.randomized ? rng.uniform(-0.5, 0.5) : 0.3;
-  k["cycle"] = r.randomized ? rng.uniform(4, 9) : 6;
-  k["queue_length"] = r.randomized ? rng.integer(3, 9) : 6;
+  k["cycle"] = r.randomized ? rng.uniform(5, 9) : 8;
+  k["queue_length"] = r.randomized ? rng.integer(1, 6) : 2;
   k["parked_share"] = r.randomized ? rng.uniform(0.3, 0.9) : 0.7;
+  k["second_signal_offset"] = r.randomized ? rng.uniform(0, 12) : 11;
   k["jaywalker"] = r.randomized ? (rng.chance(0.5) ? 1 : 0) : 1;
 
   Simulation sim;
@@ -23,30 +24,39 @@ Scene build_urban_stop_and_go(const ScenarioRequest& r) {
   sim.paths.push_back(reversed_offset(sim.paths[0], lane_w));
   const Path& east = sim.paths[0];
   Ids ids;
-  const double ego_s = 40;
-  sim.vehicles.push_back(make_ego(0, ego_s, 0, 5, 12));
+  sim.vehicles.push_back(make_ego(0, 0, 0, 0, 12));
 
-  // The queue ahead; its head stops and goes on a fixed cycle.
-  double s = ego_s + 4.6 + rng.uniform(5, 8);
+  // Two signals ahead with offset cycles; the queue in front stops and goes with them.
+  const double c = k["cycle"];
+  std::vector<SignalRule> signals;
+  for (int i = 0; i < 2; ++i) {
+    SignalRule sig;
+    sig.s_line = (i == 0 ? 80.0 : 105.0) + (r.randomized ? rng.uniform(-10, 30) * i : 0.0);
+    const double offset = i == 0 ? -kWarmup : k["second_signal_offset"];
+    for (double t0 = offset; t0 < 30; t0 += 2.3 * c) sig.red.push_back({t0, t0 + c});
+    signals.push_back(sig);
+  }
+  const auto with_signals = [&](Vehicle v) {
+    v.signals = signals;
+    return v;
+  };
+  sim.vehicles.back() = with_signals(sim.vehicles.back());
+  // The queue stands at the first red light when the recording starts, the ego at its tail.
+  double front = signals[0].s_line - 1.0;
   const int queue = static_cast<int>(k["queue_length"]);
   for (int i = 0; i < queue; ++i) {
-    const AgentClass cls = i == queue / 2 ? AgentClass::Bus : sample_vehicle_class(rng, 0.05);
+    const AgentClass cls = i == queue - 2 ? AgentClass::Bus : sample_vehicle_class(rng, 0.05);
     Vehicle v = make_vehicle(rng, ids, cls, 0, 0, 0, 11);
-    v.s = s + v.size.length / 2;
-    v.v = 5;
-    s += v.size.length + rng.uniform(5, 9);
-    if (i == queue - 1) {
-      const double c = k["cycle"];
-      for (int j = 0; j < 4; ++j) {
-        v.speed_events.push_back({1.5 + j * 1.8 * c, 0});
-        v.speed_events.push_back({1.5 + j * 1.8 * c + 0.8 * c, 9.0 + j});
-      }
-    }
-    sim.vehicles.push_back(v);
+    v.s = front - v.size.length / 2;
+    v.v = 0;
+    front -= v.size.length + rng.uniform(2.0, 3.0);
+    sim.vehicles.push_back(with_signals(v));
   }
-  Vehicle behind = make_vehicle(rng, ids, AgentClass::Car, 0, ego_s - 12, 0, 11);
-  behind.v = 5;
-  sim.vehicles.push_back(behind);
+  const double ego_s = front - 4.084 / 2;
+  sim.vehicles.front().s = ego_s;
+  Vehicle behind = make_vehicle(rng, ids, AgentClass::Car, 0, ego_s - 7, 0, 11);
+  behind.v = 0;
+  sim.vehicles.push_back(with_signals(behind));
   populate_lane(sim, rng, ids, {1, 0, -200, sim.paths[1].length() - 30, 6, 16, 9, 1.5, 0.08, {}, {}, 0});
 
   // Parked cars along both kerbs, with gaps.
@@ -88,6 +98,7 @@ Scene build_urban_stop_and_go(const ScenarioRequest& r) {
   map.divider(east, 1.5 * lane_w, 0, east.length());
   map.boundary(east, -(lane_w / 2 + parking), 0, east.length());
   map.boundary(east, 1.5 * lane_w + parking, 0, east.length());
+  for (const auto& sig : signals) map.stop_line(east, sig.s_line, lane_w / 2, -lane_w / 2);
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;

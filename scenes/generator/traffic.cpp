@@ -11,6 +11,7 @@ namespace {
 constexpr double kLateralMargin = 0.3;
 constexpr double kComfortLateralAccel = 2.0;
 constexpr double kCurveDecel = 1.5;
+constexpr double kStartThreshold = 0.4;  // m/s², acceleration needed to move off
 
 double smoothstep5(double u) { return u * u * u * (10 - 15 * u + 6 * u * u); }
 double smoothstep5_rate(double u) { return 30 * u * u * (1 - u) * (1 - u); }
@@ -72,7 +73,6 @@ bool Simulation::conflict_clear(const YieldRule& r) const {
 }
 
 Simulation::Gap Simulation::leader(const Vehicle& me, double my_d, double t) const {
-  (void)t;
   Gap best;
   const Path& path = paths[me.path];
   const Pose mp = vehicle_pose(me);
@@ -138,6 +138,13 @@ Simulation::Gap Simulation::leader(const Vehicle& me, double my_d, double t) con
     const double front_gap = r.s_stop - me.s - me.size.length / 2;
     if (front_gap < -0.5) continue;
     if (!conflict_clear(r)) consider(front_gap + me.idm.s0, 0.0);
+  }
+  for (const SignalRule& sig : me.signals) {
+    const double front_gap = sig.s_line - me.s - me.size.length / 2;
+    if (front_gap < -1.0 || !sig.is_red(t)) continue;
+    // Too close to stop when it turned red: drive through.
+    if (front_gap < me.v * me.v / (2 * 3.5) && me.v > 2.0) continue;
+    consider(std::max(front_gap, 0.0) - 0.5 + me.idm.s0, 0.0);
   }
   return best;
 }
@@ -268,7 +275,10 @@ void Simulation::step(double t) {
     if (!v.active || v.parked) continue;
     double vx0 = 0, vy0 = 0;
     if (v.ego) velocity_of(v, vx0, vy0);
-    const double v_new = std::max(0.0, v.v + acc[i] * dt);
+    // Standing vehicles wait until the way ahead has clearly opened instead of creeping.
+    if (v.v < 0.05 && acc[i] < kStartThreshold) acc[i] = 0.0;
+    double v_new = std::max(0.0, v.v + acc[i] * dt);
+    if (v_new < 0.05 && acc[i] < 0) v_new = 0.0;
     v.s += 0.5 * (v.v + v_new) * dt;
     v.v = v_new;
     v.accel = acc[i];

@@ -38,6 +38,19 @@ struct MergeRule {
   double horizon = 120.0;
 };
 
+// A traffic signal's stop line on the vehicle's path and the intervals during which it is red.
+// A vehicle that can still stop comfortably when the light turns red stops at the line.
+struct SignalRule {
+  double s_line = 0;
+  std::vector<std::pair<double, double>> red;  // [begin, end) in simulation seconds
+  bool is_red(double t) const {
+    for (const auto& [a, b] : red) {
+      if (t >= a && t < b) return true;
+    }
+    return false;
+  }
+};
+
 struct SpeedEvent {
   double t = 0;
   double v0 = 0;  // new desired speed; 0 means come to a stop where comfortable and hold
@@ -63,6 +76,7 @@ struct Vehicle {
   double politeness = 0.3;
   std::vector<YieldRule> yields;
   std::vector<MergeRule> merges;
+  std::vector<SignalRule> signals;
   std::vector<SpeedEvent> speed_events;
   std::vector<LaneChangeEvent> lane_change_events;
   double spawn_time = -1e9;  // enters the simulation at this time

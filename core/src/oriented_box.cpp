@@ -1,0 +1,33 @@
+#include "gw/oriented_box.hpp"
+
+#include <cmath>
+
+namespace gw {
+
+OrientedBox box_of(const Pose& pose, const BoxSize& size) {
+  return {pose.x, pose.y, pose.yaw, size.length, size.width};
+}
+
+namespace {
+
+// Half extent of box `b` projected on the unit axis (ax, ay).
+double half_extent(const OrientedBox& b, double ax, double ay) {
+  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
+  return 0.5 * b.length * std::fabs(c * ax + s * ay) + 0.5 * b.width * std::fabs(-s * ax + c * ay);
+}
+
+}  // namespace
+
+bool boxes_overlap(const OrientedBox& a, const OrientedBox& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  for (const OrientedBox* box : {&a, &b}) {
+    const double c = std::cos(box->yaw), s = std::sin(box->yaw);
+    for (const auto& [ax, ay] : {std::pair{c, s}, std::pair{-s, c}}) {
+      const double distance = std::fabs(dx * ax + dy * ay);
+      if (distance > half_extent(a, ax, ay) + half_extent(b, ax, ay)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace gw

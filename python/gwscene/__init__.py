@@ -1,0 +1,10 @@
+"""Read and write GraphWorld debugger scenes (NAME.gwscene.json + NAME.gwscene.safetensors).
+
+Only numpy is required; torch tensors are accepted wherever arrays are. See docs/scene-format.md.
+"""
+
+from .safetensors_io import read_safetensors, write_safetensors
+from .scene_writer import SceneWriter, FORMAT_VERSION
+from .scene_reader import read_scene
+
+__all__ = ["SceneWriter", "FORMAT_VERSION", "read_scene", "read_safetensors", "write_safetensors"]

@@ -1,0 +1,117 @@
+"""Build a scene frame by frame (e.g. inside a PyTorch evaluation loop) and write it."""
+
+import json
+import math
+import os
+
+import numpy as np
+
+from .safetensors_io import as_numpy, write_safetensors
+
+FORMAT_VERSION = 1
+CLASSES = ("car", "truck", "bus", "trailer", "construction_vehicle", "bicycle", "motorcycle",
+           "pedestrian", "barrier", "traffic_cone", "other")
+COMMANDS = ("left", "straight", "right")
+MAP_TYPES = ("lane_centerline", "lane_divider", "road_boundary", "crosswalk", "stop_line")
+FRAME_TENSORS = ("instance_features", "motion_queries", "planning_queries", "ego_feature",
+                 "map_embedding", "recorded.plan", "recorded.plan_confidence",
+                 "recorded.attention", "recorded.alpha")
+
+
+def _floats(values, n, what):
+    values = [float(v) for v in as_numpy(values).reshape(-1)]
+    if len(values) != n:
+        raise ValueError(f"{what}: expected {n} numbers, got {len(values)}")
+    for v in values:
+        if not math.isfinite(v):
+            raise ValueError(f"{what}: expected finite numbers, got {v}")
+    return values
+
+
+def _poses(values, what):
+    array = as_numpy(values).reshape(-1, 3) if len(as_numpy(values)) else np.zeros((0, 3))
+    return [_floats(p, 3, f"{what}[{i}]") for i, p in enumerate(array)]
+
+
+class SceneWriter:
+    """Collects frames; `write("dir/NAME.gwscene.json")` writes the JSON and the tensor part."""
+
+    def __init__(self, name, period=0.5, future_steps=12, ego_size=(4.084, 1.85, 1.56),
+                 description="", source="python", provenance=None):
+        self.name = name
+        self.period = float(period)
+        self.future_steps = int(future_steps)
+        self.ego_size = _floats(ego_size, 3, "ego_size")
+        self.description = description
+        self.source = source
+        self.provenance = provenance
+        self.map = []
+        self.frames = []
+        self.tensors = {}
+        self.tensor_dtypes = {}
+
+    def add_map_element(self, type, points, id=None):
+        if type not in MAP_TYPES:
+            raise ValueError(f"map element type must be one of {MAP_TYPES}, not {type!r}")
+        pts = as_numpy(points).reshape(-1, 2)
+        self.map.append({"id": int(len(self.map) if id is None else id), "type": type,
+                         "points": [_floats(p, 2, "map point") for p in pts]})
+
+    def add_frame(self, timestamp, ego_pose, ego_velocity, ego_future, agents, command="straight",
+                  ego_acceleration=(0.0, 0.0), tensors=None, dtype="F32"):
+        """Append a frame. `agents` is a list of dicts with keys id, class, size (l, w, h),
+        pose (x, y, yaw), velocity (vx, vy), future (k×3 poses) and optionally score.
+        `tensors` maps per-frame tensor names (FRAME_TENSORS) to arrays; row i of an N-row
+        tensor belongs to agents[i]. dtype is "F32", "F16" or "BF16" for this frame's tensors."""
+        if command not in COMMANDS:
+            raise ValueError(f"command must be one of {COMMANDS}, not {command!r}")
+        index = len(self.frames)
+        frame_agents = []
+        for i, a in enumerate(agents):
+            cls = a["class"]
+            if cls not in CLASSES:
+                raise ValueError(f"agents[{i}].class must be one of {CLASSES}, not {cls!r}")
+            entry = {"id": int(a["id"]), "class": cls,
+                     "size": _floats(a["size"], 3, f"agents[{i}].size"),
+                     "pose": _floats(a["pose"], 3, f"agents[{i}].pose"),
+                     "velocity": _floats(a["velocity"], 2, f"agents[{i}].velocity")}
+            if a.get("score") is not None:
+                entry["score"] = float(a["score"])
+            entry["future"] = _poses(a.get("future", []), f"agents[{i}].future")
+            frame_agents.append(entry)
+        self.frames.append({
+            "timestamp": float(timestamp),
+            "command": command,
+            "ego": {"pose": _floats(ego_pose, 3, "ego_pose"),
+                    "velocity": _floats(ego_velocity, 2, "ego_velocity"),
+                    "acceleration": _floats(ego_acceleration, 2, "ego_acceleration"),
+                    "future": _poses(ego_future, "ego_future")},
+            "agents": frame_agents,
+        })
+        for name, value in (tensors or {}).items():
+            if name not in FRAME_TENSORS:
+                raise ValueError(f"unknown per-frame tensor {name!r}; expected one of {FRAME_TENSORS}")
+            full = f"frames.{index}.{name}"
+            self.tensors[full] = as_numpy(value)
+            self.tensor_dtypes[full] = dtype
+
+    def write(self, json_path):
+        if not json_path.endswith(".gwscene.json"):
+            raise ValueError(f"{json_path}: scene files are named NAME.gwscene.json")
+        tensors_file = None
+        if self.tensors:
+            tensor_path = json_path[: -len(".json")] + ".safetensors"
+            write_safetensors(tensor_path, self.tensors, dtypes=self.tensor_dtypes)
+            tensors_file = os.path.basename(tensor_path)
+        doc = {"format": "gwscene", "version": FORMAT_VERSION, "name": self.name,
+               "description": self.description, "source": self.source}
+        if self.provenance is not None:
+            doc["provenance"] = self.provenance
+        doc.update({"period": self.period, "future_steps": self.future_steps,
+                    "ego_size": self.ego_size, "tensors": tensors_file, "map": self.map,
+                    "frames": self.frames})
+        tmp = json_path + ".tmp"
+        with open(tmp, "w") as f:
+            json.dump(doc, f, separators=(",", ":"), allow_nan=False)
+            f.write("\n")
+        os.replace(tmp, json_path)
