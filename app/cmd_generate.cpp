@@ -29,7 +29,8 @@ int generate_builtin(const GenerateOptions& o) {
   for (const auto& b : gen::builtin_scenes()) {
     if (!o.only.empty() && b.name != o.only) continue;
     found = true;
-    const std::string path = (std::filesystem::path(o.out_dir) / (b.name + ".gwscene.json")).string();
+    const std::string path =
+        (std::filesystem::path(o.out_dir) / (b.name + ".gwscene.json")).string();
     save_scene(gen::make_builtin_scene(b), path);
     std::cout << "wrote " << path << "\n";
   }
@@ -74,7 +75,9 @@ int generate_corpus(const GenerateOptions& o) {
 Action add_generate_command(CLI::App& app) {
   auto o = std::make_shared<GenerateOptions>();
   CLI::App* cmd = app.add_subcommand("generate", "Generate the built-in scenes or a random corpus");
-  cmd->add_option("what", o->what, "builtin | corpus")->required()->check(CLI::IsMember({"builtin", "corpus"}));
+  cmd->add_option("what", o->what, "builtin | corpus")
+      ->required()
+      ->check(CLI::IsMember({"builtin", "corpus"}));
   cmd->add_option("-o,--out", o->out_dir, "Output directory (created if missing)")->required();
   cmd->add_option("--only", o->only, "builtin: generate only the scene of this name");
   cmd->add_option("--count", o->count, "corpus: number of scenes")->check(CLI::Range(1, 1000000));

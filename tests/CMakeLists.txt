@@ -50,3 +50,13 @@ gw_cli_test(info_duplicate_id 1 "frames\\[1\\].agents\\[1\\].id: duplicate track
 gw_cli_test(info_bad_tensor 1 "tensor 'frames.0.instance_features': expected shape \\[N, C\\] with N = 1" info ${BAD}/bad_tensor.gwscene.json)
 gw_cli_test(generate_bad_only 2 "no built-in scene named 'nope'" generate builtin -o ${CMAKE_CURRENT_BINARY_DIR}/gen --only nope)
 gw_cli_test(generate_corpus 0 "generated 4/4" generate corpus --count 4 --seed 1000 -o ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+
+# Sources follow the repository's .clang-format.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE GW_SOURCES CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/app/*.[ch]pp ${PROJECT_SOURCE_DIR}/core/*.[ch]pp
+       ${PROJECT_SOURCE_DIR}/viewer/*.[ch]pp ${PROJECT_SOURCE_DIR}/scenes/*.[ch]pp
+       ${PROJECT_SOURCE_DIR}/tests/*.[ch]pp)
+  add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${GW_SOURCES})
+endif()

@@ -7,9 +7,12 @@ namespace gw {
 
 std::string_view dtype_name(DType d) {
   switch (d) {
-    case DType::F32: return "F32";
-    case DType::F16: return "F16";
-    case DType::BF16: return "BF16";
+    case DType::F32:
+      return "F32";
+    case DType::F16:
+      return "F16";
+    case DType::BF16:
+      return "BF16";
   }
   return "?";
 }
@@ -21,7 +24,9 @@ std::optional<DType> parse_dtype(std::string_view s) {
   return std::nullopt;
 }
 
-std::size_t dtype_size(DType d) { return d == DType::F32 ? 4 : 2; }
+std::size_t dtype_size(DType d) {
+  return d == DType::F32 ? 4 : 2;
+}
 
 float half_to_float(std::uint16_t h) {
   const std::uint32_t sign = (h & 0x8000u) << 16;

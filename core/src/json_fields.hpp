@@ -61,8 +61,8 @@ class Reader {
   std::array<double, N> numbers(const json& v, const std::string& path, const char* what) const {
     if (!v.is_array() || v.size() != N) {
       fail(path, std::string("expected ") + what + " (an array of " + std::to_string(N) +
-                     " numbers), found " + (v.is_array() ? "an array of " + std::to_string(v.size())
-                                                         : type_of(v)));
+                     " numbers), found " +
+                     (v.is_array() ? "an array of " + std::to_string(v.size()) : type_of(v)));
     }
     std::array<double, N> out{};
     for (std::size_t i = 0; i < N; ++i) out[i] = number(v[i], index(path, i));

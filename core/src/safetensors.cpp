@@ -29,7 +29,9 @@ float read_f32(const std::uint8_t* p) {
   return f;
 }
 
-std::string tensor_field(const std::string& name) { return "tensor '" + name + "'"; }
+std::string tensor_field(const std::string& name) {
+  return "tensor '" + name + "'";
+}
 
 }  // namespace
 
@@ -41,9 +43,12 @@ std::size_t TensorView::numel() const {
 
 float TensorView::at(std::size_t i) const {
   switch (dtype) {
-    case DType::F32: return read_f32(data + 4 * i);
-    case DType::F16: return half_to_float(read_u16(data + 2 * i));
-    case DType::BF16: return bfloat16_to_float(read_u16(data + 2 * i));
+    case DType::F32:
+      return read_f32(data + 4 * i);
+    case DType::F16:
+      return half_to_float(read_u16(data + 2 * i));
+    case DType::BF16:
+      return bfloat16_to_float(read_u16(data + 2 * i));
   }
   return 0.0f;
 }
@@ -87,15 +92,16 @@ SafeTensorsFile SafeTensorsFile::open(const std::string& path) {
   const std::uint8_t* base = st.file_->data();
   const std::size_t size = st.file_->size();
   if (size < 8) {
-    throw LoadError(path, "header", "file is " + std::to_string(size) +
-                                        " bytes, too short for the 8-byte header length");
+    throw LoadError(
+        path, "header",
+        "file is " + std::to_string(size) + " bytes, too short for the 8-byte header length");
   }
   std::uint64_t header_len = 0;
   for (int i = 7; i >= 0; --i) header_len = (header_len << 8) | base[i];
   if (header_len > kMaxHeaderBytes || header_len > size - 8) {
-    throw LoadError(path, "header", "header length " + std::to_string(header_len) +
-                                        " exceeds the file size (" + std::to_string(size) +
-                                        " bytes): truncated or not a safetensors file");
+    throw LoadError(path, "header",
+                    "header length " + std::to_string(header_len) + " exceeds the file size (" +
+                        std::to_string(size) + " bytes): truncated or not a safetensors file");
   }
   const char* header_begin = reinterpret_cast<const char*>(base + 8);
   nlohmann::json header;
@@ -163,8 +169,8 @@ SafeTensorsFile SafeTensorsFile::open(const std::string& path) {
     const auto begin = e["data_offsets"][0].get<std::uint64_t>();
     const auto end = e["data_offsets"][1].get<std::uint64_t>();
     if (begin > end) {
-      throw LoadError(path, field + ".data_offsets", "begin " + std::to_string(begin) +
-                                                         " is after end " + std::to_string(end));
+      throw LoadError(path, field + ".data_offsets",
+                      "begin " + std::to_string(begin) + " is after end " + std::to_string(end));
     }
     if (end > data_size) {
       throw LoadError(path, field + ".data_offsets",
@@ -240,7 +246,8 @@ void SafeTensorsWriter::write(const std::string& path) const {
   for (int i = 0; i < 8; ++i) out[i] = static_cast<char>((n >> (8 * i)) & 0xff);
   out += text;
   out.reserve(out.size() + offset);
-  for (const auto& e : entries_) out.append(reinterpret_cast<const char*>(e.bytes.data()), e.bytes.size());
+  for (const auto& e : entries_)
+    out.append(reinterpret_cast<const char*>(e.bytes.data()), e.bytes.size());
   write_file_atomically(path, out);
 }
 

@@ -7,8 +7,9 @@ namespace gw {
 namespace {
 
 constexpr std::array<std::string_view, kAgentClassCount> kClassNames = {
-    "car",     "truck",      "bus",        "trailer", "construction_vehicle", "bicycle",
-    "motorcycle", "pedestrian", "barrier", "traffic_cone", "other"};
+    "car",     "truck",      "bus",        "trailer", "construction_vehicle",
+    "bicycle", "motorcycle", "pedestrian", "barrier", "traffic_cone",
+    "other"};
 constexpr std::array<std::string_view, 3> kCommandNames = {"left", "straight", "right"};
 constexpr std::array<std::string_view, kMapElementTypeCount> kMapTypeNames = {
     "lane_centerline", "lane_divider", "road_boundary", "crosswalk", "stop_line"};
@@ -23,9 +24,15 @@ std::optional<E> parse_from(const std::array<std::string_view, N>& names, std::s
 
 }  // namespace
 
-std::string_view to_string(AgentClass c) { return kClassNames[static_cast<int>(c)]; }
-std::string_view to_string(Command c) { return kCommandNames[static_cast<int>(c)]; }
-std::string_view to_string(MapElementType t) { return kMapTypeNames[static_cast<int>(t)]; }
+std::string_view to_string(AgentClass c) {
+  return kClassNames[static_cast<int>(c)];
+}
+std::string_view to_string(Command c) {
+  return kCommandNames[static_cast<int>(c)];
+}
+std::string_view to_string(MapElementType t) {
+  return kMapTypeNames[static_cast<int>(t)];
+}
 
 std::optional<AgentClass> parse_agent_class(std::string_view s) {
   return parse_from<AgentClass>(kClassNames, s);

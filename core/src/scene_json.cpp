@@ -26,7 +26,8 @@ std::vector<Pose> parse_future(const Reader& r, const json& v, const std::string
   r.array(v, path);
   std::vector<Pose> out;
   out.reserve(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(parse_pose(r, v[i], Reader::index(path, i)));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out.push_back(parse_pose(r, v[i], Reader::index(path, i)));
   return out;
 }
 
@@ -62,7 +63,9 @@ Frame parse_frame(const Reader& r, const json& v, const std::string& path) {
   f.timestamp = r.number(r.member(v, "timestamp", path), Reader::join(path, "timestamp"));
   const std::string cmd = r.string(r.member(v, "command", path), Reader::join(path, "command"));
   auto c = parse_command(cmd);
-  if (!c) r.fail(Reader::join(path, "command"), "unknown command '" + cmd + "' (expected left, straight or right)");
+  if (!c)
+    r.fail(Reader::join(path, "command"),
+           "unknown command '" + cmd + "' (expected left, straight or right)");
   f.command = *c;
   const std::string ego_path = Reader::join(path, "ego");
   const json& ego = r.member(v, "ego", path);
@@ -75,7 +78,8 @@ Frame parse_frame(const Reader& r, const json& v, const std::string& path) {
   f.ego.vy = vel[1];
   f.ego.ax = acc[0];
   f.ego.ay = acc[1];
-  f.ego.future = parse_future(r, r.member(ego, "future", ego_path), Reader::join(ego_path, "future"));
+  f.ego.future =
+      parse_future(r, r.member(ego, "future", ego_path), Reader::join(ego_path, "future"));
   const std::string agents_path = Reader::join(path, "agents");
   const json& agents = r.array(r.member(v, "agents", path), agents_path);
   f.agents.reserve(agents.size());
@@ -108,7 +112,9 @@ MapElement parse_map_element(const Reader& r, const json& v, const std::string& 
 
 // ---- writing ------------------------------------------------------------------------------
 
-ojson pose_json(const Pose& p) { return ojson::array({p.x, p.y, p.yaw}); }
+ojson pose_json(const Pose& p) {
+  return ojson::array({p.x, p.y, p.yaw});
+}
 
 ojson future_json(const std::vector<Pose>& f) {
   ojson a = ojson::array();
@@ -165,7 +171,8 @@ void print(std::ostringstream& out, const ojson& v, int indent) {
 std::string tensors_path_for(const std::string& json_path) {
   const std::string suffix = ".json";
   std::string base = json_path;
-  if (base.size() >= suffix.size() && base.compare(base.size() - suffix.size(), suffix.size(), suffix) == 0) {
+  if (base.size() >= suffix.size() &&
+      base.compare(base.size() - suffix.size(), suffix.size(), suffix) == 0) {
     base.resize(base.size() - suffix.size());
   }
   return base + ".safetensors";
@@ -186,26 +193,33 @@ Scene parse_scene_json(const std::string& text, const std::string& file) {
     if (format != kFormatTag) r.fail("format", "expected \"gwscene\", found \"" + format + "\"");
     s.version = static_cast<int>(r.integer(r.member(root, "version", ""), "version"));
     if (s.version != kSceneFormatVersion) {
-      r.fail("version", "unsupported version " + std::to_string(s.version) + " (this build reads version " +
-                            std::to_string(kSceneFormatVersion) + ")");
+      r.fail("version", "unsupported version " + std::to_string(s.version) +
+                            " (this build reads version " + std::to_string(kSceneFormatVersion) +
+                            ")");
     }
     s.name = r.string(r.member(root, "name", ""), "name");
-    if (const json* d = r.optional_member(root, "description")) s.description = r.string(*d, "description");
+    if (const json* d = r.optional_member(root, "description"))
+      s.description = r.string(*d, "description");
     if (const json* src = r.optional_member(root, "source")) s.source = r.string(*src, "source");
     if (const json* p = r.optional_member(root, "provenance")) {
-      if (!p->is_object()) r.fail("provenance", "expected an object, found " + json_fields::type_of(*p));
+      if (!p->is_object())
+        r.fail("provenance", "expected an object, found " + json_fields::type_of(*p));
       s.provenance = p->dump();
     }
     s.period = r.number(r.member(root, "period", ""), "period");
-    s.future_steps = static_cast<int>(r.integer(r.member(root, "future_steps", ""), "future_steps"));
-    auto es = r.numbers<3>(r.member(root, "ego_size", ""), "ego_size", "a size [length, width, height]");
+    s.future_steps =
+        static_cast<int>(r.integer(r.member(root, "future_steps", ""), "future_steps"));
+    auto es =
+        r.numbers<3>(r.member(root, "ego_size", ""), "ego_size", "a size [length, width, height]");
     s.ego_size = {es[0], es[1], es[2]};
     const json& map = r.array(r.member(root, "map", ""), "map");
     s.map.reserve(map.size());
-    for (std::size_t i = 0; i < map.size(); ++i) s.map.push_back(parse_map_element(r, map[i], Reader::index("map", i)));
+    for (std::size_t i = 0; i < map.size(); ++i)
+      s.map.push_back(parse_map_element(r, map[i], Reader::index("map", i)));
     const json& frames = r.array(r.member(root, "frames", ""), "frames");
     s.frames.reserve(frames.size());
-    for (std::size_t i = 0; i < frames.size(); ++i) s.frames.push_back(parse_frame(r, frames[i], Reader::index("frames", i)));
+    for (std::size_t i = 0; i < frames.size(); ++i)
+      s.frames.push_back(parse_frame(r, frames[i], Reader::index("frames", i)));
     validate_scene(s, file);
     if (const json* t = r.optional_member(root, "tensors")) {
       const std::string name = r.string(*t, "tensors");
@@ -283,7 +297,8 @@ std::string scene_to_json(const Scene& s, const std::string& tensors_file) {
   return out.str();
 }
 
-void save_scene(const Scene& scene, const std::string& json_path, const SafeTensorsWriter* tensors) {
+void save_scene(const Scene& scene, const std::string& json_path,
+                const SafeTensorsWriter* tensors) {
   validate_scene(scene, json_path);
   std::string tensors_file;
   if (tensors && !tensors->empty()) {

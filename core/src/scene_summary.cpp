@@ -52,11 +52,12 @@ std::string summarize_scene(const Scene& s) {
   for (const auto& t : tracks) total += t.size();
   out << "agents     " << total << " tracks, up to " << max_agents << " in one frame:";
   for (int c = 0; c < kAgentClassCount; ++c) {
-    if (!tracks[c].empty()) out << " " << to_string(static_cast<AgentClass>(c)) << " " << tracks[c].size();
+    if (!tracks[c].empty())
+      out << " " << to_string(static_cast<AgentClass>(c)) << " " << tracks[c].size();
   }
   out << "\n";
-  out << "ego        drives " << fixed(ego_distance, 1) << " m, size " << fixed(s.ego_size.length, 2)
-      << " x " << fixed(s.ego_size.width, 2) << " m\n";
+  out << "ego        drives " << fixed(ego_distance, 1) << " m, size "
+      << fixed(s.ego_size.length, 2) << " x " << fixed(s.ego_size.width, 2) << " m\n";
   std::map<std::string_view, int> commands;
   for (const auto& f : s.frames) ++commands[to_string(f.command)];
   out << "commands  ";
@@ -67,7 +68,8 @@ std::string summarize_scene(const Scene& s) {
   for (const auto& m : s.map) ++map_counts[static_cast<int>(m.type)];
   out << "map        " << s.map.size() << " elements:";
   for (int t = 0; t < kMapElementTypeCount; ++t) {
-    if (map_counts[t]) out << " " << to_string(static_cast<MapElementType>(t)) << " " << map_counts[t];
+    if (map_counts[t])
+      out << " " << to_string(static_cast<MapElementType>(t)) << " " << map_counts[t];
   }
   out << "\n";
 

@@ -25,8 +25,9 @@ void check_size(const BoxSize& s, const std::string& file, const std::string& fi
 void check_future(const std::vector<Pose>& future, int steps, const std::string& file,
                   const std::string& field) {
   if (future.size() > static_cast<std::size_t>(steps)) {
-    throw LoadError(file, field, "has " + std::to_string(future.size()) +
-                                     " poses, more than future_steps = " + std::to_string(steps));
+    throw LoadError(file, field,
+                    "has " + std::to_string(future.size()) +
+                        " poses, more than future_steps = " + std::to_string(steps));
   }
 }
 
@@ -81,8 +82,9 @@ void validate_scene(const Scene& s, const std::string& file) {
       const AgentState& a = f.agents[ai];
       const std::string af = idx(field + ".agents", ai);
       if (!ids.insert(a.id).second) {
-        throw LoadError(file, af + ".id", "duplicate track id " + std::to_string(a.id) + " in frame " +
-                                              std::to_string(fi));
+        throw LoadError(
+            file, af + ".id",
+            "duplicate track id " + std::to_string(a.id) + " in frame " + std::to_string(fi));
       }
       check_size(a.size, file, af + ".size");
       if (a.score && !(*a.score >= 0 && *a.score <= 1)) {
@@ -138,10 +140,10 @@ struct ShapeRule {
 const std::vector<ShapeRule>& shape_rules() {
   using namespace tensor_names;
   static const std::vector<ShapeRule> rules = {
-      {kInstanceFeatures, {"N", "C"}},       {kMotionQueries, {"N", "M", "C"}},
-      {kPlanningQueries, {"M_ego", "C"}},    {kEgoFeature, {"C"}},
-      {kMapEmbedding, {"P", "C"}},           {kRecordedPlan, {"M_ego", "T", "2"}},
-      {kRecordedPlanConfidence, {"M_ego"}},  {kRecordedAttention, {"M_ego", "N"}},
+      {kInstanceFeatures, {"N", "C"}},      {kMotionQueries, {"N", "M", "C"}},
+      {kPlanningQueries, {"M_ego", "C"}},   {kEgoFeature, {"C"}},
+      {kMapEmbedding, {"P", "C"}},          {kRecordedPlan, {"M_ego", "T", "2"}},
+      {kRecordedPlanConfidence, {"M_ego"}}, {kRecordedAttention, {"M_ego", "N"}},
       {kRecordedAlpha, {"N", "M"}},
   };
   return rules;
@@ -166,49 +168,55 @@ void validate_scene_tensors(const Scene& s, const SafeTensorsFile& tensors) {
     if (t.name.rfind("extra.", 0) == 0) continue;
     auto parsed = split_frame_tensor_name(t.name);
     if (!parsed) {
-      throw LoadError(file, field, "unknown tensor name (expected frames.<index>.<name> or extra.<name>)");
+      throw LoadError(file, field,
+                      "unknown tensor name (expected frames.<index>.<name> or extra.<name>)");
     }
     if (parsed->frame >= s.frames.size()) {
-      throw LoadError(file, field, "frame index " + std::to_string(parsed->frame) +
-                                       " but the scene has " + std::to_string(s.frames.size()) +
-                                       " frames");
+      throw LoadError(file, field,
+                      "frame index " + std::to_string(parsed->frame) + " but the scene has " +
+                          std::to_string(s.frames.size()) + " frames");
     }
     const ShapeRule* rule = nullptr;
     for (const auto& r : shape_rules()) {
       if (r.kind == parsed->kind) rule = &r;
     }
     if (!rule) {
-      throw LoadError(file, field, "unknown per-frame tensor '" + parsed->kind +
-                                       "' (see docs/scene-format.md for the names)");
+      throw LoadError(file, field,
+                      "unknown per-frame tensor '" + parsed->kind +
+                          "' (see docs/scene-format.md for the names)");
     }
     if (t.shape.size() != rule->dims.size()) {
-      throw LoadError(file, field, "expected shape " + expected_shape(*rule) + ", found " +
-                                       t.shape_string());
+      throw LoadError(file, field,
+                      "expected shape " + expected_shape(*rule) + ", found " + t.shape_string());
     }
     const auto n_agents = static_cast<std::int64_t>(s.frames[parsed->frame].agents.size());
     for (std::size_t d = 0; d < rule->dims.size(); ++d) {
       const std::string_view dim = rule->dims[d];
       if (dim == "N") {
         if (t.shape[d] != n_agents) {
-          throw LoadError(file, field, "expected shape " + expected_shape(*rule) + " with N = " +
-                                           std::to_string(n_agents) + " agents of frame " +
-                                           std::to_string(parsed->frame) + ", found " +
-                                           t.shape_string());
+          throw LoadError(file, field,
+                          "expected shape " + expected_shape(*rule) +
+                              " with N = " + std::to_string(n_agents) + " agents of frame " +
+                              std::to_string(parsed->frame) + ", found " + t.shape_string());
         }
       } else if (dim == "2") {
         if (t.shape[d] != 2) {
-          throw LoadError(file, field, "expected shape " + expected_shape(*rule) + ", found " + t.shape_string());
+          throw LoadError(
+              file, field,
+              "expected shape " + expected_shape(*rule) + ", found " + t.shape_string());
         }
       } else {
         if (t.shape[d] == 0 && dim != "P") {
-          throw LoadError(file, field, std::string(dim) + " must be positive, found " + t.shape_string());
+          throw LoadError(file, field,
+                          std::string(dim) + " must be positive, found " + t.shape_string());
         }
         shared.bind(std::string(dim), t.shape[d], t);
       }
     }
     if (auto bad = t.first_non_finite()) {
-      throw LoadError(file, field, "element " + std::to_string(*bad) + " is " +
-                                       (std::isnan(t.at(*bad)) ? "NaN" : "infinite"));
+      throw LoadError(file, field,
+                      "element " + std::to_string(*bad) + " is " +
+                          (std::isnan(t.at(*bad)) ? "NaN" : "infinite"));
     }
   }
 }

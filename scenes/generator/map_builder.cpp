@@ -23,7 +23,8 @@ void MapBuilder::add(MapElementType type, std::vector<Point2> points) {
       length = 0;
     }
   }
-  if (piece.size() >= 2) elements_.push_back({static_cast<std::int64_t>(elements_.size()), type, piece});
+  if (piece.size() >= 2)
+    elements_.push_back({static_cast<std::int64_t>(elements_.size()), type, piece});
 }
 
 void MapBuilder::centerline(const Path& p, double lateral, double s0, double s1) {

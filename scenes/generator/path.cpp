@@ -158,8 +158,8 @@ PathBuilder& PathBuilder::blend_to(double x, double y, double heading) {
     const double u = static_cast<double>(k) / n;
     const double h00 = 2 * u * u * u - 3 * u * u + 1, h10 = u * u * u - 2 * u * u + u;
     const double h01 = -2 * u * u * u + 3 * u * u, h11 = u * u * u - u * u;
-    pts_.push_back({h00 * x0 + h10 * t0x + h01 * x + h11 * t1x,
-                    h00 * y0 + h10 * t0y + h01 * y + h11 * t1y});
+    pts_.push_back(
+        {h00 * x0 + h10 * t0x + h01 * x + h11 * t1x, h00 * y0 + h10 * t0y + h01 * y + h11 * t1y});
   }
   x_ = x;
   y_ = y;

@@ -16,7 +16,9 @@ double quantize(double v, double step) {
   return std::round(v * inv) / inv + 0.0;
 }
 
-Pose quantize(const Pose& p) { return {quantize(p.x, 1e-3), quantize(p.y, 1e-3), quantize(p.yaw, 1e-4)}; }
+Pose quantize(const Pose& p) {
+  return {quantize(p.x, 1e-3), quantize(p.y, 1e-3), quantize(p.yaw, 1e-4)};
+}
 
 struct Sample {
   std::vector<AgentSnapshot> agents;
@@ -85,11 +87,13 @@ Scene record_scene(Simulation& sim, const RecordingSpec& spec, std::vector<MapEl
     f.command = derive_command(f.ego.pose, f.ego.future);
     for (const auto& a : smp.agents) {
       if (a.ego) continue;
-      if (std::hypot(a.pose.x - ego->pose.x, a.pose.y - ego->pose.y) > spec.perception_range) continue;
+      if (std::hypot(a.pose.x - ego->pose.x, a.pose.y - ego->pose.y) > spec.perception_range)
+        continue;
       AgentState s;
       s.id = a.id;
       s.cls = a.cls;
-      s.size = {quantize(a.size.length, 1e-3), quantize(a.size.width, 1e-3), quantize(a.size.height, 1e-3)};
+      s.size = {quantize(a.size.length, 1e-3), quantize(a.size.width, 1e-3),
+                quantize(a.size.height, 1e-3)};
       s.pose = quantize(a.pose);
       s.vx = quantize(a.vx, 1e-3);
       s.vy = quantize(a.vy, 1e-3);

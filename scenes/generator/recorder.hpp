@@ -14,7 +14,7 @@ inline constexpr double kWarmup = 3.0;
 struct RecordingSpec {
   std::string name;
   std::string description;
-  std::string provenance;       // JSON object text
+  std::string provenance;  // JSON object text
   double period = 0.5;
   int frames = 40;
   int future_steps = 12;

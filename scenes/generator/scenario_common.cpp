@@ -8,14 +8,22 @@ namespace gw::gen {
 
 BoxSize sample_size(AgentClass cls, Rng& rng) {
   switch (cls) {
-    case AgentClass::Truck: return {rng.uniform(6.5, 10.0), rng.uniform(2.4, 2.6), rng.uniform(3.0, 3.8)};
-    case AgentClass::Bus: return {rng.uniform(11.0, 12.5), 2.55, rng.uniform(3.1, 3.4)};
-    case AgentClass::Motorcycle: return {rng.uniform(2.0, 2.3), rng.uniform(0.7, 0.9), 1.4};
-    case AgentClass::Bicycle: return {rng.uniform(1.7, 1.9), rng.uniform(0.55, 0.7), 1.7};
-    case AgentClass::Pedestrian: return {rng.uniform(0.5, 0.8), rng.uniform(0.5, 0.8), rng.uniform(1.5, 1.9)};
-    case AgentClass::Barrier: return {rng.uniform(1.5, 2.5), 0.5, 1.0};
-    case AgentClass::TrafficCone: return {0.4, 0.4, 0.7};
-    default: return {rng.uniform(4.1, 5.0), rng.uniform(1.75, 2.0), rng.uniform(1.45, 1.75)};
+    case AgentClass::Truck:
+      return {rng.uniform(6.5, 10.0), rng.uniform(2.4, 2.6), rng.uniform(3.0, 3.8)};
+    case AgentClass::Bus:
+      return {rng.uniform(11.0, 12.5), 2.55, rng.uniform(3.1, 3.4)};
+    case AgentClass::Motorcycle:
+      return {rng.uniform(2.0, 2.3), rng.uniform(0.7, 0.9), 1.4};
+    case AgentClass::Bicycle:
+      return {rng.uniform(1.7, 1.9), rng.uniform(0.55, 0.7), 1.7};
+    case AgentClass::Pedestrian:
+      return {rng.uniform(0.5, 0.8), rng.uniform(0.5, 0.8), rng.uniform(1.5, 1.9)};
+    case AgentClass::Barrier:
+      return {rng.uniform(1.5, 2.5), 0.5, 1.0};
+    case AgentClass::TrafficCone:
+      return {0.4, 0.4, 0.7};
+    default:
+      return {rng.uniform(4.1, 5.0), rng.uniform(1.75, 2.0), rng.uniform(1.45, 1.75)};
   }
 }
 
@@ -37,7 +45,8 @@ Vehicle make_vehicle(Rng& rng, Ids& ids, AgentClass cls, int path, double s, dou
   v.d = d;
   v.idm.v0 = v0;
   v.idm.T = rng.uniform(1.0, 1.7);
-  v.idm.a = cls == AgentClass::Truck || cls == AgentClass::Bus ? rng.uniform(0.8, 1.2) : rng.uniform(1.2, 2.0);
+  v.idm.a = cls == AgentClass::Truck || cls == AgentClass::Bus ? rng.uniform(0.8, 1.2)
+                                                               : rng.uniform(1.2, 2.0);
   v.idm.b = rng.uniform(1.8, 2.6);
   v.idm.s0 = rng.uniform(1.8, 2.5);
   v.v = v0 * rng.uniform(0.85, 1.0);
@@ -143,7 +152,8 @@ Path reversed_offset(const Path& p, double lateral) {
 void add_one_way_road(MapBuilder& map, const Path& p, const std::vector<double>& lanes,
                       double lane_width, double s0, double s1) {
   for (double d : lanes) map.centerline(p, d, s0, s1);
-  for (std::size_t i = 0; i + 1 < lanes.size(); ++i) map.divider(p, 0.5 * (lanes[i] + lanes[i + 1]), s0, s1);
+  for (std::size_t i = 0; i + 1 < lanes.size(); ++i)
+    map.divider(p, 0.5 * (lanes[i] + lanes[i + 1]), s0, s1);
   map.boundary(p, lanes.front() - lane_width / 2, s0, s1);
   map.boundary(p, lanes.back() + lane_width / 2, s0, s1);
 }

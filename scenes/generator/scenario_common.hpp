@@ -43,8 +43,8 @@ struct LanePopulation {
   double v0_mean = 13, v0_sd = 1;
   double truck_share = 0.1;
   std::vector<std::pair<double, double>> keep_clear;  // s ranges left empty
-  std::vector<double> lanes;                           // enables lane changes when 2+
-  double lane_change_share = 0.0;                      // fraction that may change lanes
+  std::vector<double> lanes;                          // enables lane changes when 2+
+  double lane_change_share = 0.0;                     // fraction that may change lanes
 };
 void populate_lane(Simulation& sim, Rng& rng, Ids& ids, const LanePopulation& spec);
 

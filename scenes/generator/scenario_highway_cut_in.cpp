@@ -21,7 +21,8 @@ Scene build_highway_cut_in(const ScenarioRequest& r) {
   k["has_cut_in"] = r.randomized ? (rng.chance(0.7) ? 1 : 0) : 1;
 
   Simulation sim;
-  sim.paths.push_back(PathBuilder(0, 0, 0, 2.0).straight(450).arc(1500, k["curve"]).straight(1100).build());
+  sim.paths.push_back(
+      PathBuilder(0, 0, 0, 2.0).straight(450).arc(1500, k["curve"]).straight(1100).build());
   const Path& road = sim.paths[0];
   Ids ids;
   const double v_ego = k["ego_speed"];
@@ -42,18 +43,52 @@ Scene build_highway_cut_in(const ScenarioRequest& r) {
     cutter.v = cutter_v;
     cutter.idm.T = 0.9;
     cutter.lane_change_events.push_back({k["cut_in_time"], lane_w, k["cut_in_duration"]});
-    cutter.speed_events.push_back({k["cut_in_time"] + k["cut_in_duration"], v_ego - k["cutter_slowdown"]});
+    cutter.speed_events.push_back(
+        {k["cut_in_time"] + k["cut_in_duration"], v_ego - k["cutter_slowdown"]});
     cutter.speed_events.push_back({k["cut_in_time"] + k["cut_in_duration"] + 5, v_ego + 1});
     sim.vehicles.push_back(cutter);
   }
   const double density = k["density"];
   const double span_from = -800, span_to = road.length() - 50;
-  populate_lane(sim, rng, ids, {0, 0.0, span_from, span_to, 22 / density, 55 / density, v_ego - 3, 1.0, 0.3,
-                                {}, lanes, 0.3});
-  populate_lane(sim, rng, ids, {0, lane_w, span_from, span_to, 30 / density, 65 / density, v_ego + 0.5, 1.0, 0.05,
-                                {{ego_s - 45, ego_s + 70}}, lanes, 0.3});
-  populate_lane(sim, rng, ids, {0, 2 * lane_w, span_from, span_to, 35 / density, 75 / density, v_ego + 5, 1.5,
-                                0.0, {{cutter_s - 50, cutter_s + 70}, {ego_s - 10, ego_s + 60}}, lanes, 0.3});
+  populate_lane(sim, rng, ids,
+                {0,
+                 0.0,
+                 span_from,
+                 span_to,
+                 22 / density,
+                 55 / density,
+                 v_ego - 3,
+                 1.0,
+                 0.3,
+                 {},
+                 lanes,
+                 0.3});
+  populate_lane(sim, rng, ids,
+                {0,
+                 lane_w,
+                 span_from,
+                 span_to,
+                 30 / density,
+                 65 / density,
+                 v_ego + 0.5,
+                 1.0,
+                 0.05,
+                 {{ego_s - 45, ego_s + 70}},
+                 lanes,
+                 0.3});
+  populate_lane(sim, rng, ids,
+                {0,
+                 2 * lane_w,
+                 span_from,
+                 span_to,
+                 35 / density,
+                 75 / density,
+                 v_ego + 5,
+                 1.5,
+                 0.0,
+                 {{cutter_s - 50, cutter_s + 70}, {ego_s - 10, ego_s + 60}},
+                 lanes,
+                 0.3});
 
   MapBuilder map;
   add_one_way_road(map, road, lanes, lane_w, 0, road.length());

@@ -35,9 +35,21 @@ Scene build_highway_merge(const ScenarioRequest& r) {
 
   const double v = k["main_speed"];
   const std::size_t first_main = sim.vehicles.size();
-  populate_lane(sim, rng, ids, {0, 0.0, -700, main.length() - 50, k["right_lane_gap"] * 0.6,
-                                k["right_lane_gap"] * 1.4, v, 1.2, 0.15, {}, lanes, 0.6});
-  populate_lane(sim, rng, ids, {0, lane_w, -700, main.length() - 50, 35, 70, v + 4, 1.5, 0.05, {}, lanes, 0.5});
+  populate_lane(sim, rng, ids,
+                {0,
+                 0.0,
+                 -700,
+                 main.length() - 50,
+                 k["right_lane_gap"] * 0.6,
+                 k["right_lane_gap"] * 1.4,
+                 v,
+                 1.2,
+                 0.15,
+                 {},
+                 lanes,
+                 0.6});
+  populate_lane(sim, rng, ids,
+                {0, lane_w, -700, main.length() - 50, 35, 70, v + 4, 1.5, 0.05, {}, lanes, 0.5});
   for (std::size_t i = first_main; i < sim.vehicles.size(); ++i) {
     sim.vehicles[i].merges.push_back({1, 0.0, s_merge_main, s_merge_ramp, 140});
   }

@@ -44,11 +44,24 @@ Scene build_overtake_slow_vehicle(const ScenarioRequest& r) {
   const double slow_s = slow.s;
 
   // Faster traffic in the left lane; vehicles in the right lane far ahead of the truck.
-  populate_lane(sim, rng, ids, {0, lane_w, -400, road.length() - 40, k["left_lane_gap"] * 0.6,
-                                k["left_lane_gap"] * 1.5, k["ego_speed"] + 3, 1.5, 0.05,
-                                {{ego_s - 12, ego_s + 12}}, lanes, 0.0});
-  populate_lane(sim, rng, ids, {0, 0.0, slow_s + 80, road.length() - 40, 40, 90, k["ego_speed"], 1.0, 0.1, {}, lanes, 0.3});
-  populate_lane(sim, rng, ids, {0, 0.0, -300, ego_s - 30, 30, 60, k["ego_speed"], 1.0, 0.1, {}, lanes, 0.5});
+  populate_lane(sim, rng, ids,
+                {0,
+                 lane_w,
+                 -400,
+                 road.length() - 40,
+                 k["left_lane_gap"] * 0.6,
+                 k["left_lane_gap"] * 1.5,
+                 k["ego_speed"] + 3,
+                 1.5,
+                 0.05,
+                 {{ego_s - 12, ego_s + 12}},
+                 lanes,
+                 0.0});
+  populate_lane(
+      sim, rng, ids,
+      {0, 0.0, slow_s + 80, road.length() - 40, 40, 90, k["ego_speed"], 1.0, 0.1, {}, lanes, 0.3});
+  populate_lane(sim, rng, ids,
+                {0, 0.0, -300, ego_s - 30, 30, 60, k["ego_speed"], 1.0, 0.1, {}, lanes, 0.5});
 
   MapBuilder map;
   add_one_way_road(map, road, lanes, lane_w, 0, road.length());

@@ -30,7 +30,9 @@ Scene build_pedestrian_crossing(const ScenarioRequest& r) {
   sim.vehicles.push_back(behind);
   populate_lane(sim, rng, ids, {0, 0, -300, 30 - x0 - 60, 20, 45, 11, 1, 0.1, {}, {}, 0});
   populate_lane(sim, rng, ids, {0, 0, 30 - x0 + 60, len, 30, 60, 11, 1, 0.1, {}, {}, 0});
-  populate_lane(sim, rng, ids, {1, 0, -300, len, k["oncoming_gap"] * 0.6, k["oncoming_gap"] * 1.4, 11, 1, 0.1, {}, {}, 0});
+  populate_lane(
+      sim, rng, ids,
+      {1, 0, -300, len, k["oncoming_gap"] * 0.6, k["oncoming_gap"] * 1.4, 11, 1, 0.1, {}, {}, 0});
 
   // Crossing pedestrians: approach along the sidewalk, wait at the kerb if needed, cross, walk on.
   const double side = 6.0, kerb = 3.5;
@@ -38,7 +40,8 @@ Scene build_pedestrian_crossing(const ScenarioRequest& r) {
     const double x = cx + x_offset;
     const double y_from = -dir * side, y_to = dir * side;
     const double approach = rng.uniform(3, 8);
-    std::vector<Point2> route = {{x - dir * approach, y_from}, {x, y_from}, {x, y_to}, {x + dir * 15, y_to}};
+    std::vector<Point2> route = {
+        {x - dir * approach, y_from}, {x, y_from}, {x, y_to}, {x + dir * 15, y_to}};
     const double speed = rng.uniform(1.1, 1.7);
     const double curb = approach + (side - kerb) - 0.3;
     Pedestrian p = make_pedestrian(rng, ids, route, curb, t_start, speed);
@@ -55,7 +58,8 @@ Scene build_pedestrian_crossing(const ScenarioRequest& r) {
     const double y = (i % 2 ? 1 : -1) * rng.uniform(5.2, 7.0);
     const double xs = rng.uniform(0, 250);
     const double dir = rng.chance(0.5) ? 1 : -1;
-    Pedestrian p = make_pedestrian(rng, ids, {{xs, y}, {xs + dir * 40, y}}, -1, 0, rng.uniform(1.0, 1.6));
+    Pedestrian p =
+        make_pedestrian(rng, ids, {{xs, y}, {xs + dir * 40, y}}, -1, 0, rng.uniform(1.0, 1.6));
     sim.pedestrians.push_back(p);
   }
   Vehicle cyclist = make_vehicle(rng, ids, AgentClass::Bicycle, 1, 60, -1.0, 5.0);

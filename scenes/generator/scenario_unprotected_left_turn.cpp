@@ -69,7 +69,8 @@ Scene build_unprotected_left_turn(const ScenarioRequest& r) {
   Simulation sim;
   // 0: ego, northbound then left (west). 1: southbound oncoming. 2: northbound straight.
   // 3: eastbound, 4: westbound (cross traffic held at a red light).
-  sim.paths.push_back(PathBuilder(1.75, -120, kPi / 2).straight(113).arc(8.75, kPi / 2).straight(reach).build());
+  sim.paths.push_back(
+      PathBuilder(1.75, -120, kPi / 2).straight(113).arc(8.75, kPi / 2).straight(reach).build());
   sim.paths.push_back(PathBuilder(-1.75, 420, -kPi / 2).straight(420 + reach).build());
   sim.paths.push_back(PathBuilder(1.75, -120, kPi / 2).straight(120 + reach).build());
   sim.paths.push_back(PathBuilder(-reach, -1.75, 0).straight(2 * reach).build());
@@ -93,14 +94,17 @@ Scene build_unprotected_left_turn(const ScenarioRequest& r) {
   // Oncoming vehicles timed to pass the conflict point: a dense platoon, then a gap.
   const double v_on = k["oncoming_speed"];
   std::vector<double> pass_times;
-  for (double t = 2.5; t < k["first_gap_at"] + 0.01; t += k["headway"] * (r.randomized ? rng.uniform(0.8, 1.3) : 1.0)) {
+  for (double t = 2.5; t < k["first_gap_at"] + 0.01;
+       t += k["headway"] * (r.randomized ? rng.uniform(0.8, 1.3) : 1.0)) {
     pass_times.push_back(t);
   }
   double t_next = pass_times.empty() ? 2.5 : pass_times.back() + k["gap_time"] + 6.0;
-  for (; t_next < 40; t_next += k["headway"] * (r.randomized ? rng.uniform(0.9, 2.0) : 1.2)) pass_times.push_back(t_next);
+  for (; t_next < 40; t_next += k["headway"] * (r.randomized ? rng.uniform(0.9, 2.0) : 1.2))
+    pass_times.push_back(t_next);
   const double s_conflict = yield.s_conflict_other;
   for (double tp : pass_times) {
-    Vehicle v = make_vehicle(rng, ids, sample_vehicle_class(rng, 0.08), 1, s_conflict - v_on * tp, 0, v_on);
+    Vehicle v =
+        make_vehicle(rng, ids, sample_vehicle_class(rng, 0.08), 1, s_conflict - v_on * tp, 0, v_on);
     v.v = v_on;
     sim.vehicles.push_back(v);
   }
@@ -119,7 +123,8 @@ Scene build_unprotected_left_turn(const ScenarioRequest& r) {
     const double x = (i % 2 ? 1 : -1) * rng.uniform(5.0, 6.5);
     const double y0 = rng.uniform(-80, -20);
     const double dir = i < 2 ? 1 : -1;
-    sim.pedestrians.push_back(make_pedestrian(rng, ids, {{x, y0}, {x, y0 + dir * 60}}, -1, 0, rng.uniform(1.1, 1.6)));
+    sim.pedestrians.push_back(
+        make_pedestrian(rng, ids, {{x, y0}, {x, y0 + dir * 60}}, -1, 0, rng.uniform(1.1, 1.6)));
   }
 
   MapBuilder map;

@@ -20,7 +20,8 @@ Scene build_urban_stop_and_go(const ScenarioRequest& r) {
   k["jaywalker"] = r.randomized ? (rng.chance(0.5) ? 1 : 0) : 1;
 
   Simulation sim;
-  sim.paths.push_back(PathBuilder(0, 0, 0, 1.0).straight(120).arc(220, k["bend"]).straight(380).build());
+  sim.paths.push_back(
+      PathBuilder(0, 0, 0, 1.0).straight(120).arc(220, k["bend"]).straight(380).build());
   sim.paths.push_back(reversed_offset(sim.paths[0], lane_w));
   const Path& east = sim.paths[0];
   Ids ids;
@@ -57,7 +58,8 @@ Scene build_urban_stop_and_go(const ScenarioRequest& r) {
   Vehicle behind = make_vehicle(rng, ids, AgentClass::Car, 0, ego_s - 7, 0, 11);
   behind.v = 0;
   sim.vehicles.push_back(with_signals(behind));
-  populate_lane(sim, rng, ids, {1, 0, -200, sim.paths[1].length() - 30, 6, 16, 9, 1.5, 0.08, {}, {}, 0});
+  populate_lane(sim, rng, ids,
+                {1, 0, -200, sim.paths[1].length() - 30, 6, 16, 9, 1.5, 0.08, {}, {}, 0});
 
   // Parked cars along both kerbs, with gaps.
   const double park_d = -(lane_w / 2 + parking / 2);
@@ -75,7 +77,8 @@ Scene build_urban_stop_and_go(const ScenarioRequest& r) {
     }
   }
   for (int i = 0; i < 6; ++i) {
-    const double d = (i % 2 ? 1 : -1) * rng.uniform(0, 1) + (i % 2 ? lane_w * 1.5 + parking + 1.5 : -(lane_w / 2 + parking + 1.5));
+    const double d = (i % 2 ? 1 : -1) * rng.uniform(0, 1) +
+                     (i % 2 ? lane_w * 1.5 + parking + 1.5 : -(lane_w / 2 + parking + 1.5));
     const double s0 = rng.uniform(0, 300);
     std::vector<Point2> route = east.offset_points(d, s0, s0 + 50, 2.0);
     if (rng.chance(0.5)) std::reverse(route.begin(), route.end());
@@ -83,9 +86,12 @@ Scene build_urban_stop_and_go(const ScenarioRequest& r) {
   }
   if (k["jaywalker"] > 0.5) {
     const double js = ego_s + 45;
-    std::vector<Point2> route = {{east.pose_at(js, -(lane_w / 2 + parking + 1.0)).x, east.pose_at(js, -(lane_w / 2 + parking + 1.0)).y},
-                                 {east.pose_at(js, -lane_w / 2 - 0.3).x, east.pose_at(js, -lane_w / 2 - 0.3).y},
-                                 {east.pose_at(js + 2, 1.5 * lane_w + parking + 1.0).x, east.pose_at(js + 2, 1.5 * lane_w + parking + 1.0).y}};
+    std::vector<Point2> route = {
+        {east.pose_at(js, -(lane_w / 2 + parking + 1.0)).x,
+         east.pose_at(js, -(lane_w / 2 + parking + 1.0)).y},
+        {east.pose_at(js, -lane_w / 2 - 0.3).x, east.pose_at(js, -lane_w / 2 - 0.3).y},
+        {east.pose_at(js + 2, 1.5 * lane_w + parking + 1.0).x,
+         east.pose_at(js + 2, 1.5 * lane_w + parking + 1.0).y}};
     Pedestrian p = make_pedestrian(rng, ids, route, parking + 0.7 - 0.3, 2.2 * k["cycle"], 1.4);
     sim.pedestrians.push_back(p);
   }

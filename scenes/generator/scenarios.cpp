@@ -19,8 +19,8 @@ const std::vector<BuiltinScene>& builtin_scenes() {
        "the ego approaches at 10 m/s.",
        103, &build_pedestrian_crossing},
       {"highway_merge",
-       "The ego merges from an on-ramp into a busy right lane with about 20 m gaps.",
-       104, &build_highway_merge},
+       "The ego merges from an on-ramp into a busy right lane with about 20 m gaps.", 104,
+       &build_highway_merge},
       {"urban_stop_and_go",
        "Dense two-way street with parked cars on both kerbs; the queue ahead stops and goes, and a "
        "pedestrian steps out between parked cars.",
@@ -40,9 +40,11 @@ Scene make_builtin_scene(const BuiltinScene& b) {
 Scene make_corpus_scene(std::uint64_t seed) {
   Rng rng(seed ^ 0x6a09e667f3bcc909ull);
   const auto& kinds = builtin_scenes();
-  const auto& kind = kinds[static_cast<std::size_t>(rng.integer(0, static_cast<int>(kinds.size()) - 1))];
+  const auto& kind =
+      kinds[static_cast<std::size_t>(rng.integer(0, static_cast<int>(kinds.size()) - 1))];
   const std::string name = "corpus_" + kind.name + "_" + std::to_string(seed);
-  return kind.build({name, "Generated corpus scene (" + kind.name + " family, randomised knobs).", rng.next(), true});
+  return kind.build({name, "Generated corpus scene (" + kind.name + " family, randomised knobs).",
+                     rng.next(), true});
 }
 
 }  // namespace gw::gen

@@ -13,8 +13,12 @@ constexpr double kComfortLateralAccel = 2.0;
 constexpr double kCurveDecel = 1.5;
 constexpr double kStartThreshold = 0.4;  // m/s², acceleration needed to move off
 
-double smoothstep5(double u) { return u * u * u * (10 - 15 * u + 6 * u * u); }
-double smoothstep5_rate(double u) { return 30 * u * u * (1 - u) * (1 - u); }
+double smoothstep5(double u) {
+  return u * u * u * (10 - 15 * u + 6 * u * u);
+}
+double smoothstep5_rate(double u) {
+  return 30 * u * u * (1 - u) * (1 - u);
+}
 
 }  // namespace
 
@@ -32,7 +36,8 @@ double Idm::accel(double v, double gap, double dv, double v0_eff) const {
 
 Pose Simulation::vehicle_pose(const Vehicle& v) const {
   Pose p = paths[v.path].pose_at(v.s, v.d);
-  if (std::fabs(v.lateral_rate) > 1e-9) p.yaw = wrap_angle(p.yaw + std::atan2(v.lateral_rate, std::max(v.v, 0.5)));
+  if (std::fabs(v.lateral_rate) > 1e-9)
+    p.yaw = wrap_angle(p.yaw + std::atan2(v.lateral_rate, std::max(v.v, 0.5)));
   return p;
 }
 
@@ -65,7 +70,7 @@ bool Simulation::conflict_clear(const YieldRule& r) const {
   for (const auto& j : vehicles) {
     if (!j.active || j.path != r.other_path) continue;
     const double dist = r.s_conflict_other - j.s;
-    if (dist < -(j.size.length / 2 + 4)) continue;  // already through
+    if (dist < -(j.size.length / 2 + 4)) continue;   // already through
     if (dist < j.size.length / 2 + 4) return false;  // in the conflict zone
     if (dist / std::max(j.v, 1.0) < r.gap_time) return false;
   }
@@ -214,7 +219,7 @@ bool Simulation::pedestrian_may_cross(const Pedestrian& p) const {
     if (!pr || std::fabs(pr->lateral - j.d) > 4.0) continue;
     const double dist = pr->s - j.s - j.size.length / 2;
     if (dist < -j.size.length - 2) continue;  // already past
-    if (dist < 1.0) return false;            // on the crossing
+    if (dist < 1.0) return false;             // on the crossing
     const double braking = j.v * j.v / (2 * 2.5);
     if (dist < braking + 4.0 && j.v > 0.5) return false;
   }
@@ -233,7 +238,8 @@ void Simulation::step(double t) {
   }
   for (auto& v : vehicles) {
     if (!v.active) continue;
-    while (v.next_speed_event < v.speed_events.size() && v.speed_events[v.next_speed_event].t <= t) {
+    while (v.next_speed_event < v.speed_events.size() &&
+           v.speed_events[v.next_speed_event].t <= t) {
       const SpeedEvent& e = v.speed_events[v.next_speed_event++];
       if (e.v0 <= 0) {
         v.stop_s = v.s + std::max(4.0, v.v * v.v / (2 * 1.8)) + v.size.length / 2;
@@ -249,10 +255,12 @@ void Simulation::step(double t) {
     }
     for (std::size_t i = 0; i < v.yields.size(); ++i) {
       const YieldRule& r = v.yields[i];
-      if (!v.yield_committed[i] && v.v > 0.5 && v.s + v.size.length / 2 > r.s_stop - 1.0 && conflict_clear(r)) {
+      if (!v.yield_committed[i] && v.v > 0.5 && v.s + v.size.length / 2 > r.s_stop - 1.0 &&
+          conflict_clear(r)) {
         v.yield_committed[i] = true;
       }
-      if (!v.yield_committed[i] && v.s + v.size.length / 2 > r.s_stop + 0.5) v.yield_committed[i] = true;
+      if (!v.yield_committed[i] && v.s + v.size.length / 2 > r.s_stop + 0.5)
+        v.yield_committed[i] = true;
     }
   }
   for (auto& v : vehicles) {
@@ -308,7 +316,8 @@ void Simulation::step(double t) {
     Pedestrian& p = pedestrians[i];
     if (!p.active) continue;
     double next = p.s + p.speed * dt;
-    if (p.s_curb >= 0 && p.s <= p.s_curb + 1e-9 && next > p.s_curb && !may_cross[i]) next = p.s_curb;
+    if (p.s_curb >= 0 && p.s <= p.s_curb + 1e-9 && next > p.s_curb && !may_cross[i])
+      next = p.s_curb;
     p.current_speed = (next - p.s) / dt;
     p.s = next;
     if (p.s >= p.path.length()) {

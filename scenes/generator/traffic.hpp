@@ -58,7 +58,7 @@ struct SpeedEvent {
 
 struct LaneChangeEvent {
   double t = 0;
-  double lateral = 0;   // target offset on the vehicle's path
+  double lateral = 0;  // target offset on the vehicle's path
   double duration = 3.0;
 };
 
@@ -104,7 +104,7 @@ struct Pedestrian {
   Path path;
   double s = 0;
   double speed = 1.4;
-  double s_curb = -1;        // waits here (kerb) until start_time and a safe gap; < 0: never waits
+  double s_curb = -1;  // waits here (kerb) until start_time and a safe gap; < 0: never waits
   double start_time = 0;
   double spawn_time = -1e9;
   bool active = false;

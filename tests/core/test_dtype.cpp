@@ -35,7 +35,8 @@ TEST(DType, BFloat16) {
   EXPECT_EQ(bfloat16_to_float(float_to_bfloat16(-3.140625f)), -3.140625f);
   // 1 + 2^-8 is halfway between 1 and 1 + 2^-7: ties to even.
   EXPECT_EQ(float_to_bfloat16(1.0f + std::ldexp(1.0f, -8)), 0x3f80);
-  EXPECT_TRUE(std::isnan(bfloat16_to_float(float_to_bfloat16(std::numeric_limits<float>::quiet_NaN()))));
+  EXPECT_TRUE(
+      std::isnan(bfloat16_to_float(float_to_bfloat16(std::numeric_limits<float>::quiet_NaN()))));
 }
 
 TEST(DType, Names) {

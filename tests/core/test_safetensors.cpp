@@ -79,48 +79,59 @@ TEST_P(SafeTensorsBadFile, IsRejectedWithAClearError) {
   test::TempDir dir;
   const std::string path = dir.file("bad.safetensors");
   test::write_file(path, GetParam().bytes);
-  test::expect_load_error([&] { SafeTensorsFile::open(path); }, GetParam().field, GetParam().message);
+  test::expect_load_error([&] { SafeTensorsFile::open(path); }, GetParam().field,
+                          GetParam().message);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, SafeTensorsBadFile,
     ::testing::Values(
         BadFileCase{"short", "abc", "header", "too short"},
-        BadFileCase{"header_past_end", raw_file("{}", "").substr(0, 8) + "{", "header", "exceeds the file size"},
+        BadFileCase{"header_past_end", raw_file("{}", "").substr(0, 8) + "{", "header",
+                    "exceeds the file size"},
         BadFileCase{"not_json", raw_file("{nope", ""), "header", "not valid JSON"},
         BadFileCase{"not_object", raw_file("[1,2]", ""), "header", "expected a JSON object"},
         BadFileCase{"unknown_dtype",
-                    raw_file(R"({"x":{"dtype":"F64","shape":[1],"data_offsets":[0,8]}})", std::string(8, '\0')),
+                    raw_file(R"({"x":{"dtype":"F64","shape":[1],"data_offsets":[0,8]}})",
+                             std::string(8, '\0')),
                     "tensor 'x'.dtype", "expected F32, F16 or BF16"},
-        BadFileCase{"negative_shape",
-                    raw_file(R"({"x":{"dtype":"F32","shape":[-1],"data_offsets":[0,4]}})", floats({1})),
-                    "tensor 'x'.shape", "non-negative"},
-        BadFileCase{"offsets_past_end",
-                    raw_file(R"({"x":{"dtype":"F32","shape":[2],"data_offsets":[0,8]}})", floats({1})),
-                    "tensor 'x'.data_offsets", "past the data section"},
-        BadFileCase{"offsets_reversed",
-                    raw_file(R"({"x":{"dtype":"F32","shape":[0],"data_offsets":[4,0]}})", floats({1})),
-                    "tensor 'x'.data_offsets", "is after end"},
-        BadFileCase{"size_mismatch",
-                    raw_file(R"({"x":{"dtype":"F32","shape":[3],"data_offsets":[0,8]}})", floats({1, 2})),
-                    "tensor 'x'", "needs 12"},
+        BadFileCase{
+            "negative_shape",
+            raw_file(R"({"x":{"dtype":"F32","shape":[-1],"data_offsets":[0,4]}})", floats({1})),
+            "tensor 'x'.shape", "non-negative"},
+        BadFileCase{
+            "offsets_past_end",
+            raw_file(R"({"x":{"dtype":"F32","shape":[2],"data_offsets":[0,8]}})", floats({1})),
+            "tensor 'x'.data_offsets", "past the data section"},
+        BadFileCase{
+            "offsets_reversed",
+            raw_file(R"({"x":{"dtype":"F32","shape":[0],"data_offsets":[4,0]}})", floats({1})),
+            "tensor 'x'.data_offsets", "is after end"},
+        BadFileCase{
+            "size_mismatch",
+            raw_file(R"({"x":{"dtype":"F32","shape":[3],"data_offsets":[0,8]}})", floats({1, 2})),
+            "tensor 'x'", "needs 12"},
         BadFileCase{"overlap",
                     raw_file(R"({"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]},)"
                              R"("b":{"dtype":"F32","shape":[2],"data_offsets":[4,12]}})",
                              floats({1, 2, 3})),
                     "data_offsets", "overlaps"},
-        BadFileCase{"metadata_not_string",
-                    raw_file(R"({"__metadata__":{"k":1}})", ""), "__metadata__.k", "expected a string"},
-        BadFileCase{"missing_offsets", raw_file(R"({"x":{"dtype":"F32","shape":[1]}})", floats({1})),
+        BadFileCase{"metadata_not_string", raw_file(R"({"__metadata__":{"k":1}})", ""),
+                    "__metadata__.k", "expected a string"},
+        BadFileCase{"missing_offsets",
+                    raw_file(R"({"x":{"dtype":"F32","shape":[1]}})", floats({1})),
                     "tensor 'x'.data_offsets", "expected [begin, end]"},
-        BadFileCase{"huge_shape",
-                    raw_file(R"({"x":{"dtype":"F32","shape":[4294967296,4294967296],"data_offsets":[0,4]}})",
-                             floats({1})),
-                    "tensor 'x'.shape", "too many elements"}),
+        BadFileCase{
+            "huge_shape",
+            raw_file(
+                R"({"x":{"dtype":"F32","shape":[4294967296,4294967296],"data_offsets":[0,4]}})",
+                floats({1})),
+            "tensor 'x'.shape", "too many elements"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(SafeTensors, MissingFileNamesThePath) {
-  test::expect_load_error([] { SafeTensorsFile::open("/nonexistent/x.safetensors"); }, "", "cannot open");
+  test::expect_load_error([] { SafeTensorsFile::open("/nonexistent/x.safetensors"); }, "",
+                          "cannot open");
 }
 
 TEST(SafeTensors, TruncatedAtEveryLengthIsAnErrorNotACrash) {

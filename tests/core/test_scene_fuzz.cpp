@@ -15,7 +15,8 @@ namespace {
 
 using json = nlohmann::json;
 
-void collect_pointers(const json& j, const json::json_pointer& at, std::vector<json::json_pointer>& out) {
+void collect_pointers(const json& j, const json::json_pointer& at,
+                      std::vector<json::json_pointer>& out) {
   out.push_back(at);
   if (j.is_object()) {
     for (auto it = j.begin(); it != j.end(); ++it) collect_pointers(*it, at / it.key(), out);
@@ -26,16 +27,26 @@ void collect_pointers(const json& j, const json::json_pointer& at, std::vector<j
 
 json random_value(std::mt19937& rng) {
   switch (rng() % 10) {
-    case 0: return nullptr;
-    case 1: return "x";
-    case 2: return -1;
-    case 3: return 1e308;
-    case 4: return json::array();
-    case 5: return json::object();
-    case 6: return 0.5;
-    case 7: return true;
-    case 8: return 18446744073709551615ull;
-    default: return json::array({1, 2, 3});
+    case 0:
+      return nullptr;
+    case 1:
+      return "x";
+    case 2:
+      return -1;
+    case 3:
+      return 1e308;
+    case 4:
+      return json::array();
+    case 5:
+      return json::object();
+    case 6:
+      return 0.5;
+    case 7:
+      return true;
+    case 8:
+      return 18446744073709551615ull;
+    default:
+      return json::array({1, 2, 3});
   }
 }
 
@@ -69,8 +80,11 @@ TEST(SceneFuzz, StructuralMutationsLoadOrFailCleanly) {
         j = random_value(rng);
       } else if (rng() % 4 == 0) {
         json& parent = j[p.parent_pointer()];
-        if (parent.is_object()) parent.erase(p.back());
-        else if (parent.is_array() && !parent.empty()) parent.erase(parent.begin() + static_cast<long>(std::stoul(p.back())) % static_cast<long>(parent.size()));
+        if (parent.is_object())
+          parent.erase(p.back());
+        else if (parent.is_array() && !parent.empty())
+          parent.erase(parent.begin() +
+                       static_cast<long>(std::stoul(p.back())) % static_cast<long>(parent.size()));
       } else {
         j[p] = random_value(rng);
       }
@@ -86,10 +100,18 @@ TEST(SceneFuzz, ByteMutationsAndTruncationsLoadOrFailCleanly) {
   for (int i = 0; i < 3000; ++i) {
     std::string text = base;
     switch (rng() % 4) {
-      case 0: text.resize(rng() % text.size()); break;
-      case 1: text[rng() % text.size()] = static_cast<char>(rng() % 256); break;
-      case 2: text.insert(rng() % text.size(), 1, "{}[],:\"0-e."[rng() % 11]); break;
-      default: text.erase(rng() % text.size(), 1 + rng() % 8); break;
+      case 0:
+        text.resize(rng() % text.size());
+        break;
+      case 1:
+        text[rng() % text.size()] = static_cast<char>(rng() % 256);
+        break;
+      case 2:
+        text.insert(rng() % text.size(), 1, "{}[],:\"0-e."[rng() % 11]);
+        break;
+      default:
+        text.erase(rng() % text.size(), 1 + rng() % 8);
+        break;
     }
     try_parse(text);
   }
@@ -109,9 +131,12 @@ TEST(SceneFuzz, TensorFileMutationsLoadOrFailCleanly) {
   for (int i = 0; i < 2000; ++i) {
     std::string bytes = base;
     switch (rng() % 3) {
-      case 0: bytes.resize(rng() % bytes.size()); break;
+      case 0:
+        bytes.resize(rng() % bytes.size());
+        break;
       case 1:
-        for (int k = 0; k < 1 + static_cast<int>(rng() % 4); ++k) bytes[rng() % bytes.size()] = static_cast<char>(rng() % 256);
+        for (int k = 0; k < 1 + static_cast<int>(rng() % 4); ++k)
+          bytes[rng() % bytes.size()] = static_cast<char>(rng() % 256);
         break;
       default: {
         // Rewrite a digit in the header: shapes and offsets change.

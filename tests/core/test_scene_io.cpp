@@ -36,8 +36,10 @@ TEST(SceneIo, TensorsAreSavedBesideTheSceneAndMemoryMapped) {
     std::vector<float> feat(2 * 4);
     for (std::size_t i = 0; i < feat.size(); ++i) feat[i] = static_cast<float>(f * 100 + i);
     w.add(frame_tensor_name(f, tensor_names::kInstanceFeatures), DType::F32, {2, 4}, feat);
-    w.add(frame_tensor_name(f, tensor_names::kMotionQueries), DType::F16, {2, 3, 4}, std::vector<float>(24, 0.5f));
-    w.add(frame_tensor_name(f, tensor_names::kRecordedAlpha), DType::BF16, {2, 3}, std::vector<float>(6, 0.25f));
+    w.add(frame_tensor_name(f, tensor_names::kMotionQueries), DType::F16, {2, 3, 4},
+          std::vector<float>(24, 0.5f));
+    w.add(frame_tensor_name(f, tensor_names::kRecordedAlpha), DType::BF16, {2, 3},
+          std::vector<float>(6, 0.25f));
   }
   save_scene(s, dir.file("t.gwscene.json"), &w);
   const Scene back = load_scene(dir.file("t.gwscene.json"));
@@ -48,8 +50,9 @@ TEST(SceneIo, TensorsAreSavedBesideTheSceneAndMemoryMapped) {
   EXPECT_EQ(back.frame_tensor(0, tensor_names::kMotionQueries)->at(23), 0.5f);
   EXPECT_EQ(back.frame_tensor(0, tensor_names::kRecordedAlpha)->dtype, DType::BF16);
   EXPECT_EQ(back.frame_tensor(0, tensor_names::kPlanningQueries), nullptr);
-  EXPECT_NE(test::read_file(dir.file("t.gwscene.json")).find("\"tensors\": \"t.gwscene.safetensors\""),
-            std::string::npos);
+  EXPECT_NE(
+      test::read_file(dir.file("t.gwscene.json")).find("\"tensors\": \"t.gwscene.safetensors\""),
+      std::string::npos);
 }
 
 TEST(SceneIo, TensorsPathPairing) {

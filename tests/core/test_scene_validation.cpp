@@ -11,7 +11,9 @@ namespace {
 
 using json = nlohmann::json;
 
-json valid_json() { return json::parse(scene_to_json(test::small_scene(), "")); }
+json valid_json() {
+  return json::parse(scene_to_json(test::small_scene(), ""));
+}
 
 struct JsonCase {
   const char* name;
@@ -42,46 +44,62 @@ TEST_P(SceneJsonInvalid, IsRejectedNamingTheFileAndField) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, SceneJsonInvalid,
     ::testing::Values(
-        JsonCase{"missing_field", [](json& j) { j["frames"][0]["ego"].erase("pose"); }, "frames[0].ego.pose", "missing"},
-        JsonCase{"mistyped_id", [](json& j) { j["frames"][1]["agents"][0]["id"] = "7"; }, "frames[1].agents[0].id",
-                 "expected an integer, found a string"},
+        JsonCase{"missing_field", [](json& j) { j["frames"][0]["ego"].erase("pose"); },
+                 "frames[0].ego.pose", "missing"},
+        JsonCase{"mistyped_id", [](json& j) { j["frames"][1]["agents"][0]["id"] = "7"; },
+                 "frames[1].agents[0].id", "expected an integer, found a string"},
         JsonCase{"mistyped_array", [](json& j) { j["frames"] = 3; }, "frames", "expected an array"},
-        JsonCase{"unknown_version", [](json& j) { j["version"] = 2; }, "version", "unsupported version 2"},
-        JsonCase{"wrong_format", [](json& j) { j["format"] = "other"; }, "format", "expected \"gwscene\""},
+        JsonCase{"unknown_version", [](json& j) { j["version"] = 2; }, "version",
+                 "unsupported version 2"},
+        JsonCase{"wrong_format", [](json& j) { j["format"] = "other"; }, "format",
+                 "expected \"gwscene\""},
         JsonCase{"timestamps_not_increasing", [](json& j) { j["frames"][1]["timestamp"] = 0.0; },
                  "frames[1].timestamp", "must increase"},
-        JsonCase{"timestamp_off_period", [](json& j) { j["frames"][1]["timestamp"] = 0.9; }, "frames[1].timestamp",
-                 "expected one period"},
+        JsonCase{"timestamp_off_period", [](json& j) { j["frames"][1]["timestamp"] = 0.9; },
+                 "frames[1].timestamp", "expected one period"},
         JsonCase{"duplicate_track_id", [](json& j) { j["frames"][0]["agents"][1]["id"] = 7; },
                  "frames[0].agents[1].id", "duplicate track id 7"},
         JsonCase{"unknown_class", [](json& j) { j["frames"][0]["agents"][0]["class"] = "tank"; },
                  "frames[0].agents[0].class", "unknown class 'tank'"},
-        JsonCase{"unknown_command", [](json& j) { j["frames"][0]["command"] = "up"; }, "frames[0].command",
-                 "unknown command"},
+        JsonCase{"unknown_command", [](json& j) { j["frames"][0]["command"] = "up"; },
+                 "frames[0].command", "unknown command"},
         JsonCase{"unknown_map_type", [](json& j) { j["map"][0]["type"] = "river"; }, "map[0].type",
                  "unknown map element type"},
         JsonCase{"future_too_long",
-                 [](json& j) { j["frames"][0]["ego"]["future"] = json::array({{1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}}); },
+                 [](json& j) {
+                   j["frames"][0]["ego"]["future"] =
+                       json::array({{1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}});
+                 },
                  "frames[0].ego.future", "more than future_steps = 3"},
-        JsonCase{"pose_arity", [](json& j) { j["frames"][0]["agents"][0]["pose"] = json::array({1, 2}); },
+        JsonCase{"pose_arity",
+                 [](json& j) {
+                   j["frames"][0]["agents"][0]["pose"] = json::array({1, 2});
+                 },
                  "frames[0].agents[0].pose", "expected a pose [x, y, yaw]"},
-        JsonCase{"pose_element_type", [](json& j) { j["frames"][0]["agents"][0]["pose"][2] = true; },
+        JsonCase{"pose_element_type",
+                 [](json& j) { j["frames"][0]["agents"][0]["pose"][2] = true; },
                  "frames[0].agents[0].pose[2]", "expected a number"},
         JsonCase{"negative_size", [](json& j) { j["frames"][0]["agents"][0]["size"][0] = -1; },
                  "frames[0].agents[0].size", "expected length and width"},
-        JsonCase{"crosswalk_two_points", [](json& j) { j["map"][3]["points"] = json::array({{0, 0}, {1, 1}}); },
+        JsonCase{"crosswalk_two_points",
+                 [](json& j) {
+                   j["map"][3]["points"] = json::array({{0, 0}, {1, 1}});
+                 },
                  "map[3].points", "at least 3 points"},
-        JsonCase{"duplicate_map_id", [](json& j) { j["map"][1]["id"] = 0; }, "map[1].id", "duplicate map element id"},
+        JsonCase{"duplicate_map_id", [](json& j) { j["map"][1]["id"] = 0; }, "map[1].id",
+                 "duplicate map element id"},
         JsonCase{"score_out_of_range", [](json& j) { j["frames"][0]["agents"][1]["score"] = 1.5; },
                  "frames[0].agents[1].score", "in [0, 1]"},
         JsonCase{"zero_period", [](json& j) { j["period"] = 0; }, "period", "in (0, 10]"},
-        JsonCase{"no_frames", [](json& j) { j["frames"] = json::array(); }, "frames", "at least one frame"},
+        JsonCase{"no_frames", [](json& j) { j["frames"] = json::array(); }, "frames",
+                 "at least one frame"},
         JsonCase{"top_level_array", [](json& j) { j = json::array({1}); }, "", "top level"},
-        JsonCase{"tensors_path_escape", [](json& j) { j["tensors"] = "../x.safetensors"; }, "tensors",
-                 "file name beside the scene"},
-        JsonCase{"tensors_missing", [](json& j) { j["tensors"] = "absent.safetensors"; }, "", "cannot open"},
-        JsonCase{"agent_not_object", [](json& j) { j["frames"][0]["agents"][0] = 5; }, "frames[0].agents[0]",
-                 "expected an object"}),
+        JsonCase{"tensors_path_escape", [](json& j) { j["tensors"] = "../x.safetensors"; },
+                 "tensors", "file name beside the scene"},
+        JsonCase{"tensors_missing", [](json& j) { j["tensors"] = "absent.safetensors"; }, "",
+                 "cannot open"},
+        JsonCase{"agent_not_object", [](json& j) { j["frames"][0]["agents"][0] = 5; },
+                 "frames[0].agents[0]", "expected an object"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(SceneJson, NonFiniteNumbersAreRejected) {
@@ -90,7 +108,8 @@ TEST(SceneJson, NonFiniteNumbersAreRejected) {
   ASSERT_NE(text.find(key), std::string::npos);
   std::string overflow = text;
   overflow.replace(overflow.find(key), key.size(), "\"period\": 1e999");
-  test::expect_load_error([&] { parse_scene_json(overflow, "inf.gwscene.json"); }, "", "number overflow");
+  test::expect_load_error([&] { parse_scene_json(overflow, "inf.gwscene.json"); }, "",
+                          "number overflow");
   std::string nan = text;
   nan.replace(nan.find(key), key.size(), "\"period\": NaN");
   test::expect_load_error([&] { parse_scene_json(nan, "nan.gwscene.json"); }, "", "not valid JSON");
@@ -98,7 +117,8 @@ TEST(SceneJson, NonFiniteNumbersAreRejected) {
 
 TEST(SceneJson, TruncatedTextIsAnError) {
   const std::string text = scene_to_json(test::small_scene(), "");
-  for (std::size_t n : {std::size_t{0}, std::size_t{1}, text.size() / 3, text.size() / 2, text.size() - 3}) {
+  for (std::size_t n :
+       {std::size_t{0}, std::size_t{1}, text.size() / 3, text.size() / 2, text.size() - 3}) {
     EXPECT_THROW(parse_scene_json(text.substr(0, n), "cut.gwscene.json"), LoadError) << n;
   }
 }
@@ -114,7 +134,9 @@ struct TensorCase {
   const char* message;
 };
 
-std::vector<float> zeros(std::size_t n) { return std::vector<float>(n, 0.0f); }
+std::vector<float> zeros(std::size_t n) {
+  return std::vector<float>(n, 0.0f);
+}
 
 }  // namespace
 
@@ -127,30 +149,40 @@ TEST_P(SceneTensorsInvalid, IsRejectedNamingTheTensor) {
   GetParam().fill(w);
   w.write(dir.file("bad.gwscene.safetensors"));
   test::write_file(dir.file("bad.gwscene.json"), scene_to_json(s, "bad.gwscene.safetensors"));
-  test::expect_load_error([&] { load_scene(dir.file("bad.gwscene.json")); }, GetParam().field, GetParam().message);
+  test::expect_load_error([&] { load_scene(dir.file("bad.gwscene.json")); }, GetParam().field,
+                          GetParam().message);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, SceneTensorsInvalid,
     ::testing::Values(
         TensorCase{"rows_do_not_match_agents",
-                   [](SafeTensorsWriter& w) { w.add("frames.0.instance_features", DType::F32, {3, 8}, zeros(24)); },
-                   "tensor 'frames.0.instance_features'", "with N = 2 agents of frame 0, found [3, 8]"},
+                   [](SafeTensorsWriter& w) {
+                     w.add("frames.0.instance_features", DType::F32, {3, 8}, zeros(24));
+                   },
+                   "tensor 'frames.0.instance_features'",
+                   "with N = 2 agents of frame 0, found [3, 8]"},
         TensorCase{"inconsistent_channels",
                    [](SafeTensorsWriter& w) {
                      w.add("frames.0.instance_features", DType::F32, {2, 8}, zeros(16));
                      w.add("frames.1.instance_features", DType::F32, {2, 16}, zeros(32));
                    },
-                   "tensor 'frames.1.instance_features'", "C = 16 but tensor 'frames.0.instance_features' has C = 8"},
+                   "tensor 'frames.1.instance_features'",
+                   "C = 16 but tensor 'frames.0.instance_features' has C = 8"},
         TensorCase{"wrong_rank",
-                   [](SafeTensorsWriter& w) { w.add("frames.0.motion_queries", DType::F32, {2, 8}, zeros(16)); },
+                   [](SafeTensorsWriter& w) {
+                     w.add("frames.0.motion_queries", DType::F32, {2, 8}, zeros(16));
+                   },
                    "tensor 'frames.0.motion_queries'", "expected shape [N, M, C]"},
-        TensorCase{"unknown_kind", [](SafeTensorsWriter& w) { w.add("frames.0.bogus", DType::F32, {1}, zeros(1)); },
+        TensorCase{"unknown_kind",
+                   [](SafeTensorsWriter& w) { w.add("frames.0.bogus", DType::F32, {1}, zeros(1)); },
                    "tensor 'frames.0.bogus'", "unknown per-frame tensor"},
-        TensorCase{"frame_out_of_range",
-                   [](SafeTensorsWriter& w) { w.add("frames.5.ego_feature", DType::F32, {4}, zeros(4)); },
-                   "tensor 'frames.5.ego_feature'", "frame index 5 but the scene has 2 frames"},
-        TensorCase{"unknown_name", [](SafeTensorsWriter& w) { w.add("weights", DType::F32, {1}, zeros(1)); },
+        TensorCase{
+            "frame_out_of_range",
+            [](SafeTensorsWriter& w) { w.add("frames.5.ego_feature", DType::F32, {4}, zeros(4)); },
+            "tensor 'frames.5.ego_feature'", "frame index 5 but the scene has 2 frames"},
+        TensorCase{"unknown_name",
+                   [](SafeTensorsWriter& w) { w.add("weights", DType::F32, {1}, zeros(1)); },
                    "tensor 'weights'", "unknown tensor name"},
         TensorCase{"nan_value",
                    [](SafeTensorsWriter& w) {
@@ -159,7 +191,9 @@ INSTANTIATE_TEST_SUITE_P(
                    },
                    "tensor 'frames.1.recorded.alpha'", "element 2 is NaN"},
         TensorCase{"plan_last_dim",
-                   [](SafeTensorsWriter& w) { w.add("frames.0.recorded.plan", DType::F32, {6, 12, 3}, zeros(216)); },
+                   [](SafeTensorsWriter& w) {
+                     w.add("frames.0.recorded.plan", DType::F32, {6, 12, 3}, zeros(216));
+                   },
                    "tensor 'frames.0.recorded.plan'", "expected shape [M_ego, T, 2]"}),
     [](const auto& info) { return info.param.name; });
 
@@ -168,7 +202,8 @@ TEST(SceneTensors, ExtraTensorsAreAllowed) {
   SafeTensorsWriter w;
   w.add("extra.anything", DType::F32, {3}, zeros(3));
   w.write(dir.file("ok.gwscene.safetensors"));
-  test::write_file(dir.file("ok.gwscene.json"), scene_to_json(test::small_scene(), "ok.gwscene.safetensors"));
+  test::write_file(dir.file("ok.gwscene.json"),
+                   scene_to_json(test::small_scene(), "ok.gwscene.safetensors"));
   EXPECT_NO_THROW(load_scene(dir.file("ok.gwscene.json")));
 }
 
@@ -179,9 +214,10 @@ TEST(SceneTensors, TruncatedTensorFileIsAnError) {
   w.write(dir.file("t.gwscene.safetensors"));
   std::string bytes = test::read_file(dir.file("t.gwscene.safetensors"));
   test::write_file(dir.file("t.gwscene.safetensors"), bytes.substr(0, bytes.size() - 5));
-  test::write_file(dir.file("t.gwscene.json"), scene_to_json(test::small_scene(), "t.gwscene.safetensors"));
-  test::expect_load_error([&] { load_scene(dir.file("t.gwscene.json")); }, "tensor 'frames.0.instance_features'",
-                          "truncated");
+  test::write_file(dir.file("t.gwscene.json"),
+                   scene_to_json(test::small_scene(), "t.gwscene.safetensors"));
+  test::expect_load_error([&] { load_scene(dir.file("t.gwscene.json")); },
+                          "tensor 'frames.0.instance_features'", "truncated");
 }
 
 }  // namespace gw

@@ -27,8 +27,10 @@ TEST(PythonWriter, SceneAndTensorsLoadInCpp) {
     ASSERT_NE(f, nullptr);
     EXPECT_EQ(f->dtype, expected[k]);
     EXPECT_EQ(f->shape_string(), "[2, 8]");
-    for (std::size_t i = 0; i < 16; ++i) EXPECT_EQ(f->at(i), static_cast<float>(i) / 4 + static_cast<float>(k));
-    EXPECT_EQ(s.frame_tensor(k, tensor_names::kMotionQueries)->at(95), 0.5f + static_cast<float>(k));
+    for (std::size_t i = 0; i < 16; ++i)
+      EXPECT_EQ(f->at(i), static_cast<float>(i) / 4 + static_cast<float>(k));
+    EXPECT_EQ(s.frame_tensor(k, tensor_names::kMotionQueries)->at(95),
+              0.5f + static_cast<float>(k));
     EXPECT_EQ(s.frame_tensor(k, tensor_names::kRecordedAlpha)->at(0), 0.25f);
   }
 }

@@ -20,7 +20,9 @@ const gen::BuiltinScene& builtin(const std::string& name) {
   throw std::runtime_error("no built-in scene " + name);
 }
 
-double speed(const EgoState& e) { return std::hypot(e.vx, e.vy); }
+double speed(const EgoState& e) {
+  return std::hypot(e.vx, e.vy);
+}
 
 }  // namespace
 
@@ -46,15 +48,18 @@ TEST(Generator, SameSeedSameSceneDifferentSeedDifferentScene) {
   const auto& b = builtin("highway_merge");
   const std::string a = scene_to_json(gen::make_builtin_scene(b), "");
   EXPECT_EQ(a, scene_to_json(gen::make_builtin_scene(b), ""));
-  EXPECT_NE(scene_to_json(gen::make_corpus_scene(5), ""), scene_to_json(gen::make_corpus_scene(6), ""));
-  EXPECT_EQ(scene_to_json(gen::make_corpus_scene(5), ""), scene_to_json(gen::make_corpus_scene(5), ""));
+  EXPECT_NE(scene_to_json(gen::make_corpus_scene(5), ""),
+            scene_to_json(gen::make_corpus_scene(6), ""));
+  EXPECT_EQ(scene_to_json(gen::make_corpus_scene(5), ""),
+            scene_to_json(gen::make_corpus_scene(5), ""));
 }
 
 // The shipped files are exactly what the generator writes today.
 TEST(Generator, ShippedBuiltinScenesRegenerateByteForByte) {
   test::TempDir dir;
   for (const auto& b : gen::builtin_scenes()) {
-    const std::string shipped = std::string(GW_SOURCE_DIR) + "/scenes/builtin/" + b.name + ".gwscene.json";
+    const std::string shipped =
+        std::string(GW_SOURCE_DIR) + "/scenes/builtin/" + b.name + ".gwscene.json";
     save_scene(gen::make_builtin_scene(b), dir.file(b.name + ".gwscene.json"));
     EXPECT_EQ(test::read_file(dir.file(b.name + ".gwscene.json")), test::read_file(shipped))
         << b.name << " differs from " << shipped
@@ -65,7 +70,8 @@ TEST(Generator, ShippedBuiltinScenesRegenerateByteForByte) {
 class BuiltinScene : public ::testing::TestWithParam<std::string> {
  protected:
   Scene load() const {
-    return load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/" + GetParam() + ".gwscene.json");
+    return load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/" + GetParam() +
+                      ".gwscene.json");
   }
 };
 
@@ -84,7 +90,8 @@ TEST_P(BuiltinScene, GroundTruthEgoNeverOverlapsAnotherAgent) {
     const Frame& f = s.frames[k];
     const OrientedBox ego = box_of(f.ego.pose, s.ego_size);
     for (const auto& a : f.agents) {
-      EXPECT_FALSE(boxes_overlap(ego, box_of(a.pose, a.size))) << "frame " << k << " agent " << a.id;
+      EXPECT_FALSE(boxes_overlap(ego, box_of(a.pose, a.size)))
+          << "frame " << k << " agent " << a.id;
     }
   }
 }
@@ -103,12 +110,14 @@ TEST_P(BuiltinScene, TrackIdsAreStableAndFuturesMatchLaterFrames) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, BuiltinScene,
-                         ::testing::Values("highway_cut_in", "unprotected_left_turn", "pedestrian_crossing",
-                                           "highway_merge", "urban_stop_and_go", "overtake_slow_vehicle"));
+                         ::testing::Values("highway_cut_in", "unprotected_left_turn",
+                                           "pedestrian_crossing", "highway_merge",
+                                           "urban_stop_and_go", "overtake_slow_vehicle"));
 
 // Each scene shows the behaviour it is named for.
 TEST(BuiltinBehaviour, CutInBringsACarCloseAheadAndTheEgoBrakes) {
-  const Scene s = load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/highway_cut_in.gwscene.json");
+  const Scene s =
+      load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/highway_cut_in.gwscene.json");
   double closest_ahead_in_lane = 1e9, min_speed = 1e9, max_speed = 0;
   for (const auto& f : s.frames) {
     min_speed = std::min(min_speed, speed(f.ego));
@@ -117,7 +126,8 @@ TEST(BuiltinBehaviour, CutInBringsACarCloseAheadAndTheEgoBrakes) {
     for (const auto& a : f.agents) {
       const double dx = a.pose.x - f.ego.pose.x, dy = a.pose.y - f.ego.pose.y;
       const double ahead = c * dx + sn * dy, lateral = -sn * dx + c * dy;
-      if (ahead > 0 && std::fabs(lateral) < 1.0) closest_ahead_in_lane = std::min(closest_ahead_in_lane, ahead);
+      if (ahead > 0 && std::fabs(lateral) < 1.0)
+        closest_ahead_in_lane = std::min(closest_ahead_in_lane, ahead);
     }
   }
   EXPECT_LT(closest_ahead_in_lane, 20.0);
@@ -125,7 +135,8 @@ TEST(BuiltinBehaviour, CutInBringsACarCloseAheadAndTheEgoBrakes) {
 }
 
 TEST(BuiltinBehaviour, LeftTurnWaitsThenTurnsNinetyDegrees) {
-  const Scene s = load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/unprotected_left_turn.gwscene.json");
+  const Scene s =
+      load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/unprotected_left_turn.gwscene.json");
   int stopped = 0, left = 0;
   for (const auto& f : s.frames) {
     if (speed(f.ego) < 0.5) ++stopped;
@@ -133,12 +144,14 @@ TEST(BuiltinBehaviour, LeftTurnWaitsThenTurnsNinetyDegrees) {
   }
   EXPECT_GE(stopped, 4);
   EXPECT_GE(left, 5);
-  const double turned = std::remainder(s.frames.back().ego.pose.yaw - s.frames.front().ego.pose.yaw, 2 * M_PI);
+  const double turned =
+      std::remainder(s.frames.back().ego.pose.yaw - s.frames.front().ego.pose.yaw, 2 * M_PI);
   EXPECT_NEAR(turned, M_PI / 2, 0.1);
 }
 
 TEST(BuiltinBehaviour, PedestrianCrossingStopsTheEgo) {
-  const Scene s = load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/pedestrian_crossing.gwscene.json");
+  const Scene s =
+      load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/pedestrian_crossing.gwscene.json");
   int stopped = 0;
   for (const auto& f : s.frames) stopped += speed(f.ego) < 0.5;
   EXPECT_GE(stopped, 3);
@@ -146,13 +159,15 @@ TEST(BuiltinBehaviour, PedestrianCrossingStopsTheEgo) {
 }
 
 TEST(BuiltinBehaviour, MergeEndsOnTheMainRoad) {
-  const Scene s = load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/highway_merge.gwscene.json");
+  const Scene s =
+      load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/highway_merge.gwscene.json");
   EXPECT_LT(s.frames.front().ego.pose.y, -15);
   EXPECT_NEAR(s.frames.back().ego.pose.y, 0.0, 0.3);
 }
 
 TEST(BuiltinBehaviour, StopAndGoStopsAtLeastTwice) {
-  const Scene s = load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/urban_stop_and_go.gwscene.json");
+  const Scene s =
+      load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/urban_stop_and_go.gwscene.json");
   int stops = 0;
   bool moving = true;
   for (const auto& f : s.frames) {
@@ -161,12 +176,14 @@ TEST(BuiltinBehaviour, StopAndGoStopsAtLeastTwice) {
   }
   EXPECT_GE(stops, 2);
   std::size_t parked = 0;
-  for (const auto& a : s.frames[0].agents) parked += std::hypot(a.vx, a.vy) < 0.01 && a.cls != AgentClass::Pedestrian;
+  for (const auto& a : s.frames[0].agents)
+    parked += std::hypot(a.vx, a.vy) < 0.01 && a.cls != AgentClass::Pedestrian;
   EXPECT_GE(parked, 10u);
 }
 
 TEST(BuiltinBehaviour, OvertakeGoesLeftPassesTheSlowTruckAndComesBack) {
-  const Scene s = load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/overtake_slow_vehicle.gwscene.json");
+  const Scene s =
+      load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/overtake_slow_vehicle.gwscene.json");
   // Agent 2 is the slow truck: ahead of the ego at the start, behind it at the end.
   const auto rel = [](const Frame& f, std::int64_t id) {
     const AgentState* a = f.find_agent(id);

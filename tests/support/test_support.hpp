@@ -93,8 +93,10 @@ inline void expect_load_error(const std::function<void()>& fn, const std::string
     fn();
     ADD_FAILURE() << "expected a LoadError for field '" << field << "'";
   } catch (const LoadError& e) {
-    EXPECT_NE(e.field().find(field), std::string::npos) << "field was: " << e.field() << " (" << e.what() << ")";
-    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << "message was: " << e.what();
+    EXPECT_NE(e.field().find(field), std::string::npos)
+        << "field was: " << e.field() << " (" << e.what() << ")";
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos)
+        << "message was: " << e.what();
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "message must be one line";
   }
 }

@@ -61,16 +61,16 @@ struct AgentState {
   AgentClass cls = AgentClass::Car;
   BoxSize size;
   Pose pose;
-  double vx = 0, vy = 0;                 // scene frame, m/s
-  std::optional<double> score;           // detection score in [0, 1] when the agents are detections
-  std::vector<Pose> future;              // up to Scene::future_steps poses at t + k·period, k = 1..
+  double vx = 0, vy = 0;        // scene frame, m/s
+  std::optional<double> score;  // detection score in [0, 1] when the agents are detections
+  std::vector<Pose> future;     // up to Scene::future_steps poses at t + k·period, k = 1..
   bool operator==(const AgentState&) const = default;
 };
 
 struct EgoState {
   Pose pose;
-  double vx = 0, vy = 0;  // scene frame, m/s
-  double ax = 0, ay = 0;  // scene frame, m/s²
+  double vx = 0, vy = 0;     // scene frame, m/s
+  double ax = 0, ay = 0;     // scene frame, m/s²
   std::vector<Pose> future;  // ground truth; fewer than future_steps near the end of a recording
   bool operator==(const EgoState&) const = default;
 };
@@ -116,14 +116,14 @@ struct Scene {
   double period = 0.5;    // seconds between frames
   int future_steps = 12;  // T: ground-truth future length (6 s at 2 Hz)
   BoxSize ego_size{4.084, 1.85, 1.56};
-  std::string source;       // free text: "generator", "scenarionet:nuscenes", ...
-  std::string provenance;   // compact JSON text describing how the scene was made (may be empty)
+  std::string source;      // free text: "generator", "scenarionet:nuscenes", ...
+  std::string provenance;  // compact JSON text describing how the scene was made (may be empty)
   std::vector<MapElement> map;
   std::vector<Frame> frames;
 
   // Present when the scene has a tensor part; views stay valid while the scene lives.
   std::shared_ptr<const SafeTensorsFile> tensors;
-  std::string json_path;     // where it was loaded from (empty for a scene built in memory)
+  std::string json_path;  // where it was loaded from (empty for a scene built in memory)
 
   const TensorView* frame_tensor(std::size_t frame, std::string_view name) const;
   bool same_content(const Scene& other) const;  // everything but paths and tensors
