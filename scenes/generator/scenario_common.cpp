@@ -111,7 +111,19 @@ Pedestrian make_pedestrian(Rng& rng, Ids& ids, std::vector<Point2> route, double
   Pedestrian p;
   p.id = ids.take();
   p.size = sample_size(AgentClass::Pedestrian, rng);
-  p.path = Path(std::move(route));
+  // Dense samples keep the heading blend at a corner within half a metre of it.
+  std::vector<Point2> dense;
+  for (std::size_t i = 0; i + 1 < route.size(); ++i) {
+    const double len = std::hypot(route[i + 1].x - route[i].x, route[i + 1].y - route[i].y);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / 0.5)));
+    for (int k = 0; k < n; ++k) {
+      const double u = static_cast<double>(k) / n;
+      dense.push_back({route[i].x + u * (route[i + 1].x - route[i].x),
+                       route[i].y + u * (route[i + 1].y - route[i].y)});
+    }
+  }
+  dense.push_back(route.back());
+  p.path = Path(std::move(dense));
   p.s_curb = curb_distance;
   p.start_time = start_time;
   p.speed = speed;
