@@ -11,8 +11,12 @@ endif()
 
 option(GW_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(GW_BUILD_TESTS "Build the test suite" ON)
+option(GW_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 
 add_compile_options(-Wall -Wextra)
+if(GW_NATIVE)
+  add_compile_options(-march=native)
+endif()
 if(GW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -1,3 +1,5 @@
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
 add_library(gwcore STATIC
   src/driving_command.cpp
   src/dtype.cpp
@@ -8,6 +10,21 @@ add_library(gwcore STATIC
   src/scene_json.cpp
   src/scene_summary.cpp
   src/scene_validation.cpp
+  src/nn/activations.cpp
+  src/nn/gru_cell.cpp
+  src/nn/layer_norm.cpp
+  src/nn/linear.cpp
+  src/nn/mlp.cpp
+  src/nn/multihead_attention.cpp
+  src/model/encoders.cpp
+  src/model/graphworld_head.cpp
+  src/model/model_config.cpp
+  src/model/model_inputs.cpp
+  src/model/model_weights.cpp
+  src/model/neighbour_selection.cpp
 )
 target_include_directories(gwcore PUBLIC include PRIVATE src)
-target_link_libraries(gwcore PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(gwcore PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
+# GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen is
+# inlined with -march=native; every other warning stays on.
+target_compile_options(gwcore PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

@@ -60,3 +60,8 @@ if(CLANG_FORMAT)
        ${PROJECT_SOURCE_DIR}/tests/*.[ch]pp)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${GW_SOURCES})
 endif()
+
+add_executable(gwmodel_tests model/test_head_parity.cpp)
+target_link_libraries(gwmodel_tests PRIVATE gwcore GTest::gtest_main)
+target_compile_definitions(gwmodel_tests PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(gwmodel_tests DISCOVERY_MODE PRE_TEST)

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <vector>
+
+#include "gw/model/model_config.hpp"
+#include "gw/model/model_inputs.hpp"
+
+namespace gw::model {
+
+// ECIG's ego-centric neighbour set, padded or trimmed to K.
+struct NeighbourSelection {
+  enum class Fallback {
+    None,                  // at least one candidate
+    NearestOutsideRadius,  // no candidate: the nearest usable agent, whatever its distance
+    EgoSelf                // no usable agent at all: slot 0 is the ego's own feature
+  };
+  std::vector<float> distance;       // [N] distance of every agent to the ego
+  std::vector<int> candidates;       // agents that passed the test, nearest first (before trim)
+  std::vector<int> index;            // [K] agent index per slot, -1 for padding or the ego
+  std::vector<char> mask;            // [K] 1 where the slot is a key
+  std::vector<float> slot_distance;  // [K] 0 for padding
+  Fallback fallback = Fallback::None;
+  int selected() const;  // slots holding an agent
+};
+
+// Candidates: agents not excluded and, for the radius strategy, closer than tau; taken nearest
+// first with ties by row, at most K. Padded slots are masked out of attention.
+void select_neighbours(const ModelInputs& in, const InferenceSettings& s, NeighbourSelection& out);
+
+}  // namespace gw::model
