@@ -10,5 +10,6 @@ using Action = std::function<int()>;
 
 Action add_info_command(CLI::App& app);
 Action add_generate_command(CLI::App& app);
+Action add_bench_command(CLI::App& app);
 
 }  // namespace gw::app

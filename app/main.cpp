@@ -1,6 +1,8 @@
 // gwdebug: the GraphWorld scenario debugger. Without a sub-command it opens SCENE; the
 // sub-commands cover everything that needs no window.
 
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <string>
@@ -10,6 +12,10 @@
 #include "gw/scene_summary.hpp"
 
 int main(int argc, char** argv) {
+  // Eigen allocates its GEMM blocking buffers on every large product; keep such blocks in the heap
+  // instead of fresh mmap pages so that a replan does not pay page faults each time.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   CLI::App app{"gwdebug - GraphWorld scenario debugger"};
   app.require_subcommand(0, 1);
   std::string scene_path;
@@ -17,6 +23,7 @@ int main(int argc, char** argv) {
 
   const gw::app::Action info = gw::app::add_info_command(app);
   const gw::app::Action generate = gw::app::add_generate_command(app);
+  const gw::app::Action bench = gw::app::add_bench_command(app);
 
   try {
     app.parse(argc, argv);
@@ -30,6 +37,7 @@ int main(int argc, char** argv) {
 
   if (app.got_subcommand("info")) return info();
   if (app.got_subcommand("generate")) return generate();
+  if (app.got_subcommand("bench")) return bench();
   if (scene_path.empty()) {
     std::cerr << "error: no scene given\nRun with --help for the options.\n";
     return 2;

@@ -1,4 +1,5 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)  # Eigen's multi-threaded matrix products
 
 add_library(gwcore STATIC
   src/driving_command.cpp
@@ -22,9 +23,11 @@ add_library(gwcore STATIC
   src/model/model_inputs.cpp
   src/model/model_weights.cpp
   src/model/neighbour_selection.cpp
+  src/model/flop_count.cpp
+  src/model/recorded_features.cpp
 )
 target_include_directories(gwcore PUBLIC include PRIVATE src)
-target_link_libraries(gwcore PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_link_libraries(gwcore PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen OpenMP::OpenMP_CXX)
 # GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen is
 # inlined with -march=native; every other warning stays on.
 target_compile_options(gwcore PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

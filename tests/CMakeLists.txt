@@ -65,3 +65,15 @@ add_executable(gwmodel_tests model/test_head_parity.cpp)
 target_link_libraries(gwmodel_tests PRIVATE gwcore GTest::gtest_main)
 target_compile_definitions(gwmodel_tests PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(gwmodel_tests DISCOVERY_MODE PRE_TEST)
+
+# Full-size parity: the reference writes a fresh fixture (about 250 MB) into the build tree.
+set(GW_HEAD_FULL_DIR ${CMAKE_CURRENT_BINARY_DIR}/head_full)
+add_test(NAME reference_writes_full_size_fixture
+         COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python
+                 ${GW_PYTHON} -m graphworld.make_fixture --size full --out ${GW_HEAD_FULL_DIR})
+set_tests_properties(reference_writes_full_size_fixture PROPERTIES FIXTURES_SETUP head_full)
+add_executable(gwmodel_full_tests model/test_head_parity_full.cpp)
+target_link_libraries(gwmodel_full_tests PRIVATE gwcore GTest::gtest_main)
+add_test(NAME cpp_matches_reference_at_full_size COMMAND gwmodel_full_tests)
+set_tests_properties(cpp_matches_reference_at_full_size PROPERTIES FIXTURES_REQUIRED head_full
+                     ENVIRONMENT GW_HEAD_FULL_DIR=${GW_HEAD_FULL_DIR})

@@ -25,6 +25,10 @@ nn::Vec mean_rows(const nn::Mat& m, Eigen::Index row0, Eigen::Index n) {
   return m.middleRows(row0, n).colwise().sum() / static_cast<float>(n);
 }
 
+std::size_t at(int i) {
+  return static_cast<std::size_t>(i);
+}
+
 }  // namespace
 
 nn::Mat Trace::ecig_attn_mean(int heads) const {
@@ -59,22 +63,23 @@ void GraphWorldHead::ecig(const ModelInputs&, const EncodedFrame& enc, const Inf
   const NeighbourSelection& sel = tr.selection;
   nn::ensure(tr.f_nbr, K, C);
   for (int j = 0; j < K; ++j) {
-    const int i = sel.index[static_cast<std::size_t>(j)];
+    const int i = sel.index[at(j)];
     if (i >= 0) {
       tr.f_nbr.row(j) = enc.f.row(i);
-    } else if (sel.mask[static_cast<std::size_t>(j)]) {
+    } else if (sel.mask[at(j)]) {
       tr.f_nbr.row(j) = enc.f_ego;  // no agent at all: the ego attends to itself
     } else {
       tr.f_nbr.row(j).setZero();
     }
   }
   if (s.graph == GraphStructure::Full) {
-    w.nbr_self_attn.forward(tr.f_nbr, tr.f_nbr, sel.mask, s_.attn, s_.a, nullptr);
-    tr.f_nbr += s_.a;
+    w.nbr_self_attn.forward(tr.f_nbr, tr.f_nbr, sel.mask, ws_.attn, ws_.attn_out, nullptr);
+    tr.f_nbr += ws_.attn_out;
     w.nbr_self_norm.forward_inplace(tr.f_nbr);
   }
-  w.cross_attn.forward(enc.q_ego, tr.f_nbr, sel.mask, s_.attn, s_.a, &tr.ecig_attn);
-  tr.q_ego_tilde = enc.q_ego + s_.a;
+  w.cross_attn.forward(enc.q_ego, tr.f_nbr, sel.mask, ws_.attn, ws_.attn_out, &tr.ecig_attn);
+  nn::ensure(tr.q_ego_tilde, enc.q_ego.rows(), C);
+  tr.q_ego_tilde = enc.q_ego + ws_.attn_out;
   w.cross_norm.forward_inplace(tr.q_ego_tilde);
 }
 
@@ -84,216 +89,246 @@ void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
   const Architecture& a = w.config.arch;
   const int K = s.K, C = a.C, L = a.L, N = in.agents(), Me = a.M_ego;
   const NeighbourSelection& sel = tr.selection;
+  Workspace& ws = ws_;
 
   // GRU world encoder over the L-frame history of the ego and its neighbours, with the map.
-  nn::Mat state = nn::Mat::Zero(1, C), next;
-  nn::ensure(s_.rows, K, kStateDim);
-  nn::Mat x(1, 3 * C), scaled;
+  // The inputs do not depend on the hidden state, so all L steps are projected through W_ih
+  // in one product; only W_hh h stays sequential.
+  nn::ensure(ws.gru_in, L, 3 * C);
+  nn::ensure(ws.nbr_rows, K, kStateDim);
+  scale_states(in.ego_hist, ws.ego_scaled);
+  w.hist_ego.forward(ws.ego_scaled, ws.ego_h);
+  nn::relu_inplace(ws.ego_h);
+  ws.gru_in.leftCols(C) = ws.ego_h;
+  ws.gru_in.rightCols(C) = enc.map_pooled.replicate(L, 1);
   for (int l = 0; l < L; ++l) {
-    scale_states(in.ego_hist.row(l), scaled);
-    w.hist_ego.forward(scaled, s_.b);
-    nn::relu_inplace(s_.b);
     for (int j = 0; j < K; ++j) {
-      const int i = sel.index[static_cast<std::size_t>(j)];
+      const int i = sel.index[at(j)];
       if (i >= 0) {
-        s_.rows.row(j) = in.agent_hist.block(i, l * kStateDim, 1, kStateDim);
+        ws.nbr_rows.row(j) = in.agent_hist.block(i, l * kStateDim, 1, kStateDim);
       } else {
-        s_.rows.row(j).setZero();
+        ws.nbr_rows.row(j).setZero();
       }
     }
-    scale_states(s_.rows, scaled);
-    w.hist_nbr.forward(scaled, s_.c);
-    nn::relu_inplace(s_.c);
-    nn::Vec sum = nn::Vec::Zero(C);
+    scale_states(ws.nbr_rows, ws.nbr_scaled);
+    w.hist_nbr.forward(ws.nbr_scaled, ws.nbr_h);
+    nn::relu_inplace(ws.nbr_h);
+    auto nbr_mean = ws.gru_in.block(l, C, 1, C);
+    nbr_mean.setZero();
     float count = 0;
     for (int j = 0; j < K; ++j) {
-      if (sel.mask[static_cast<std::size_t>(j)] && sel.index[static_cast<std::size_t>(j)] >= 0 &&
-          s_.rows(j, 6) > 0.5f) {
-        sum += s_.c.row(j);
+      if (sel.mask[at(j)] && sel.index[at(j)] >= 0 && ws.nbr_rows(j, 6) > 0.5f) {
+        nbr_mean += ws.nbr_h.row(j);
         count += 1;
       }
     }
-    x.block(0, 0, 1, C) = s_.b;
-    x.block(0, C, 1, C) = sum / std::max(count, 1.0f);
-    x.block(0, 2 * C, 1, C) = enc.map_pooled;
-    w.gru.forward(x, state, s_.a, s_.d, next);
-    state = next;
+    nbr_mean /= std::max(count, 1.0f);
   }
-  tr.gru_state = state.row(0);
+  nn::ensure(ws.gru_gi, L, 3 * C);
+  ws.gru_gi.noalias() = ws.gru_in * w.gru.weight_ih.transpose();
+  ws.gru_gi.rowwise() += w.gru.bias_ih;
+  nn::ensure(ws.state, 1, C);
+  ws.state.setZero();
+  for (int l = 0; l < L; ++l) {
+    w.gru.step(ws.gru_gi.row(l), ws.state, ws.gru_gh, ws.state_next);
+    ws.state.swap(ws.state_next);
+  }
+  tr.gru_state = ws.state.row(0);
 
   // c_int = LN(s_t + CrossAttn(s_t, Q~_ego ∪ F_nbr)).
-  nn::ensure(s_.kv, Me + K, C);
-  s_.kv.topRows(Me) = tr.q_ego_tilde;
-  s_.kv.bottomRows(K) = tr.f_nbr;
-  s_.key_valid.assign(static_cast<std::size_t>(Me), 1);
-  s_.key_valid.insert(s_.key_valid.end(), sel.mask.begin(), sel.mask.end());
-  w.int_attn.forward(state, s_.kv, s_.key_valid, s_.attn, s_.a, &tr.int_attn);
-  nn::Mat c_int = state + s_.a;
-  w.int_norm.forward_inplace(c_int);
-  tr.c_int = c_int.row(0);
+  nn::ensure(ws.kv, Me + K, C);
+  ws.kv.topRows(Me) = tr.q_ego_tilde;
+  ws.kv.bottomRows(K) = tr.f_nbr;
+  ws.key_valid.assign(at(Me), 1);
+  ws.key_valid.insert(ws.key_valid.end(), sel.mask.begin(), sel.mask.end());
+  w.int_attn.forward(ws.state, ws.kv, ws.key_valid, ws.attn, ws.attn_out, &tr.int_attn);
+  nn::ensure(ws.c_int, 1, C);
+  ws.c_int = ws.state + ws.attn_out;
+  w.int_norm.forward_inplace(ws.c_int);
+  tr.c_int = ws.c_int.row(0);
 
   // w_i = f_i + phi_a(c_int, MLP([f_i, p_i - p_ego])); w_ego = f_ego + phi_e(c_int).
-  nn::Mat rel_in(K, C + 2);
-  rel_in.leftCols(C) = tr.f_nbr;
+  nn::ensure(ws.rel_in, K, C + 2);
+  ws.rel_in.leftCols(C) = tr.f_nbr;
   for (int j = 0; j < K; ++j) {
-    const int i = sel.index[static_cast<std::size_t>(j)];
-    rel_in(j, C) = i >= 0 ? in.x(i) * kInvPosScale : 0.0f;
-    rel_in(j, C + 1) = i >= 0 ? in.y(i) * kInvPosScale : 0.0f;
+    const int i = sel.index[at(j)];
+    ws.rel_in(j, C) = i >= 0 ? in.x(i) * kInvPosScale : 0.0f;
+    ws.rel_in(j, C + 1) = i >= 0 ? in.y(i) * kInvPosScale : 0.0f;
   }
-  nn::Mat rel, phi_in(K, 2 * C), phi_out;
-  w.rel_mlp.forward(rel_in, s_.hidden, rel);
-  phi_in.leftCols(C) = c_int.replicate(K, 1);
-  phi_in.rightCols(C) = rel;
-  w.phi_a.forward(phi_in, s_.hidden, phi_out);
-  tr.w_cur = nn::Mat::Zero(N + 1, C);
-  tr.row_mask.assign(static_cast<std::size_t>(N + 1), 0);
+  w.rel_mlp.forward(ws.rel_in, ws.mlp_hidden, ws.rel);
+  nn::ensure(ws.phi_in, K, 2 * C);
+  ws.phi_in.leftCols(C) = ws.c_int.replicate(K, 1);
+  ws.phi_in.rightCols(C) = ws.rel;
+  w.phi_a.forward(ws.phi_in, ws.mlp_hidden, ws.phi_out);
+  nn::ensure(tr.w_cur, N + 1, C);
+  tr.w_cur.setZero();
+  tr.row_mask.assign(at(N + 1), 0);
   for (int j = 0; j < K; ++j) {
-    const int i = sel.index[static_cast<std::size_t>(j)];
-    if (i < 0 || !sel.mask[static_cast<std::size_t>(j)]) continue;
-    tr.w_cur.row(i) = tr.f_nbr.row(j) + phi_out.row(j);
-    tr.row_mask[static_cast<std::size_t>(i)] = 1;
+    const int i = sel.index[at(j)];
+    if (i < 0 || !sel.mask[at(j)]) continue;
+    tr.w_cur.row(i) = tr.f_nbr.row(j) + ws.phi_out.row(j);
+    tr.row_mask[at(i)] = 1;
   }
-  w.phi_e.forward(c_int, s_.hidden, phi_out);
-  tr.w_cur.row(N) = enc.f_ego + phi_out.row(0);
-  tr.row_mask[static_cast<std::size_t>(N)] = 1;
+  w.phi_e.forward(ws.c_int, ws.mlp_hidden, ws.phi_out);
+  tr.w_cur.row(N) = enc.f_ego + ws.phi_out.row(0);
+  tr.row_mask[at(N)] = 1;
+  ws.active_rows.clear();
+  for (int r = 0; r <= N; ++r) {
+    if (tr.row_mask[at(r)]) ws.active_rows.push_back(r);
+  }
 
   // W_tgt = phi_tgt([mean_m Q_motion, mean_m Q~_ego, M]) on the selected rows only.
   const nn::Vec qe_bar = mean_rows(tr.q_ego_tilde, 0, Me);
-  s_.active_rows.clear();
-  for (int r = 0; r <= N; ++r) {
-    if (tr.row_mask[static_cast<std::size_t>(r)]) s_.active_rows.push_back(r);
-  }
-  const auto R = static_cast<Eigen::Index>(s_.active_rows.size());
-  nn::Mat tgt_in(R, 3 * C), tgt_out;
+  const auto R = static_cast<Eigen::Index>(ws.active_rows.size());
+  nn::ensure(ws.tgt_in, R, 3 * C);
   for (Eigen::Index k = 0; k < R; ++k) {
-    const int r = s_.active_rows[static_cast<std::size_t>(k)];
-    tgt_in.block(k, 0, 1, C) = r < N ? mean_rows(enc.q_motion, r * a.M, a.M) : qe_bar;
-    tgt_in.block(k, C, 1, C) = qe_bar;
-    tgt_in.block(k, 2 * C, 1, C) = enc.map_pooled;
+    const int r = ws.active_rows[static_cast<std::size_t>(k)];
+    ws.tgt_in.block(k, 0, 1, C) = r < N ? mean_rows(enc.q_motion, r * a.M, a.M) : qe_bar;
+    ws.tgt_in.block(k, C, 1, C) = qe_bar;
+    ws.tgt_in.block(k, 2 * C, 1, C) = enc.map_pooled;
   }
-  w.phi_tgt.forward(tgt_in, s_.hidden, tgt_out);
-  tr.w_tgt = nn::Mat::Zero(N + 1, C);
+  w.phi_tgt.forward(ws.tgt_in, ws.mlp_hidden, ws.tgt_out);
+  nn::ensure(tr.w_tgt, N + 1, C);
+  tr.w_tgt.setZero();
   for (Eigen::Index k = 0; k < R; ++k)
-    tr.w_tgt.row(s_.active_rows[static_cast<std::size_t>(k)]) = tgt_out.row(k);
+    tr.w_tgt.row(ws.active_rows[static_cast<std::size_t>(k)]) = ws.tgt_out.row(k);
 
   // Flow condition from mean Q~_ego, mean F_nbr (over the keys) and M.
-  nn::Vec fn_sum = nn::Vec::Zero(C);
+  nn::ensure(ws.cond_in, 1, 3 * C);
+  auto fn_mean = ws.cond_in.block(0, C, 1, C);
+  fn_mean.setZero();
   float keys = 0;
   for (int j = 0; j < K; ++j) {
-    if (sel.mask[static_cast<std::size_t>(j)]) {
-      fn_sum += tr.f_nbr.row(j);
+    if (sel.mask[at(j)]) {
+      fn_mean += tr.f_nbr.row(j);
       keys += 1;
     }
   }
-  nn::Mat cond_in(1, 3 * C), cond_out;
-  cond_in.block(0, 0, 1, C) = qe_bar;
-  cond_in.block(0, C, 1, C) = fn_sum / std::max(keys, 1.0f);
-  cond_in.block(0, 2 * C, 1, C) = enc.map_pooled;
-  w.cond_proj.forward(cond_in, cond_out);
-  tr.flow_cond = cond_out.row(0);
+  fn_mean /= std::max(keys, 1.0f);
+  ws.cond_in.block(0, 0, 1, C) = qe_bar;
+  ws.cond_in.block(0, 2 * C, 1, C) = enc.map_pooled;
+  w.cond_proj.forward(ws.cond_in, ws.cond_out);
+  tr.flow_cond = ws.cond_out.row(0);
 }
 
 void GraphWorldHead::velocity_field(const nn::Mat& wstate, float t, const Trace& tr, nn::Mat& v) {
   const ModelWeights& w = *w_;
+  Workspace& ws = ws_;
   const int C = w.config.arch.C, half = C / 2;
-  nn::Mat emb(1, C), temb;
+  nn::ensure(ws.time_in, 1, C);
   for (int j = 0; j < half; ++j) {
     const float ang = t * w.time_freqs[j];
-    emb(0, j) = std::sin(ang);
-    emb(0, half + j) = std::cos(ang);
+    ws.time_in(0, j) = std::sin(ang);
+    ws.time_in(0, half + j) = std::cos(ang);
   }
-  w.time_proj.forward(emb, temb);
-  const nn::Vec g = temb.row(0) + tr.flow_cond;
+  w.time_proj.forward(ws.time_in, ws.time_out);
+  const nn::Vec g = ws.time_out.row(0) + tr.flow_cond;
   // fc1([w_r, g]) = W_a w_r + (W_b g + b): the second term is the same for every row.
   const nn::Linear& fc1 = w.velocity.fc1;
   const nn::Vec shared = g * fc1.weight.rightCols(C).transpose() + fc1.bias;
-  const auto R = static_cast<Eigen::Index>(s_.active_rows.size());
-  nn::ensure(s_.a, R, C);
+  const auto R = static_cast<Eigen::Index>(ws.active_rows.size());
+  nn::ensure(ws.w_active, R, C);
   for (Eigen::Index k = 0; k < R; ++k)
-    s_.a.row(k) = wstate.row(s_.active_rows[static_cast<std::size_t>(k)]);
-  nn::ensure(s_.hidden, R, C);
-  s_.hidden.noalias() = s_.a * fc1.weight.leftCols(C).transpose();
-  s_.hidden.rowwise() += shared;
-  nn::relu_inplace(s_.hidden);
-  w.velocity.fc2.forward(s_.hidden, s_.b);
+    ws.w_active.row(k) = wstate.row(ws.active_rows[static_cast<std::size_t>(k)]);
+  nn::ensure(ws.v_hidden, R, C);
+  nn::multiply_transposed(ws.w_active, fc1.weight.leftCols(C), ws.v_hidden);
+  ws.v_hidden.rowwise() += shared;
+  nn::relu_inplace(ws.v_hidden);
+  w.velocity.fc2.forward(ws.v_hidden, ws.v_out);
   nn::ensure(v, wstate.rows(), C);
   v.setZero();
   for (Eigen::Index k = 0; k < R; ++k)
-    v.row(s_.active_rows[static_cast<std::size_t>(k)]) = s_.b.row(k);
+    v.row(ws.active_rows[static_cast<std::size_t>(k)]) = ws.v_out.row(k);
 }
 
 void GraphWorldHead::flow(const EncodedFrame&, const InferenceSettings& s, Trace& tr) {
   const int S = s.S;
   const double dt = 1.0 / S;
   const auto dtf = static_cast<float>(dt);
-  tr.w_steps.resize(static_cast<std::size_t>(S + 1));
-  tr.v_steps.resize(static_cast<std::size_t>(S));
+  tr.w_steps.resize(at(S + 1));
+  tr.v_steps.resize(at(S));
   tr.w_steps[0] = tr.w_cur;
-  nn::Mat v2, predicted;
   for (int k = 0; k < S; ++k) {
     const double t = k * dt;
-    const nn::Mat& wk = tr.w_steps[static_cast<std::size_t>(k)];
-    nn::Mat& v = tr.v_steps[static_cast<std::size_t>(k)];
+    const nn::Mat& wk = tr.w_steps[at(k)];
+    nn::Mat& v = tr.v_steps[at(k)];
     velocity_field(wk, static_cast<float>(t), tr, v);
     if (s.solver == Solver::Heun) {
-      predicted = wk + dtf * v;
-      velocity_field(predicted, static_cast<float>(t + dt), tr, v2);
-      v = 0.5f * (v + v2);
+      nn::ensure(ws_.predicted, wk.rows(), wk.cols());
+      ws_.predicted = wk + dtf * v;
+      velocity_field(ws_.predicted, static_cast<float>(t + dt), tr, ws_.v2);
+      v = 0.5f * (v + ws_.v2);
     }
-    tr.w_steps[static_cast<std::size_t>(k + 1)] = wk + dtf * v;
+    nn::Mat& next = tr.w_steps[at(k + 1)];
+    nn::ensure(next, wk.rows(), wk.cols());
+    next = wk + dtf * v;
   }
 }
 
 void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const EncodedFrame& enc,
                             const Trace& tr, Decoded& out) {
   const ModelWeights& w = *w_;
+  Workspace& ws = ws_;
   const Architecture& a = w.config.arch;
   const int N = in.agents(), M = a.M, C = a.C, T = a.T;
+  const auto w_agents = wstate.topRows(N);
 
   // Q'_motion = LN(Q_motion + phi_c(W_i)); phi_c(0) is its bias for every unselected agent.
-  nn::ensure(s_.c, N, C);
-  for (int n = 0; n < N; ++n) s_.c.row(n) = w.phi_c.bias;
-  for (int r : s_.active_rows) {
-    if (r < N) s_.c.row(r) = wstate.row(r) * w.phi_c.weight.transpose() + w.phi_c.bias;
+  nn::ensure(ws.phi_c_rows, N, C);
+  ws.phi_c_rows.rowwise() = w.phi_c.bias;
+  const auto R = static_cast<Eigen::Index>(ws.active_rows.size());
+  nn::ensure(ws.phi_c_in, R, C);
+  Eigen::Index agents_active = 0;
+  for (int r : ws.active_rows) {
+    if (r < N) ws.phi_c_in.row(agents_active++) = wstate.row(r);
   }
+  w.phi_c.forward(ws.phi_c_in.topRows(agents_active), ws.phi_c_out);
+  for (Eigen::Index k = 0; k < agents_active; ++k)
+    ws.phi_c_rows.row(ws.active_rows[static_cast<std::size_t>(k)]) = ws.phi_c_out.row(k);
   nn::ensure(out.q_motion_prime, N * M, C);
-  for (int n = 0; n < N; ++n) {
-    for (int m = 0; m < M; ++m)
-      out.q_motion_prime.row(n * M + m) = enc.q_motion.row(n * M + m) + s_.c.row(n);
-  }
+  // Viewed as [N, M * C], mode m of every agent is the column block m * C.
+  const nn::ConstMatMap qm(enc.q_motion.data(), N, M * C);
+  nn::MatMap qp(out.q_motion_prime.data(), N, M * C);
+#pragma omp parallel for num_threads(Eigen::nbThreads()) if (Eigen::nbThreads() > 1 && \
+                                                             N * M >= 2048)
+  for (int m = 0; m < M; ++m) qp.middleCols(m * C, C) = qm.middleCols(m * C, C) + ws.phi_c_rows;
   w.motion_norm.forward_inplace(out.q_motion_prime);
 
   // alpha = sigmoid(f_imp([Q'_motion + W_i, f_ego])); the f_ego half of fc1 is computed once.
   const nn::Linear& fc1 = w.f_imp.fc1;
   const nn::Vec shared = enc.f_ego * fc1.weight.rightCols(C).transpose() + fc1.bias;
-  nn::ensure(s_.a, N * M, C);
-  for (int n = 0; n < N; ++n) {
-    for (int m = 0; m < M; ++m)
-      s_.a.row(n * M + m) = out.q_motion_prime.row(n * M + m) + wstate.row(n);
-  }
-  nn::ensure(s_.hidden, N * M, C);
-  s_.hidden.noalias() = s_.a * fc1.weight.leftCols(C).transpose();
-  s_.hidden.rowwise() += shared;
-  nn::relu_inplace(s_.hidden);
-  w.f_imp.fc2.forward(s_.hidden, s_.b);
+  nn::ensure(ws.imp_in, N * M, C);
+  nn::MatMap imp(ws.imp_in.data(), N, M * C);
+#pragma omp parallel for num_threads(Eigen::nbThreads()) if (Eigen::nbThreads() > 1 && \
+                                                             N * M >= 2048)
+  for (int m = 0; m < M; ++m) imp.middleCols(m * C, C) = qp.middleCols(m * C, C) + w_agents;
+  nn::ensure(ws.imp_hidden, N * M, C);
+  ws.imp_hidden.noalias() = ws.imp_in * fc1.weight.leftCols(C).transpose();
+  ws.imp_hidden.rowwise() += shared;
+  nn::relu_inplace(ws.imp_hidden);
+  nn::ensure(ws.imp_out, N * M, 1);
+  ws.imp_out.noalias() = ws.imp_hidden * w.f_imp.fc2.weight.transpose();
   nn::ensure(out.alpha, N, M);
-  for (int n = 0; n < N; ++n) {
-    for (int m = 0; m < M; ++m) out.alpha(n, m) = nn::sigmoid(s_.b(n * M + m, 0));
-  }
+  const float b2 = w.f_imp.fc2.bias[0];
+  const int threads = Eigen::nbThreads();
+  const bool parallel = threads > 1 && N * M >= 2048;
+#pragma omp parallel for num_threads(threads) if (parallel)
+  for (int r = 0; r < N * M; ++r) out.alpha.data()[r] = nn::sigmoid(ws.imp_out(r, 0) + b2);
 
   // Motion head on alpha ⊙ Q'_motion.
-  for (int r = 0; r < N * M; ++r) s_.a.row(r) = out.alpha(r / M, r % M) * out.q_motion_prime.row(r);
-  w.motion_head.forward(s_.a, s_.hidden, s_.d);
+  const Eigen::Map<const Eigen::VectorXf> alpha_flat(out.alpha.data(), N * M);
+  nn::ensure(ws.q_hat, N * M, C);
+  ws.q_hat.noalias() = alpha_flat.asDiagonal() * out.q_motion_prime;
+  w.motion_head.forward(ws.q_hat, ws.motion_hidden, ws.motion_out);
   nn::ensure(out.motion_logits, N, M);
   nn::ensure(out.motion_traj, N * M, 2 * T);
-  for (int n = 0; n < N; ++n) {
-    for (int m = 0; m < M; ++m) {
-      const int r = n * M + m;
-      out.motion_logits(n, m) = s_.d(r, 0);
-      for (int k = 0; k < T; ++k) {
-        out.motion_traj(r, 2 * k) = kTrajScale * s_.d(r, 1 + 2 * k) + in.x(n);
-        out.motion_traj(r, 2 * k + 1) = kTrajScale * s_.d(r, 2 + 2 * k) + in.y(n);
-      }
+#pragma omp parallel for num_threads(threads) if (parallel)
+  for (int r = 0; r < N * M; ++r) {
+    const int n = r / M;
+    out.motion_logits.data()[r] = ws.motion_out(r, 0);
+    for (int k = 0; k < T; ++k) {
+      out.motion_traj(r, 2 * k) = kTrajScale * ws.motion_out(r, 1 + 2 * k) + in.x(n);
+      out.motion_traj(r, 2 * k + 1) = kTrajScale * ws.motion_out(r, 2 + 2 * k) + in.y(n);
     }
   }
   out.motion_prob = out.motion_logits;
@@ -301,12 +336,12 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
 
   // Ego plans from Q'_plan = Q~_ego + w_ego.
   out.q_plan = tr.q_ego_tilde.rowwise() + wstate.row(N);
-  w.plan_head.forward(out.q_plan, s_.hidden, s_.d);
-  nn::Mat logits = s_.d.col(0).transpose();
-  out.plan_logits = logits.row(0);
-  nn::softmax_rows(logits);
-  out.plan_prob = logits.row(0);
-  out.plan_traj = kTrajScale * s_.d.rightCols(2 * T);
+  w.plan_head.forward(out.q_plan, ws.plan_hidden, ws.plan_out);
+  ws.plan_logits = ws.plan_out.col(0).transpose();
+  out.plan_logits = ws.plan_logits.row(0);
+  nn::softmax_rows(ws.plan_logits);
+  out.plan_prob = ws.plan_logits.row(0);
+  out.plan_traj = kTrajScale * ws.plan_out.rightCols(2 * T);
   Eigen::Index best = 0;
   out.plan_prob.maxCoeff(&best);
   out.chosen_mode = static_cast<int>(best);
@@ -318,11 +353,10 @@ void GraphWorldHead::probe(const Trace& tr, const ModelInputs& in, const Encoded
   const float tc = std::clamp(t, 0.0f, 1.0f);
   const int k = std::min(static_cast<int>(tc * S), S - 1);
   const float u = tc * S - k;
-  w_t = (1 - u) * tr.w_steps[static_cast<std::size_t>(k)] +
-        u * tr.w_steps[static_cast<std::size_t>(k + 1)];
-  s_.active_rows.clear();
+  w_t = (1 - u) * tr.w_steps[at(k)] + u * tr.w_steps[at(k + 1)];
+  ws_.active_rows.clear();
   for (std::size_t r = 0; r < tr.row_mask.size(); ++r) {
-    if (tr.row_mask[r]) s_.active_rows.push_back(static_cast<int>(r));
+    if (tr.row_mask[r]) ws_.active_rows.push_back(static_cast<int>(r));
   }
   decode(w_t, in, enc, tr, out);
 }

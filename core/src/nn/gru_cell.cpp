@@ -3,19 +3,25 @@
 #include <cmath>
 
 #include "gw/nn/activations.hpp"
+#include "gw/nn/linear.hpp"
 
 namespace gw::nn {
 
 void GruCell::forward(const MatRef& x, const MatRef& h, Mat& gi, Mat& gh, Mat& h_out) const {
   const Eigen::Index H = hidden();
   ensure(gi, x.rows(), 3 * H);
-  ensure(gh, x.rows(), 3 * H);
-  gi.noalias() = x * weight_ih.transpose();
+  multiply_transposed(x, weight_ih, gi);
   gi.rowwise() += bias_ih;
-  gh.noalias() = h * weight_hh.transpose();
+  step(gi, h, gh, h_out);
+}
+
+void GruCell::step(const MatRef& gi, const MatRef& h, Mat& gh, Mat& h_out) const {
+  const Eigen::Index H = hidden();
+  ensure(gh, h.rows(), 3 * H);
+  multiply_transposed(h, weight_hh, gh);
   gh.rowwise() += bias_hh;
-  ensure(h_out, x.rows(), H);
-  for (Eigen::Index b = 0; b < x.rows(); ++b) {
+  ensure(h_out, h.rows(), H);
+  for (Eigen::Index b = 0; b < h.rows(); ++b) {
     for (Eigen::Index j = 0; j < H; ++j) {
       const float r = sigmoid(gi(b, j) + gh(b, j));
       const float z = sigmoid(gi(b, H + j) + gh(b, H + j));

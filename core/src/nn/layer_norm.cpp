@@ -1,11 +1,15 @@
 #include "gw/nn/layer_norm.hpp"
 
+#include <Eigen/Core>
+
 #include <cmath>
 
 namespace gw::nn {
 
 void LayerNorm::forward_inplace(Mat& x) const {
   const float n = static_cast<float>(x.cols());
+  const int threads = Eigen::nbThreads();
+#pragma omp parallel for num_threads(threads) if (threads > 1 && x.rows() >= 2048)
   for (Eigen::Index r = 0; r < x.rows(); ++r) {
     auto row = x.row(r);
     const float mean = row.sum() / n;

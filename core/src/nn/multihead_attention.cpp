@@ -15,11 +15,11 @@ void MultiheadAttention::forward(const MatRef& query, const MatRef& kv,
   ensure(s.q, nq, C);
   ensure(s.k, nk, C);
   ensure(s.v, nk, C);
-  s.q.noalias() = query * in_proj_weight.topRows(C).transpose();
+  multiply_transposed(query, in_proj_weight.topRows(C), s.q);
   s.q.rowwise() += in_proj_bias.segment(0, C);
-  s.k.noalias() = kv * in_proj_weight.middleRows(C, C).transpose();
+  multiply_transposed(kv, in_proj_weight.middleRows(C, C), s.k);
   s.k.rowwise() += in_proj_bias.segment(C, C);
-  s.v.noalias() = kv * in_proj_weight.bottomRows(C).transpose();
+  multiply_transposed(kv, in_proj_weight.bottomRows(C), s.v);
   s.v.rowwise() += in_proj_bias.segment(2 * C, C);
   // torch divides q by sqrt(head_dim) before the product.
   s.q /= static_cast<float>(std::sqrt(static_cast<double>(d)));

@@ -32,13 +32,19 @@ class GraphWorldHead {
               Decoded& out);
 
   std::shared_ptr<const ModelWeights> w_;
-  struct Scratch {
-    nn::Mat a, b, c, d, hidden, kv, rows;
-    nn::Vec shared;
+  // Buffers kept between replans; each has one use so that shapes stay fixed.
+  struct Workspace {
     nn::MultiheadAttention::Scratch attn;
+    nn::Mat attn_out, mlp_hidden;
+    nn::Mat state, state_next, gru_in, gru_gi, gru_gh, ego_scaled, ego_h, nbr_rows, nbr_scaled,
+        nbr_h;
+    nn::Mat kv, c_int, rel_in, rel, phi_in, phi_out, tgt_in, tgt_out, cond_in, cond_out;
+    nn::Mat time_in, time_out, w_active, v_hidden, v_out, v2, predicted;
+    nn::Mat phi_c_in, phi_c_out, phi_c_rows, imp_in, imp_hidden, imp_out, q_hat, motion_hidden,
+        motion_out, plan_hidden, plan_out, plan_logits;
     std::vector<char> key_valid;
     std::vector<int> active_rows;
-  } s_;
+  } ws_;
 };
 
 }  // namespace gw::model

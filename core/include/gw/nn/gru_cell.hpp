@@ -12,6 +12,9 @@ struct GruCell {
 
   int hidden() const { return static_cast<int>(weight_hh.cols()); }
   void forward(const MatRef& x, const MatRef& h, Mat& gi, Mat& gh, Mat& h_out) const;
+  // The same step when gi = x W_ihᵀ + b_ih is already known (inputs that do not depend on h can
+  // be projected for all steps at once).
+  void step(const MatRef& gi, const MatRef& h, Mat& gh, Mat& h_out) const;
 };
 
 }  // namespace gw::nn

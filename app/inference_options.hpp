@@ -1,0 +1,26 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gw/model/model_config.hpp"
+
+namespace gw::app {
+
+// The head's inference settings as command-line options, shared by every command that replans.
+// Unset options keep the weight file's defaults.
+struct InferenceOptions {
+  std::optional<int> K, steps;
+  std::optional<float> tau;
+  std::optional<std::string> solver, strategy, graph;
+  std::vector<std::int64_t> exclude;
+
+  void add_to(CLI::App& cmd);
+  // Applies the options over `defaults`; throws CLI::ValidationError on a bad combination.
+  model::InferenceSettings resolve(const model::InferenceSettings& defaults) const;
+};
+
+}  // namespace gw::app
