@@ -61,7 +61,12 @@ if(CLANG_FORMAT)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${GW_SOURCES})
 endif()
 
-add_executable(gwmodel_tests model/test_head_parity.cpp)
+add_executable(gwmodel_tests
+  model/test_head_parity.cpp
+  model/test_model_weights.cpp
+  model/test_neighbour_selection.cpp
+  model/test_recorded_features.cpp
+)
 target_link_libraries(gwmodel_tests PRIVATE gwcore GTest::gtest_main)
 target_compile_definitions(gwmodel_tests PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(gwmodel_tests DISCOVERY_MODE PRE_TEST)
@@ -77,3 +82,15 @@ target_link_libraries(gwmodel_full_tests PRIVATE gwcore GTest::gtest_main)
 add_test(NAME cpp_matches_reference_at_full_size COMMAND gwmodel_full_tests)
 set_tests_properties(cpp_matches_reference_at_full_size PROPERTIES FIXTURES_REQUIRED head_full
                      ENVIRONMENT GW_HEAD_FULL_DIR=${GW_HEAD_FULL_DIR})
+
+set(SMALL_WEIGHTS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/head_small/weights.safetensors)
+gw_cli_test(bench_small_model 0 "replan total" bench --model ${SMALL_WEIGHTS} --repeat 3 --warmup 1
+            ${BUILTIN}/urban_stop_and_go.gwscene.json)
+gw_cli_test(bench_settings 0 "K=5 tau=20.0 S=3 solver=heun strategy=nearest graph=full" bench --model ${SMALL_WEIGHTS}
+            --repeat 2 --k 5 --radius 20 --steps 3 --solver heun --strategy nearest --graph full --exclude 2,3
+            ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(bench_scene_as_weights 1 "highway_merge.gwscene.json: header: header length" bench
+            --model ${BUILTIN}/highway_merge.gwscene.json ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(bench_bad_solver 2 "--solver" bench --model ${SMALL_WEIGHTS} --solver rk4 ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(bench_frame_out_of_range 2 "--frame: 99 is past the last frame" bench --model ${SMALL_WEIGHTS} --frame 99
+            ${BUILTIN}/highway_merge.gwscene.json)
