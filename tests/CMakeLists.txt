@@ -94,3 +94,7 @@ gw_cli_test(bench_scene_as_weights 1 "highway_merge.gwscene.json: header: header
 gw_cli_test(bench_bad_solver 2 "--solver" bench --model ${SMALL_WEIGHTS} --solver rk4 ${BUILTIN}/highway_merge.gwscene.json)
 gw_cli_test(bench_frame_out_of_range 2 "--frame: 99 is past the last frame" bench --model ${SMALL_WEIGHTS} --frame 99
             ${BUILTIN}/highway_merge.gwscene.json)
+
+# The PyTorch reference's own unit tests (losses, probe, zero rows).
+add_test(NAME python_reference_unit_tests
+         COMMAND ${GW_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)

@@ -211,7 +211,9 @@ class WSCP(nn.Module):
         return self.cond_proj(torch.cat([qe_bar, fn_bar, enc["map_pooled"]], -1))
 
     def time_embedding(self, t, B):
-        ang = torch.full((B, 1), float(t)) * self.time_freqs[None]
+        """t: a float (one flow time for the batch) or a tensor [B] (one per sample, training)."""
+        t = torch.full((B,), float(t)) if not torch.is_tensor(t) else t.reshape(B)
+        ang = t[:, None] * self.time_freqs[None]
         return self.time_proj(torch.cat([torch.sin(ang), torch.cos(ang)], -1))
 
     def field(self, w, t, cond, row_mask):
