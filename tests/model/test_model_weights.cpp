@@ -11,10 +11,13 @@ namespace gw {
 
 namespace {
 
-std::string good_weights() { return std::string(GW_SOURCE_DIR) + "/tests/fixtures/head_small/weights.safetensors"; }
+std::string good_weights() {
+  return std::string(GW_SOURCE_DIR) + "/tests/fixtures/head_small/weights.safetensors";
+}
 
 // Rewrites the good weight file with `edit` applied to each tensor (return false to drop it).
-void rewrite(const std::string& out, const std::function<bool(const TensorView&, SafeTensorsWriter&)>& edit,
+void rewrite(const std::string& out,
+             const std::function<bool(const TensorView&, SafeTensorsWriter&)>& edit,
              std::map<std::string, std::string> metadata_changes = {}) {
   const SafeTensorsFile in = SafeTensorsFile::open(good_weights());
   SafeTensorsWriter w;
@@ -43,9 +46,10 @@ TEST(ModelWeights, LoadsTheReferenceExportWithItsConfiguration) {
 
 TEST(ModelWeights, MissingTensorIsNamed) {
   test::TempDir dir;
-  rewrite(dir.file("w.safetensors"), [](const TensorView& t, SafeTensorsWriter&) { return t.name != "wscp.phi_c.weight"; });
-  test::expect_load_error([&] { model::ModelWeights::load(dir.file("w.safetensors")); }, "tensor 'wscp.phi_c.weight'",
-                          "missing (expected shape [16, 16])");
+  rewrite(dir.file("w.safetensors"),
+          [](const TensorView& t, SafeTensorsWriter&) { return t.name != "wscp.phi_c.weight"; });
+  test::expect_load_error([&] { model::ModelWeights::load(dir.file("w.safetensors")); },
+                          "tensor 'wscp.phi_c.weight'", "missing (expected shape [16, 16])");
 }
 
 TEST(ModelWeights, WrongShapeIsNamedWithExpectedAndFound) {
@@ -55,14 +59,15 @@ TEST(ModelWeights, WrongShapeIsNamedWithExpectedAndFound) {
     w.add(t.name, t.dtype, {48, 15}, std::vector<float>(48 * 15, 0.0f));
     return false;
   });
-  test::expect_load_error([&] { model::ModelWeights::load(dir.file("w.safetensors")); }, "tensor 'ecig.gru.weight_hh'",
-                          "expected shape [48, 16], found [48, 15]");
+  test::expect_load_error([&] { model::ModelWeights::load(dir.file("w.safetensors")); },
+                          "tensor 'ecig.gru.weight_hh'", "expected shape [48, 16], found [48, 15]");
 }
 
 TEST(ModelWeights, ExtraTensorMeansAnotherArchitecture) {
   test::TempDir dir;
   rewrite(dir.file("w.safetensors"), [](const TensorView& t, SafeTensorsWriter& w) {
-    if (t.name == "heads.plan.fc2.bias") w.add("heads.plan.fc3.weight", DType::F32, {2}, std::vector<float>{1, 2});
+    if (t.name == "heads.plan.fc2.bias")
+      w.add("heads.plan.fc3.weight", DType::F32, {2}, std::vector<float>{1, 2});
     return true;
   });
   test::expect_load_error([&] { model::ModelWeights::load(dir.file("w.safetensors")); },
@@ -76,8 +81,8 @@ TEST(ModelWeights, NonFiniteWeightIsRejected) {
     w.add(t.name, t.dtype, t.shape, std::vector<float>{std::numeric_limits<float>::quiet_NaN()});
     return false;
   });
-  test::expect_load_error([&] { model::ModelWeights::load(dir.file("w.safetensors")); }, "tensor 'wscp.f_imp.fc2.bias'",
-                          "not finite");
+  test::expect_load_error([&] { model::ModelWeights::load(dir.file("w.safetensors")); },
+                          "tensor 'wscp.f_imp.fc2.bias'", "not finite");
 }
 
 TEST(ModelWeights, HalfPrecisionWeightsAreAccepted) {
@@ -92,27 +97,33 @@ TEST(ModelWeights, HalfPrecisionWeightsAreAccepted) {
 
 TEST(ModelWeights, WrongFormatTagOrConfigIsRejected) {
   test::TempDir dir;
-  rewrite(dir.file("a.safetensors"), [](const TensorView&, SafeTensorsWriter&) { return true; }, {{"format", "resnet"}});
-  test::expect_load_error([&] { model::ModelWeights::load(dir.file("a.safetensors")); }, "__metadata__.format",
-                          "graphworld-head");
+  rewrite(dir.file("a.safetensors"), [](const TensorView&, SafeTensorsWriter&) { return true; },
+          {{"format", "resnet"}});
+  test::expect_load_error([&] { model::ModelWeights::load(dir.file("a.safetensors")); },
+                          "__metadata__.format", "graphworld-head");
   rewrite(dir.file("b.safetensors"), [](const TensorView&, SafeTensorsWriter&) { return true; },
           {{"config", R"({"C": 16, "heads": 3})"}});
-  test::expect_load_error([&] { model::ModelWeights::load(dir.file("b.safetensors")); }, "__metadata__.config.heads",
-                          "divisible by heads");
-  rewrite(dir.file("c.safetensors"), [](const TensorView&, SafeTensorsWriter&) { return true; }, {{"config", "{nope"}});
-  test::expect_load_error([&] { model::ModelWeights::load(dir.file("c.safetensors")); }, "__metadata__.config",
-                          "not valid JSON");
+  test::expect_load_error([&] { model::ModelWeights::load(dir.file("b.safetensors")); },
+                          "__metadata__.config.heads", "divisible by heads");
+  rewrite(dir.file("c.safetensors"), [](const TensorView&, SafeTensorsWriter&) { return true; },
+          {{"config", "{nope"}});
+  test::expect_load_error([&] { model::ModelWeights::load(dir.file("c.safetensors")); },
+                          "__metadata__.config", "not valid JSON");
 }
 
 TEST(ModelWeights, TruncatedOrForeignFilesAreErrorsNotCrashes) {
   test::TempDir dir;
   const std::string bytes = test::read_file(good_weights());
-  for (std::size_t n : {std::size_t{0}, std::size_t{7}, std::size_t{100}, bytes.size() / 2, bytes.size() - 1}) {
+  for (std::size_t n :
+       {std::size_t{0}, std::size_t{7}, std::size_t{100}, bytes.size() / 2, bytes.size() - 1}) {
     test::write_file(dir.file("cut.safetensors"), bytes.substr(0, n));
     EXPECT_THROW(model::ModelWeights::load(dir.file("cut.safetensors")), LoadError) << n;
   }
   test::expect_load_error(
-      [&] { model::ModelWeights::load(std::string(GW_SOURCE_DIR) + "/scenes/builtin/highway_merge.gwscene.json"); },
+      [&] {
+        model::ModelWeights::load(std::string(GW_SOURCE_DIR) +
+                                  "/scenes/builtin/highway_merge.gwscene.json");
+      },
       "header", "");
 }
 

@@ -10,7 +10,8 @@ namespace gw {
 namespace {
 
 std::shared_ptr<const model::ModelWeights> small_weights() {
-  return model::ModelWeights::load(std::string(GW_SOURCE_DIR) + "/tests/fixtures/head_small/weights.safetensors");
+  return model::ModelWeights::load(std::string(GW_SOURCE_DIR) +
+                                   "/tests/fixtures/head_small/weights.safetensors");
 }
 
 std::vector<float> ramp(std::size_t n, float scale) {
@@ -46,7 +47,8 @@ TEST(RecordedFeatures, TheHeadRunsOnAUsersRecordedTensors) {
   EXPECT_FLOAT_EQ(enc.f(1, 0), 0.1f * (16 % 7) - 0.5f);
   EXPECT_EQ(enc.q_motion.rows(), 6);
   EXPECT_EQ(enc.map_elements.rows(), 4);
-  EXPECT_NEAR(enc.map_pooled[0], (0.5f * 0 - 0.5f + 0.5f * 2 - 0.5f + 0.5f * 4 - 0.5f + 0.5f * 6 - 0.5f) / 4, 1e-6);
+  EXPECT_NEAR(enc.map_pooled[0],
+              (0.5f * 0 - 0.5f + 0.5f * 2 - 0.5f + 0.5f * 4 - 0.5f + 0.5f * 6 - 0.5f) / 4, 1e-6);
   const auto in = model::build_model_inputs(s, 1, w->config.arch);
   model::GraphWorldHead head(w);
   model::Trace tr;
@@ -60,16 +62,18 @@ TEST(RecordedFeatures, ChannelMismatchNamesTheTensor) {
   test::TempDir dir;
   const Scene s = scene_with_features(dir, 8, true);
   model::EncodedFrame enc;
-  test::expect_load_error([&] { model::encoded_from_recorded(s, 1, small_weights()->config.arch, enc); },
-                          "tensor 'frames.1.instance_features'", "the model needs shape [2, 16], found [2, 8]");
+  test::expect_load_error(
+      [&] { model::encoded_from_recorded(s, 1, small_weights()->config.arch, enc); },
+      "tensor 'frames.1.instance_features'", "the model needs shape [2, 16], found [2, 8]");
 }
 
 TEST(RecordedFeatures, MissingCompanionTensorIsNamed) {
   test::TempDir dir;
   const Scene s = scene_with_features(dir, 16, false);
   model::EncodedFrame enc;
-  test::expect_load_error([&] { model::encoded_from_recorded(s, 1, small_weights()->config.arch, enc); },
-                          "tensor 'frames.1.ego_feature'", "missing");
+  test::expect_load_error(
+      [&] { model::encoded_from_recorded(s, 1, small_weights()->config.arch, enc); },
+      "tensor 'frames.1.ego_feature'", "missing");
 }
 
 }  // namespace gw
