@@ -39,7 +39,12 @@ nn::Mat Trace::ecig_attn_mean(int heads) const {
 }
 
 GraphWorldHead::GraphWorldHead(std::shared_ptr<const ModelWeights> weights)
-    : w_(std::move(weights)) {}
+    : w_(std::move(weights)) {
+  const int C = w_->config.arch.C;
+  stacked_first_layers_.resize(2 * C, C);
+  stacked_first_layers_.topRows(C) = w_->f_imp.fc1.weight.leftCols(C);
+  stacked_first_layers_.bottomRows(C) = w_->motion_head.fc1.weight;
+}
 
 void GraphWorldHead::replan(const ModelInputs& in, const EncodedFrame& enc,
                             const InferenceSettings& s, Trace& tr) {
@@ -271,7 +276,6 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
   Workspace& ws = ws_;
   const Architecture& a = w.config.arch;
   const int N = in.agents(), M = a.M, C = a.C, T = a.T;
-  const auto w_agents = wstate.topRows(N);
 
   // Q'_motion = LN(Q_motion + phi_c(W_i)); phi_c(0) is its bias for every unselected agent.
   nn::ensure(ws.phi_c_rows, N, C);
@@ -294,32 +298,40 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
   for (int m = 0; m < M; ++m) qp.middleCols(m * C, C) = qm.middleCols(m * C, C) + ws.phi_c_rows;
   w.motion_norm.forward_inplace(out.q_motion_prime);
 
-  // alpha = sigmoid(f_imp([Q'_motion + W_i, f_ego])); the f_ego half of fc1 is computed once.
+  // One product serves both consumers of Q'_motion: Z = Q' [W_imp,a; W_motion,1]ᵀ. f_imp's first
+  // layer on [Q' + W_i, f_ego] is Z_imp + W_i W_imp,aᵀ (non-zero only for selected agents) plus
+  // W_imp,b f_ego + b, computed once; the motion head's first layer on α ⊙ Q' is α ⊙ Z_motion + b.
   const nn::Linear& fc1 = w.f_imp.fc1;
   const nn::Vec shared = enc.f_ego * fc1.weight.rightCols(C).transpose() + fc1.bias;
-  nn::ensure(ws.imp_in, N * M, C);
-  nn::MatMap imp(ws.imp_in.data(), N, M * C);
-#pragma omp parallel for num_threads(Eigen::nbThreads()) if (Eigen::nbThreads() > 1 && \
-                                                             N * M >= 2048)
-  for (int m = 0; m < M; ++m) imp.middleCols(m * C, C) = qp.middleCols(m * C, C) + w_agents;
-  nn::ensure(ws.imp_hidden, N * M, C);
-  ws.imp_hidden.noalias() = ws.imp_in * fc1.weight.leftCols(C).transpose();
-  ws.imp_hidden.rowwise() += shared;
-  nn::relu_inplace(ws.imp_hidden);
-  nn::ensure(ws.imp_out, N * M, 1);
-  ws.imp_out.noalias() = ws.imp_hidden * w.f_imp.fc2.weight.transpose();
-  nn::ensure(out.alpha, N, M);
-  const float b2 = w.f_imp.fc2.bias[0];
+  nn::ensure(ws.fused, N * M, 2 * C);
+  ws.fused.noalias() = out.q_motion_prime * stacked_first_layers_.transpose();
+  for (Eigen::Index k = 0; k < agents_active; ++k) {
+    const int n = ws.active_rows[static_cast<std::size_t>(k)];
+    const nn::Vec correction = wstate.row(n) * fc1.weight.leftCols(C).transpose();
+    for (int m = 0; m < M; ++m) ws.fused.block(n * M + m, 0, 1, C) += correction;
+  }
   const int threads = Eigen::nbThreads();
   const bool parallel = threads > 1 && N * M >= 2048;
+  auto imp_hidden = ws.fused.leftCols(C);
+#pragma omp parallel for num_threads(threads) if (parallel)
+  for (int r = 0; r < N * M; ++r) imp_hidden.row(r) = (imp_hidden.row(r) + shared).cwiseMax(0.0f);
+  nn::ensure(ws.imp_out, N * M, 1);
+  ws.imp_out.noalias() = imp_hidden * w.f_imp.fc2.weight.transpose();
+  nn::ensure(out.alpha, N, M);
+  const float b2 = w.f_imp.fc2.bias[0];
 #pragma omp parallel for num_threads(threads) if (parallel)
   for (int r = 0; r < N * M; ++r) out.alpha.data()[r] = nn::sigmoid(ws.imp_out(r, 0) + b2);
 
   // Motion head on alpha ⊙ Q'_motion.
-  const Eigen::Map<const Eigen::VectorXf> alpha_flat(out.alpha.data(), N * M);
-  nn::ensure(ws.q_hat, N * M, C);
-  ws.q_hat.noalias() = alpha_flat.asDiagonal() * out.q_motion_prime;
-  w.motion_head.forward(ws.q_hat, ws.motion_hidden, ws.motion_out);
+  auto motion_hidden = ws.fused.rightCols(C);
+  const nn::Vec& motion_b1 = w.motion_head.fc1.bias;
+#pragma omp parallel for num_threads(threads) if (parallel)
+  for (int r = 0; r < N * M; ++r) {
+    motion_hidden.row(r) = (out.alpha.data()[r] * motion_hidden.row(r) + motion_b1).cwiseMax(0.0f);
+  }
+  nn::ensure(ws.motion_out, N * M, w.motion_head.fc2.out());
+  ws.motion_out.noalias() = motion_hidden * w.motion_head.fc2.weight.transpose();
+  ws.motion_out.rowwise() += w.motion_head.fc2.bias;
   nn::ensure(out.motion_logits, N, M);
   nn::ensure(out.motion_traj, N * M, 2 * T);
 #pragma omp parallel for num_threads(threads) if (parallel)

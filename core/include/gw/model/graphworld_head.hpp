@@ -32,6 +32,7 @@ class GraphWorldHead {
               Decoded& out);
 
   std::shared_ptr<const ModelWeights> w_;
+  nn::Mat stacked_first_layers_;  // [2C, C]: f_imp.fc1 (its Q' half) over heads.motion.fc1
   // Buffers kept between replans; each has one use so that shapes stay fixed.
   struct Workspace {
     nn::MultiheadAttention::Scratch attn;
@@ -40,8 +41,8 @@ class GraphWorldHead {
         nbr_h;
     nn::Mat kv, c_int, rel_in, rel, phi_in, phi_out, tgt_in, tgt_out, cond_in, cond_out;
     nn::Mat time_in, time_out, w_active, v_hidden, v_out, v2, predicted;
-    nn::Mat phi_c_in, phi_c_out, phi_c_rows, imp_in, imp_hidden, imp_out, q_hat, motion_hidden,
-        motion_out, plan_hidden, plan_out, plan_logits;
+    nn::Mat phi_c_in, phi_c_out, phi_c_rows, fused, imp_out, motion_out, plan_hidden, plan_out,
+        plan_logits;
     std::vector<char> key_valid;
     std::vector<int> active_rows;
   } ws_;
