@@ -1,3 +1,4 @@
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -302,12 +303,23 @@ void save_scene(const Scene& scene, const std::string& json_path,
   validate_scene(scene, json_path);
   std::string tensors_file;
   if (tensors && !tensors->empty()) {
+    // Checked against the frames before anything replaces an existing file.
     const std::string tpath = tensors_path_for(json_path);
+    const std::string candidate = tpath + ".new";
+    tensors->write(candidate);
+    try {
+      validate_scene_tensors(scene, SafeTensorsFile::open(candidate));
+    } catch (const LoadError& e) {
+      std::remove(candidate.c_str());
+      throw LoadError(tpath, e.field(), e.message());
+    }
+    if (std::rename(candidate.c_str(), tpath.c_str()) != 0) {
+      std::remove(candidate.c_str());
+      throw LoadError(tpath, "", "cannot replace the file");
+    }
     tensors_file = std::filesystem::path(tpath).filename().string();
-    tensors->write(tpath);
   }
   write_file_atomically(json_path, scene_to_json(scene, tensors_file));
-  if (!tensors_file.empty()) load_scene(json_path);  // validates the tensors against the frames
 }
 
 }  // namespace gw

@@ -64,3 +64,24 @@ TEST(SceneIo, MissingSceneFileNamesThePath) {
 }
 
 }  // namespace gw
+
+namespace gw {
+
+TEST(SceneIo, InvalidTensorsDoNotReplaceAnExistingScene) {
+  test::TempDir dir;
+  const Scene s = test::small_scene();
+  SafeTensorsWriter good;
+  good.add("frames.0.instance_features", DType::F32, {2, 4}, std::vector<float>(8, 1.0f));
+  save_scene(s, dir.file("keep.gwscene.json"), &good);
+  const std::string json_before = test::read_file(dir.file("keep.gwscene.json"));
+  const std::string tensors_before = test::read_file(dir.file("keep.gwscene.safetensors"));
+  SafeTensorsWriter bad;
+  bad.add("frames.0.instance_features", DType::F32, {5, 4}, std::vector<float>(20, 1.0f));
+  test::expect_load_error([&] { save_scene(s, dir.file("keep.gwscene.json"), &bad); },
+                          "tensor 'frames.0.instance_features'", "N = 2");
+  EXPECT_EQ(test::read_file(dir.file("keep.gwscene.json")), json_before);
+  EXPECT_EQ(test::read_file(dir.file("keep.gwscene.safetensors")), tensors_before);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("keep.gwscene.safetensors.new")));
+}
+
+}  // namespace gw

@@ -19,7 +19,7 @@ Scene parse_scene_json(const std::string& text, const std::string& file);
 std::string scene_to_json(const Scene& scene, const std::string& tensors_file);
 
 // Writes NAME.gwscene.json (and NAME.gwscene.safetensors when `tensors` is non-empty), each
-// atomically. The tensors are validated against the scene by loading the result back.
+// atomically. The tensors are validated against the frames before any file is replaced.
 void save_scene(const Scene& scene, const std::string& json_path,
                 const SafeTensorsWriter* tensors = nullptr);
 
