@@ -71,6 +71,11 @@ target_link_libraries(gwmodel_tests PRIVATE gwcore GTest::gtest_main)
 target_compile_definitions(gwmodel_tests PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(gwmodel_tests DISCOVERY_MODE PRE_TEST)
 
+add_executable(gwalloc_tests model/test_replan_allocations.cpp)
+target_link_libraries(gwalloc_tests PRIVATE gwcore GTest::gtest_main)
+target_compile_definitions(gwalloc_tests PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(gwalloc_tests DISCOVERY_MODE PRE_TEST)
+
 # Full-size parity: the reference writes a fresh fixture (about 250 MB) into the build tree.
 set(GW_HEAD_FULL_DIR ${CMAKE_CURRENT_BINARY_DIR}/head_full)
 add_test(NAME reference_writes_full_size_fixture

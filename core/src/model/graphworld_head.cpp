@@ -20,11 +20,6 @@ double ms_since(Clock::time_point& t0) {
   return ms;
 }
 
-// Rows [row0, row0 + n) of a matrix as a mean row vector.
-nn::Vec mean_rows(const nn::Mat& m, Eigen::Index row0, Eigen::Index n) {
-  return m.middleRows(row0, n).colwise().sum() / static_cast<float>(n);
-}
-
 std::size_t at(int i) {
   return static_cast<std::size_t>(i);
 }
@@ -78,13 +73,13 @@ void GraphWorldHead::ecig(const ModelInputs&, const EncodedFrame& enc, const Inf
     }
   }
   if (s.graph == GraphStructure::Full) {
-    w.nbr_self_attn.forward(tr.f_nbr, tr.f_nbr, sel.mask, ws_.attn, ws_.attn_out, nullptr);
-    tr.f_nbr += ws_.attn_out;
+    w.nbr_self_attn.forward(tr.f_nbr, tr.f_nbr, sel.mask, ws_.self_attn, ws_.self_out, nullptr);
+    tr.f_nbr += ws_.self_out;
     w.nbr_self_norm.forward_inplace(tr.f_nbr);
   }
-  w.cross_attn.forward(enc.q_ego, tr.f_nbr, sel.mask, ws_.attn, ws_.attn_out, &tr.ecig_attn);
+  w.cross_attn.forward(enc.q_ego, tr.f_nbr, sel.mask, ws_.cross_attn, ws_.cross_out, &tr.ecig_attn);
   nn::ensure(tr.q_ego_tilde, enc.q_ego.rows(), C);
-  tr.q_ego_tilde = enc.q_ego + ws_.attn_out;
+  tr.q_ego_tilde = enc.q_ego + ws_.cross_out;
   w.cross_norm.forward_inplace(tr.q_ego_tilde);
 }
 
@@ -146,9 +141,9 @@ void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
   ws.kv.bottomRows(K) = tr.f_nbr;
   ws.key_valid.assign(at(Me), 1);
   ws.key_valid.insert(ws.key_valid.end(), sel.mask.begin(), sel.mask.end());
-  w.int_attn.forward(ws.state, ws.kv, ws.key_valid, ws.attn, ws.attn_out, &tr.int_attn);
+  w.int_attn.forward(ws.state, ws.kv, ws.key_valid, ws.int_attn, ws.int_out, &tr.int_attn);
   nn::ensure(ws.c_int, 1, C);
-  ws.c_int = ws.state + ws.attn_out;
+  ws.c_int = ws.state + ws.int_out;
   w.int_norm.forward_inplace(ws.c_int);
   tr.c_int = ws.c_int.row(0);
 
@@ -160,11 +155,11 @@ void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
     ws.rel_in(j, C) = i >= 0 ? in.x(i) * kInvPosScale : 0.0f;
     ws.rel_in(j, C + 1) = i >= 0 ? in.y(i) * kInvPosScale : 0.0f;
   }
-  w.rel_mlp.forward(ws.rel_in, ws.mlp_hidden, ws.rel);
+  w.rel_mlp.forward(ws.rel_in, ws.rel_hidden, ws.rel);
   nn::ensure(ws.phi_in, K, 2 * C);
   ws.phi_in.leftCols(C) = ws.c_int.replicate(K, 1);
   ws.phi_in.rightCols(C) = ws.rel;
-  w.phi_a.forward(ws.phi_in, ws.mlp_hidden, ws.phi_out);
+  w.phi_a.forward(ws.phi_in, ws.phi_a_hidden, ws.phi_out);
   nn::ensure(tr.w_cur, N + 1, C);
   tr.w_cur.setZero();
   tr.row_mask.assign(at(N + 1), 0);
@@ -174,8 +169,8 @@ void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
     tr.w_cur.row(i) = tr.f_nbr.row(j) + ws.phi_out.row(j);
     tr.row_mask[at(i)] = 1;
   }
-  w.phi_e.forward(ws.c_int, ws.mlp_hidden, ws.phi_out);
-  tr.w_cur.row(N) = enc.f_ego + ws.phi_out.row(0);
+  w.phi_e.forward(ws.c_int, ws.phi_e_hidden, ws.phi_e_out);
+  tr.w_cur.row(N) = enc.f_ego + ws.phi_e_out.row(0);
   tr.row_mask[at(N)] = 1;
   ws.active_rows.clear();
   for (int r = 0; r <= N; ++r) {
@@ -183,16 +178,23 @@ void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
   }
 
   // W_tgt = phi_tgt([mean_m Q_motion, mean_m Q~_ego, M]) on the selected rows only.
-  const nn::Vec qe_bar = mean_rows(tr.q_ego_tilde, 0, Me);
+  nn::ensure(ws.qe_bar, C);
+  ws.qe_bar = tr.q_ego_tilde.colwise().sum() / static_cast<float>(Me);
+  const nn::Vec& qe_bar = ws.qe_bar;
   const auto R = static_cast<Eigen::Index>(ws.active_rows.size());
   nn::ensure(ws.tgt_in, R, 3 * C);
   for (Eigen::Index k = 0; k < R; ++k) {
     const int r = ws.active_rows[static_cast<std::size_t>(k)];
-    ws.tgt_in.block(k, 0, 1, C) = r < N ? mean_rows(enc.q_motion, r * a.M, a.M) : qe_bar;
+    if (r < N) {
+      ws.tgt_in.block(k, 0, 1, C) =
+          enc.q_motion.middleRows(r * a.M, a.M).colwise().sum() / static_cast<float>(a.M);
+    } else {
+      ws.tgt_in.block(k, 0, 1, C) = qe_bar;
+    }
     ws.tgt_in.block(k, C, 1, C) = qe_bar;
     ws.tgt_in.block(k, 2 * C, 1, C) = enc.map_pooled;
   }
-  w.phi_tgt.forward(ws.tgt_in, ws.mlp_hidden, ws.tgt_out);
+  w.phi_tgt.forward(ws.tgt_in, ws.tgt_hidden, ws.tgt_out);
   nn::ensure(tr.w_tgt, N + 1, C);
   tr.w_tgt.setZero();
   for (Eigen::Index k = 0; k < R; ++k)
@@ -227,17 +229,20 @@ void GraphWorldHead::velocity_field(const nn::Mat& wstate, float t, const Trace&
     ws.time_in(0, half + j) = std::cos(ang);
   }
   w.time_proj.forward(ws.time_in, ws.time_out);
-  const nn::Vec g = ws.time_out.row(0) + tr.flow_cond;
+  nn::ensure(ws.g, C);
+  ws.g = ws.time_out.row(0) + tr.flow_cond;
   // fc1([w_r, g]) = W_a w_r + (W_b g + b): the second term is the same for every row.
   const nn::Linear& fc1 = w.velocity.fc1;
-  const nn::Vec shared = g * fc1.weight.rightCols(C).transpose() + fc1.bias;
+  nn::ensure(ws.v_shared, C);
+  ws.v_shared.transpose().noalias() = fc1.weight.rightCols(C) * ws.g.transpose();
+  ws.v_shared += fc1.bias;
   const auto R = static_cast<Eigen::Index>(ws.active_rows.size());
   nn::ensure(ws.w_active, R, C);
   for (Eigen::Index k = 0; k < R; ++k)
     ws.w_active.row(k) = wstate.row(ws.active_rows[static_cast<std::size_t>(k)]);
   nn::ensure(ws.v_hidden, R, C);
   nn::multiply_transposed(ws.w_active, fc1.weight.leftCols(C), ws.v_hidden);
-  ws.v_hidden.rowwise() += shared;
+  ws.v_hidden.rowwise() += ws.v_shared;
   nn::relu_inplace(ws.v_hidden);
   w.velocity.fc2.forward(ws.v_hidden, ws.v_out);
   nn::ensure(v, wstate.rows(), C);
@@ -302,13 +307,17 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
   // layer on [Q' + W_i, f_ego] is Z_imp + W_i W_imp,aᵀ (non-zero only for selected agents) plus
   // W_imp,b f_ego + b, computed once; the motion head's first layer on α ⊙ Q' is α ⊙ Z_motion + b.
   const nn::Linear& fc1 = w.f_imp.fc1;
-  const nn::Vec shared = enc.f_ego * fc1.weight.rightCols(C).transpose() + fc1.bias;
+  nn::ensure(ws.imp_shared, C);
+  ws.imp_shared.transpose().noalias() = fc1.weight.rightCols(C) * enc.f_ego.transpose();
+  ws.imp_shared += fc1.bias;
+  const nn::Vec& shared = ws.imp_shared;
   nn::ensure(ws.fused, N * M, 2 * C);
   ws.fused.noalias() = out.q_motion_prime * stacked_first_layers_.transpose();
   for (Eigen::Index k = 0; k < agents_active; ++k) {
     const int n = ws.active_rows[static_cast<std::size_t>(k)];
-    const nn::Vec correction = wstate.row(n) * fc1.weight.leftCols(C).transpose();
-    for (int m = 0; m < M; ++m) ws.fused.block(n * M + m, 0, 1, C) += correction;
+    nn::ensure(ws.correction, C);
+    ws.correction.transpose().noalias() = fc1.weight.leftCols(C) * wstate.row(n).transpose();
+    for (int m = 0; m < M; ++m) ws.fused.block(n * M + m, 0, 1, C) += ws.correction;
   }
   const int threads = Eigen::nbThreads();
   const bool parallel = threads > 1 && N * M >= 2048;

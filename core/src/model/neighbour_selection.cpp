@@ -23,8 +23,11 @@ void select_neighbours(const ModelInputs& in, const InferenceSettings& s, Neighb
       nearest_usable = i;
     if (s.strategy == NeighbourStrategy::Nearest || d < s.tau) out.candidates.push_back(i);
   }
-  std::stable_sort(out.candidates.begin(), out.candidates.end(), [&](int a, int b) {
-    return out.distance[static_cast<std::size_t>(a)] < out.distance[static_cast<std::size_t>(b)];
+  // Nearest first, ties by row (std::sort: stable_sort would allocate on every replan).
+  std::sort(out.candidates.begin(), out.candidates.end(), [&](int a, int b) {
+    const float da = out.distance[static_cast<std::size_t>(a)],
+                db = out.distance[static_cast<std::size_t>(b)];
+    return da < db || (da == db && a < b);
   });
   out.index.assign(static_cast<std::size_t>(K), -1);
   out.mask.assign(static_cast<std::size_t>(K), 0);

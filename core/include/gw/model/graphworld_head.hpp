@@ -35,11 +35,13 @@ class GraphWorldHead {
   nn::Mat stacked_first_layers_;  // [2C, C]: f_imp.fc1 (its Q' half) over heads.motion.fc1
   // Buffers kept between replans; each has one use so that shapes stay fixed.
   struct Workspace {
-    nn::MultiheadAttention::Scratch attn;
-    nn::Mat attn_out, mlp_hidden;
+    nn::MultiheadAttention::Scratch self_attn, cross_attn, int_attn;
+    nn::Mat self_out, cross_out, int_out;
+    nn::Mat rel_hidden, phi_a_hidden, phi_e_hidden, tgt_hidden;
     nn::Mat state, state_next, gru_in, gru_gi, gru_gh, ego_scaled, ego_h, nbr_rows, nbr_scaled,
         nbr_h;
-    nn::Mat kv, c_int, rel_in, rel, phi_in, phi_out, tgt_in, tgt_out, cond_in, cond_out;
+    nn::Mat kv, c_int, rel_in, rel, phi_in, phi_out, phi_e_out, tgt_in, tgt_out, cond_in, cond_out;
+    nn::Vec qe_bar, g, v_shared, imp_shared, correction;
     nn::Mat time_in, time_out, w_active, v_hidden, v_out, v2, predicted;
     nn::Mat phi_c_in, phi_c_out, phi_c_rows, fused, imp_out, motion_out, plan_hidden, plan_out,
         plan_logits;

@@ -1,0 +1,56 @@
+// Counts heap allocations during a replan after warm-up. malloc is interposed in this test
+// binary only (not under sanitizers, which own malloc).
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+
+#include "gw/model/encoders.hpp"
+#include "gw/model/graphworld_head.hpp"
+#include "gw/scene_io.hpp"
+
+#if !defined(__SANITIZE_ADDRESS__)
+extern "C" void* __libc_malloc(std::size_t);
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+extern "C" void* malloc(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+#define GW_COUNTS_ALLOCATIONS 1
+#endif
+
+namespace gw {
+
+TEST(ReplanAllocations, NoneAfterWarmUpAtTheSmallConfiguration) {
+#ifndef GW_COUNTS_ALLOCATIONS
+  GTEST_SKIP() << "allocation counting is off under sanitizers";
+#else
+  const auto weights = model::ModelWeights::load(std::string(GW_SOURCE_DIR) +
+                                                 "/tests/fixtures/head_small/weights.safetensors");
+  const Scene scene =
+      load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/urban_stop_and_go.gwscene.json");
+  const auto in = model::build_model_inputs(scene, 20, weights->config.arch);
+  model::Encoders encoders(weights);
+  model::EncodedFrame enc;
+  encoders.run(in, enc);
+  model::GraphWorldHead head(weights);
+  model::Trace tr;
+  for (const auto solver : {model::Solver::Euler, model::Solver::Heun}) {
+    model::InferenceSettings s = weights->config.defaults;
+    s.solver = solver;
+    head.replan(in, enc, s, tr);
+    head.replan(in, enc, s, tr);
+    g_allocations = 0;
+    g_counting = true;
+    head.replan(in, enc, s, tr);
+    g_counting = false;
+    EXPECT_EQ(g_allocations.load(), 0) << "allocations in one replan (" << model::to_string(solver) << ")";
+  }
+#endif
+}
+
+}  // namespace gw
