@@ -24,7 +24,7 @@ import torch
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 import gwscene  # noqa: E402
 from graphworld.export import save_weights  # noqa: E402
-from graphworld.features import frame_inputs  # noqa: E402
+from graphworld.features import frame_inputs, recorded_encoded  # noqa: E402
 from graphworld.make_fixture import full_config  # noqa: E402
 from graphworld.model import GraphWorldHead  # noqa: E402
 
@@ -62,10 +62,7 @@ def torch_median_ms(model, scene_path, frame, threads, repeat, warmup):
     torch.set_num_threads(threads)
     scene, tensors = gwscene.read_scene(scene_path)
     x = {k: torch.from_numpy(v) for k, v in frame_inputs(scene, frame, model.cfg).items()}
-    t = {k.split(".", 2)[2]: torch.from_numpy(v) for k, v in tensors.items() if k.startswith(f"frames.{frame}.")}
-    enc = {"f_agents": t["instance_features"][None], "f_ego": t["ego_feature"][None],
-           "q_motion": t["motion_queries"][None], "q_ego": t["planning_queries"][None],
-           "map_pooled": t["map_embedding"].mean(0)[None]}
+    enc = recorded_encoded(tensors, frame)
     times = []
     with torch.no_grad():
         for i in range(warmup + repeat):

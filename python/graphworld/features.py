@@ -95,3 +95,22 @@ def frame_inputs(scene, k, cfg):
         "map_type": np.array([[e[2] for e in kept]], dtype=np.int64).reshape(1, P),
         "map_valid": np.ones((1, P), dtype=bool),
     }
+
+
+def recorded_encoded(tensors, k):
+    """Encoder outputs from a frame's recorded tensors ({name: array} as gwscene.read_scene gives),
+    batch of one, or None when the frame has no instance_features. Mirrors
+    core/src/model/recorded_features.cpp: map_embedding's mean is M (zero without it)."""
+    import torch
+
+    prefix = f"frames.{k}."
+    t = {name[len(prefix):]: torch.from_numpy(np.ascontiguousarray(v))
+         for name, v in tensors.items() if name.startswith(prefix)}
+    if "instance_features" not in t:
+        return None
+    C = t["instance_features"].shape[-1]
+    m = t.get("map_embedding")
+    pooled = m.mean(0) if m is not None and m.shape[0] > 0 else torch.zeros(C)
+    return {"f_agents": t["instance_features"][None], "f_ego": t["ego_feature"][None],
+            "q_motion": t["motion_queries"][None], "q_ego": t["planning_queries"][None],
+            "map_pooled": pooled[None]}
