@@ -17,7 +17,8 @@ std::atomic<long> g_allocations{0};
 std::atomic<bool> g_counting{false};
 }  // namespace
 extern "C" void* malloc(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (g_counting.load(std::memory_order_relaxed))
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
   return __libc_malloc(n);
 }
 #define GW_COUNTS_ALLOCATIONS 1
@@ -48,7 +49,8 @@ TEST(ReplanAllocations, NoneAfterWarmUpAtTheSmallConfiguration) {
     g_counting = true;
     head.replan(in, enc, s, tr);
     g_counting = false;
-    EXPECT_EQ(g_allocations.load(), 0) << "allocations in one replan (" << model::to_string(solver) << ")";
+    EXPECT_EQ(g_allocations.load(), 0)
+        << "allocations in one replan (" << model::to_string(solver) << ")";
   }
 #endif
 }
