@@ -155,17 +155,7 @@ Action add_bench_command(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "Threads for matrix products")->check(CLI::Range(1, 64));
   cmd->add_flag("--json", o->json, "One JSON line instead of the table");
   o->inference.add_to(*cmd);
-  return [o]() {
-    try {
-      return run_bench(*o);
-    } catch (const CLI::ValidationError& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 2;
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 1;
-    }
-  };
+  return [o]() { return run_bench(*o); };
 }
 
 }  // namespace gw::app

@@ -90,12 +90,7 @@ Action add_generate_command(CLI::App& app) {
       std::cerr << "error: " << o->out_dir << ": cannot create directory: " << ec.message() << "\n";
       return 1;
     }
-    try {
-      return o->what == "builtin" ? generate_builtin(*o) : generate_corpus(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 1;
-    }
+    return o->what == "builtin" ? generate_builtin(*o) : generate_corpus(*o);
   };
 }
 

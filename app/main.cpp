@@ -35,18 +35,21 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  if (app.got_subcommand("info")) return info();
-  if (app.got_subcommand("generate")) return generate();
-  if (app.got_subcommand("bench")) return bench();
-  if (scene_path.empty()) {
-    std::cerr << "error: no scene given\nRun with --help for the options.\n";
-    return 2;
-  }
-  // The interactive viewer is not part of this build yet: opening a scene shows its summary.
   try {
+    if (app.got_subcommand("info")) return info();
+    if (app.got_subcommand("generate")) return generate();
+    if (app.got_subcommand("bench")) return bench();
+    if (scene_path.empty()) {
+      std::cerr << "error: no scene given\nRun with --help for the options.\n";
+      return 2;
+    }
+    // The interactive viewer is not part of this build yet: opening a scene shows its summary.
     std::cout << gw::summarize_scene(gw::load_scene(scene_path));
     std::cout << "(the interactive viewer is not built yet; this is the scene's summary)\n";
     return 0;
+  } catch (const CLI::ValidationError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
