@@ -1,7 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(gwcore_tests
+# A GoogleTest executable whose tests ctest lists one by one; GW_SOURCE_DIR names the source tree.
+function(gw_add_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE gwscenegen GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+endfunction()
+
+gw_add_gtest(gwcore_tests
   core/test_driving_command.cpp
   core/test_dtype.cpp
   core/test_oriented_box.cpp
@@ -10,13 +18,7 @@ add_executable(gwcore_tests
   core/test_scene_io.cpp
   core/test_scene_validation.cpp
 )
-target_link_libraries(gwcore_tests PRIVATE gwcore GTest::gtest_main)
-gtest_discover_tests(gwcore_tests DISCOVERY_MODE PRE_TEST)
-
-add_executable(gwscenes_tests scenes/test_generator.cpp)
-target_link_libraries(gwscenes_tests PRIVATE gwscenegen GTest::gtest_main)
-target_compile_definitions(gwscenes_tests PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(gwscenes_tests DISCOVERY_MODE PRE_TEST)
+gw_add_gtest(gwscenes_tests scenes/test_generator.cpp)
 
 # Python writer -> C++ reader.
 set(GW_PY_SCENE_DIR ${CMAKE_CURRENT_BINARY_DIR}/python_scene)
@@ -61,20 +63,14 @@ if(CLANG_FORMAT)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${GW_SOURCES})
 endif()
 
-add_executable(gwmodel_tests
+gw_add_gtest(gwmodel_tests
   model/test_head_parity.cpp
   model/test_model_weights.cpp
   model/test_neighbour_selection.cpp
   model/test_recorded_features.cpp
 )
-target_link_libraries(gwmodel_tests PRIVATE gwcore GTest::gtest_main)
-target_compile_definitions(gwmodel_tests PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(gwmodel_tests DISCOVERY_MODE PRE_TEST)
-
-add_executable(gwalloc_tests model/test_replan_allocations.cpp)
-target_link_libraries(gwalloc_tests PRIVATE gwcore GTest::gtest_main)
-target_compile_definitions(gwalloc_tests PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(gwalloc_tests DISCOVERY_MODE PRE_TEST)
+# Its own binary: it replaces malloc to count allocations.
+gw_add_gtest(gwalloc_tests model/test_replan_allocations.cpp)
 
 # Full-size parity: the reference writes a fresh fixture (about 250 MB) into the build tree.
 set(GW_HEAD_FULL_DIR ${CMAKE_CURRENT_BINARY_DIR}/head_full)
