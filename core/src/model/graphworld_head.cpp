@@ -46,18 +46,17 @@ void GraphWorldHead::replan(const ModelInputs& in, const EncodedFrame& enc,
   auto t0 = Clock::now();
   select_neighbours(in, s, tr.selection);
   tr.times.selection_ms = ms_since(t0);
-  ecig(in, enc, s, tr);
+  ecig(enc, s, tr);
   tr.times.ecig_ms = ms_since(t0);
   world_state(in, enc, s, tr);
   tr.times.world_ms = ms_since(t0);
-  flow(enc, s, tr);
+  flow(s, tr);
   tr.times.flow_ms = ms_since(t0);
   decode(tr.w_steps.back(), in, enc, tr, tr.decoded);
   tr.times.decode_ms = ms_since(t0);
 }
 
-void GraphWorldHead::ecig(const ModelInputs&, const EncodedFrame& enc, const InferenceSettings& s,
-                          Trace& tr) {
+void GraphWorldHead::ecig(const EncodedFrame& enc, const InferenceSettings& s, Trace& tr) {
   const ModelWeights& w = *w_;
   const int K = s.K, C = w.config.arch.C;
   const NeighbourSelection& sel = tr.selection;
@@ -251,7 +250,7 @@ void GraphWorldHead::velocity_field(const nn::Mat& wstate, float t, const Trace&
     v.row(ws.active_rows[static_cast<std::size_t>(k)]) = ws.v_out.row(k);
 }
 
-void GraphWorldHead::flow(const EncodedFrame&, const InferenceSettings& s, Trace& tr) {
+void GraphWorldHead::flow(const InferenceSettings& s, Trace& tr) {
   const int S = s.S;
   const double dt = 1.0 / S;
   const auto dtf = static_cast<float>(dt);

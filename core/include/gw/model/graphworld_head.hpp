@@ -23,10 +23,10 @@ class GraphWorldHead {
              nn::Mat& w_t, Decoded& out);
 
  private:
-  void ecig(const ModelInputs& in, const EncodedFrame& enc, const InferenceSettings& s, Trace& tr);
+  void ecig(const EncodedFrame& enc, const InferenceSettings& s, Trace& tr);
   void world_state(const ModelInputs& in, const EncodedFrame& enc, const InferenceSettings& s,
                    Trace& tr);
-  void flow(const EncodedFrame& enc, const InferenceSettings& s, Trace& tr);
+  void flow(const InferenceSettings& s, Trace& tr);
   void velocity_field(const nn::Mat& w, float t, const Trace& tr, nn::Mat& v);
   void decode(const nn::Mat& w, const ModelInputs& in, const EncodedFrame& enc, const Trace& tr,
               Decoded& out);

@@ -27,8 +27,6 @@ struct Linear {
   int in() const { return static_cast<int>(weight.cols()); }
   int out() const { return static_cast<int>(weight.rows()); }
   void forward(const MatRef& x, Mat& y) const;
-  // y = x Wᵀ for the columns [col0, col0 + n) of W (a block of a concatenated input), no bias.
-  void forward_block(const MatRef& x, Eigen::Index col0, Mat& y) const;
 };
 
 }  // namespace gw::nn
