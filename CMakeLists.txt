@@ -29,6 +29,7 @@ set(GW_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter with torch and
 
 add_subdirectory(core)
 add_subdirectory(scenes)
+add_subdirectory(viewer)
 add_subdirectory(app)
 
 if(GW_BUILD_TESTS)

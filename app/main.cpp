@@ -8,8 +8,9 @@
 #include <string>
 
 #include "commands.hpp"
-#include "gw/scene_io.hpp"
-#include "gw/scene_summary.hpp"
+#include "snapshot.hpp"
+#include "view_options.hpp"
+#include "window.hpp"
 
 int main(int argc, char** argv) {
   // Eigen allocates its GEMM blocking buffers on every large product; keep such blocks in the heap
@@ -18,8 +19,11 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   CLI::App app{"gwdebug - GraphWorld scenario debugger"};
   app.require_subcommand(0, 1);
-  std::string scene_path;
-  app.add_option("scene", scene_path, "Scene to open (NAME.gwscene.json)");
+  gw::app::ViewOptions view;
+  gw::app::SnapshotOptions snapshot;
+  app.add_option("scene", view.scene, "Scene to open (NAME.gwscene.json)");
+  view.add_to(app);
+  snapshot.add_to(app);
 
   const gw::app::Action info = gw::app::add_info_command(app);
   const gw::app::Action generate = gw::app::add_generate_command(app);
@@ -39,14 +43,12 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("info")) return info();
     if (app.got_subcommand("generate")) return generate();
     if (app.got_subcommand("bench")) return bench();
-    if (scene_path.empty()) {
+    if (view.scene.empty()) {
       std::cerr << "error: no scene given\nRun with --help for the options.\n";
       return 2;
     }
-    // The interactive viewer is not part of this build yet: opening a scene shows its summary.
-    std::cout << gw::summarize_scene(gw::load_scene(scene_path));
-    std::cout << "(the interactive viewer is not built yet; this is the scene's summary)\n";
-    return 0;
+    if (snapshot.requested()) return gw::app::run_snapshot(view, snapshot);
+    return gw::app::run_window(view);
   } catch (const CLI::ValidationError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

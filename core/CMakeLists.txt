@@ -25,9 +25,17 @@ add_library(gwcore STATIC
   src/model/neighbour_selection.cpp
   src/model/flop_count.cpp
   src/model/recorded_features.cpp
+  src/metrics/planning_metrics.cpp
+  src/image/png_io.cpp
+  src/image/image_compare.cpp
+  src/debug/frame_planner.cpp
+  src/debug/frame_series.cpp
+  src/debug/session.cpp
 )
 target_include_directories(gwcore PUBLIC include PRIVATE src)
-target_link_libraries(gwcore PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen OpenMP::OpenMP_CXX)
+find_package(Threads REQUIRED)
+target_link_libraries(gwcore PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen OpenMP::OpenMP_CXX
+                      Threads::Threads PRIVATE stb)
 # GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen is
 # inlined with -march=native; every other warning stays on.
 target_compile_options(gwcore PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

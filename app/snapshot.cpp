@@ -1,0 +1,149 @@
+#include "snapshot.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "debugger_ui.hpp"
+#include "gw/image/image_compare.hpp"
+#include "gw/image/rgba_image.hpp"
+#include "headless_context.hpp"
+#include "render/render_target.hpp"
+#include "ui_context.hpp"
+
+namespace gw::app {
+
+namespace {
+
+// The window as it would appear after `warmup` UI frames at a fixed 60 Hz step.
+image::RgbaImage render(debug::Session& s, viewer::ViewState& v, viewer::DebuggerUi& ui,
+                        viewer::UiContext& ctx, viewer::RenderTarget& target, int warmup) {
+  const int w = target.width(), h = target.height();
+  for (int i = 0; i < warmup; ++i) {
+    ctx.begin_frame(static_cast<float>(w), static_cast<float>(h), 1.0f / 60.0f);
+    ui.draw(s, v, static_cast<float>(w), static_cast<float>(h), 0.0);
+    target.bind_for_drawing();
+    ctx.end_frame(w, h);
+    target.resolve();
+  }
+  image::RgbaImage img(w, h);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, target.resolved_framebuffer());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  std::vector<std::uint8_t> rows(img.pixels.size());
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  const std::size_t stride = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h; ++y) {  // GL rows are bottom-up
+    std::copy_n(&rows[static_cast<std::size_t>(h - 1 - y) * stride], stride,
+                &img.pixels[static_cast<std::size_t>(y) * stride]);
+  }
+  for (std::size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = 255;
+  return img;
+}
+
+bool parse_range(const std::string& text, std::size_t frames, std::size_t& a, std::size_t& b) {
+  long x = 0, y = 0;
+  char colon = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%ld%c%ld%c", &x, &colon, &y, &rest) != 3 || colon != ':') {
+    return false;
+  }
+  if (x < 0 || y < x || static_cast<std::size_t>(y) >= frames) return false;
+  a = static_cast<std::size_t>(x);
+  b = static_cast<std::size_t>(y);
+  return true;
+}
+
+int compare_with_golden(const image::RgbaImage& img, const std::string& output,
+                        const SnapshotOptions& o) {
+  if (!std::filesystem::exists(*o.compare)) {
+    std::cerr << "error: --compare: " << *o.compare << ": no golden image; the candidate is "
+              << output << " (copy it there to accept it)\n";
+    return 3;
+  }
+  const image::RgbaImage golden = image::read_png(*o.compare);
+  const image::CompareTolerance tol{o.channel_tolerance, o.threshold};
+  const image::CompareResult r = image::compare_images(img, golden, tol);
+  if (r.matches) {
+    std::cout << "matches " << *o.compare << ": " << r.describe() << "\n";
+    return 0;
+  }
+  const std::string diff =
+      std::filesystem::path(output).replace_extension("").string() + ".diff.png";
+  image::write_png(diff, image::difference_image(img, golden, tol));
+  std::cerr << "error: " << output << " does not match " << *o.compare << ": " << r.describe()
+            << "; difference image " << diff << "\n";
+  return 3;
+}
+
+}  // namespace
+
+void SnapshotOptions::add_to(CLI::App& app) {
+  app.add_option("--snapshot", output, "Render the window headless (EGL) into this PNG and exit");
+  app.add_option("--frames", frames, "Render frames A:B (inclusive), one PNG each, into --out");
+  app.add_option("--out", out_dir, "Folder for --frames");
+  app.add_option("--compare", compare, "Golden PNG the snapshot must match");
+  app.add_option("--threshold", threshold,
+                 "Largest fraction of differing pixels that still matches")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--channel-tolerance", channel_tolerance,
+                 "Channel difference (0-255) above which a pixel differs")
+      ->check(CLI::Range(0, 255));
+  app.add_option("--warmup", warmup, "UI frames rendered before the picture is taken")
+      ->check(CLI::Range(1, 60));
+}
+
+int run_snapshot(const ViewOptions& view, const SnapshotOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (o.frames && o.out_dir.empty()) throw CLI::ValidationError("--frames", "needs --out DIR");
+  if (o.frames && o.compare)
+    throw CLI::ValidationError("--compare", "compares one --snapshot only");
+  if (!o.frames && o.output.empty()) throw CLI::ValidationError("--snapshot", "needs a file name");
+
+  debug::Session session;
+  session.set_series_in_background(false);  // the whole series is in every picture
+  viewer::ViewState v;
+  v.deterministic = true;
+  view.open(session, v);
+  std::size_t first = session.frame(), last = session.frame();
+  if (o.frames && !parse_range(*o.frames, session.frame_count(), first, last)) {
+    throw CLI::ValidationError("--frames", *o.frames + " is not A:B with 0 <= A <= B <= " +
+                                               std::to_string(session.frame_count() - 1));
+  }
+
+  const auto context = HeadlessContext::create();
+  viewer::UiContext ui_context("");
+  viewer::DebuggerUi ui;
+  viewer::RenderTarget target;
+  target.resize(view.width(), view.height());
+  int status = 0;
+  if (o.frames) std::filesystem::create_directories(o.out_dir);
+  for (std::size_t k = first; k <= last; ++k) {
+    session.set_frame(k);
+    const image::RgbaImage img = render(session, v, ui, ui_context, target, o.warmup);
+    std::string path = o.output;
+    if (o.frames) {
+      char name[64];
+      std::snprintf(name, sizeof name, "frame_%03zu.png", k);
+      path = (std::filesystem::path(o.out_dir) / name).string();
+    }
+    image::write_png(path, img);
+    if (!o.frames) {
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      std::cout << "wrote " << path << " (" << view.width() << "x" << view.height() << ", "
+                << context->description() << ", " << static_cast<int>(ms) << " ms)\n";
+    }
+    if (o.compare) status = compare_with_golden(img, path, o);
+  }
+  if (o.frames) {
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << "wrote " << last - first + 1 << " pictures to " << o.out_dir << " ("
+              << view.width() << "x" << view.height() << ", " << context->description() << ", "
+              << secs << " s)\n";
+  }
+  return status;
+}
+
+}  // namespace gw::app

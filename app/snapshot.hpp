@@ -1,0 +1,28 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "view_options.hpp"
+
+namespace gw::app {
+
+// Headless rendering of the debugger's window to PNG, and golden-image comparison.
+struct SnapshotOptions {
+  std::string output;                 // --snapshot FILE
+  std::optional<std::string> frames;  // --frames A:B (inclusive), with --out DIR
+  std::string out_dir;
+  std::optional<std::string> compare;  // --compare GOLDEN
+  double threshold = 0.002;            // largest fraction of differing pixels
+  int channel_tolerance = 24;
+  int warmup = 3;
+
+  void add_to(CLI::App& app);
+  bool requested() const { return !output.empty() || frames.has_value(); }
+};
+
+// Exit codes: 0 written (and matching), 1 bad input or no EGL, 2 bad options, 3 no match.
+int run_snapshot(const ViewOptions& view, const SnapshotOptions& snap);
+
+}  // namespace gw::app

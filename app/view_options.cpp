@@ -1,0 +1,98 @@
+#include "view_options.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "gw/load_error.hpp"
+#include "gw/scene_io.hpp"
+
+namespace gw::app {
+
+std::string default_model_path() {
+  return std::string(GW_ASSETS_DIR) + "/models/graphworld-demo.safetensors";
+}
+
+namespace {
+
+bool parse_size(const std::string& s, int& w, int& h) {
+  char x = 0;
+  char rest = 0;
+  return std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) == 3 && (x == 'x' || x == 'X') &&
+         w >= 64 && h >= 64 && w <= 8192 && h <= 8192;
+}
+
+}  // namespace
+
+void ViewOptions::add_to(CLI::App& app) {
+  app.add_option("--model", model, "Weight file (.safetensors) of a GraphWorld head");
+  app.add_flag("--no-model", no_model, "Open the scene without a model");
+  app.add_option("--frame", frame, "Frame to show (default: the middle frame)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--flow-t", flow_t, "Flow time t of the shown world state and plan")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--select", select, "Track id of the agent to inspect");
+  app.add_option("--view", view, "bev | chase")->check(CLI::IsMember({"bev", "chase"}));
+  app.add_option("--zoom", zoom, "Bird's-eye scale, pixels per metre")
+      ->check(CLI::Range(0.5, 80.0));
+  app.add_option("--panels", panels, "all | scene")->check(CLI::IsMember({"all", "scene"}));
+  app.add_option("--size", size, "Picture or window size WxH")
+      ->check(CLI::Validator(
+          [](std::string& s) {
+            int w = 0, h = 0;
+            return parse_size(s, w, h) ? std::string()
+                                       : "must be WIDTHxHEIGHT, each in [64, 8192]: " + s;
+          },
+          "WxH"));
+  inference.add_to(app);
+}
+
+int ViewOptions::width() const {
+  int w = 0, h = 0;
+  parse_size(size, w, h);
+  return w;
+}
+
+int ViewOptions::height() const {
+  int w = 0, h = 0;
+  parse_size(size, w, h);
+  return h;
+}
+
+void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
+  auto scene = std::make_shared<Scene>(load_scene(this->scene));
+  if (scene->frames.empty()) throw LoadError(this->scene, "frames", "the scene has no frames");
+  const std::size_t frames = scene->frames.size();
+  if (frame && static_cast<std::size_t>(*frame) >= frames) {
+    throw CLI::ValidationError("--frame", std::to_string(*frame) + " is past the last frame (" +
+                                              std::to_string(frames - 1) + ")");
+  }
+  s.set_scene(scene);
+  s.set_frame(frame ? static_cast<std::size_t>(*frame) : frames / 2);
+  std::string model_path;
+  if (model) {
+    model_path = *model;
+  } else if (!no_model && std::filesystem::exists(default_model_path())) {
+    model_path = default_model_path();
+  }
+  if (!model_path.empty()) {
+    s.set_model(model::ModelWeights::load(model_path));
+    s.set_settings(inference.resolve(s.default_settings()));
+  } else if (inference.K || inference.tau || inference.steps || inference.solver ||
+             inference.strategy || inference.graph || !inference.exclude.empty()) {
+    throw CLI::ValidationError("model parameters given but no model: pass --model FILE");
+  }
+  if (flow_t) s.set_flow_t(*flow_t);
+  if (select) {
+    if (!s.current_frame().find_agent(*select)) {
+      throw CLI::ValidationError("--select", "no agent with track id " + std::to_string(*select) +
+                                                 " in frame " + std::to_string(s.frame()));
+    }
+    v.selected_agent = *select;
+  }
+  v.camera.mode = view == "chase" ? viewer::Camera::Mode::Chase : viewer::Camera::Mode::Bev;
+  if (zoom) v.camera.pixels_per_metre = *zoom;
+  v.panels = panels == "scene" ? viewer::PanelSet::SceneOnly : viewer::PanelSet::All;
+}
+
+}  // namespace gw::app

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "gw/debug/session.hpp"
+#include "inference_options.hpp"
+#include "view_state.hpp"
+
+namespace gw::app {
+
+// What opens in the debugger and how it is shown: the top-level options shared by the window and
+// the snapshot mode (everything the UI lets a user set).
+struct ViewOptions {
+  std::string scene;
+  std::optional<std::string> model;  // default: the demo model in assets/ when present
+  bool no_model = false;
+  std::optional<int> frame;
+  std::optional<float> flow_t;
+  std::optional<std::int64_t> select;
+  std::string view = "bev";
+  std::optional<float> zoom;
+  std::string panels = "all";
+  std::string size = "1600x900";
+  InferenceOptions inference;
+
+  void add_to(CLI::App& app);
+  int width() const;
+  int height() const;
+  // Loads the scene and model into the session and applies every option; throws LoadError for
+  // bad files and CLI::ValidationError for values out of range for this scene.
+  void open(debug::Session& s, viewer::ViewState& v) const;
+};
+
+// Path of the demo model shipped in assets/ (may not exist).
+std::string default_model_path();
+
+}  // namespace gw::app

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "gw/metrics/planning_metrics.hpp"
+#include "gw/model/encoders.hpp"
+#include "gw/model/graphworld_head.hpp"
+#include "gw/scene.hpp"
+
+namespace gw::debug {
+
+// One replan of one scene frame with its inputs kept, so that the flow-time probe and the views
+// can use them. Recorded tensors are used when the frame has them, the state encoders otherwise.
+class FramePlanner {
+ public:
+  explicit FramePlanner(std::shared_ptr<const model::ModelWeights> weights);
+  void plan(const Scene& scene, std::size_t frame, const model::InferenceSettings& s);
+  void probe(float t, nn::Mat& w_t, model::Decoded& out);
+
+  const model::ModelInputs& inputs() const { return inputs_; }
+  const model::EncodedFrame& encoded() const { return encoded_; }
+  const model::Trace& trace() const { return trace_; }
+  const model::ModelWeights& weights() const { return head_.weights(); }
+
+ private:
+  model::Encoders encoders_;
+  model::GraphWorldHead head_;
+  model::ModelInputs inputs_;
+  model::EncodedFrame encoded_;
+  model::Trace trace_;
+};
+
+// The chosen ego plan of a decoded world state as points in ego coordinates.
+std::vector<Point2> plan_points(const model::Decoded& d, int mode);
+
+// Per-frame figures for the metric curves and the failure finder.
+struct FrameStats {
+  std::optional<metrics::FramePlanMetrics> plan;  // empty when the ground truth is incomplete
+  double attention_entropy = 0;  // mean over ego queries of the head-mean attention's entropy,
+                                 // divided by log(keys): 0 = one neighbour, 1 = uniform
+  double alpha_collapse = 0;     // 1 - mean over selected neighbours of (max - min) alpha
+  int selected = 0;
+};
+
+FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& trace, int heads);
+
+}  // namespace gw::debug

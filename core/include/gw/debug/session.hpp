@@ -1,0 +1,75 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+
+#include "gw/debug/frame_planner.hpp"
+#include "gw/debug/frame_series.hpp"
+
+namespace gw::debug {
+
+// What the debugger is looking at: a scene, a model, the current frame, parameters and flow
+// time, and the replans they give. Knows nothing of drawing; the window and the snapshot share it.
+class Session {
+ public:
+  void set_scene(std::shared_ptr<const Scene> scene);
+  void set_model(std::shared_ptr<const model::ModelWeights> weights);  // resets the parameters
+
+  const Scene& scene() const { return *scene_; }
+  std::shared_ptr<const Scene> scene_ptr() const { return scene_; }
+  bool has_scene() const { return scene_ != nullptr; }
+  bool has_model() const { return weights_ != nullptr; }
+  const model::ModelWeights* weights() const { return weights_.get(); }
+  std::shared_ptr<const model::ModelWeights> weights_ptr() const { return weights_; }
+
+  std::size_t frame() const { return frame_; }
+  std::size_t frame_count() const { return scene_ ? scene_->frames.size() : 0; }
+  void set_frame(std::size_t k);
+  const Frame& current_frame() const { return scene_->frames.at(frame_); }
+
+  const model::InferenceSettings& settings() const { return settings_; }
+  const model::InferenceSettings& default_settings() const { return defaults_; }
+  void set_settings(const model::InferenceSettings& s);  // throws on invalid settings
+  float flow_t() const { return flow_t_; }
+  void set_flow_t(float t);
+
+  // Replans when the frame, the parameters or the model changed, and probes W(t). Cheap when
+  // nothing changed.
+  void update();
+  int replans() const { return replans_; }
+
+  // Valid after update() with a model.
+  const FramePlanner& planner() const { return *planner_; }
+  const model::Trace& trace() const { return planner_->trace(); }
+  const nn::Mat& w_at_flow_t() const { return w_t_; }
+  const model::Decoded& decoded_at_flow_t() const { return decoded_t_; }
+  // The same frame with the model's default parameters, for comparison.
+  const model::Trace& default_trace() const { return default_planner_->trace(); }
+  const std::optional<metrics::FramePlanMetrics>& plan_metrics() const { return metrics_; }
+  const std::optional<metrics::FramePlanMetrics>& default_plan_metrics() const {
+    return default_metrics_;
+  }
+
+  // Every frame with the current parameters; restarted by update() when they change.
+  FrameSeries& series() { return series_; }
+  const FrameSeries& series() const { return series_; }
+  void set_series_in_background(bool b) { series_background_ = b; }
+
+ private:
+  std::shared_ptr<const Scene> scene_;
+  std::shared_ptr<const model::ModelWeights> weights_;
+  std::unique_ptr<FramePlanner> planner_, default_planner_;
+  std::size_t frame_ = 0;
+  model::InferenceSettings settings_, defaults_;
+  float flow_t_ = 1.0f;
+  bool plan_dirty_ = true, default_dirty_ = true, probe_dirty_ = true, series_dirty_ = true;
+  bool series_background_ = true;
+  int replans_ = 0;
+  nn::Mat w_t_;
+  model::Decoded decoded_t_;
+  std::optional<metrics::FramePlanMetrics> metrics_, default_metrics_;
+  FrameSeries series_;
+};
+
+}  // namespace gw::debug

@@ -1,0 +1,67 @@
+#include "gw/debug/frame_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gw/model/recorded_features.hpp"
+
+namespace gw::debug {
+
+FramePlanner::FramePlanner(std::shared_ptr<const model::ModelWeights> weights)
+    : encoders_(weights), head_(weights) {}
+
+void FramePlanner::plan(const Scene& scene, std::size_t frame, const model::InferenceSettings& s) {
+  const auto& arch = head_.weights().config.arch;
+  inputs_ = model::build_model_inputs(scene, frame, arch);
+  if (model::has_recorded_features(scene, frame)) {
+    model::encoded_from_recorded(scene, frame, arch, encoded_);
+  } else {
+    encoders_.run(inputs_, encoded_);
+  }
+  head_.replan(inputs_, encoded_, s, trace_);
+}
+
+void FramePlanner::probe(float t, nn::Mat& w_t, model::Decoded& out) {
+  head_.probe(trace_, inputs_, encoded_, t, w_t, out);
+}
+
+std::vector<Point2> plan_points(const model::Decoded& d, int mode) {
+  std::vector<Point2> pts;
+  if (mode < 0 || mode >= d.plan_traj.rows()) return pts;
+  for (Eigen::Index k = 0; k + 1 < d.plan_traj.cols(); k += 2) {
+    pts.push_back({d.plan_traj(mode, k), d.plan_traj(mode, k + 1)});
+  }
+  return pts;
+}
+
+FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& tr, int heads) {
+  FrameStats st;
+  st.plan = metrics::evaluate_plan(scene, frame, plan_points(tr.decoded, tr.decoded.chosen_mode));
+  const auto& sel = tr.selection;
+  st.selected = sel.selected();
+  const nn::Mat attn = tr.ecig_attn_mean(heads);
+  int keys = 0;
+  for (char m : sel.mask) keys += m != 0;
+  double entropy = 0;
+  for (Eigen::Index q = 0; q < attn.rows(); ++q) {
+    double h = 0;
+    for (Eigen::Index j = 0; j < attn.cols(); ++j) {
+      const double p = attn(q, j);
+      if (p > 0) h -= p * std::log(p);
+    }
+    entropy += h;
+  }
+  if (attn.rows() > 0 && keys > 1) st.attention_entropy = entropy / attn.rows() / std::log(keys);
+  double spread = 0;
+  int agents = 0;
+  for (int idx : sel.index) {
+    if (idx < 0) continue;
+    const auto row = tr.decoded.alpha.row(idx);
+    spread += row.maxCoeff() - row.minCoeff();
+    ++agents;
+  }
+  st.alpha_collapse = agents > 0 ? 1.0 - spread / agents : 0.0;
+  return st;
+}
+
+}  // namespace gw::debug

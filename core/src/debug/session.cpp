@@ -1,0 +1,78 @@
+#include "gw/debug/session.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace gw::debug {
+
+void Session::set_scene(std::shared_ptr<const Scene> scene) {
+  series_.cancel();
+  scene_ = std::move(scene);
+  frame_ = std::min(frame_, scene_->frames.empty() ? 0 : scene_->frames.size() - 1);
+  settings_.excluded.clear();
+  plan_dirty_ = default_dirty_ = probe_dirty_ = series_dirty_ = true;
+}
+
+void Session::set_model(std::shared_ptr<const model::ModelWeights> weights) {
+  series_.cancel();
+  weights_ = std::move(weights);
+  planner_ = std::make_unique<FramePlanner>(weights_);
+  default_planner_ = std::make_unique<FramePlanner>(weights_);
+  defaults_ = settings_ = weights_->config.defaults;
+  plan_dirty_ = default_dirty_ = probe_dirty_ = series_dirty_ = true;
+}
+
+void Session::set_frame(std::size_t k) {
+  if (!scene_ || scene_->frames.empty()) return;
+  k = std::min(k, scene_->frames.size() - 1);
+  if (k == frame_) return;
+  frame_ = k;
+  plan_dirty_ = default_dirty_ = probe_dirty_ = true;
+}
+
+void Session::set_settings(const model::InferenceSettings& s) {
+  if (const std::string p = s.problem(); !p.empty()) throw std::invalid_argument(p);
+  if (s == settings_) return;
+  settings_ = s;
+  plan_dirty_ = probe_dirty_ = series_dirty_ = true;
+}
+
+void Session::set_flow_t(float t) {
+  t = std::clamp(t, 0.0f, 1.0f);
+  if (t == flow_t_) return;
+  flow_t_ = t;
+  probe_dirty_ = true;
+}
+
+void Session::update() {
+  if (!scene_ || !weights_ || scene_->frames.empty()) return;
+  if (plan_dirty_) {
+    planner_->plan(*scene_, frame_, settings_);
+    metrics_ = metrics::evaluate_plan(*scene_, frame_,
+                                      plan_points(trace().decoded, trace().decoded.chosen_mode));
+    ++replans_;
+    plan_dirty_ = false;
+    probe_dirty_ = true;
+  }
+  if (default_dirty_) {
+    default_planner_->plan(*scene_, frame_, defaults_);
+    const auto& d = default_planner_->trace().decoded;
+    default_metrics_ = metrics::evaluate_plan(*scene_, frame_, plan_points(d, d.chosen_mode));
+    default_dirty_ = false;
+  }
+  if (probe_dirty_) {
+    if (flow_t_ >= 1.0f) {
+      w_t_ = trace().w_steps.back();
+      decoded_t_ = trace().decoded;
+    } else {
+      planner_->probe(flow_t_, w_t_, decoded_t_);
+    }
+    probe_dirty_ = false;
+  }
+  if (series_dirty_) {
+    series_.start(scene_, weights_, settings_, series_background_);
+    series_dirty_ = false;
+  }
+}
+
+}  // namespace gw::debug

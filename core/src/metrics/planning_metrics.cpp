@@ -1,0 +1,120 @@
+#include "gw/metrics/planning_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gw/oriented_box.hpp"
+
+namespace gw::metrics {
+
+namespace {
+
+Point2 to_scene(const Pose& ego, const Point2& p) {
+  const double c = std::cos(ego.yaw), s = std::sin(ego.yaw);
+  return {ego.x + c * p.x - s * p.y, ego.y + s * p.x + c * p.y};
+}
+
+// Ego boxes along a scene-frame trajectory starting at `start`: the heading of step k is the
+// direction from step k-1; a step shorter than 1 cm keeps the previous heading.
+std::vector<OrientedBox> ego_boxes(const Pose& start, const std::vector<Point2>& pts) {
+  std::vector<OrientedBox> boxes;
+  double yaw = start.yaw;
+  Point2 prev{start.x, start.y};
+  for (const Point2& p : pts) {
+    const double dx = p.x - prev.x, dy = p.y - prev.y;
+    if (std::hypot(dx, dy) > 0.01) yaw = std::atan2(dy, dx);
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    boxes.push_back(
+        {p.x + kEgoCentreAhead * c, p.y + kEgoCentreAhead * s, yaw, kEgoLength, kEgoWidth});
+    prev = p;
+  }
+  return boxes;
+}
+
+bool overlaps_any_agent(const Frame& f, std::size_t step, const OrientedBox& ego) {
+  for (const AgentState& a : f.agents) {
+    if (step >= a.future.size()) continue;
+    if (boxes_overlap(ego, box_of(a.future[step], a.size))) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<FramePlanMetrics> evaluate_plan(const Scene& scene, std::size_t frame,
+                                              const std::vector<Point2>& plan) {
+  const Frame& f = scene.frames.at(frame);
+  if (plan.empty() || f.ego.future.size() < plan.size()) return std::nullopt;
+  std::vector<Point2> planned, truth;
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    planned.push_back(to_scene(f.ego.pose, plan[k]));
+    truth.push_back({f.ego.future[k].x, f.ego.future[k].y});
+  }
+  const auto planned_boxes = ego_boxes(f.ego.pose, planned);
+  const auto truth_boxes = ego_boxes(f.ego.pose, truth);
+  FramePlanMetrics m;
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    m.l2.push_back(std::hypot(planned[k].x - truth[k].x, planned[k].y - truth[k].y));
+    const bool gt = overlaps_any_agent(f, k, truth_boxes[k]);
+    m.gt_collides.push_back(gt);
+    m.collision.push_back(!gt && overlaps_any_agent(f, k, planned_boxes[k]));
+  }
+  return m;
+}
+
+std::vector<Point2> constant_velocity_plan(const Scene& scene, std::size_t frame) {
+  const EgoState& e = scene.frames.at(frame).ego;
+  const double c = std::cos(e.pose.yaw), s = std::sin(e.pose.yaw);
+  const double vx = c * e.vx + s * e.vy, vy = -s * e.vx + c * e.vy;
+  std::vector<Point2> plan;
+  for (int k = 1; k <= scene.future_steps; ++k) {
+    const double t = k * scene.period;
+    plan.push_back({vx * t, vy * t});
+  }
+  return plan;
+}
+
+double l2_up_to(const FramePlanMetrics& m, int steps) {
+  const int n = std::min<int>(steps, static_cast<int>(m.l2.size()));
+  double sum = 0;
+  for (int k = 0; k < n; ++k) sum += m.l2[static_cast<std::size_t>(k)];
+  return n > 0 ? sum / n : 0.0;
+}
+
+double collision_up_to(const FramePlanMetrics& m, int steps) {
+  const int n = std::min<int>(steps, static_cast<int>(m.collision.size()));
+  double sum = 0;
+  for (int k = 0; k < n; ++k) sum += m.collision[static_cast<std::size_t>(k)];
+  return n > 0 ? sum / n : 0.0;
+}
+
+void HorizonAccumulator::add(const FramePlanMetrics& m) {
+  const std::size_t n = m.l2.size();
+  if (l2_sum_.size() < n) {
+    l2_sum_.resize(n, 0.0);
+    col_sum_.resize(n, 0.0);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    l2_sum_[k] += l2_up_to(m, static_cast<int>(k + 1));
+    col_sum_[k] += collision_up_to(m, static_cast<int>(k + 1));
+  }
+  ++frames_;
+}
+
+int HorizonAccumulator::steps_for(double seconds) const {
+  return static_cast<int>(std::lround(seconds / period_));
+}
+
+double HorizonAccumulator::l2_at(double seconds) const {
+  const int k = steps_for(seconds);
+  if (frames_ == 0 || k < 1 || k > static_cast<int>(l2_sum_.size())) return std::nan("");
+  return l2_sum_[static_cast<std::size_t>(k - 1)] / frames_;
+}
+
+double HorizonAccumulator::collision_percent_at(double seconds) const {
+  const int k = steps_for(seconds);
+  if (frames_ == 0 || k < 1 || k > static_cast<int>(col_sum_.size())) return std::nan("");
+  return 100.0 * col_sum_[static_cast<std::size_t>(k - 1)] / frames_;
+}
+
+}  // namespace gw::metrics

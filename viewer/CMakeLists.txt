@@ -1,0 +1,28 @@
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+
+add_library(gwviewer STATIC
+  debugger_ui.cpp
+  layout.cpp
+  theme.cpp
+  ui_context.cpp
+  render/camera.cpp
+  render/colour.cpp
+  render/geometry_batch.cpp
+  render/render_target.cpp
+  render/scene_renderer.cpp
+  render/shader_program.cpp
+  panels/attention_panel.cpp
+  panels/compare_panel.cpp
+  panels/failure_finder_panel.cpp
+  panels/importance_panel.cpp
+  panels/inspector_panel.cpp
+  panels/metrics_panel.cpp
+  panels/panel_common.cpp
+  panels/parameters_panel.cpp
+  panels/scene_view_panel.cpp
+  panels/timeline_panel.cpp
+  panels/world_state_panel.cpp
+)
+target_include_directories(gwviewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} /usr/include/imgui)
+# Debian's libimgui.a carries the GLFW and OpenGL 3 backends; its font code needs libstb.
+target_link_libraries(gwviewer PUBLIC gwcore imgui stb OpenGL::OpenGL ${CMAKE_DL_LIBS})

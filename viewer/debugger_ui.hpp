@@ -1,0 +1,20 @@
+#pragma once
+
+#include "gw/debug/session.hpp"
+#include "panels/scene_view_panel.hpp"
+#include "view_state.hpp"
+
+namespace gw::viewer {
+
+// Builds one UI frame of the debugger: every panel at its place in the layout. The host (window
+// or snapshot) calls it between ImGui::NewFrame and ImGui::Render; it needs a current GL context
+// because the scene view renders offscreen while the frame is built.
+class DebuggerUi {
+ public:
+  void draw(debug::Session& s, ViewState& v, float width, float height, double dt);
+
+ private:
+  SceneViewPanel scene_view_;
+};
+
+}  // namespace gw::viewer

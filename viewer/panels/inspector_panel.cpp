@@ -1,0 +1,175 @@
+#include "panels/inspector_panel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "panels/panel_common.hpp"
+#include "render/scene_renderer.hpp"
+
+namespace gw::viewer {
+
+std::string selection_reason(const debug::Session& s, std::int64_t id) {
+  char buf[256];
+  const auto& set = s.settings();
+  if (set.excluded.count(id)) return "excluded by you: the model plans as if it were absent";
+  const int row = input_row(s, id);
+  if (row < 0) return "not in the model's inputs";
+  const auto& sel = s.trace().selection;
+  const float d = sel.distance[static_cast<std::size_t>(row)];
+  const auto slot = std::find(sel.index.begin(), sel.index.end(), row);
+  const auto cand = std::find(sel.candidates.begin(), sel.candidates.end(), row);
+  const bool radius = set.strategy == model::NeighbourStrategy::Radius;
+  if (slot != sel.index.end()) {
+    const int j = static_cast<int>(slot - sel.index.begin());
+    if (sel.fallback == model::NeighbourSelection::Fallback::NearestOutsideRadius) {
+      std::snprintf(buf, sizeof buf,
+                    "selected as the fallback: nothing within tau = %.1f m, nearest at %.1f m",
+                    set.tau, d);
+    } else if (radius) {
+      std::snprintf(buf, sizeof buf, "selected: slot %d of K = %d, %.1f m < tau = %.1f m", j, set.K,
+                    d, set.tau);
+    } else {
+      std::snprintf(buf, sizeof buf, "selected: slot %d of K = %d nearest, %.1f m", j, set.K, d);
+    }
+    return buf;
+  }
+  if (cand != sel.candidates.end()) {
+    const int rank = static_cast<int>(cand - sel.candidates.begin()) + 1;
+    std::snprintf(buf, sizeof buf,
+                  "trimmed: candidate %d of %zu by distance, K = %d keeps the "
+                  "nearest %d",
+                  rank, sel.candidates.size(), set.K, set.K);
+    return buf;
+  }
+  if (radius && d >= set.tau) {
+    std::snprintf(buf, sizeof buf, "outside the radius: %.1f m >= tau = %.1f m", d, set.tau);
+    return buf;
+  }
+  return "not selected";
+}
+
+namespace {
+
+void attention_received(const debug::Session& s, int slot) {
+  const auto& tr = s.trace();
+  const int heads = s.weights()->config.arch.heads;
+  const int q_count = static_cast<int>(tr.ecig_attn.rows()) / heads;
+  if (!ImGui::BeginTable("recv", q_count + 1,
+                         ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit)) {
+    return;
+  }
+  ImGui::TableSetupColumn("head");
+  for (int q = 0; q < q_count; ++q) ImGui::TableSetupColumn((numbered("q", q)).c_str());
+  ImGui::TableHeadersRow();
+  for (int h = 0; h <= heads; ++h) {
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    if (h < heads) {
+      ImGui::Text("h%d", h);
+    } else {
+      ImGui::TextUnformatted("mean");
+    }
+    for (int q = 0; q < q_count; ++q) {
+      float a = 0;
+      if (h < heads) {
+        a = tr.ecig_attn(h * q_count + q, slot);
+      } else {
+        for (int k = 0; k < heads; ++k) a += tr.ecig_attn(k * q_count + q, slot) / heads;
+      }
+      ImGui::TableSetColumnIndex(q + 1);
+      ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, to_imu32(sequential(a).with_alpha(0.6f)));
+      ImGui::Text("%.2f", a);
+    }
+  }
+  ImGui::EndTable();
+}
+
+void modes(const debug::Session& s, int row) {
+  const auto& d = s.decoded_at_flow_t();
+  const int M = static_cast<int>(d.alpha.cols());
+  if (!ImGui::BeginTable("modes", 4,
+                         ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit)) {
+    return;
+  }
+  ImGui::TableSetupColumn("mode");
+  ImGui::TableSetupColumn("prob");
+  ImGui::TableSetupColumn("alpha");
+  ImGui::TableSetupColumn("endpoint (ego frame)");
+  ImGui::TableHeadersRow();
+  for (int m = 0; m < M; ++m) {
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    ImGui::Text("m%d", m);
+    ImGui::TableSetColumnIndex(1);
+    ImGui::Text("%.2f", d.motion_prob(row, m));
+    ImGui::TableSetColumnIndex(2);
+    ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg,
+                           to_imu32(sequential(d.alpha(row, m)).with_alpha(0.6f)));
+    ImGui::Text("%.2f", d.alpha(row, m));
+    ImGui::TableSetColumnIndex(3);
+    const auto r = d.motion_traj.row(row * M + m);
+    ImGui::Text("(%.1f, %.1f) m", r(r.size() - 2), r(r.size() - 1));
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace
+
+void draw_inspector_panel(debug::Session& s, ViewState& v) {
+  if (!ImGui::Begin("Inspector")) {
+    ImGui::End();
+    return;
+  }
+  const AgentState* a =
+      v.selected_agent && s.has_scene() ? s.current_frame().find_agent(*v.selected_agent) : nullptr;
+  if (!a) {
+    ImGui::TextDisabled(v.selected_agent ? "The inspected agent is not in this frame."
+                                         : "Click an agent in the scene or a row of the alpha "
+                                           "table to inspect it.");
+    ImGui::End();
+    return;
+  }
+  const Pose& e = s.current_frame().ego.pose;
+  ImGui::Text("%s  %s  %.1f x %.1f m", agent_label(a->id).c_str(),
+              std::string(to_string(a->cls)).c_str(), a->size.length, a->size.width);
+  ImGui::Text("speed %.1f m/s, %.1f m from the ego", std::hypot(a->vx, a->vy),
+              std::hypot(a->pose.x - e.x, a->pose.y - e.y));
+  if (s.has_model()) {
+    const AgentRole role = agent_role(s, a->id);
+    const Rgba col = role == AgentRole::Neighbour   ? palette::kSelected
+                     : role == AgentRole::Candidate ? palette::kCandidate
+                     : role == AgentRole::Excluded  ? palette::kExcluded
+                                                    : Rgba{0.7f, 0.7f, 0.7f, 1};
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored(to_imvec4(col), "%s", selection_reason(s, a->id).c_str());
+    ImGui::PopTextWrapPos();
+    model::InferenceSettings next = s.settings();
+    const bool excluded = next.excluded.count(a->id) > 0;
+    if (ImGui::Button(excluded ? "Include again and replan" : "Exclude and replan")) {
+      if (excluded) {
+        next.excluded.erase(a->id);
+      } else {
+        next.excluded.insert(a->id);
+      }
+      apply_settings(s, v, next);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Stop inspecting")) v.selected_agent.reset();
+    const int row = input_row(s, a->id);
+    const auto& sel = s.trace().selection;
+    const auto slot = std::find(sel.index.begin(), sel.index.end(), row);
+    if (slot != sel.index.end()) {
+      ImGui::TextDisabled("attention it receives (ego query x head)");
+      attention_received(s, static_cast<int>(slot - sel.index.begin()));
+    }
+    if (row >= 0) {
+      ImGui::TextDisabled("predicted modes");
+      modes(s, row);
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace gw::viewer

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <imgui.h>
+
+#include <cstdint>
+#include <string>
+
+#include "gw/debug/session.hpp"
+#include "render/colour.hpp"
+#include "view_state.hpp"
+
+namespace gw::viewer {
+
+inline ImVec4 to_imvec4(const Rgba& c) {
+  return ImVec4(c.r, c.g, c.b, c.a);
+}
+inline ImU32 to_imu32(const Rgba& c) {
+  return c.packed();
+}
+
+// The line a panel shows instead of its content when there is nothing to show yet.
+inline bool explain_missing_model(const debug::Session& s) {
+  if (!s.has_scene()) {
+    ImGui::TextDisabled("No scene open.");
+    return true;
+  }
+  if (!s.has_model()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("No model loaded: open a weight file with --model FILE.");
+    ImGui::PopTextWrapPos();
+    return true;
+  }
+  return false;
+}
+
+// "q3", "#12": a prefix and a number (GCC 12 warns falsely on "literal" + std::to_string).
+std::string numbered(const char* prefix, long long n);
+inline std::string agent_label(std::int64_t id) {
+  return numbered("#", id);
+}
+
+// Row of the current frame's agent with track id `id` in the model inputs, or -1.
+int input_row(const debug::Session& s, std::int64_t id);
+
+// Changes the session's parameters through a copy; shows the reason in the status line when the
+// new set is invalid.
+void apply_settings(debug::Session& s, ViewState& v, const model::InferenceSettings& next);
+
+}  // namespace gw::viewer

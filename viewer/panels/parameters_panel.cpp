@@ -1,0 +1,99 @@
+#include "panels/parameters_panel.hpp"
+
+#include <cstdio>
+#include <vector>
+
+#include "panels/panel_common.hpp"
+
+namespace gw::viewer {
+
+namespace {
+
+void ecig_section(debug::Session& s, ViewState& v) {
+  model::InferenceSettings next = s.settings();
+  ImGui::TextColored(to_imvec4(palette::kSelected), "ECIG");
+  int strategy = next.strategy == model::NeighbourStrategy::Radius ? 0 : 1;
+  if (ImGui::Combo("neighbours", &strategy, "radius, then nearest K\0nearest K\0")) {
+    next.strategy =
+        strategy == 0 ? model::NeighbourStrategy::Radius : model::NeighbourStrategy::Nearest;
+  }
+  ImGui::BeginDisabled(next.strategy != model::NeighbourStrategy::Radius);
+  ImGui::SliderFloat("radius tau (m)", &next.tau, 1.0f, 60.0f, "%.1f");
+  ImGui::EndDisabled();
+  ImGui::SliderInt("K", &next.K, 1, 64);
+  int graph = next.graph == model::GraphStructure::Star ? 0 : 1;
+  if (ImGui::Combo("graph", &graph, "star (ego <- neighbours)\0fully connected\0")) {
+    next.graph = graph == 0 ? model::GraphStructure::Star : model::GraphStructure::Full;
+  }
+  apply_settings(s, v, next);
+}
+
+void wscp_section(debug::Session& s, ViewState& v) {
+  model::InferenceSettings next = s.settings();
+  ImGui::TextColored(to_imvec4(palette::kDefaultPlan), "WSCP");
+  ImGui::SliderInt("steps S", &next.S, 1, 16);
+  int solver = next.solver == model::Solver::Euler ? 0 : 1;
+  if (ImGui::Combo("solver", &solver, "Euler\0Heun\0")) {
+    next.solver = solver == 0 ? model::Solver::Euler : model::Solver::Heun;
+  }
+  apply_settings(s, v, next);
+  float t = s.flow_t();
+  if (ImGui::SliderFloat("flow time t", &t, 0.0f, 1.0f, "%.3f")) s.set_flow_t(t);
+}
+
+void exclusions_section(debug::Session& s, ViewState& v) {
+  const auto& excluded = s.settings().excluded;
+  if (excluded.empty()) {
+    ImGui::TextDisabled("No agent excluded (inspect one to exclude it).");
+    return;
+  }
+  ImGui::Text("Excluded (counterfactual):");
+  std::vector<std::int64_t> ids(excluded.begin(), excluded.end());
+  for (std::int64_t id : ids) {
+    ImGui::SameLine();
+    const std::string label = agent_label(id) + " x";
+    if (ImGui::SmallButton(label.c_str())) {
+      model::InferenceSettings next = s.settings();
+      next.excluded.erase(id);
+      apply_settings(s, v, next);
+    }
+  }
+}
+
+}  // namespace
+
+void draw_parameters_panel(debug::Session& s, ViewState& v) {
+  if (!ImGui::Begin("Parameters")) {
+    ImGui::End();
+    return;
+  }
+  if (!explain_missing_model(s)) {
+    ImGui::PushItemWidth(-110);
+    ecig_section(s, v);
+    ImGui::Separator();
+    wscp_section(s, v);
+    ImGui::PopItemWidth();
+    ImGui::Separator();
+    exclusions_section(s, v);
+    const bool changed = !(s.settings() == s.default_settings());
+    ImGui::BeginDisabled(!changed);
+    if (ImGui::Button("Reset to the model's defaults")) {
+      apply_settings(s, v, s.default_settings());
+      s.set_flow_t(1.0f);
+    }
+    ImGui::EndDisabled();
+    const auto& d = s.default_settings();
+    ImGui::TextDisabled("defaults: tau %.1f m, K %d, S %d, %s", d.tau, d.K, d.S,
+                        std::string(model::to_string(d.solver)).c_str());
+    if (!v.deterministic) {
+      const auto& t = s.trace().times;
+      ImGui::TextDisabled(
+          "replan %.2f ms (select %.2f, ECIG %.2f, world %.2f, flow %.2f, "
+          "decode %.2f)",
+          t.total_ms(), t.selection_ms, t.ecig_ms, t.world_ms, t.flow_ms, t.decode_ms);
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace gw::viewer

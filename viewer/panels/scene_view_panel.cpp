@@ -1,0 +1,174 @@
+#include "panels/scene_view_panel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+#include "panels/panel_common.hpp"
+
+namespace gw::viewer {
+
+void SceneViewPanel::toolbar(ViewState& v) {
+  int mode = v.camera.mode == Camera::Mode::Bev ? 0 : 1;
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::Combo("##view", &mode, "bird's eye\0chase 3-D\0")) {
+    v.camera.mode = mode == 0 ? Camera::Mode::Bev : Camera::Mode::Chase;
+  }
+  ImGui::SameLine();
+  ImGui::Checkbox("follow ego", &v.follow_ego);
+  ImGui::SameLine();
+  ImGui::Checkbox("ego up", &v.ego_up);
+  ImGui::SameLine();
+  if (ImGui::Button("Overlays")) ImGui::OpenPopup("overlays");
+  if (ImGui::BeginPopup("overlays")) {
+    ImGui::Checkbox("tau circle", &v.show_tau_circle);
+    ImGui::Checkbox("attention edges", &v.show_edges);
+    ImGui::Checkbox("history trails", &v.show_history);
+    ImGui::Checkbox("ground-truth futures", &v.show_gt_future);
+    ImGui::Checkbox("predicted agent modes", &v.show_agent_modes);
+    ImGui::Checkbox("  ... of every agent (not only neighbours)", &v.modes_of_all_agents);
+    ImGui::Checkbox("ego plans", &v.show_plans);
+    ImGui::Checkbox("default-parameter plan", &v.show_default_plan);
+    ImGui::Checkbox("labels", &v.show_labels);
+    ImGui::EndPopup();
+  }
+}
+
+void SceneViewPanel::follow(const debug::Session& s, ViewState& v, float height) {
+  if (!v.follow_ego || !s.has_scene() || s.frame_count() == 0) return;
+  const Pose& e = s.current_frame().ego.pose;
+  const float yaw = static_cast<float>(e.yaw);
+  v.camera.chase_heading = yaw;
+  v.camera.up_heading = v.ego_up ? yaw : 1.5708f;
+  // Bird's eye with the ego up: look further ahead than behind.
+  const float ahead = v.ego_up && v.camera.mode == Camera::Mode::Bev
+                          ? 0.22f * height / v.camera.pixels_per_metre
+                          : 0.0f;
+  v.camera.centre = Eigen::Vector2f(static_cast<float>(e.x) + ahead * std::cos(yaw),
+                                    static_cast<float>(e.y) + ahead * std::sin(yaw));
+}
+
+void SceneViewPanel::interact(const debug::Session& s, ViewState& v, const ImVec2& origin,
+                              const ImVec2& size) {
+  if (!ImGui::IsItemHovered()) return;
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.MouseWheel != 0) {
+    if (v.camera.mode == Camera::Mode::Bev) {
+      v.camera.pixels_per_metre =
+          std::clamp(v.camera.pixels_per_metre * std::pow(1.15f, io.MouseWheel), 0.5f, 80.0f);
+    } else {
+      v.camera.chase_distance =
+          std::clamp(v.camera.chase_distance * std::pow(0.9f, io.MouseWheel), 4.0f, 80.0f);
+      v.camera.chase_height = 0.5f * v.camera.chase_distance;
+    }
+  }
+  const int w = static_cast<int>(size.x), h = static_cast<int>(size.y);
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && v.camera.mode == Camera::Mode::Bev) {
+    const Eigen::Vector2f now(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
+    const Eigen::Vector2f before = now - Eigen::Vector2f(io.MouseDelta.x, io.MouseDelta.y);
+    v.camera.centre += v.camera.unproject_bev(before, w, h) - v.camera.unproject_bev(now, w, h);
+    v.follow_ego = false;
+  }
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) {
+    v.camera.up_heading += io.MouseDelta.x * 0.005f;
+    v.camera.chase_heading += io.MouseDelta.x * 0.005f;
+    v.ego_up = false;
+    v.follow_ego = v.follow_ego && v.camera.mode == Camera::Mode::Bev;
+  }
+  // A click without a drag picks the agent nearest to the pointer.
+  if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
+      ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0).x == 0 &&
+      ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0).y == 0 && s.has_scene()) {
+    const ImVec2 m(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
+    float best = 24.0f * 24.0f;
+    std::optional<std::int64_t> pick;
+    for (const AgentState& a : s.current_frame().agents) {
+      const auto p = v.camera.project(
+          Eigen::Vector3f(static_cast<float>(a.pose.x), static_cast<float>(a.pose.y), 0.5f), w, h);
+      if (!p) continue;
+      const float d = (p->x() - m.x) * (p->x() - m.x) + (p->y() - m.y) * (p->y() - m.y);
+      if (d < best) {
+        best = d;
+        pick = a.id;
+      }
+    }
+    v.selected_agent = pick;
+  }
+}
+
+void SceneViewPanel::overlay_text(const debug::Session& s, const ViewState& v, const ImVec2& origin,
+                                  const ImVec2& size) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
+  const int w = static_cast<int>(size.x), h = static_cast<int>(size.y);
+  for (const SceneLabel& l : labels_) {
+    const auto p = v.camera.project(l.world, w, h);
+    if (!p) continue;
+    const ImVec2 at(origin.x + p->x() + 6, origin.y + p->y() - 14);
+    dl->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 200), l.text.c_str());
+    dl->AddText(at, to_imu32(l.colour), l.text.c_str());
+  }
+  // Legend, bottom left.
+  struct Entry {
+    const char* text;
+    Rgba colour;
+  };
+  const Entry entries[] = {{"ego", palette::kEgo},
+                           {"selected neighbour", palette::kSelected},
+                           {"within tau, trimmed by K", palette::kCandidate},
+                           {"excluded", palette::kExcluded},
+                           {"inspected", palette::kInspected},
+                           {"chosen plan (others by confidence)", sequential(1.0f)},
+                           {"ground truth", palette::kGroundTruth}};
+  float y = origin.y + size.y - 8 - 15.0f * static_cast<float>(std::size(entries));
+  dl->AddRectFilled(ImVec2(origin.x + 6, y - 4), ImVec2(origin.x + 236, origin.y + size.y - 6),
+                    IM_COL32(15, 16, 18, 190), 3);
+  for (const Entry& e : entries) {
+    dl->AddRectFilled(ImVec2(origin.x + 12, y + 3), ImVec2(origin.x + 24, y + 11),
+                      to_imu32(e.colour));
+    dl->AddText(ImVec2(origin.x + 30, y), IM_COL32(220, 220, 220, 255), e.text);
+    y += 15;
+  }
+  if (s.has_scene() && !s.has_model()) {
+    dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(255, 200, 90, 255),
+                "No model loaded: the recorded scene only (open one with --model FILE).");
+  }
+  dl->PopClipRect();
+}
+
+void SceneViewPanel::draw(debug::Session& s, ViewState& v) {
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4, 4));
+  const bool open = ImGui::Begin("Scene", nullptr,
+                                 ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::PopStyleVar();
+  if (!open) {
+    ImGui::End();
+    return;
+  }
+  toolbar(v);
+  if (s.has_scene()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s  frame %zu  %.1f px/m", s.scene().name.c_str(), s.frame(),
+                        v.camera.pixels_per_metre);
+  }
+  const ImVec2 size = ImGui::GetContentRegionAvail();
+  if (size.x < 8 || size.y < 8) {
+    ImGui::End();
+    return;
+  }
+  const int w = static_cast<int>(size.x), h = static_cast<int>(size.y);
+  follow(s, v, size.y);
+  target_.resize(w, h);
+  target_.bind_for_drawing();
+  renderer_.render(s, v, w, h, labels_);
+  target_.resolve();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(target_.texture())),
+               ImVec2(static_cast<float>(w), static_cast<float>(h)), ImVec2(0, 1), ImVec2(1, 0));
+  interact(s, v, origin, ImVec2(static_cast<float>(w), static_cast<float>(h)));
+  overlay_text(s, v, origin, ImVec2(static_cast<float>(w), static_cast<float>(h)));
+  ImGui::End();
+}
+
+}  // namespace gw::viewer

@@ -1,0 +1,321 @@
+#include "render/scene_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace gw::viewer {
+
+namespace {
+
+using V2 = Eigen::Vector2f;
+
+// Layers on the ground, drawn in this order (z only matters in the chase view).
+constexpr float kMapZ = 0.01f, kTrailZ = 0.03f, kEdgeZ = 0.05f, kModeZ = 0.07f, kPlanZ = 0.09f,
+                kOverlayZ = 0.12f;
+
+V2 v2(const Pose& p) {
+  return V2(static_cast<float>(p.x), static_cast<float>(p.y));
+}
+V2 v2(const Point2& p) {
+  return V2(static_cast<float>(p.x), static_cast<float>(p.y));
+}
+
+V2 ego_to_world(const Pose& ego, float x, float y) {
+  const float c = std::cos(static_cast<float>(ego.yaw)), s = std::sin(static_cast<float>(ego.yaw));
+  return V2(static_cast<float>(ego.x) + c * x - s * y, static_cast<float>(ego.y) + s * x + c * y);
+}
+
+bool is_small_agent(AgentClass c) {
+  return c == AgentClass::Pedestrian || c == AgentClass::TrafficCone;
+}
+
+int row_of(const model::ModelInputs& in, std::int64_t id) {
+  const auto it = std::find(in.agent_ids.begin(), in.agent_ids.end(), id);
+  return it == in.agent_ids.end() ? -1 : static_cast<int>(it - in.agent_ids.begin());
+}
+
+}  // namespace
+
+AgentRole agent_role(const debug::Session& s, std::int64_t id) {
+  if (s.settings().excluded.count(id)) return AgentRole::Excluded;
+  if (!s.has_model()) return AgentRole::Other;
+  const auto& in = s.planner().inputs();
+  const int row = row_of(in, id);
+  if (row < 0) return AgentRole::Other;
+  const auto& sel = s.trace().selection;
+  if (std::find(sel.index.begin(), sel.index.end(), row) != sel.index.end()) {
+    return AgentRole::Neighbour;
+  }
+  if (std::find(sel.candidates.begin(), sel.candidates.end(), row) != sel.candidates.end()) {
+    return AgentRole::Candidate;
+  }
+  return AgentRole::Other;
+}
+
+std::vector<float> edge_weights(const debug::Session& s, const ViewState& v) {
+  const auto& tr = s.trace();
+  const int heads = s.weights()->config.arch.heads;
+  const int q_count = static_cast<int>(tr.ecig_attn.rows()) / heads;
+  const int K = static_cast<int>(tr.ecig_attn.cols());
+  std::vector<float> w(static_cast<std::size_t>(K), 0.0f);
+  int terms = 0;
+  for (int h = 0; h < heads; ++h) {
+    if (v.attention_head >= 0 && h != v.attention_head) continue;
+    for (int q = 0; q < q_count; ++q) {
+      if (v.attention_query >= 0 && q != v.attention_query) continue;
+      for (int j = 0; j < K; ++j)
+        w[static_cast<std::size_t>(j)] += tr.ecig_attn(h * q_count + q, j);
+      ++terms;
+    }
+  }
+  for (float& x : w) x /= std::max(terms, 1);
+  return w;
+}
+
+void SceneRenderer::add_map(const Scene& scene) {
+  for (const MapElement& m : scene.map) {
+    std::vector<V2> pts;
+    for (const Point2& p : m.points) pts.push_back(v2(p));
+    switch (m.type) {
+      case MapElementType::LaneCenterline:
+        ground_.dashed(pts, 0.12f, 1.0f, 1.5f, palette::kLaneCentre, kMapZ);
+        break;
+      case MapElementType::LaneDivider:
+        ground_.dashed(pts, 0.15f, 3.0f, 4.0f, palette::kDivider, kMapZ);
+        break;
+      case MapElementType::RoadBoundary:
+        ground_.polyline(pts, 0.25f, palette::kBoundary, kMapZ);
+        break;
+      case MapElementType::Crosswalk:
+        ground_.convex_polygon(pts, palette::kCrosswalk.with_alpha(0.18f), kMapZ);
+        ground_.polyline(pts, 0.15f, palette::kCrosswalk, kMapZ, true);
+        break;
+      case MapElementType::StopLine:
+        ground_.polyline(pts, 0.4f, palette::kStopLine, kMapZ);
+        break;
+    }
+  }
+}
+
+void SceneRenderer::add_history(const debug::Session& s) {
+  constexpr int kTrail = 8;
+  const Scene& scene = s.scene();
+  const std::size_t k = s.frame();
+  const std::size_t first = k >= kTrail ? k - kTrail : 0;
+  std::map<std::int64_t, std::vector<V2>> tracks;
+  std::vector<V2> ego;
+  for (std::size_t f = first; f <= k; ++f) {
+    for (const AgentState& a : scene.frames[f].agents) tracks[a.id].push_back(v2(a.pose));
+    ego.push_back(v2(scene.frames[f].ego.pose));
+  }
+  auto trail = [&](const std::vector<V2>& pts, const Rgba& col) {
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      const float age = float(pts.size() - 1 - i) / float(kTrail);
+      ground_.segment(pts[i], pts[i + 1], 0.18f, col.with_alpha(0.55f * (1.0f - age)), kTrailZ);
+    }
+  };
+  for (const AgentState& a : s.current_frame().agents) trail(tracks[a.id], class_colour(a.cls));
+  trail(ego, palette::kEgo);
+}
+
+void SceneRenderer::add_ground_truth(const debug::Session& s) {
+  const Frame& f = s.current_frame();
+  std::vector<V2> ego{v2(f.ego.pose)};
+  for (const Pose& p : f.ego.future) ego.push_back(v2(p));
+  ground_.dashed(ego, 0.16f, 0.5f, 0.5f, palette::kGroundTruth, kPlanZ + 0.01f);
+  for (const Pose& p : f.ego.future) ground_.disc(v2(p), 0.16f, palette::kGroundTruth, kPlanZ, 10);
+  for (const AgentState& a : f.agents) {
+    if (a.future.empty()) continue;
+    std::vector<V2> pts{v2(a.pose)};
+    for (const Pose& p : a.future) pts.push_back(v2(p));
+    ground_.dashed(pts, 0.08f, 0.4f, 0.6f, palette::kGroundTruth.with_alpha(0.35f), kTrailZ);
+  }
+}
+
+void SceneRenderer::add_ecig_overlay(const debug::Session& s, const ViewState& v,
+                                     std::vector<SceneLabel>& labels) {
+  const Frame& f = s.current_frame();
+  const V2 ego = v2(f.ego.pose);
+  if (v.show_tau_circle && s.settings().strategy == model::NeighbourStrategy::Radius) {
+    ground_.ring(ego, s.settings().tau, 0.12f, palette::kTauCircle, kOverlayZ);
+    ground_.disc(ego, s.settings().tau, palette::kTauCircle.with_alpha(0.05f), kMapZ, 96);
+  }
+  if (!v.show_edges) return;
+  const auto& sel = s.trace().selection;
+  const auto& in = s.planner().inputs();
+  const std::vector<float> w = edge_weights(s, v);
+  const float top = std::max(1e-6f, *std::max_element(w.begin(), w.end()));
+  for (std::size_t j = 0; j < sel.index.size(); ++j) {
+    const int row = sel.index[j];
+    if (row < 0 || !sel.mask[j]) continue;
+    const V2 p = ego_to_world(f.ego.pose, in.x(row), in.y(row));
+    const float u = w[j] / top;
+    const Rgba col = heat(u).with_alpha(0.9f);
+    // Star graph: the neighbour sends its feature to the ego, so the arrow points at the ego.
+    const V2 dir = ego - p;
+    const float len = dir.norm();
+    if (len < 1e-3f) continue;
+    const V2 tip = ego - dir / len * 1.6f;
+    ground_.segment(p, tip, 0.08f + 0.5f * u, col, kEdgeZ);
+    ground_.arrow_head(tip + dir / len * 0.5f, dir, 0.6f + 0.6f * u, col, kEdgeZ);
+    if (v.show_labels) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2f", w[j]);
+      const V2 mid = 0.5f * (p + ego);
+      labels.push_back({Eigen::Vector3f(mid.x(), mid.y(), 0.3f), buf, heat(u)});
+    }
+  }
+}
+
+void SceneRenderer::add_predictions(const debug::Session& s, const ViewState& v) {
+  const Frame& f = s.current_frame();
+  const auto& d = s.decoded_at_flow_t();
+  const auto& in = s.planner().inputs();
+  const int M = static_cast<int>(d.alpha.cols());
+  if (v.show_agent_modes) {
+    for (int i = 0; i < in.agents(); ++i) {
+      const std::int64_t id = in.agent_ids[static_cast<std::size_t>(i)];
+      const AgentRole role = agent_role(s, id);
+      const bool inspected = v.selected_agent && *v.selected_agent == id;
+      if (!v.modes_of_all_agents && role != AgentRole::Neighbour && !inspected) continue;
+      const AgentState& a = f.agents[static_cast<std::size_t>(i)];
+      Eigen::Index best = 0;
+      d.motion_prob.row(i).maxCoeff(&best);
+      for (int m = 0; m < M; ++m) {
+        std::vector<V2> pts{v2(a.pose)};
+        const auto row = d.motion_traj.row(i * M + m);
+        for (Eigen::Index k = 0; k + 1 < row.size(); k += 2) {
+          pts.push_back(ego_to_world(f.ego.pose, row(k), row(k + 1)));
+        }
+        const float alpha = std::clamp(d.alpha(i, m), 0.06f, 1.0f);
+        ground_.polyline(pts, m == best ? 0.2f : 0.12f, class_colour(a.cls).with_alpha(alpha),
+                         kModeZ);
+      }
+    }
+  }
+  auto plan_line = [&](const model::Decoded& dec, int m) {
+    std::vector<V2> pts{v2(f.ego.pose)};
+    const auto row = dec.plan_traj.row(m);
+    for (Eigen::Index k = 0; k + 1 < row.size(); k += 2) {
+      pts.push_back(ego_to_world(f.ego.pose, row(k), row(k + 1)));
+    }
+    return pts;
+  };
+  if (v.show_default_plan) {
+    const auto& dd = s.default_trace().decoded;
+    ground_.dashed(plan_line(dd, dd.chosen_mode), 0.3f, 0.8f, 0.5f, palette::kDefaultPlan, kPlanZ);
+  }
+  if (!v.show_plans) return;
+  const float top = std::max(1e-6f, d.plan_prob.maxCoeff());
+  for (int m = 0; m < static_cast<int>(d.plan_traj.rows()); ++m) {
+    if (m == d.chosen_mode) continue;
+    ground_.polyline(plan_line(d, m), 0.18f, sequential(d.plan_prob(m) / top).with_alpha(0.85f),
+                     kPlanZ);
+  }
+  const auto chosen = plan_line(d, d.chosen_mode);
+  ground_.polyline(chosen, 0.6f, Rgba{0.05f, 0.05f, 0.05f, 1}, kPlanZ + 0.005f);
+  ground_.polyline(chosen, 0.36f, sequential(1.0f), kPlanZ + 0.01f);
+  for (std::size_t k = 1; k < chosen.size(); ++k) {
+    ground_.disc(chosen[k], 0.22f, Rgba{0.05f, 0.05f, 0.05f, 1}, kPlanZ + 0.015f, 10);
+  }
+}
+
+void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
+                               std::vector<SceneLabel>& labels) {
+  const Frame& f = s.current_frame();
+  auto body = [&](const V2& c, float yaw, const BoxSize& size, const Rgba& col, bool small) {
+    const float L = static_cast<float>(size.length), W = static_cast<float>(size.width);
+    if (chase_) {
+      solids_.prism(c, yaw, L, W, static_cast<float>(std::max(size.height, 0.5)), col);
+    } else if (small) {
+      solids_.disc(c, 0.5f * std::max(L, W), col, kOverlayZ - 0.02f, 14);
+    } else {
+      solids_.box(c, yaw, L, W, col, kOverlayZ - 0.02f);
+      // Windscreen mark: the heading at a glance.
+      const V2 fwd(std::cos(yaw), std::sin(yaw));
+      solids_.box(c + fwd * (0.22f * L), yaw, 0.12f * L, 0.8f * W,
+                  Rgba{col.r * 0.45f, col.g * 0.45f, col.b * 0.45f, 1}, kOverlayZ - 0.015f);
+    }
+  };
+  for (const AgentState& a : f.agents) {
+    const AgentRole role = agent_role(s, a.id);
+    const bool inspected = v.selected_agent && *v.selected_agent == a.id;
+    Rgba col = class_colour(a.cls);
+    if (role == AgentRole::Other && s.has_model())
+      col = {col.r * 0.6f, col.g * 0.6f, col.b * 0.6f, 1};
+    const V2 c = v2(a.pose);
+    const float yaw = static_cast<float>(a.pose.yaw);
+    body(c, yaw, a.size, col, is_small_agent(a.cls));
+    const float L = static_cast<float>(a.size.length) + 0.5f;
+    const float W = static_cast<float>(a.size.width) + 0.5f;
+    auto outline = [&](const Rgba& oc, float width) {
+      if (is_small_agent(a.cls)) {
+        overlay_.ring(c, 0.5f * std::max(L, W), width, oc, kOverlayZ, 24);
+      } else {
+        overlay_.box_outline(c, yaw, L, W, width, oc, kOverlayZ);
+      }
+    };
+    if (role == AgentRole::Neighbour) outline(palette::kSelected, 0.22f);
+    if (role == AgentRole::Candidate) outline(palette::kCandidate, 0.18f);
+    if (role == AgentRole::Excluded) {
+      outline(palette::kExcluded, 0.2f);
+      const V2 d1(0.5f * L, 0.5f * W), d2(0.5f * L, -0.5f * W);
+      overlay_.segment(c - d1, c + d1, 0.2f, palette::kExcluded, kOverlayZ);
+      overlay_.segment(c - d2, c + d2, 0.2f, palette::kExcluded, kOverlayZ);
+    }
+    if (inspected) outline(palette::kInspected, 0.3f);
+    if (v.show_labels) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "#%lld", static_cast<long long>(a.id));
+      labels.push_back(
+          {Eigen::Vector3f(c.x(), c.y(), static_cast<float>(a.size.height) + 0.3f), buf,
+           role == AgentRole::Neighbour ? palette::kSelected : Rgba{0.85f, 0.85f, 0.85f, 1}});
+    }
+  }
+  const Pose& e = f.ego.pose;
+  body(v2(e), static_cast<float>(e.yaw), s.scene().ego_size, palette::kEgo, false);
+  if (v.show_labels) {
+    labels.push_back({Eigen::Vector3f(static_cast<float>(e.x), static_cast<float>(e.y), 2.0f),
+                      "ego", palette::kEgo});
+  }
+}
+
+void SceneRenderer::render(const debug::Session& s, const ViewState& v, int width, int height,
+                           std::vector<SceneLabel>& labels) {
+  labels.clear();
+  ground_.clear();
+  solids_.clear();
+  overlay_.clear();
+  chase_ = v.camera.mode == Camera::Mode::Chase;
+  const Rgba& bg = palette::kBackground;
+  glClearColor(bg.r, bg.g, bg.b, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (!s.has_scene() || s.frame_count() == 0) return;
+
+  add_map(s.scene());
+  if (v.show_history) add_history(s);
+  if (v.show_gt_future) add_ground_truth(s);
+  if (s.has_model()) {
+    add_ecig_overlay(s, v, labels);
+    add_predictions(s, v);
+  }
+  add_agents(s, v, labels);
+
+  const Eigen::Matrix4f vp = v.camera.view_projection(width, height);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_DEPTH_TEST);
+  ground_.draw(vp, false);
+  if (chase_) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+  }
+  solids_.draw(vp, chase_);
+  glDisable(GL_DEPTH_TEST);
+  overlay_.draw(vp, false);
+}
+
+}  // namespace gw::viewer
