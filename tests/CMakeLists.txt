@@ -99,3 +99,76 @@ gw_cli_test(bench_frame_out_of_range 2 "--frame: 99 is past the last frame" benc
 # The PyTorch reference's own unit tests (losses, probe, zero rows).
 add_test(NAME python_reference_unit_tests
          COMMAND ${GW_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
+
+# Golden-image tests of the headless snapshot (tests/golden, regenerate with
+# tools/update-goldens.sh). Every picture uses the committed small model so that the goldens do
+# not change when the demo model is retrained.
+set(GW_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+set(GW_GOLDEN_OUT ${CMAKE_CURRENT_BINARY_DIR}/golden)
+set(GW_GOLDEN_MODEL ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/head_small/weights.safetensors)
+# gw_add_golden_test(NAME SCENE scene FRAME k [DIFFERS_FROM other] [ARGS gwdebug options...])
+function(gw_add_golden_test name)
+  cmake_parse_arguments(G "" "SCENE;FRAME;DIFFERS_FROM" "ARGS" ${ARGN})
+  add_test(NAME golden_${name}
+           COMMAND ${GW_GOLDEN_DIR}/check_golden.sh $<TARGET_FILE:gwdebug> ${GW_GOLDEN_DIR}
+                   ${GW_GOLDEN_OUT} ${name} ${BUILTIN}/${G_SCENE}.gwscene.json --frame ${G_FRAME}
+                   ${G_ARGS})
+  set_tests_properties(golden_${name} PROPERTIES LABELS golden)
+  if(G_DIFFERS_FROM)
+    add_test(NAME golden_${name}_differs_from_${G_DIFFERS_FROM}
+             COMMAND ${GW_GOLDEN_DIR}/check_differs.sh $<TARGET_FILE:gwdebug> ${GW_GOLDEN_DIR}
+                     ${GW_GOLDEN_OUT} ${name} ${G_DIFFERS_FROM} ${BUILTIN}/${G_SCENE}.gwscene.json
+                     --frame ${G_FRAME} ${G_ARGS})
+    set_tests_properties(golden_${name}_differs_from_${G_DIFFERS_FROM} PROPERTIES LABELS golden)
+  endif()
+endfunction()
+
+foreach(scene highway_cut_in unprotected_left_turn pedestrian_crossing highway_merge
+        urban_stop_and_go overtake_slow_vehicle)
+  gw_add_golden_test(${scene} SCENE ${scene} FRAME 20 ARGS --model ${GW_GOLDEN_MODEL})
+endforeach()
+set(BASE SCENE urban_stop_and_go FRAME 20 DIFFERS_FROM urban_stop_and_go)
+gw_add_golden_test(radius_6 ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --radius 6)
+gw_add_golden_test(k_1 ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --k 1)
+gw_add_golden_test(steps_4 ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --steps 4)
+gw_add_golden_test(heun ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --solver heun)
+gw_add_golden_test(flow_t_half ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --flow-t 0.5)
+gw_add_golden_test(select_4 ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --select 4)
+gw_add_golden_test(exclude_53 ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --exclude 53)
+gw_add_golden_test(nearest_full ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --strategy nearest --graph full)
+gw_add_golden_test(chase ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --view chase)
+gw_add_golden_test(scene_only ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --panels scene --size 800x600)
+gw_add_golden_test(no_model SCENE urban_stop_and_go FRAME 20 DIFFERS_FROM urban_stop_and_go ARGS --no-model)
+
+# Snapshot errors: exit codes and one-line messages.
+gw_cli_test(snapshot_bad_model 1 "header length .* truncated or not a safetensors file"
+            ${BUILTIN}/highway_cut_in.gwscene.json --model ${BUILTIN}/highway_cut_in.gwscene.json
+            --snapshot ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
+gw_cli_test(snapshot_bad_scene 1 "truncated.gwscene.json: not valid JSON" ${BAD}/truncated.gwscene.json
+            --snapshot ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
+gw_cli_test(snapshot_frame_out_of_range 2 "--frame: 99 is past the last frame \\(39\\)"
+            ${BUILTIN}/highway_cut_in.gwscene.json --snapshot ${CMAKE_CURRENT_BINARY_DIR}/bad.png --frame 99)
+gw_cli_test(snapshot_bad_size 2 "--size: must be WIDTHxHEIGHT" ${BUILTIN}/highway_cut_in.gwscene.json
+            --snapshot ${CMAKE_CURRENT_BINARY_DIR}/bad.png --size 12x9000)
+gw_cli_test(snapshot_bad_flow_t 2 "--flow-t" ${BUILTIN}/highway_cut_in.gwscene.json
+            --snapshot ${CMAKE_CURRENT_BINARY_DIR}/bad.png --flow-t 1.5)
+gw_cli_test(snapshot_unknown_agent 2 "--select: no agent with track id 999 in frame 20"
+            ${BUILTIN}/highway_cut_in.gwscene.json --snapshot ${CMAKE_CURRENT_BINARY_DIR}/bad.png --select 999)
+gw_cli_test(snapshot_bad_frames 2 "--frames: 5:80 is not A:B" ${BUILTIN}/highway_cut_in.gwscene.json
+            --frames 5:80 --out ${CMAKE_CURRENT_BINARY_DIR}/frames)
+gw_cli_test(snapshot_unknown_view 2 "--view" ${BUILTIN}/highway_cut_in.gwscene.json
+            --snapshot ${CMAKE_CURRENT_BINARY_DIR}/bad.png --view top)
+gw_cli_test(snapshot_missing_golden 3 "no golden image.+the candidate is"
+            ${BUILTIN}/highway_cut_in.gwscene.json --no-model --snapshot ${CMAKE_CURRENT_BINARY_DIR}/cand.png
+            --compare ${CMAKE_CURRENT_BINARY_DIR}/no-such-golden.png)
+gw_cli_test(snapshot_params_without_model 2 "model parameters given but no model"
+            ${BUILTIN}/highway_cut_in.gwscene.json --no-model --k 4 --snapshot ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
+add_test(NAME cli_snapshot_no_egl
+         COMMAND ${CMAKE_COMMAND} -E env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 1 "no EGL display" $<TARGET_FILE:gwdebug>
+                 ${BUILTIN}/highway_cut_in.gwscene.json --no-model --snapshot ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
+# Same inputs, same bytes.
+add_test(NAME snapshot_is_deterministic
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_deterministic.sh $<TARGET_FILE:gwdebug>
+                 ${CMAKE_CURRENT_BINARY_DIR}/determinism ${BUILTIN}/pedestrian_crossing.gwscene.json
+                 --model ${GW_GOLDEN_MODEL} --frame 12 --select 37)
