@@ -24,6 +24,9 @@ int main(int argc, char** argv) {
   app.add_option("scene", view.scene, "Scene to open (NAME.gwscene.json)");
   view.add_to(app);
   snapshot.add_to(app);
+  std::string screenshot_and_exit;
+  app.add_option("--screenshot-and-exit", screenshot_and_exit,
+                 "Open the window, save its picture as this PNG after a few frames and quit");
 
   const gw::app::Action info = gw::app::add_info_command(app);
   const gw::app::Action generate = gw::app::add_generate_command(app);
@@ -48,7 +51,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     if (snapshot.requested()) return gw::app::run_snapshot(view, snapshot);
-    return gw::app::run_window(view);
+    return gw::app::run_window(view, screenshot_and_exit);
   } catch (const CLI::ValidationError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -5,12 +5,15 @@
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
 
 #include "debugger_ui.hpp"
+#include "gw/image/rgba_image.hpp"
 #include "render/gl.hpp"
 #include "ui_context.hpp"
 
@@ -18,8 +21,32 @@ namespace gw::app {
 
 namespace {
 
+// Counts input events so that an idle window can sleep instead of redrawing at full speed
+// (llvmpipe would keep a core busy otherwise). ImGui's backend chains to these callbacks.
+int g_events = 0;
+void count_cursor(GLFWwindow*, double, double) {
+  ++g_events;
+}
+void count_button(GLFWwindow*, int, int, int) {
+  ++g_events;
+}
+void count_scroll(GLFWwindow*, double, double) {
+  ++g_events;
+}
+void count_key(GLFWwindow*, int, int, int, int) {
+  ++g_events;
+}
+void count_char(GLFWwindow*, unsigned int) {
+  ++g_events;
+}
+void count_size(GLFWwindow*, int, int) {
+  ++g_events;
+}
+
+// GLFW's last complaint, reported as part of the one-line error when the window cannot open.
+std::string g_glfw_error;
 void glfw_error(int code, const char* text) {
-  std::cerr << "GLFW error " << code << ": " << text << "\n";
+  g_glfw_error = "GLFW error " + std::to_string(code) + ": " + text;
 }
 
 std::string settings_dir() {
@@ -31,17 +58,47 @@ std::string settings_dir() {
   return dir.string();
 }
 
+// The back buffer as it was just drawn, written next to the working directory's other files.
+void save_screenshot(int w, int h, const std::string& path) {
+  image::RgbaImage img(w, h);
+  std::vector<std::uint8_t> rows(img.pixels.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  const std::size_t stride = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h; ++y) {
+    std::copy_n(&rows[static_cast<std::size_t>(h - 1 - y) * stride], stride,
+                &img.pixels[static_cast<std::size_t>(y) * stride]);
+  }
+  for (std::size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = 255;
+  image::write_png(path, img);
+}
+
+std::string screenshot_name(const debug::Session& s) {
+  char name[256];
+  std::snprintf(name, sizeof name, "gwdebug-%s-frame%03zu.png", s.scene().name.c_str(), s.frame());
+  return name;
+}
+
+// Scripted runs draw this many frames, like a snapshot's warm-up, before the picture is taken.
+constexpr int kScriptedFrames = 3;
+
 }  // namespace
 
-int run_window(const ViewOptions& view) {
+int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) {
   debug::Session session;
   viewer::ViewState v;
   view.open(session, v);
+  const bool scripted = !screenshot_and_exit.empty();
+  if (scripted) {
+    v.deterministic = true;
+    session.set_series_in_background(false);
+  }
 
   glfwSetErrorCallback(glfw_error);
   if (!glfwInit()) {
-    throw std::runtime_error(
-        "cannot open a window: no display (set DISPLAY, or render headless with --snapshot)");
+    throw std::runtime_error("cannot open a window (" + g_glfw_error +
+                             "); set DISPLAY, or render headless with --snapshot");
   }
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -52,17 +109,35 @@ int run_window(const ViewOptions& view) {
       glfwCreateWindow(view.width(), view.height(), title.c_str(), nullptr, nullptr);
   if (!window) {
     glfwTerminate();
-    throw std::runtime_error("cannot open a window with an OpenGL 3.3 core context");
+    throw std::runtime_error("cannot open a window with an OpenGL 3.3 core context (" +
+                             g_glfw_error + ")");
   }
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
   {
-    viewer::UiContext ui_context(settings_dir() + "/imgui.ini");
+    viewer::UiContext ui_context(scripted ? "" : settings_dir() + "/imgui.ini");
+    int scripted_frames = 0;
+    glfwSetCursorPosCallback(window, count_cursor);
+    glfwSetMouseButtonCallback(window, count_button);
+    glfwSetScrollCallback(window, count_scroll);
+    glfwSetKeyCallback(window, count_key);
+    glfwSetCharCallback(window, count_char);
+    glfwSetFramebufferSizeCallback(window, count_size);
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     viewer::DebuggerUi ui;
     auto last = std::chrono::steady_clock::now();
+    bool f12_was_down = false;
+    int frames_to_draw = 3;  // ImGui needs a few frames after an input to settle
     while (!glfwWindowShouldClose(window)) {
-      glfwPollEvents();
+      const int events_before = g_events;
+      const bool animating = v.playing || session.series().running();
+      if (animating || frames_to_draw > 0) {
+        glfwPollEvents();
+      } else {
+        glfwWaitEventsTimeout(0.5);
+      }
+      const bool input = g_events != events_before;
+      frames_to_draw = input || animating ? 3 : std::max(frames_to_draw - 1, 0);
       const auto now = std::chrono::steady_clock::now();
       const double dt = std::chrono::duration<double>(now - last).count();
       last = now;
@@ -75,6 +150,23 @@ int run_window(const ViewOptions& view) {
       ui.draw(session, v, static_cast<float>(ww), static_cast<float>(wh), dt);
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       ui_context.end_frame(fw, fh);
+      if (scripted && ++scripted_frames == kScriptedFrames) {
+        save_screenshot(fw, fh, screenshot_and_exit);
+        std::cout << "wrote " << screenshot_and_exit << " (" << fw << "x" << fh << ")" << std::endl;
+        glfwSetWindowShouldClose(window, GLFW_TRUE);
+      }
+      const bool f12 = glfwGetKey(window, GLFW_KEY_F12) == GLFW_PRESS;
+      if (f12 && !f12_was_down) {
+        try {
+          const std::string name = screenshot_name(session);
+          save_screenshot(fw, fh, name);
+          v.status = "saved " + name;
+        } catch (const std::exception& e) {
+          v.status = e.what();
+        }
+        std::cout << v.status << std::endl;
+      }
+      f12_was_down = f12;
       glfwSwapBuffers(window);
     }
     ImGui_ImplGlfw_Shutdown();

@@ -38,7 +38,10 @@ endfunction()
 set(BUILTIN ${PROJECT_SOURCE_DIR}/scenes/builtin)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
 gw_cli_test(info_builtin 0 "frames +40 at 0.500 s" info ${BUILTIN}/highway_cut_in.gwscene.json)
-gw_cli_test(open_builtin 0 "scene +unprotected_left_turn" ${BUILTIN}/unprotected_left_turn.gwscene.json)
+add_test(NAME cli_open_without_display
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 1 "cannot open a window .*DISPLAY"
+                 $<TARGET_FILE:gwdebug> ${BUILTIN}/unprotected_left_turn.gwscene.json)
 gw_cli_test(info_all_builtin 0 "overtake_slow_vehicle" info ${BUILTIN}/highway_cut_in.gwscene.json
             ${BUILTIN}/unprotected_left_turn.gwscene.json ${BUILTIN}/pedestrian_crossing.gwscene.json
             ${BUILTIN}/highway_merge.gwscene.json ${BUILTIN}/urban_stop_and_go.gwscene.json
@@ -167,6 +170,12 @@ add_test(NAME cli_snapshot_no_egl
          COMMAND ${CMAKE_COMMAND} -E env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json
                  ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 1 "no EGL display" $<TARGET_FILE:gwdebug>
                  ${BUILTIN}/highway_cut_in.gwscene.json --no-model --snapshot ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
+# The window under Xvfb draws what the snapshot draws.
+add_test(NAME window_matches_snapshot
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_window_matches_snapshot.sh
+                 $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/window
+                 ${BUILTIN}/pedestrian_crossing.gwscene.json --model ${GW_GOLDEN_MODEL} --frame 14
+                 --select 37 --radius 9)
 # Same inputs, same bytes.
 add_test(NAME snapshot_is_deterministic
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_deterministic.sh $<TARGET_FILE:gwdebug>

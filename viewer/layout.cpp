@@ -12,7 +12,7 @@ Layout compute_layout(float width, float height, PanelSet panels) {
   }
   const float side = std::max(260.0f, 0.2f * width);
   const float scene_w = std::max(200.0f, width - 2 * side);
-  const float timeline_h = 58;
+  const float timeline_h = 64;  // title, controls and a status line
   const float top_h = std::max(200.0f, 0.64f * height);
   const float bottom_y = top_h + timeline_h;
   const float bottom_h = std::max(60.0f, height - bottom_y);

@@ -86,6 +86,7 @@ void draw_timeline_panel(debug::Session& s, ViewState& v, double dt) {
   if (ImGui::SliderInt("##frame", &frame, 0, last, text)) {
     s.set_frame(static_cast<std::size_t>(frame));
   }
+  if (!v.status.empty()) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1), "%s", v.status.c_str());
   ImGui::End();
 }
 
