@@ -68,6 +68,7 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
                                               std::to_string(frames - 1) + ")");
   }
   s.set_scene(scene);
+  v.scene_path = this->scene;
   s.set_frame(frame ? static_cast<std::size_t>(*frame) : frames / 2);
   std::string model_path;
   if (model) {
@@ -77,6 +78,7 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
   }
   if (!model_path.empty()) {
     s.set_model(model::ModelWeights::load(model_path));
+    v.model_path = model_path;
     s.set_settings(inference.resolve(s.default_settings()));
   } else if (inference.K || inference.tau || inference.steps || inference.solver ||
              inference.strategy || inference.graph || !inference.exclude.empty()) {

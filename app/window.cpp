@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
+#include <vector>
 
 #include "debugger_ui.hpp"
 #include "gw/image/rgba_image.hpp"
@@ -45,6 +46,12 @@ void count_size(GLFWwindow*, int, int) {
 
 // GLFW's last complaint, reported as part of the one-line error when the window cannot open.
 std::string g_glfw_error;
+std::vector<std::string> g_dropped;
+void on_drop(GLFWwindow*, int count, const char** paths) {
+  for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+  ++g_events;
+}
+
 void glfw_error(int code, const char* text) {
   g_glfw_error = "GLFW error " + std::to_string(code) + ": " + text;
 }
@@ -123,6 +130,7 @@ int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) 
     glfwSetKeyCallback(window, count_key);
     glfwSetCharCallback(window, count_char);
     glfwSetFramebufferSizeCallback(window, count_size);
+    glfwSetDropCallback(window, on_drop);
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     viewer::DebuggerUi ui;
     auto last = std::chrono::steady_clock::now();
@@ -144,6 +152,8 @@ int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) 
       int fw = 0, fh = 0, ww = 0, wh = 0;
       glfwGetFramebufferSize(window, &fw, &fh);
       glfwGetWindowSize(window, &ww, &wh);
+      v.dropped_files.insert(v.dropped_files.end(), g_dropped.begin(), g_dropped.end());
+      g_dropped.clear();
       ImGui_ImplGlfw_NewFrame();
       ui_context.begin_frame(static_cast<float>(ww), static_cast<float>(wh),
                              static_cast<float>(dt));
@@ -167,6 +177,7 @@ int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) 
         std::cout << v.status << std::endl;
       }
       f12_was_down = f12;
+      if (v.quit_requested) glfwSetWindowShouldClose(window, GLFW_TRUE);
       glfwSwapBuffers(window);
     }
     ImGui_ImplGlfw_Shutdown();

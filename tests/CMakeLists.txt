@@ -176,6 +176,10 @@ add_test(NAME window_matches_snapshot
                  $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/window
                  ${BUILTIN}/pedestrian_crossing.gwscene.json --model ${GW_GOLDEN_MODEL} --frame 14
                  --select 37 --radius 9)
+# Mesa's GLX driver is unloaded at exit, so LeakSanitizer cannot name (or be told to ignore) the
+# blocks it keeps; the snapshot tests check our leaks through EGL in the sanitizer build.
+set_tests_properties(window_matches_snapshot PROPERTIES
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 # Same inputs, same bytes.
 add_test(NAME snapshot_is_deterministic
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_deterministic.sh $<TARGET_FILE:gwdebug>

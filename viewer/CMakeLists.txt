@@ -2,6 +2,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 
 add_library(gwviewer STATIC
   debugger_ui.cpp
+  file_actions.cpp
   layout.cpp
   theme.cpp
   ui_context.cpp
@@ -14,8 +15,10 @@ add_library(gwviewer STATIC
   panels/attention_panel.cpp
   panels/compare_panel.cpp
   panels/failure_finder_panel.cpp
+  panels/file_dialog.cpp
   panels/importance_panel.cpp
   panels/inspector_panel.cpp
+  panels/menu_bar.cpp
   panels/metrics_panel.cpp
   panels/panel_common.cpp
   panels/parameters_panel.cpp

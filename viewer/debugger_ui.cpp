@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include "file_actions.hpp"
 #include "layout.hpp"
 #include "panels/attention_panel.hpp"
 #include "panels/compare_panel.hpp"
@@ -17,9 +18,11 @@ namespace gw::viewer {
 
 namespace {
 
+float g_top = 0;  // height of the menu bar above the tiled panels
+
 bool place(const PanelRect& r) {
   if (!r.visible) return false;
-  ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y + g_top), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
   return true;
 }
@@ -27,8 +30,11 @@ bool place(const PanelRect& r) {
 }  // namespace
 
 void DebuggerUi::draw(debug::Session& s, ViewState& v, float width, float height, double dt) {
+  for (const std::string& path : v.dropped_files) open_any_file(s, v, path);
+  v.dropped_files.clear();
   s.update();
-  const Layout l = compute_layout(width, height, v.panels);
+  g_top = v.panels == PanelSet::All ? menu_bar_.draw(s, v) : 0.0f;
+  const Layout l = compute_layout(width, height - g_top, v.panels);
   if (place(l.timeline)) draw_timeline_panel(s, v, dt);
   s.update();  // a frame change from the timeline shows in this very frame
   if (place(l.scene)) scene_view_.draw(s, v);

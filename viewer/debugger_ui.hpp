@@ -1,6 +1,7 @@
 #pragma once
 
 #include "gw/debug/session.hpp"
+#include "panels/menu_bar.hpp"
 #include "panels/scene_view_panel.hpp"
 #include "view_state.hpp"
 
@@ -14,6 +15,7 @@ class DebuggerUi {
   void draw(debug::Session& s, ViewState& v, float width, float height, double dt);
 
  private:
+  MenuBar menu_bar_;
   SceneViewPanel scene_view_;
 };
 

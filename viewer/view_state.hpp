@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render/camera.hpp"
 
@@ -36,6 +37,10 @@ struct ViewState {
   int failure_metric = 0;   // FailureFinder ranking criterion
   int metrics_horizon = 5;  // index into 1..6 s for the curve
   std::string status;       // last message for the status line (errors included)
+
+  std::string scene_path, model_path;      // what is open, for dialogs and bookmarks
+  std::vector<std::string> dropped_files;  // from the window's drag and drop, opened next frame
+  bool quit_requested = false;
 };
 
 }  // namespace gw::viewer

@@ -26,7 +26,8 @@ inline bool explain_missing_model(const debug::Session& s) {
   }
   if (!s.has_model()) {
     ImGui::PushTextWrapPos(0);
-    ImGui::TextDisabled("No model loaded: open a weight file with --model FILE.");
+    ImGui::TextDisabled(
+        "No model loaded: File > Open model, drop a .safetensors file here, or pass --model FILE.");
     ImGui::PopTextWrapPos();
     return true;
   }

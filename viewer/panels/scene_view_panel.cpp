@@ -132,7 +132,7 @@ void SceneViewPanel::overlay_text(const debug::Session& s, const ViewState& v, c
   }
   if (s.has_scene() && !s.has_model()) {
     dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(255, 200, 90, 255),
-                "No model loaded: the recorded scene only (open one with --model FILE).");
+                "No model loaded: the recorded scene only (File > Open model).");
   }
   dl->PopClipRect();
 }

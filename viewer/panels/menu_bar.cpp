@@ -1,0 +1,79 @@
+#include "panels/menu_bar.hpp"
+
+#include <imgui.h>
+
+#include <filesystem>
+
+#include "file_actions.hpp"
+
+namespace gw::viewer {
+
+namespace {
+
+std::string folder_of(const std::string& path) {
+  if (path.empty()) return {};
+  return std::filesystem::path(path).parent_path().string();
+}
+
+}  // namespace
+
+float MenuBar::draw(debug::Session& s, ViewState& v) {
+  float height = 0;
+  if (ImGui::BeginMainMenuBar()) {
+    height = ImGui::GetWindowSize().y;
+    if (ImGui::BeginMenu("File")) {
+      if (ImGui::MenuItem("Open scene...", "Ctrl+O")) {
+        dialog_.open("Open scene", folder_of(v.scene_path), {".gwscene.json"});
+        pending_ = Pending::Scene;
+      }
+      if (ImGui::MenuItem("Open model...")) {
+        dialog_.open("Open model", folder_of(v.model_path), {".safetensors"});
+        pending_ = Pending::Model;
+      }
+      ImGui::Separator();
+      if (ImGui::MenuItem("Quit", "Ctrl+Q")) v.quit_requested = true;
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+      if (ImGui::MenuItem("Bird's eye", nullptr, v.camera.mode == Camera::Mode::Bev)) {
+        v.camera.mode = Camera::Mode::Bev;
+      }
+      if (ImGui::MenuItem("Chase 3-D", nullptr, v.camera.mode == Camera::Mode::Chase)) {
+        v.camera.mode = Camera::Mode::Chase;
+      }
+      if (ImGui::MenuItem("Follow the ego", nullptr, v.follow_ego)) v.follow_ego = !v.follow_ego;
+      if (ImGui::MenuItem("Reset camera")) {
+        v.camera = Camera{.mode = v.camera.mode};
+        v.follow_ego = v.ego_up = true;
+      }
+      ImGui::Separator();
+      ImGui::MenuItem("tau circle", nullptr, &v.show_tau_circle);
+      ImGui::MenuItem("attention edges", nullptr, &v.show_edges);
+      ImGui::MenuItem("history trails", nullptr, &v.show_history);
+      ImGui::MenuItem("ground-truth futures", nullptr, &v.show_gt_future);
+      ImGui::MenuItem("predicted agent modes", nullptr, &v.show_agent_modes);
+      ImGui::MenuItem("ego plans", nullptr, &v.show_plans);
+      ImGui::MenuItem("default-parameter plan", nullptr, &v.show_default_plan);
+      ImGui::MenuItem("labels", nullptr, &v.show_labels);
+      ImGui::EndMenu();
+    }
+    if (!v.deterministic) {
+      ImGui::TextDisabled("  drop a .gwscene.json or .safetensors file on the window to open it");
+    }
+    ImGui::EndMainMenuBar();
+  }
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.KeyCtrl && ImGui::IsKeyPressed('O', false) && !dialog_.is_open()) {
+    dialog_.open("Open scene", folder_of(v.scene_path), {".gwscene.json"});
+    pending_ = Pending::Scene;
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed('Q', false)) v.quit_requested = true;
+  if (const auto chosen = dialog_.draw()) {
+    if (pending_ == Pending::Scene) open_scene_file(s, v, *chosen);
+    if (pending_ == Pending::Model) open_model_file(s, v, *chosen);
+    pending_ = Pending::None;
+  }
+  return height;
+}
+
+}  // namespace gw::viewer
