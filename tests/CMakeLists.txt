@@ -12,7 +12,9 @@ endfunction()
 gw_add_gtest(gwcore_tests
   core/test_driving_command.cpp
   core/test_dtype.cpp
+  core/test_image_compare.cpp
   core/test_oriented_box.cpp
+  core/test_planning_metrics.cpp
   core/test_safetensors.cpp
   core/test_scene_fuzz.cpp
   core/test_scene_io.cpp
@@ -71,6 +73,7 @@ gw_add_gtest(gwmodel_tests
   model/test_model_weights.cpp
   model/test_neighbour_selection.cpp
   model/test_recorded_features.cpp
+  model/test_session.cpp
 )
 # Its own binary: it replaces malloc to count allocations.
 gw_add_gtest(gwalloc_tests model/test_replan_allocations.cpp)

@@ -1,0 +1,112 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gw/metrics/planning_metrics.hpp"
+
+namespace gw::metrics {
+
+namespace {
+
+// Ego at the origin heading +x, ground truth 1 m per step along x, four steps of 0.5 s.
+Scene straight_scene() {
+  Scene s;
+  s.period = 0.5;
+  s.future_steps = 4;
+  Frame f;
+  for (int k = 1; k <= 4; ++k) f.ego.future.push_back({double(k), 0, 0});
+  s.frames.push_back(f);
+  return s;
+}
+
+AgentState parked_car(double x, double y, int steps) {
+  AgentState a;
+  a.id = 7;
+  a.size = {4.0, 2.0, 1.5};
+  a.pose = {x, y, 0};
+  for (int k = 0; k < steps; ++k) a.future.push_back({x, y, 0});
+  return a;
+}
+
+}  // namespace
+
+TEST(PlanningMetrics, L2PerStepAndRunningMeans) {
+  const Scene s = straight_scene();
+  const auto m = evaluate_plan(s, 0, {{1, 1}, {2, 1}, {3, 1}, {4, 1}});
+  ASSERT_TRUE(m);
+  for (double d : m->l2) EXPECT_DOUBLE_EQ(d, 1.0);
+  const auto last_off = evaluate_plan(s, 0, {{1, 0}, {2, 0}, {3, 0}, {5, 0}});
+  ASSERT_TRUE(last_off);
+  EXPECT_DOUBLE_EQ(l2_up_to(*last_off, 2), 0.0);   // 1 s
+  EXPECT_DOUBLE_EQ(l2_up_to(*last_off, 4), 0.25);  // 2 s: mean of 0, 0, 0, 1
+
+  HorizonAccumulator acc(0.5);
+  acc.add(*m);
+  acc.add(*last_off);
+  EXPECT_EQ(acc.frames(), 2);
+  EXPECT_DOUBLE_EQ(acc.l2_at(1.0), 0.5);    // (1 + 0) / 2
+  EXPECT_DOUBLE_EQ(acc.l2_at(2.0), 0.625);  // (1 + 0.25) / 2
+  EXPECT_TRUE(std::isnan(acc.l2_at(3.0)));  // past the plan
+}
+
+TEST(PlanningMetrics, PlanInEgoCoordinatesIsRotatedIntoTheScene) {
+  Scene s = straight_scene();
+  s.frames[0].ego.pose = {10, 5, M_PI / 2};  // heading +y
+  s.frames[0].ego.future.clear();
+  for (int k = 1; k <= 4; ++k) s.frames[0].ego.future.push_back({10, 5.0 + k, M_PI / 2});
+  const auto m = evaluate_plan(s, 0, {{1, 0}, {2, 0}, {3, 0}, {4, 0}});  // straight ahead
+  ASSERT_TRUE(m);
+  for (double d : m->l2) EXPECT_NEAR(d, 0.0, 1e-12);
+}
+
+TEST(PlanningMetrics, CollisionUsesTheShiftedEgoBox) {
+  Scene s = straight_scene();
+  s.frames[0].agents.push_back(parked_car(10, 0, 4));  // occupies x in [8, 12]
+  // Step 2 at x = 6: the box centre is 6.5, its front 6.5 + 2.042 = 8.542 > 8.
+  const auto m = evaluate_plan(s, 0, {{3, 0}, {6, 0}, {9.5, 0}, {10, 0}});
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->collision, (std::vector<char>{0, 1, 1, 1}));
+  EXPECT_DOUBLE_EQ(collision_up_to(*m, 2), 0.5);
+  EXPECT_DOUBLE_EQ(collision_up_to(*m, 4), 0.75);
+  // Front at 5.5 + 2.042 = 7.542 < 8: clear.
+  const auto clear = evaluate_plan(s, 0, {{3, 0}, {5, 0}, {5, 0}, {5, 0}});
+  ASSERT_TRUE(clear);
+  EXPECT_EQ(clear->collision, (std::vector<char>{0, 0, 0, 0}));
+
+  HorizonAccumulator acc(0.5);
+  acc.add(*m);
+  acc.add(*clear);
+  EXPECT_DOUBLE_EQ(acc.collision_percent_at(1.0), 25.0);  // (0.5 + 0) / 2
+  EXPECT_DOUBLE_EQ(acc.collision_percent_at(2.0), 37.5);  // (0.75 + 0) / 2
+}
+
+TEST(PlanningMetrics, StepsWhereTheGroundTruthCollidesAreNotCounted) {
+  Scene s = straight_scene();
+  // An agent on the ground-truth path at step 1 only (its future ends there).
+  AgentState a = parked_car(1.5, 0, 1);
+  s.frames[0].agents.push_back(a);
+  const auto m = evaluate_plan(s, 0, {{1, 0}, {2, 0}, {3, 0}, {4, 0}});
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->gt_collides, (std::vector<char>{1, 0, 0, 0}));
+  EXPECT_EQ(m->collision, (std::vector<char>{0, 0, 0, 0}));
+}
+
+TEST(PlanningMetrics, IncompleteGroundTruthIsSkipped) {
+  Scene s = straight_scene();
+  s.frames[0].ego.future.resize(3);
+  EXPECT_FALSE(evaluate_plan(s, 0, {{1, 0}, {2, 0}, {3, 0}, {4, 0}}));
+  EXPECT_FALSE(evaluate_plan(s, 0, {}));
+}
+
+TEST(PlanningMetrics, ConstantVelocityBaselineInEgoCoordinates) {
+  Scene s = straight_scene();
+  s.frames[0].ego.pose = {0, 0, M_PI / 2};  // heading +y, moving +x: to the ego's right
+  s.frames[0].ego.vx = 2;
+  const auto plan = constant_velocity_plan(s, 0);
+  ASSERT_EQ(plan.size(), 4u);
+  EXPECT_NEAR(plan[0].x, 0.0, 1e-12);
+  EXPECT_NEAR(plan[0].y, -1.0, 1e-12);
+  EXPECT_NEAR(plan[3].y, -4.0, 1e-12);
+}
+
+}  // namespace gw::metrics

@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "gw/debug/session.hpp"
+#include "gw/scene_io.hpp"
+
+namespace gw::debug {
+
+namespace {
+
+void open_session(Session& s) {
+  s.set_series_in_background(false);
+  s.set_scene(std::make_shared<Scene>(
+      load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/urban_stop_and_go.gwscene.json")));
+  s.set_model(model::ModelWeights::load(std::string(GW_SOURCE_DIR) +
+                                        "/tests/fixtures/head_small/weights.safetensors"));
+  s.set_frame(20);
+}
+
+}  // namespace
+
+TEST(Session, ReplansOnlyWhenSomethingChanged) {
+  Session s;
+  open_session(s);
+  s.update();
+  EXPECT_EQ(s.replans(), 1);
+  s.update();
+  EXPECT_EQ(s.replans(), 1);
+  s.set_frame(21);
+  s.update();
+  EXPECT_EQ(s.replans(), 2);
+  model::InferenceSettings k1 = s.settings();
+  k1.K = 1;
+  s.set_settings(k1);
+  s.update();
+  EXPECT_EQ(s.replans(), 3);
+  EXPECT_EQ(s.trace().selection.index.size(), 1u);
+  s.set_flow_t(0.3f);  // a probe, not a replan
+  s.update();
+  EXPECT_EQ(s.replans(), 3);
+}
+
+TEST(Session, InvalidParametersAreRefusedAndKeepTheOldOnes) {
+  Session s;
+  open_session(s);
+  model::InferenceSettings bad = s.settings();
+  bad.K = 0;
+  EXPECT_THROW(s.set_settings(bad), std::invalid_argument);
+  EXPECT_EQ(s.settings(), s.default_settings());
+}
+
+TEST(Session, FlowTimeProbeFollowsTheSolverStates) {
+  Session s;
+  open_session(s);
+  s.update();
+  const auto& tr = s.trace();
+  ASSERT_EQ(tr.w_steps.size(), 3u);  // S = 2
+  EXPECT_TRUE(s.w_at_flow_t().isApprox(tr.w_steps[2]));
+  EXPECT_EQ(s.decoded_at_flow_t().plan_traj, tr.decoded.plan_traj);
+  s.set_flow_t(0.5f);
+  s.update();
+  EXPECT_TRUE(s.w_at_flow_t().isApprox(tr.w_steps[1], 1e-6f));
+  s.set_flow_t(0.25f);
+  s.update();
+  const nn::Mat mid = 0.5f * (tr.w_steps[0] + tr.w_steps[1]);
+  EXPECT_TRUE(s.w_at_flow_t().isApprox(mid, 1e-5f));
+}
+
+TEST(Session, SeriesCoversEveryFrameWithStatisticsInRange) {
+  Session s;
+  open_session(s);
+  s.update();
+  ASSERT_TRUE(s.series().complete());
+  const auto stats = s.series().results();
+  ASSERT_EQ(stats.size(), s.frame_count());
+  const std::size_t T = static_cast<std::size_t>(s.weights()->config.arch.T);
+  for (std::size_t k = 0; k < stats.size(); ++k) {
+    const FrameStats& st = stats[k];
+    EXPECT_GE(st.attention_entropy, 0.0);
+    EXPECT_LE(st.attention_entropy, 1.0 + 1e-9);
+    EXPECT_GE(st.alpha_collapse, 0.0);
+    EXPECT_LE(st.alpha_collapse, 1.0);
+    // Scored exactly where the ground truth covers the plan.
+    EXPECT_EQ(st.plan.has_value(), s.scene().frames[k].ego.future.size() >= T) << "frame " << k;
+  }
+}
+
+TEST(Session, ExcludedAgentIsNeverANeighbour) {
+  Session s;
+  open_session(s);
+  s.update();
+  const auto& sel = s.trace().selection;
+  ASSERT_GE(sel.selected(), 1);
+  const std::int64_t first = s.planner().inputs().agent_ids[static_cast<std::size_t>(sel.index[0])];
+  model::InferenceSettings ex = s.settings();
+  ex.excluded.insert(first);
+  s.set_settings(ex);
+  s.update();
+  for (int row : s.trace().selection.index) {
+    if (row < 0) continue;
+    EXPECT_NE(s.planner().inputs().agent_ids[static_cast<std::size_t>(row)], first);
+  }
+}
+
+}  // namespace gw::debug
