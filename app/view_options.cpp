@@ -47,6 +47,11 @@ void ViewOptions::add_to(CLI::App& app) {
   inference.add_to(app);
 }
 
+bool ViewOptions::sets_parameters() const {
+  return inference.K || inference.tau || inference.steps || inference.solver ||
+         inference.strategy || inference.graph || !inference.exclude.empty();
+}
+
 int ViewOptions::width() const {
   int w = 0, h = 0;
   parse_size(size, w, h);
@@ -80,8 +85,7 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
     s.set_model(model::ModelWeights::load(model_path));
     v.model_path = model_path;
     s.set_settings(inference.resolve(s.default_settings()));
-  } else if (inference.K || inference.tau || inference.steps || inference.solver ||
-             inference.strategy || inference.graph || !inference.exclude.empty()) {
+  } else if (sets_parameters()) {
     throw CLI::ValidationError("model parameters given but no model: pass --model FILE");
   }
   if (flow_t) s.set_flow_t(*flow_t);
@@ -92,7 +96,9 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
     }
     v.selected_agent = *select;
   }
-  v.camera.mode = view == "chase" ? viewer::Camera::Mode::Chase : viewer::Camera::Mode::Bev;
+  if (view) {
+    v.camera.mode = *view == "chase" ? viewer::Camera::Mode::Chase : viewer::Camera::Mode::Bev;
+  }
   if (zoom) v.camera.pixels_per_metre = *zoom;
   v.panels = panels == "scene" ? viewer::PanelSet::SceneOnly : viewer::PanelSet::All;
 }

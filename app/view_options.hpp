@@ -20,13 +20,14 @@ struct ViewOptions {
   std::optional<int> frame;
   std::optional<float> flow_t;
   std::optional<std::int64_t> select;
-  std::string view = "bev";
+  std::optional<std::string> view;  // bev | chase; default: bird's eye (or the last one used)
   std::optional<float> zoom;
   std::string panels = "all";
   std::string size = "1600x900";
   InferenceOptions inference;
 
   void add_to(CLI::App& app);
+  bool sets_parameters() const;
   int width() const;
   int height() const;
   // Loads the scene and model into the session and applies every option; throws LoadError for

@@ -15,6 +15,7 @@
 
 #include "debugger_ui.hpp"
 #include "gw/image/rgba_image.hpp"
+#include "persistent_state.hpp"
 #include "render/gl.hpp"
 #include "ui_context.hpp"
 
@@ -93,10 +94,22 @@ constexpr int kScriptedFrames = 3;
 }  // namespace
 
 int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) {
-  debug::Session session;
-  viewer::ViewState v;
-  view.open(session, v);
   const bool scripted = !screenshot_and_exit.empty();
+  const std::string state_path = settings_dir() + "/state.json";
+  viewer::PersistentState remembered;
+  if (!scripted) {
+    if (const auto text = viewer::read_persistent_state(state_path)) {
+      remembered = viewer::from_json(*text);
+    }
+  }
+  debug::Session session;
+  viewer::ViewState v = remembered.view;
+  view.open(session, v);
+  // The last parameters come back only for the weight file they were used with.
+  if (remembered.settings && session.has_model() && remembered.model_path == v.model_path &&
+      !view.sets_parameters()) {
+    session.set_settings(*remembered.settings);
+  }
   if (scripted) {
     v.deterministic = true;
     session.set_series_in_background(false);
@@ -181,6 +194,11 @@ int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) 
       glfwSwapBuffers(window);
     }
     ImGui_ImplGlfw_Shutdown();
+  }
+  if (!scripted) {
+    viewer::save_persistent_state(
+        state_path,
+        viewer::to_json(v, v.model_path, session.has_model() ? &session.settings() : nullptr));
   }
   glfwDestroyWindow(window);
   glfwTerminate();

@@ -75,6 +75,9 @@ gw_add_gtest(gwmodel_tests
   model/test_recorded_features.cpp
   model/test_session.cpp
 )
+gw_add_gtest(gwviewer_tests viewer/test_persistent_state.cpp)
+target_link_libraries(gwviewer_tests PRIVATE gwviewer)
+
 # Its own binary: it replaces malloc to count allocations.
 gw_add_gtest(gwalloc_tests model/test_replan_allocations.cpp)
 

@@ -4,6 +4,7 @@ add_library(gwviewer STATIC
   debugger_ui.cpp
   file_actions.cpp
   layout.cpp
+  persistent_state.cpp
   theme.cpp
   ui_context.cpp
   render/camera.cpp

@@ -1,0 +1,49 @@
+#include <gtest/gtest.h>
+
+#include "persistent_state.hpp"
+
+namespace gw::viewer {
+
+TEST(PersistentState, RoundTripsViewChoicesAndParameters) {
+  ViewState v;
+  v.camera.mode = Camera::Mode::Chase;
+  v.camera.pixels_per_metre = 14.5f;
+  v.show_edges = false;
+  v.modes_of_all_agents = true;
+  v.failure_metric = 2;
+  model::InferenceSettings s;
+  s.K = 5;
+  s.tau = 7.5f;
+  s.S = 3;
+  s.solver = model::Solver::Heun;
+  s.strategy = model::NeighbourStrategy::Nearest;
+  s.graph = model::GraphStructure::Full;
+  const PersistentState back = from_json(to_json(v, "/models/w.safetensors", &s));
+  EXPECT_EQ(back.view.camera.mode, Camera::Mode::Chase);
+  EXPECT_FLOAT_EQ(back.view.camera.pixels_per_metre, 14.5f);
+  EXPECT_FALSE(back.view.show_edges);
+  EXPECT_TRUE(back.view.modes_of_all_agents);
+  EXPECT_EQ(back.view.failure_metric, 2);
+  EXPECT_EQ(back.model_path, "/models/w.safetensors");
+  ASSERT_TRUE(back.settings);
+  EXPECT_EQ(*back.settings, s);
+}
+
+TEST(PersistentState, StaleOrBrokenFilesGiveDefaults) {
+  EXPECT_FALSE(from_json("not json").settings);
+  EXPECT_FALSE(from_json("[1, 2]").settings);
+  const PersistentState bad = from_json(
+      R"({"view": {"pixels_per_metre": 9999, "edges": "yes", "failure_metric": 42},
+          "parameters": {"K": 0, "tau": 8, "S": 2, "solver": "euler", "strategy": "radius",
+                         "graph": "star"}})");
+  EXPECT_FLOAT_EQ(bad.view.camera.pixels_per_metre, ViewState{}.camera.pixels_per_metre);
+  EXPECT_TRUE(bad.view.show_edges);
+  EXPECT_EQ(bad.view.failure_metric, 0);
+  EXPECT_FALSE(bad.settings);  // K = 0 is invalid: the model's defaults stay
+  const PersistentState unknown_solver = from_json(
+      R"({"parameters": {"K": 4, "tau": 8, "S": 2, "solver": "rk4", "strategy": "radius",
+                         "graph": "star"}})");
+  EXPECT_FALSE(unknown_solver.settings);
+}
+
+}  // namespace gw::viewer

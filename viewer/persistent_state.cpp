@@ -1,0 +1,117 @@
+#include "persistent_state.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace gw::viewer {
+
+using nlohmann::json;
+
+std::string to_json(const ViewState& v, const std::string& model_path,
+                    const model::InferenceSettings* s) {
+  json j;
+  j["view"] = {{"chase", v.camera.mode == Camera::Mode::Chase},
+               {"pixels_per_metre", v.camera.pixels_per_metre},
+               {"follow_ego", v.follow_ego},
+               {"ego_up", v.ego_up},
+               {"tau_circle", v.show_tau_circle},
+               {"edges", v.show_edges},
+               {"history", v.show_history},
+               {"gt_future", v.show_gt_future},
+               {"agent_modes", v.show_agent_modes},
+               {"all_agent_modes", v.modes_of_all_agents},
+               {"plans", v.show_plans},
+               {"default_plan", v.show_default_plan},
+               {"labels", v.show_labels},
+               {"failure_metric", v.failure_metric},
+               {"metrics_horizon", v.metrics_horizon}};
+  j["model"] = model_path;
+  if (s) {
+    j["parameters"] = {{"K", s->K},
+                       {"tau", s->tau},
+                       {"S", s->S},
+                       {"solver", std::string(model::to_string(s->solver))},
+                       {"strategy", std::string(model::to_string(s->strategy))},
+                       {"graph", std::string(model::to_string(s->graph))}};
+  }
+  return j.dump(2);
+}
+
+PersistentState from_json(const std::string& text) {
+  PersistentState st;
+  const json j = json::parse(text, nullptr, false);
+  if (!j.is_object()) return st;
+  auto get = [](const json& o, const char* key, auto fallback) {
+    if (!o.is_object() || !o.contains(key)) return fallback;
+    const json& x = o[key];
+    if constexpr (std::is_same_v<decltype(fallback), bool>) {
+      return x.is_boolean() ? x.get<bool>() : fallback;
+    } else if constexpr (std::is_same_v<decltype(fallback), std::string>) {
+      return x.is_string() ? x.get<std::string>() : fallback;
+    } else {
+      return x.is_number() ? x.get<decltype(fallback)>() : fallback;
+    }
+  };
+  const json view = j.value("view", json::object());
+  ViewState& v = st.view;
+  v.camera.mode = get(view, "chase", false) ? Camera::Mode::Chase : Camera::Mode::Bev;
+  const float ppm = get(view, "pixels_per_metre", v.camera.pixels_per_metre);
+  if (ppm >= 0.5f && ppm <= 80.0f) v.camera.pixels_per_metre = ppm;
+  v.follow_ego = get(view, "follow_ego", v.follow_ego);
+  v.ego_up = get(view, "ego_up", v.ego_up);
+  v.show_tau_circle = get(view, "tau_circle", v.show_tau_circle);
+  v.show_edges = get(view, "edges", v.show_edges);
+  v.show_history = get(view, "history", v.show_history);
+  v.show_gt_future = get(view, "gt_future", v.show_gt_future);
+  v.show_agent_modes = get(view, "agent_modes", v.show_agent_modes);
+  v.modes_of_all_agents = get(view, "all_agent_modes", v.modes_of_all_agents);
+  v.show_plans = get(view, "plans", v.show_plans);
+  v.show_default_plan = get(view, "default_plan", v.show_default_plan);
+  v.show_labels = get(view, "labels", v.show_labels);
+  const int fm = get(view, "failure_metric", 0);
+  if (fm >= 0 && fm <= 3) v.failure_metric = fm;
+  const int mh = get(view, "metrics_horizon", v.metrics_horizon);
+  if (mh >= 0 && mh <= 5) v.metrics_horizon = mh;
+  st.model_path = get(j, "model", std::string());
+  if (j.contains("parameters") && j["parameters"].is_object()) {
+    const json& p = j["parameters"];
+    model::InferenceSettings s;
+    s.K = get(p, "K", s.K);
+    s.tau = get(p, "tau", s.tau);
+    s.S = get(p, "S", s.S);
+    const auto solver = model::parse_solver(get(p, "solver", std::string()));
+    const auto strategy = model::parse_strategy(get(p, "strategy", std::string()));
+    const auto graph = model::parse_graph(get(p, "graph", std::string()));
+    if (solver && strategy && graph) {
+      s.solver = *solver;
+      s.strategy = *strategy;
+      s.graph = *graph;
+      if (s.problem().empty()) st.settings = s;
+    }
+  }
+  return st;
+}
+
+bool save_persistent_state(const std::string& path, const std::string& json_text) {
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!(out << json_text)) return false;
+  }
+  std::filesystem::rename(tmp, path, ec);
+  return !ec;
+}
+
+std::optional<std::string> read_persistent_state(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace gw::viewer

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "gw/model/model_config.hpp"
+#include "view_state.hpp"
+
+namespace gw::viewer {
+
+// What the window remembers between runs: view choices, and the last parameters together with
+// the weight file they were used with (they are restored only for that file).
+struct PersistentState {
+  ViewState view;
+  std::string model_path;
+  std::optional<model::InferenceSettings> settings;
+};
+
+std::string to_json(const ViewState& v, const std::string& model_path,
+                    const model::InferenceSettings* settings);
+// Unknown or malformed content gives defaults, never an error: a stale file must not stop the
+// debugger from opening.
+PersistentState from_json(const std::string& text);
+
+bool save_persistent_state(const std::string& path, const std::string& json_text);
+std::optional<std::string> read_persistent_state(const std::string& path);
+
+}  // namespace gw::viewer
