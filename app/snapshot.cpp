@@ -113,7 +113,7 @@ int run_snapshot(const ViewOptions& view, const SnapshotOptions& o) {
 
   const auto context = HeadlessContext::create();
   viewer::UiContext ui_context("");
-  viewer::DebuggerUi ui;
+  viewer::DebuggerUi ui(GW_ASSETS_DIR);
   viewer::RenderTarget target;
   target.resize(view.width(), view.height());
   int status = 0;

@@ -145,7 +145,7 @@ int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) 
     glfwSetFramebufferSizeCallback(window, count_size);
     glfwSetDropCallback(window, on_drop);
     ImGui_ImplGlfw_InitForOpenGL(window, true);
-    viewer::DebuggerUi ui;
+    viewer::DebuggerUi ui(GW_ASSETS_DIR);
     auto last = std::chrono::steady_clock::now();
     bool f12_was_down = false;
     int frames_to_draw = 3;  // ImGui needs a few frames after an input to settle

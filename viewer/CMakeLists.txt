@@ -1,4 +1,5 @@
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+find_package(assimp REQUIRED)
 
 add_library(gwviewer STATIC
   debugger_ui.cpp
@@ -10,6 +11,7 @@ add_library(gwviewer STATIC
   render/camera.cpp
   render/colour.cpp
   render/geometry_batch.cpp
+  render/mesh_library.cpp
   render/render_target.cpp
   render/scene_renderer.cpp
   render/shader_program.cpp
@@ -29,4 +31,4 @@ add_library(gwviewer STATIC
 )
 target_include_directories(gwviewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} /usr/include/imgui)
 # Debian's libimgui.a carries the GLFW and OpenGL 3 backends; its font code needs libstb.
-target_link_libraries(gwviewer PUBLIC gwcore imgui stb OpenGL::OpenGL ${CMAKE_DL_LIBS})
+target_link_libraries(gwviewer PUBLIC gwcore imgui stb OpenGL::OpenGL assimp::assimp ${CMAKE_DL_LIBS})

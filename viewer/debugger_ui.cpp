@@ -29,7 +29,16 @@ bool place(const PanelRect& r) {
 
 }  // namespace
 
+DebuggerUi::DebuggerUi(const std::string& assets_dir) {
+  meshes_.load(assets_dir + "/meshes");
+  scene_view_.set_meshes(&meshes_);
+}
+
 void DebuggerUi::draw(debug::Session& s, ViewState& v, float width, float height, double dt) {
+  if (!reported_meshes_ && !meshes_.problems().empty()) {
+    v.status = "agents drawn as boxes: " + meshes_.problems();
+  }
+  reported_meshes_ = true;
   for (const std::string& path : v.dropped_files) open_any_file(s, v, path);
   v.dropped_files.clear();
   s.update();

@@ -17,6 +17,7 @@ namespace gw::viewer {
 class SceneViewPanel {
  public:
   void draw(debug::Session& s, ViewState& v);
+  void set_meshes(const MeshLibrary* m) { renderer_.set_meshes(m); }
 
  private:
   void toolbar(ViewState& v);

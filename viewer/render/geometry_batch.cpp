@@ -188,6 +188,23 @@ void GeometryBatch::prism(const V2& c, float yaw, float length, float width, flo
            V3(k[3].x(), k[3].y(), height), col, top);
 }
 
+void GeometryBatch::mesh(const AgentMesh& m, const V2& c, float yaw, float length, float width,
+                         float height, const Rgba& col) {
+  const float cs = std::cos(yaw), sn = std::sin(yaw);
+  const Eigen::Vector3f scale(length, width, height);
+  auto place = [&](const V3& p) {
+    const V3 q = p.cwiseProduct(scale);
+    return V3(c.x() + cs * q.x() - sn * q.y(), c.y() + sn * q.x() + cs * q.y(), q.z());
+  };
+  for (const AgentMesh::Triangle& t : m.triangles) {
+    // Normals of a non-uniformly scaled mesh scale by the inverse.
+    const V3 n0 = t.normal.cwiseQuotient(scale).normalized();
+    const V3 n(cs * n0.x() - sn * n0.y(), sn * n0.x() + cs * n0.y(), n0.z());
+    triangle(place(t.p[0]), place(t.p[1]), place(t.p[2]),
+             Rgba{col.r * t.shade, col.g * t.shade, col.b * t.shade, col.a}, n);
+  }
+}
+
 void GeometryBatch::arrow_head(const V2& tip, const V2& dir, float size, const Rgba& col, float z) {
   const V2 d = dir.normalized();
   const V2 n(-d.y(), d.x());

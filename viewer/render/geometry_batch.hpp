@@ -6,6 +6,7 @@
 
 #include "render/colour.hpp"
 #include "render/gl.hpp"
+#include "render/mesh_library.hpp"
 #include "render/shader_program.hpp"
 
 namespace gw::viewer {
@@ -35,6 +36,9 @@ class GeometryBatch {
                    float z);
   // Closed box on the ground with lit sides and top.
   void prism(const V2& c, float yaw, float length, float width, float height, const Rgba& col);
+  // A unit-box mesh scaled to length x width x height, turned to yaw and placed at c.
+  void mesh(const AgentMesh& m, const V2& c, float yaw, float length, float width, float height,
+            const Rgba& col);
   void arrow_head(const V2& tip, const V2& dir, float size, const Rgba& col, float z);
 
   // Uploads and draws with the given view-projection; `lit` shades by the normals.

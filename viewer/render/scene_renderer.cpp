@@ -225,10 +225,15 @@ void SceneRenderer::add_predictions(const debug::Session& s, const ViewState& v)
 void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
                                std::vector<SceneLabel>& labels) {
   const Frame& f = s.current_frame();
-  auto body = [&](const V2& c, float yaw, const BoxSize& size, const Rgba& col, bool small) {
+  auto body = [&](const V2& c, float yaw, const BoxSize& size, AgentClass cls, const Rgba& col,
+                  bool small) {
     const float L = static_cast<float>(size.length), W = static_cast<float>(size.width);
-    if (chase_) {
-      solids_.prism(c, yaw, L, W, static_cast<float>(std::max(size.height, 0.5)), col);
+    const float H = static_cast<float>(size.height > 0.1 ? size.height : 1.5);
+    const AgentMesh* mesh = meshes_ ? &meshes_->for_class(cls) : nullptr;
+    if (mesh && !mesh->empty()) {
+      solids_.mesh(*mesh, c, yaw, L, W, H, col);
+    } else if (chase_) {
+      solids_.prism(c, yaw, L, W, H, col);
     } else if (small) {
       solids_.disc(c, 0.5f * std::max(L, W), col, kOverlayZ - 0.02f, 14);
     } else {
@@ -247,7 +252,7 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
       col = {col.r * 0.6f, col.g * 0.6f, col.b * 0.6f, 1};
     const V2 c = v2(a.pose);
     const float yaw = static_cast<float>(a.pose.yaw);
-    body(c, yaw, a.size, col, is_small_agent(a.cls));
+    body(c, yaw, a.size, a.cls, col, is_small_agent(a.cls));
     const float L = static_cast<float>(a.size.length) + 0.5f;
     const float W = static_cast<float>(a.size.width) + 0.5f;
     auto outline = [&](const Rgba& oc, float width) {
@@ -275,7 +280,7 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
     }
   }
   const Pose& e = f.ego.pose;
-  body(v2(e), static_cast<float>(e.yaw), s.scene().ego_size, palette::kEgo, false);
+  body(v2(e), static_cast<float>(e.yaw), s.scene().ego_size, AgentClass::Car, palette::kEgo, false);
   if (v.show_labels) {
     labels.push_back({Eigen::Vector3f(static_cast<float>(e.x), static_cast<float>(e.y), 2.0f),
                       "ego", palette::kEgo});
@@ -309,11 +314,10 @@ void SceneRenderer::render(const debug::Session& s, const ViewState& v, int widt
   glDisable(GL_CULL_FACE);
   glDisable(GL_DEPTH_TEST);
   ground_.draw(vp, false);
-  if (chase_) {
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-  }
-  solids_.draw(vp, chase_);
+  // Solids occlude each other in both views (meshes have roofs and sides).
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  solids_.draw(vp, true);
   glDisable(GL_DEPTH_TEST);
   overlay_.draw(vp, false);
 }

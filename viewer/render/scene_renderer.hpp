@@ -6,6 +6,7 @@
 
 #include "gw/debug/session.hpp"
 #include "render/geometry_batch.hpp"
+#include "render/mesh_library.hpp"
 #include "view_state.hpp"
 
 namespace gw::viewer {
@@ -30,6 +31,7 @@ class SceneRenderer {
  public:
   void render(const debug::Session& s, const ViewState& v, int width, int height,
               std::vector<SceneLabel>& labels);
+  void set_meshes(const MeshLibrary* meshes) { meshes_ = meshes; }
 
  private:
   void add_map(const Scene& scene);
@@ -42,6 +44,7 @@ class SceneRenderer {
 
   GeometryBatch ground_, solids_, overlay_;
   bool chase_ = false;
+  const MeshLibrary* meshes_ = nullptr;
 };
 
 }  // namespace gw::viewer
