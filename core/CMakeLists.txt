@@ -28,6 +28,7 @@ add_library(gwcore STATIC
   src/metrics/planning_metrics.cpp
   src/image/png_io.cpp
   src/image/image_compare.cpp
+  src/debug/bookmarks.cpp
   src/debug/frame_planner.cpp
   src/debug/frame_series.cpp
   src/debug/session.cpp

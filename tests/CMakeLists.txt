@@ -10,6 +10,7 @@ function(gw_add_gtest name)
 endfunction()
 
 gw_add_gtest(gwcore_tests
+  core/test_bookmarks.cpp
   core/test_driving_command.cpp
   core/test_dtype.cpp
   core/test_image_compare.cpp
@@ -75,7 +76,7 @@ gw_add_gtest(gwmodel_tests
   model/test_recorded_features.cpp
   model/test_session.cpp
 )
-gw_add_gtest(gwviewer_tests viewer/test_persistent_state.cpp)
+gw_add_gtest(gwviewer_tests viewer/test_mesh_library.cpp viewer/test_persistent_state.cpp)
 target_link_libraries(gwviewer_tests PRIVATE gwviewer)
 
 # Its own binary: it replaces malloc to count allocations.

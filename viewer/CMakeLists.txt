@@ -16,6 +16,7 @@ add_library(gwviewer STATIC
   render/scene_renderer.cpp
   render/shader_program.cpp
   panels/attention_panel.cpp
+  panels/bookmarks_panel.cpp
   panels/compare_panel.cpp
   panels/failure_finder_panel.cpp
   panels/file_dialog.cpp

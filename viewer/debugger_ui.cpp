@@ -55,6 +55,7 @@ void DebuggerUi::draw(debug::Session& s, ViewState& v, float width, float height
   if (place(l.metrics)) draw_metrics_panel(s, v);
   if (place(l.compare)) draw_compare_panel(s, v);
   if (place(l.failures)) draw_failure_finder_panel(s, v);
+  if (place(l.bookmarks)) bookmarks_.draw(s, v);
 }
 
 }  // namespace gw::viewer

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "gw/debug/session.hpp"
+#include "panels/bookmarks_panel.hpp"
 #include "panels/menu_bar.hpp"
 #include "panels/scene_view_panel.hpp"
 #include "render/mesh_library.hpp"
@@ -21,6 +22,7 @@ class DebuggerUi {
 
  private:
   MenuBar menu_bar_;
+  BookmarksPanel bookmarks_;
   SceneViewPanel scene_view_;
   MeshLibrary meshes_;
   bool reported_meshes_ = false;

@@ -26,7 +26,9 @@ Layout compute_layout(float width, float height, PanelSet panels) {
   l.world_state = {0, bottom_y, ws_w, bottom_h, true};
   l.metrics = {ws_w, bottom_y, m_w, bottom_h, true};
   l.compare = {ws_w + m_w, bottom_y, c_w, bottom_h, true};
-  l.failures = {ws_w + m_w + c_w, bottom_y, width - (ws_w + m_w + c_w), bottom_h, true};
+  const float f_x = ws_w + m_w + c_w, f_w = width - f_x;
+  l.failures = {f_x, bottom_y, f_w, 0.6f * bottom_h, true};
+  l.bookmarks = {f_x, bottom_y + 0.6f * bottom_h, f_w, 0.4f * bottom_h, true};
   return l;
 }
 

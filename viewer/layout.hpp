@@ -14,7 +14,7 @@ struct PanelRect {
 // metrics, compare and failure finder along the bottom.
 struct Layout {
   PanelRect scene, parameters, inspector, attention, importance, timeline, world_state, metrics,
-      compare, failures;
+      compare, failures, bookmarks;
 };
 
 Layout compute_layout(float width, float height, PanelSet panels);

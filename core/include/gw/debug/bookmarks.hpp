@@ -1,0 +1,27 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "gw/model/model_config.hpp"
+
+namespace gw::debug {
+
+// A moment worth coming back to: frame, parameters, flow time and a note.
+struct Bookmark {
+  std::size_t frame = 0;
+  model::InferenceSettings settings;
+  float flow_t = 1.0f;
+  std::string note;
+  bool operator==(const Bookmark&) const = default;
+};
+
+// Beside the scene: NAME.gwscene.json -> NAME.bookmarks.json.
+std::string bookmarks_path_for(const std::string& scene_path);
+// A missing file is an empty list; a malformed one throws LoadError(path, field, ...).
+std::vector<Bookmark> load_bookmarks(const std::string& path);
+// Atomic (temporary file renamed into place); throws std::runtime_error naming the file.
+void save_bookmarks(const std::string& path, const std::vector<Bookmark>& marks);
+
+}  // namespace gw::debug

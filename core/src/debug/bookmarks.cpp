@@ -1,0 +1,96 @@
+#include "gw/debug/bookmarks.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "gw/load_error.hpp"
+
+namespace gw::debug {
+
+using nlohmann::json;
+
+std::string bookmarks_path_for(const std::string& scene_path) {
+  const std::string suffix = ".gwscene.json";
+  std::string base = scene_path;
+  if (base.size() > suffix.size() &&
+      base.compare(base.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    base.resize(base.size() - suffix.size());
+  }
+  return base + ".bookmarks.json";
+}
+
+std::vector<Bookmark> load_bookmarks(const std::string& path) {
+  std::vector<Bookmark> marks;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return marks;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const json j = json::parse(ss.str(), nullptr, false);
+  if (j.is_discarded()) throw LoadError(path, "", "not valid JSON");
+  if (!j.is_object() || !j.contains("bookmarks") || !j["bookmarks"].is_array()) {
+    throw LoadError(path, "bookmarks", "expected an array");
+  }
+  for (std::size_t i = 0; i < j["bookmarks"].size(); ++i) {
+    const json& b = j["bookmarks"][i];
+    const std::string field = "bookmarks[" + std::to_string(i) + "]";
+    try {
+      Bookmark m;
+      m.frame = b.at("frame").get<std::size_t>();
+      m.flow_t = b.at("flow_t").get<float>();
+      m.note = b.at("note").get<std::string>();
+      const json& p = b.at("parameters");
+      m.settings.K = p.at("K").get<int>();
+      m.settings.tau = p.at("tau").get<float>();
+      m.settings.S = p.at("S").get<int>();
+      const auto solver = model::parse_solver(p.at("solver").get<std::string>());
+      const auto strategy = model::parse_strategy(p.at("strategy").get<std::string>());
+      const auto graph = model::parse_graph(p.at("graph").get<std::string>());
+      if (!solver || !strategy || !graph)
+        throw std::invalid_argument("unknown solver/strategy/graph");
+      m.settings.solver = *solver;
+      m.settings.strategy = *strategy;
+      m.settings.graph = *graph;
+      for (const json& id : p.at("excluded")) m.settings.excluded.insert(id.get<std::int64_t>());
+      if (const std::string problem = m.settings.problem(); !problem.empty()) {
+        throw std::invalid_argument(problem);
+      }
+      if (!(m.flow_t >= 0.0f && m.flow_t <= 1.0f))
+        throw std::invalid_argument("flow_t not in [0, 1]");
+      marks.push_back(std::move(m));
+    } catch (const std::exception& e) {
+      throw LoadError(path, field, e.what());
+    }
+  }
+  return marks;
+}
+
+void save_bookmarks(const std::string& path, const std::vector<Bookmark>& marks) {
+  json list = json::array();
+  for (const Bookmark& m : marks) {
+    list.push_back({{"frame", m.frame},
+                    {"flow_t", m.flow_t},
+                    {"note", m.note},
+                    {"parameters",
+                     {{"K", m.settings.K},
+                      {"tau", m.settings.tau},
+                      {"S", m.settings.S},
+                      {"solver", std::string(model::to_string(m.settings.solver))},
+                      {"strategy", std::string(model::to_string(m.settings.strategy))},
+                      {"graph", std::string(model::to_string(m.settings.graph))},
+                      {"excluded", m.settings.excluded}}}});
+  }
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << json{{"version", 1}, {"bookmarks", list}}.dump(2) << "\n";
+    if (!out) throw std::runtime_error(path + ": cannot write bookmarks");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path + ": cannot write bookmarks: " + ec.message());
+}
+
+}  // namespace gw::debug

@@ -1,0 +1,60 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "gw/debug/bookmarks.hpp"
+#include "gw/load_error.hpp"
+
+namespace gw::debug {
+
+TEST(Bookmarks, PathSitsBesideTheScene) {
+  EXPECT_EQ(bookmarks_path_for("/a/b/cut_in.gwscene.json"), "/a/b/cut_in.bookmarks.json");
+  EXPECT_EQ(bookmarks_path_for("x.json"), "x.json.bookmarks.json");
+}
+
+TEST(Bookmarks, RoundTripAndMissingFile) {
+  const std::string path = ::testing::TempDir() + "/gw_bookmarks_test.json";
+  std::remove(path.c_str());
+  EXPECT_TRUE(load_bookmarks(path).empty());
+  Bookmark a;
+  a.frame = 12;
+  a.flow_t = 0.5f;
+  a.note = "cut-in ignored";
+  a.settings.K = 4;
+  a.settings.tau = 6.5f;
+  a.settings.solver = model::Solver::Heun;
+  a.settings.excluded = {7, 9};
+  Bookmark b;
+  b.frame = 3;
+  save_bookmarks(path, {a, b});
+  const auto back = load_bookmarks(path);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0], a);
+  EXPECT_EQ(back[1], b);
+}
+
+TEST(Bookmarks, MalformedFilesNameTheField) {
+  const std::string path = ::testing::TempDir() + "/gw_bookmarks_bad.json";
+  auto expect_error = [&](const std::string& text, const std::string& what) {
+    std::ofstream(path) << text;
+    try {
+      load_bookmarks(path);
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  expect_error("{", "not valid JSON");
+  expect_error(R"({"bookmarks": 3})", "bookmarks: expected an array");
+  expect_error(R"({"bookmarks": [{"frame": 1}]})", "bookmarks[0]");
+  expect_error(R"({"bookmarks": [{"frame": 1, "flow_t": 2, "note": "", "parameters": {"K": 4,
+      "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
+      "excluded": []}}]})",
+               "flow_t not in [0, 1]");
+  expect_error(R"({"bookmarks": [{"frame": 1, "flow_t": 1, "note": "", "parameters": {"K": 0,
+      "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
+      "excluded": []}}]})",
+               "K must be");
+}
+
+}  // namespace gw::debug

@@ -1,0 +1,75 @@
+#include "panels/bookmarks_panel.hpp"
+
+#include <cstdio>
+#include <exception>
+
+#include "panels/panel_common.hpp"
+
+namespace gw::viewer {
+
+void BookmarksPanel::reload(ViewState& v) {
+  scene_path_ = v.scene_path;
+  marks_.clear();
+  if (scene_path_.empty()) return;
+  try {
+    marks_ = debug::load_bookmarks(debug::bookmarks_path_for(scene_path_));
+  } catch (const std::exception& e) {
+    v.status = std::string("bookmarks not loaded: ") + e.what();
+  }
+}
+
+void BookmarksPanel::save(ViewState& v) {
+  try {
+    debug::save_bookmarks(debug::bookmarks_path_for(scene_path_), marks_);
+  } catch (const std::exception& e) {
+    v.status = std::string("error: ") + e.what();
+  }
+}
+
+void BookmarksPanel::draw(debug::Session& s, ViewState& v) {
+  if (!ImGui::Begin("Bookmarks")) {
+    ImGui::End();
+    return;
+  }
+  if (v.scene_path != scene_path_) reload(v);
+  if (explain_missing_model(s)) {
+    ImGui::End();
+    return;
+  }
+  ImGui::SetNextItemWidth(-60);
+  const bool enter = ImGui::InputTextWithHint("##note", "note for this frame and parameters", note_,
+                                              sizeof note_, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  if ((ImGui::Button("Add") || enter) && !scene_path_.empty()) {
+    marks_.push_back({s.frame(), s.settings(), s.flow_t(), note_});
+    note_[0] = '\0';
+    save(v);
+  }
+  int erase = -1;
+  for (std::size_t i = 0; i < marks_.size(); ++i) {
+    const debug::Bookmark& m = marks_[i];
+    ImGui::PushID(static_cast<int>(i));
+    char label[384];
+    std::snprintf(label, sizeof label, "f%zu  tau %.1f K %d S %d t %.2f  %s", m.frame,
+                  m.settings.tau, m.settings.K, m.settings.S, m.flow_t, m.note.c_str());
+    if (ImGui::SmallButton("x")) erase = static_cast<int>(i);
+    ImGui::SameLine();
+    const bool here = m.frame == s.frame() && m.settings == s.settings() && m.flow_t == s.flow_t();
+    if (ImGui::Selectable(label, here)) {
+      s.set_frame(m.frame);
+      apply_settings(s, v, m.settings);
+      s.set_flow_t(m.flow_t);
+    }
+    ImGui::PopID();
+  }
+  if (erase >= 0) {
+    marks_.erase(marks_.begin() + erase);
+    save(v);
+  }
+  if (marks_.empty()) {
+    ImGui::TextDisabled("No bookmarks yet; they are saved beside the scene file.");
+  }
+  ImGui::End();
+}
+
+}  // namespace gw::viewer
