@@ -1,16 +1,20 @@
 find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
+# The headless EGL context, shared by the snapshot mode and the UI benchmark.
+add_library(gwheadless STATIC headless_context.cpp)
+target_include_directories(gwheadless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gwheadless PUBLIC gwviewer OpenGL::EGL)
+
 add_executable(gwdebug
   main.cpp
   cmd_generate.cpp
   cmd_bench.cpp
   cmd_info.cpp
-  headless_context.cpp
   inference_options.cpp
   snapshot.cpp
   view_options.cpp
   window.cpp
 )
 target_compile_definitions(gwdebug PRIVATE GW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(gwdebug PRIVATE gwcore gwscenegen gwviewer CLI11::CLI11 glfw OpenGL::EGL)
+target_link_libraries(gwdebug PRIVATE gwcore gwscenegen gwviewer gwheadless CLI11::CLI11 glfw)

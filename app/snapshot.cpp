@@ -114,7 +114,7 @@ int run_snapshot(const ViewOptions& view, const SnapshotOptions& o) {
   const auto context = HeadlessContext::create();
   viewer::UiContext ui_context("");
   viewer::DebuggerUi ui(GW_ASSETS_DIR);
-  viewer::RenderTarget target;
+  viewer::RenderTarget target(0);  // ImGui anti-aliases itself, as in the window
   target.resize(view.width(), view.height());
   int status = 0;
   if (o.frames) std::filesystem::create_directories(o.out_dir);

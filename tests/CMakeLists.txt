@@ -76,6 +76,12 @@ gw_add_gtest(gwmodel_tests
   model/test_recorded_features.cpp
   model/test_session.cpp
 )
+# UI frame-time benchmark (not a test): build/tests/gwui_bench
+find_package(benchmark REQUIRED)
+add_executable(gwui_bench bench/bench_ui_frame.cpp)
+target_link_libraries(gwui_bench PRIVATE gwheadless benchmark::benchmark)
+target_compile_definitions(gwui_bench PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 gw_add_gtest(gwviewer_tests viewer/test_mesh_library.cpp viewer/test_persistent_state.cpp)
 target_link_libraries(gwviewer_tests PRIVATE gwviewer)
 

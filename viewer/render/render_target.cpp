@@ -4,10 +4,6 @@
 
 namespace gw::viewer {
 
-namespace {
-constexpr int kSamples = 4;
-}
-
 RenderTarget::~RenderTarget() {
   release();
 }
@@ -31,10 +27,10 @@ void RenderTarget::resize(int width, int height) {
 
   glGenRenderbuffers(1, &msaa_color_);
   glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_RGBA8, width, height);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
   glGenRenderbuffers(1, &msaa_depth_);
   glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_DEPTH_COMPONENT24, width, height);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width, height);
   glGenFramebuffers(1, &msaa_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);

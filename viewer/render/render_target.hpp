@@ -4,11 +4,11 @@
 
 namespace gw::viewer {
 
-// An offscreen framebuffer: a 4x multisampled colour + depth buffer that resolves into a plain
-// RGBA texture, which ImGui can show and glReadPixels can read.
+// An offscreen framebuffer: a multisampled colour + depth buffer that resolves into a plain RGBA
+// texture, which ImGui can show and glReadPixels can read.
 class RenderTarget {
  public:
-  RenderTarget() = default;
+  explicit RenderTarget(int samples = 4) : samples_(samples) {}
   ~RenderTarget();
   RenderTarget(const RenderTarget&) = delete;
   RenderTarget& operator=(const RenderTarget&) = delete;
@@ -23,6 +23,7 @@ class RenderTarget {
 
  private:
   void release();
+  int samples_ = 4;
   int width_ = 0, height_ = 0;
   GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
   GLuint resolved_fbo_ = 0, texture_ = 0;

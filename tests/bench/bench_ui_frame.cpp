@@ -1,0 +1,83 @@
+// UI frame time of the debugger, headless (EGL + llvmpipe here), with the GPU work finished
+// inside each iteration: what the window costs per frame when idle, when a parameter changes
+// (replan + redraw) and while playing (a new frame each time).
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "debugger_ui.hpp"
+#include "gw/scene_io.hpp"
+#include "headless_context.hpp"
+#include "render/render_target.hpp"
+#include "ui_context.hpp"
+
+namespace {
+
+struct Fixture {
+  std::unique_ptr<gw::app::HeadlessContext> context = gw::app::HeadlessContext::create();
+  gw::viewer::UiContext ui_context{""};
+  gw::viewer::DebuggerUi ui{GW_SOURCE_DIR "/assets"};
+  gw::viewer::RenderTarget target{0};
+  gw::debug::Session session;
+  gw::viewer::ViewState view;
+
+  explicit Fixture(const char* scene) {
+    session.set_scene(std::make_shared<gw::Scene>(
+        gw::load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/" + scene + ".gwscene.json")));
+    session.set_model(gw::model::ModelWeights::load(
+        GW_SOURCE_DIR "/tests/fixtures/head_small/weights.safetensors"));
+    session.set_frame(20);
+    view.deterministic = true;
+    target.resize(1600, 900);
+  }
+  void frame() {
+    ui_context.begin_frame(1600, 900, 1.0f / 60.0f);
+    ui.draw(session, view, 1600, 900, 1.0 / 60.0);
+    target.bind_for_drawing();
+    ui_context.end_frame(1600, 900);
+    target.resolve();
+    glFinish();
+  }
+};
+
+Fixture& fixture() {
+  static Fixture f("urban_stop_and_go");
+  return f;
+}
+
+void BM_UiFrameIdle(benchmark::State& state) {
+  Fixture& f = fixture();
+  for (int i = 0; i < 5; ++i) f.frame();
+  for (auto _ : state) f.frame();
+}
+
+void BM_UiFrameParameterChange(benchmark::State& state) {
+  Fixture& f = fixture();
+  bool wide = false;
+  for (auto _ : state) {
+    gw::model::InferenceSettings s = f.session.settings();
+    s.tau = (wide = !wide) ? 20.0f : 12.0f;
+    f.session.set_settings(s);  // replans this frame, restarts the all-frames series
+    f.frame();
+  }
+  f.session.series().cancel();
+}
+
+void BM_UiFramePlaying(benchmark::State& state) {
+  Fixture& f = fixture();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    f.session.set_frame(k++ % f.session.frame_count());
+    f.frame();
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_UiFrameIdle)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
+BENCHMARK(BM_UiFrameParameterChange)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly();
+BENCHMARK(BM_UiFramePlaying)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
+BENCHMARK_MAIN();
