@@ -137,6 +137,34 @@ void SceneViewPanel::overlay_text(const debug::Session& s, const ViewState& v, c
   dl->PopClipRect();
 }
 
+SceneViewPanel::Key SceneViewPanel::key_of(const debug::Session& s, const ViewState& v, int w,
+                                           int h) {
+  Key k;
+  k.scene = s.has_scene() ? &s.scene() : nullptr;
+  k.model = s.weights();
+  k.frame = s.frame();
+  k.replans = s.replans();
+  k.flow_t = s.flow_t();
+  const Camera& c = v.camera;
+  k.camera = {c.mode == Camera::Mode::Chase ? 1.0f : 0.0f,
+              c.centre.x(),
+              c.centre.y(),
+              c.up_heading,
+              c.pixels_per_metre,
+              c.chase_heading,
+              c.chase_distance,
+              c.chase_height};
+  k.flags = {v.show_tau_circle,     v.show_edges, v.show_history, v.show_gt_future,
+             v.show_agent_modes,    v.show_plans, v.show_labels,  v.show_default_plan,
+             v.modes_of_all_agents, v.follow_ego};
+  k.head = v.attention_head;
+  k.query = v.attention_query;
+  k.selected = v.selected_agent.value_or(-1);
+  k.width = w;
+  k.height = h;
+  return k;
+}
+
 void SceneViewPanel::draw(debug::Session& s, ViewState& v) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4, 4));
   const bool open = ImGui::Begin("Scene", nullptr,
@@ -159,10 +187,14 @@ void SceneViewPanel::draw(debug::Session& s, ViewState& v) {
   }
   const int w = static_cast<int>(size.x), h = static_cast<int>(size.y);
   follow(s, v, size.y);
-  target_.resize(w, h);
-  target_.bind_for_drawing();
-  renderer_.render(s, v, w, h, labels_);
-  target_.resolve();
+  const Key key = key_of(s, v, w, h);
+  if (!rendered_ || !(*rendered_ == key)) {
+    target_.resize(w, h);
+    target_.bind_for_drawing();
+    renderer_.render(s, v, w, h, labels_);
+    target_.resolve();
+    rendered_ = key;
+  }
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(target_.texture())),
                ImVec2(static_cast<float>(w), static_cast<float>(h)), ImVec2(0, 1), ImVec2(1, 0));

@@ -2,6 +2,9 @@
 
 #include <imgui.h>
 
+#include <array>
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "gw/debug/session.hpp"
@@ -26,7 +29,25 @@ class SceneViewPanel {
   void overlay_text(const debug::Session& s, const ViewState& v, const ImVec2& origin,
                     const ImVec2& size);
 
+  // Everything the picture depends on; the scene is re-rendered only when it changes (an idle or
+  // hovering UI frame reuses the texture).
+  struct Key {
+    const void* scene = nullptr;
+    const void* model = nullptr;
+    std::size_t frame = 0;
+    int replans = 0;
+    float flow_t = 0;
+    std::array<float, 8> camera{};
+    std::array<bool, 10> flags{};
+    int head = 0, query = 0;
+    std::int64_t selected = -1;
+    int width = 0, height = 0;
+    bool operator==(const Key&) const = default;
+  };
+  static Key key_of(const debug::Session& s, const ViewState& v, int w, int h);
+
   RenderTarget target_;
+  std::optional<Key> rendered_;
   SceneRenderer renderer_;
   std::vector<SceneLabel> labels_;
 };
