@@ -9,6 +9,7 @@
 #include "gw/image/image_compare.hpp"
 #include "gw/image/rgba_image.hpp"
 #include "headless_context.hpp"
+#include "render/read_pixels.hpp"
 #include "render/render_target.hpp"
 #include "ui_context.hpp"
 
@@ -27,18 +28,9 @@ image::RgbaImage render(debug::Session& s, viewer::ViewState& v, viewer::Debugge
     ctx.end_frame(w, h);
     target.resolve();
   }
-  image::RgbaImage img(w, h);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, target.resolved_framebuffer());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  std::vector<std::uint8_t> rows(img.pixels.size());
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  image::RgbaImage img = viewer::read_pixels(w, h);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  const std::size_t stride = static_cast<std::size_t>(w) * 4;
-  for (int y = 0; y < h; ++y) {  // GL rows are bottom-up
-    std::copy_n(&rows[static_cast<std::size_t>(h - 1 - y) * stride], stride,
-                &img.pixels[static_cast<std::size_t>(y) * stride]);
-  }
-  for (std::size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = 255;
   return img;
 }
 

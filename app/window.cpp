@@ -17,6 +17,7 @@
 #include "gw/image/rgba_image.hpp"
 #include "persistent_state.hpp"
 #include "render/gl.hpp"
+#include "render/read_pixels.hpp"
 #include "ui_context.hpp"
 
 namespace gw::app {
@@ -68,18 +69,8 @@ std::string settings_dir() {
 
 // The back buffer as it was just drawn, written next to the working directory's other files.
 void save_screenshot(int w, int h, const std::string& path) {
-  image::RgbaImage img(w, h);
-  std::vector<std::uint8_t> rows(img.pixels.size());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_BACK);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-  const std::size_t stride = static_cast<std::size_t>(w) * 4;
-  for (int y = 0; y < h; ++y) {
-    std::copy_n(&rows[static_cast<std::size_t>(h - 1 - y) * stride], stride,
-                &img.pixels[static_cast<std::size_t>(y) * stride]);
-  }
-  for (std::size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = 255;
-  image::write_png(path, img);
+  image::write_png(path, viewer::read_pixels(w, h));
 }
 
 std::string screenshot_name(const debug::Session& s) {

@@ -12,6 +12,7 @@ add_library(gwviewer STATIC
   render/colour.cpp
   render/geometry_batch.cpp
   render/mesh_library.cpp
+  render/read_pixels.cpp
   render/render_target.cpp
   render/scene_renderer.cpp
   render/shader_program.cpp
