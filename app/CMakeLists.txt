@@ -10,11 +10,15 @@ add_executable(gwdebug
   main.cpp
   cmd_generate.cpp
   cmd_bench.cpp
+  cmd_eval.cpp
+  cmd_import.cpp
+  progress_bar.cpp
   cmd_info.cpp
   inference_options.cpp
   snapshot.cpp
   view_options.cpp
   window.cpp
 )
-target_compile_definitions(gwdebug PRIVATE GW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_compile_definitions(gwdebug PRIVATE GW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+                           GW_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python" GW_PYTHON="${GW_PYTHON}")
 target_link_libraries(gwdebug PRIVATE gwcore gwscenegen gwviewer gwheadless CLI11::CLI11 glfw)

@@ -13,5 +13,7 @@ using Action = std::function<int()>;
 Action add_info_command(CLI::App& app);
 Action add_generate_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
+Action add_eval_command(CLI::App& app);
+Action add_import_command(CLI::App& app);
 
 }  // namespace gw::app

@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   const gw::app::Action info = gw::app::add_info_command(app);
   const gw::app::Action generate = gw::app::add_generate_command(app);
   const gw::app::Action bench = gw::app::add_bench_command(app);
+  const gw::app::Action eval = gw::app::add_eval_command(app);
+  const gw::app::Action import = gw::app::add_import_command(app);
 
   try {
     app.parse(argc, argv);
@@ -46,6 +48,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("info")) return info();
     if (app.got_subcommand("generate")) return generate();
     if (app.got_subcommand("bench")) return bench();
+    if (app.got_subcommand("eval")) return eval();
+    if (app.got_subcommand("import")) return import();
     if (view.scene.empty()) {
       std::cerr << "error: no scene given\nRun with --help for the options.\n";
       return 2;

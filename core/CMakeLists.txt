@@ -32,11 +32,16 @@ add_library(gwcore STATIC
   src/debug/frame_planner.cpp
   src/debug/frame_series.cpp
   src/debug/session.cpp
+  src/eval/evaluation.cpp
+  src/eval/report.cpp
+  src/eval/sweep_grid.cpp
+  src/import/commonroad_import.cpp
 )
 target_include_directories(gwcore PUBLIC include PRIVATE src)
 find_package(Threads REQUIRED)
+find_package(tinyxml2 REQUIRED)  # the CommonRoad importer
 target_link_libraries(gwcore PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen OpenMP::OpenMP_CXX
-                      Threads::Threads PRIVATE stb)
+                      Threads::Threads PRIVATE stb tinyxml2::tinyxml2)
 # GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen is
 # inlined with -march=native; every other warning stays on.
 target_compile_options(gwcore PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

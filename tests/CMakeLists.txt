@@ -20,6 +20,8 @@ gw_add_gtest(gwcore_tests
   core/test_scene_fuzz.cpp
   core/test_scene_io.cpp
   core/test_scene_validation.cpp
+  eval/test_evaluation.cpp
+  eval/test_sweep_grid.cpp
 )
 gw_add_gtest(gwscenes_tests scenes/test_generator.cpp)
 
@@ -110,6 +112,23 @@ add_test(NAME cpp_matches_reference_at_full_size COMMAND gwmodel_full_tests)
 set_tests_properties(cpp_matches_reference_at_full_size PROPERTIES FIXTURES_REQUIRED head_full
                      ENVIRONMENT GW_HEAD_FULL_DIR=${GW_HEAD_FULL_DIR})
 
+# The module ablations (no ECIG, no WSCP) and the velocity prior: fresh small fixtures from the reference, the same parity
+# tests as the committed fixture.
+# The demo model's velocity prior rides along with both.
+foreach(variant no_ecig no_wscp)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/head_small_${variant})
+  add_test(NAME reference_writes_${variant}_fixture
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python
+                   ${GW_PYTHON} -m graphworld.make_fixture --size small --variant ${variant}
+                   --velocity-prior
+                   --scene ${PROJECT_SOURCE_DIR}/scenes/builtin/urban_stop_and_go.gwscene.json
+                   --frame 12 --out ${dir})
+  set_tests_properties(reference_writes_${variant}_fixture PROPERTIES FIXTURES_SETUP head_${variant})
+  add_test(NAME cpp_matches_reference_${variant} COMMAND gwmodel_tests --gtest_filter=HeadParitySmall.*)
+  set_tests_properties(cpp_matches_reference_${variant} PROPERTIES FIXTURES_REQUIRED head_${variant}
+                       ENVIRONMENT GW_HEAD_SMALL_DIR=${dir})
+endforeach()
+
 set(SMALL_WEIGHTS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/head_small/weights.safetensors)
 gw_cli_test(bench_small_model 0 "replan total" bench --model ${SMALL_WEIGHTS} --repeat 3 --warmup 1
             ${BUILTIN}/urban_stop_and_go.gwscene.json)
@@ -121,6 +140,25 @@ gw_cli_test(bench_scene_as_weights 1 "highway_merge.gwscene.json: header: header
 gw_cli_test(bench_bad_solver 2 "--solver" bench --model ${SMALL_WEIGHTS} --solver rk4 ${BUILTIN}/highway_merge.gwscene.json)
 gw_cli_test(bench_frame_out_of_range 2 "--frame: 99 is past the last frame" bench --model ${SMALL_WEIGHTS} --frame 99
             ${BUILTIN}/highway_merge.gwscene.json)
+
+# gwdebug eval: tables, sweeps and its errors.
+gw_cli_test(eval_model_and_baseline 0 "GraphWorld \\| 40 \\|" eval --quiet --model ${SMALL_WEIGHTS}
+            ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_sweep 0 "tau=10 K=8 \\| 40 \\|" eval --quiet --model ${SMALL_WEIGHTS}
+            --grid "tau=5,10 K=4,8" --horizons 1,2 ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_bad_grid 2 "--grid: grid: K: 'x' is not an integer" eval --model ${SMALL_WEIGHTS}
+            --grid "K=4,x" ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_missing_scene 2 "nowhere.gwscene.json: no such file or folder" eval nowhere.gwscene.json)
+gw_cli_test(eval_folder_without_scenes 2 "no NAME.gwscene.json files in this folder" eval
+            ${CMAKE_CURRENT_SOURCE_DIR}/eval)
+gw_cli_test(eval_bad_compare 2 "--compare: expected NAME=WEIGHTS" eval --model ${SMALL_WEIGHTS}
+            --compare nameless ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_scene_as_weights 1 "highway_merge.gwscene.json: header" eval --model
+            ${BUILTIN}/highway_merge.gwscene.json ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_bad_horizon 2 "--horizons" eval --quiet --model ${SMALL_WEIGHTS} --horizons 7
+            ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_truncated_scene 1 "truncated.gwscene.json" eval --model ${SMALL_WEIGHTS}
+            ${BAD}/truncated.gwscene.json)
 
 # The PyTorch reference's own unit tests (losses, probe, zero rows).
 add_test(NAME python_reference_unit_tests

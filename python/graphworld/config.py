@@ -26,6 +26,14 @@ class GraphWorldConfig:
     T: int = 12             # future steps decoded
     L: int = 4              # history frames (current one included)
     map_points: int = 10    # points per map polyline after resampling
+    # module ablations (fixed by the weights): without ECIG the ego queries attend to every agent
+    # (no radius, no K); without WSCP the world state is not refined by the flow and alpha is 1
+    ecig: bool = True
+    wscp: bool = True
+    # decoded trajectories are offsets from a constant-velocity extrapolation of the current state
+    # (ego and agents) instead of from the current position; step_seconds is the future step
+    velocity_prior: bool = False
+    step_seconds: float = 0.5
     # inference settings (defaults; the debugger changes them without reloading)
     K: int = 8              # neighbours kept by PadOrTrim
     tau: float = 10.0       # neighbour radius, metres

@@ -2,6 +2,7 @@
 
   /usr/bin/python3 -m graphworld.make_fixture --size small --scene S.gwscene.json --frame 10 --out DIR
   /usr/bin/python3 -m graphworld.make_fixture --size full --out DIR      (C=256, N=900, synthetic)
+  add --variant no_ecig|no_wscp for the module ablations
 
 DIR gets weights.safetensors and fixture.safetensors. In the fixture, every tensor of case i is
 named "case<i>.<trace name>"; the settings of each case are in the metadata as JSON.
@@ -86,10 +87,17 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--agents", type=int, default=900)
+    ap.add_argument("--variant", choices=("full", "no_ecig", "no_wscp"), default="full",
+                    help="module ablation of the weights (see config.py)")
+    ap.add_argument("--velocity-prior", action="store_true",
+                    help="trajectories as offsets from constant velocity (config.velocity_prior)")
     args = ap.parse_args()
     torch.manual_seed(args.seed)
     torch.set_num_threads(1)
     cfg = small_config() if args.size == "small" else full_config()
+    cfg.ecig = args.variant != "no_ecig"
+    cfg.wscp = args.variant != "no_wscp"
+    cfg.velocity_prior = args.velocity_prior
     model = GraphWorldHead(cfg).eval()
     os.makedirs(args.out, exist_ok=True)
     save_weights(model, os.path.join(args.out, "weights.safetensors"), {"seed": args.seed})

@@ -5,6 +5,7 @@ Every tensor the debugger shows is returned in a trace dict; docs/model.md lists
 Batched: B frames, N agent slots (padding marked by agent_valid), P map elements.
 """
 
+import dataclasses
 import math
 
 import torch
@@ -113,7 +114,7 @@ def gather_rows(x, idx):
     """x [B, N, ...] at idx [B, K] (-1 gives zeros) -> [B, K, ...]."""
     B, K = idx.shape
     safe = idx.clamp(min=0)
-    out = torch.stack([x[b, safe[b]] for b in range(B)])
+    out = x[torch.arange(B)[:, None], safe]
     shape = (B, K) + (1,) * (x.dim() - 2)
     return out * (idx >= 0).reshape(shape).to(x.dtype)
 
@@ -139,6 +140,8 @@ class ECIG(nn.Module):
         f, f_ego, q_ego = enc["f_agents"], enc["f_ego"], enc["q_ego"]
         B, N, C = f.shape
         pos = x["agent_hist"][:, :, -1, 0:2]
+        if not cfg.ecig:
+            cfg = dataclasses.replace(cfg, strategy="nearest", K=max(N, 1))
         idx, mask, dist = select_neighbours(pos, x["agent_valid"], excluded, cfg)
         is_agent = idx >= 0
         f_nbr = gather_rows(f, idx)
@@ -160,18 +163,19 @@ class ECIG(nn.Module):
 
         kv = torch.cat([q_tilde, f_nbr], 1)
         kv_mask = torch.cat([torch.ones(B, cfg.M_ego, dtype=torch.bool), mask], 1)
+        K = idx.shape[1]
         c_att, int_attn = self.int_attn(s[:, None], kv, kv, key_padding_mask=~kv_mask,
                                         need_weights=True, average_attn_weights=False)
         c_int = self.int_norm(s + c_att[:, 0])
 
         rel = self.rel_mlp(torch.cat([f_nbr, gather_rows(pos, idx) * (1 / POS_SCALE)], -1))
-        w_nbr = f_nbr + self.phi_a(torch.cat([c_int[:, None].expand(B, cfg.K, C), rel], -1))
+        w_nbr = f_nbr + self.phi_a(torch.cat([c_int[:, None].expand(B, K, C), rel], -1))
         w_agents = torch.zeros(B, N, C, dtype=f.dtype)
         row_mask = torch.zeros(B, N + 1, dtype=torch.bool)
-        for b in range(B):
-            real = (mask[b] & is_agent[b]).nonzero()[:, 0]
-            w_agents[b, idx[b, real]] = w_nbr[b, real]
-            row_mask[b, idx[b, real]] = True
+        real = mask & is_agent
+        rows_b = torch.arange(B)[:, None].expand(B, K)[real]
+        w_agents[rows_b, idx[real]] = w_nbr[real]
+        row_mask[rows_b, idx[real]] = True
         row_mask[:, N] = True
         w_ego = f_ego + self.phi_e(c_int)
         w_cur = torch.cat([w_agents, w_ego[:, None]], 1)
@@ -222,11 +226,15 @@ class WSCP(nn.Module):
         g = (self.time_embedding(t, B) + cond)[:, None].expand(B, R, C)
         return self.velocity(torch.cat([w, g], -1)) * row_mask[..., None]
 
-    def integrate(self, w_cur, cond, row_mask, steps, solver):
+    def integrate(self, w_cur, cond, row_mask, steps, solver, enabled=True):
         ws, vs = [w_cur], []
         w, dt = w_cur, 1.0 / steps
         for k in range(steps):
             t = k * dt
+            if not enabled:  # the no-WSCP ablation: W stays W_cur
+                ws.append(w)
+                vs.append(torch.zeros_like(w))
+                continue
             v1 = self.field(w, t, cond, row_mask)
             if solver == "heun":
                 v2 = self.field(w + dt * v1, t + dt, cond, row_mask)
@@ -266,19 +274,29 @@ class GraphWorldHead(nn.Module):
         self.wscp = WSCP(cfg)
         self.heads = Heads(cfg)
 
-    def decode(self, w, enc, g, pos):
+    def decode(self, w, enc, g, x):
         """Everything after the flow: W -> Q'_motion, alpha, motion modes, ego plans."""
         cfg = self.cfg
         B, N, C = enc["f_agents"].shape
+        pos = x["agent_hist"][:, :, -1, 0:2]
+        motion_base = pos[:, :, None, None]
+        plan_base = torch.zeros(B, 1, 1, 2, dtype=pos.dtype)
+        if cfg.velocity_prior:
+            times = cfg.step_seconds * torch.arange(1, cfg.T + 1, dtype=pos.dtype)
+            vel = x["agent_hist"][:, :, -1, 4:6]
+            motion_base = motion_base + vel[:, :, None, None] * times[:, None]
+            plan_base = x["ego_hist"][:, -1, 4:6][:, None, None] * times[:, None]
         w_agents, w_ego = w[:, :N], w[:, N]
         q_prime = self.wscp.motion_norm(enc["q_motion"] + self.wscp.phi_c(w_agents)[:, :, None])
         imp_in = torch.cat([q_prime + w_agents[:, :, None],
                             enc["f_ego"][:, None, None].expand(B, N, cfg.M, C)], -1)
         alpha = torch.sigmoid(self.wscp.f_imp(imp_in))[..., 0]
+        if not cfg.wscp:
+            alpha = torch.ones_like(alpha)
         q_hat = alpha[..., None] * q_prime
         m_out = self.heads.motion(q_hat)
         motion_logits = m_out[..., 0]
-        motion_traj = TRAJ_SCALE * m_out[..., 1:].reshape(B, N, cfg.M, cfg.T, 2) + pos[:, :, None, None]
+        motion_traj = TRAJ_SCALE * m_out[..., 1:].reshape(B, N, cfg.M, cfg.T, 2) + motion_base
         q_plan = g["q_ego_tilde"] + w_ego[:, None]
         p_out = self.heads.plan(q_plan)
         plan_logits = p_out[..., 0]
@@ -286,7 +304,7 @@ class GraphWorldHead(nn.Module):
         return {"q_motion_prime": q_prime, "alpha": alpha, "motion_logits": motion_logits,
                 "motion_prob": torch.softmax(motion_logits, -1), "motion_traj": motion_traj,
                 "q_plan": q_plan, "plan_logits": plan_logits, "plan_prob": plan_prob,
-                "plan_traj": TRAJ_SCALE * p_out[..., 1:].reshape(B, cfg.M_ego, cfg.T, 2),
+                "plan_traj": TRAJ_SCALE * p_out[..., 1:].reshape(B, cfg.M_ego, cfg.T, 2) + plan_base,
                 "chosen_mode": plan_prob.argmax(-1)}
 
     def forward(self, x, excluded=None, enc=None):
@@ -299,18 +317,18 @@ class GraphWorldHead(nn.Module):
         g = self.ecig(x, enc, cfg, excluded)
         w_tgt = self.wscp.target(enc, g, g["row_mask"])
         cond = self.wscp.condition(enc, g)
-        w_steps, v_steps = self.wscp.integrate(g["w_cur"], cond, g["row_mask"], cfg.S, cfg.solver)
-        pos = x["agent_hist"][:, :, -1, 0:2]
+        w_steps, v_steps = self.wscp.integrate(g["w_cur"], cond, g["row_mask"], cfg.S, cfg.solver,
+                                                 enabled=cfg.wscp)
         out = dict(enc)
         out.update(g)
         out.update({"w_tgt": w_tgt, "flow_cond": cond, "w_steps": w_steps, "v_steps": v_steps})
-        out.update(self.decode(w_steps[:, -1], enc, g, pos))
+        out.update(self.decode(w_steps[:, -1], enc, g, x))
         return out
 
     def probe(self, trace, x, t):
         """The world state W(t) and the plan decoded from it, for a flow-time slider."""
         w = interpolate_world(trace["w_steps"], t)
         enc = {k: trace[k] for k in ("f_agents", "f_ego", "q_motion", "q_ego", "map_pooled")}
-        out = self.decode(w, enc, trace, x["agent_hist"][:, :, -1, 0:2])
+        out = self.decode(w, enc, trace, x)
         out["w_t"] = w
         return out

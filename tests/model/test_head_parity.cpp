@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "gw/model/encoders.hpp"
 #include "gw/model/model_inputs.hpp"
 #include "gw/scene_io.hpp"
@@ -14,7 +16,10 @@ namespace {
 
 constexpr double kTolerance = 1e-5;
 
+// GW_HEAD_SMALL_DIR points the same tests at a fixture the reference writes at test time (the
+// module ablations).
 std::string fixture_dir() {
+  if (const char* dir = std::getenv("GW_HEAD_SMALL_DIR")) return dir;
   return std::string(GW_SOURCE_DIR) + "/tests/fixtures/head_small";
 }
 

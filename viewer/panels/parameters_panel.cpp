@@ -12,6 +12,10 @@ namespace {
 void ecig_section(debug::Session& s, ViewState& v) {
   model::InferenceSettings next = s.settings();
   ImGui::TextColored(to_imvec4(palette::kSelected), "ECIG");
+  if (!s.weights()->config.arch.ecig) {
+    ImGui::TextDisabled("This model was trained without ECIG: the ego attends to every agent,");
+    ImGui::TextDisabled("so tau, K and the graph do not apply.");
+  }
   int strategy = next.strategy == model::NeighbourStrategy::Radius ? 0 : 1;
   if (ImGui::Combo("neighbours", &strategy, "radius, then nearest K\0nearest K\0")) {
     next.strategy =
@@ -31,6 +35,10 @@ void ecig_section(debug::Session& s, ViewState& v) {
 void wscp_section(debug::Session& s, ViewState& v) {
   model::InferenceSettings next = s.settings();
   ImGui::TextColored(to_imvec4(palette::kDefaultPlan), "WSCP");
+  if (!s.weights()->config.arch.wscp) {
+    ImGui::TextDisabled("This model was trained without WSCP: W stays W_cur over flow time");
+    ImGui::TextDisabled("and every alpha is 1.");
+  }
   ImGui::SliderInt("steps S", &next.S, 1, 16);
   int solver = next.solver == model::Solver::Euler ? 0 : 1;
   if (ImGui::Combo("solver", &solver, "Euler\0Heun\0")) {

@@ -41,8 +41,18 @@ GraphWorldHead::GraphWorldHead(std::shared_ptr<const ModelWeights> weights)
   stacked_first_layers_.bottomRows(C) = w_->motion_head.fc1.weight;
 }
 
+const InferenceSettings& GraphWorldHead::effective(const ModelInputs& in,
+                                                   const InferenceSettings& s) {
+  if (w_->config.arch.ecig) return s;
+  all_agents_ = s;
+  all_agents_.strategy = NeighbourStrategy::Nearest;
+  all_agents_.K = std::max(in.agents(), 1);
+  return all_agents_;
+}
+
 void GraphWorldHead::replan(const ModelInputs& in, const EncodedFrame& enc,
-                            const InferenceSettings& s, Trace& tr) {
+                            const InferenceSettings& requested, Trace& tr) {
+  const InferenceSettings& s = effective(in, requested);
   auto t0 = Clock::now();
   select_neighbours(in, s, tr.selection);
   tr.times.selection_ms = ms_since(t0);
@@ -261,6 +271,12 @@ void GraphWorldHead::flow(const InferenceSettings& s, Trace& tr) {
     const double t = k * dt;
     const nn::Mat& wk = tr.w_steps[at(k)];
     nn::Mat& v = tr.v_steps[at(k)];
+    if (!w_->config.arch.wscp) {
+      nn::ensure(v, wk.rows(), wk.cols());
+      v.setZero();
+      tr.w_steps[at(k + 1)] = wk;
+      continue;
+    }
     velocity_field(wk, static_cast<float>(t), tr, v);
     if (s.solver == Solver::Heun) {
       nn::ensure(ws_.predicted, wk.rows(), wk.cols());
@@ -329,6 +345,7 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
   const float b2 = w.f_imp.fc2.bias[0];
 #pragma omp parallel for num_threads(threads) if (parallel)
   for (int r = 0; r < N * M; ++r) out.alpha.data()[r] = nn::sigmoid(ws.imp_out(r, 0) + b2);
+  if (!a.wscp) out.alpha.setOnes();
 
   // Motion head on alpha ⊙ Q'_motion.
   auto motion_hidden = ws.fused.rightCols(C);
@@ -342,6 +359,8 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
   ws.motion_out.rowwise() += w.motion_head.fc2.bias;
   nn::ensure(out.motion_logits, N, M);
   nn::ensure(out.motion_traj, N * M, 2 * T);
+  const int vcol = (a.L - 1) * kStateDim + 4;  // current vx, vy in the history rows
+  const bool prior = a.velocity_prior;
 #pragma omp parallel for num_threads(threads) if (parallel)
   for (int r = 0; r < N * M; ++r) {
     const int n = r / M;
@@ -349,6 +368,11 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
     for (int k = 0; k < T; ++k) {
       out.motion_traj(r, 2 * k) = kTrajScale * ws.motion_out(r, 1 + 2 * k) + in.x(n);
       out.motion_traj(r, 2 * k + 1) = kTrajScale * ws.motion_out(r, 2 + 2 * k) + in.y(n);
+      if (prior) {
+        const float t = a.step_seconds * static_cast<float>(k + 1);
+        out.motion_traj(r, 2 * k) += in.agent_hist(n, vcol) * t;
+        out.motion_traj(r, 2 * k + 1) += in.agent_hist(n, vcol + 1) * t;
+      }
     }
   }
   out.motion_prob = out.motion_logits;
@@ -362,6 +386,13 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
   nn::softmax_rows(ws.plan_logits);
   out.plan_prob = ws.plan_logits.row(0);
   out.plan_traj = kTrajScale * ws.plan_out.rightCols(2 * T);
+  if (prior) {
+    for (int k = 0; k < T; ++k) {
+      const float t = a.step_seconds * static_cast<float>(k + 1);
+      out.plan_traj.col(2 * k).array() += in.ego_hist(a.L - 1, 4) * t;
+      out.plan_traj.col(2 * k + 1).array() += in.ego_hist(a.L - 1, 5) * t;
+    }
+  }
   Eigen::Index best = 0;
   out.plan_prob.maxCoeff(&best);
   out.chosen_mode = static_cast<int>(best);

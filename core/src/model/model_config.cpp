@@ -76,6 +76,24 @@ ModelConfig parse_model_config(const std::string& text, const std::string& file)
   c.arch.T = integer("T", 1, 200);
   c.arch.L = integer("L", 1, 64);
   c.arch.map_points = integer("map_points", 2, 256);
+  // Module ablations; weight files written before they existed have both modules.
+  auto flag = [&](const char* key, bool absent) {
+    if (!j.contains(key)) return absent;
+    if (!j[key].is_boolean()) {
+      throw LoadError(file, std::string("__metadata__.config.") + key, "expected true or false");
+    }
+    return j[key].get<bool>();
+  };
+  c.arch.ecig = flag("ecig", true);
+  c.arch.wscp = flag("wscp", true);
+  c.arch.velocity_prior = flag("velocity_prior", false);
+  if (j.contains("step_seconds")) {
+    if (!j["step_seconds"].is_number() || !(j["step_seconds"].get<double>() > 0) ||
+        j["step_seconds"].get<double>() > 60) {
+      throw LoadError(file, "__metadata__.config.step_seconds", "expected a number in (0, 60]");
+    }
+    c.arch.step_seconds = j["step_seconds"].get<float>();
+  }
   c.defaults.K = integer("K", 1, 256);
   c.defaults.S = integer("S", 1, 64);
   if (!j.contains("tau") || !j["tau"].is_number()) {

@@ -31,7 +31,11 @@ class GraphWorldHead {
   void decode(const nn::Mat& w, const ModelInputs& in, const EncodedFrame& enc, const Trace& tr,
               Decoded& out);
 
+  // The settings the head runs with: s itself, or for a model without ECIG every agent as a key.
+  const InferenceSettings& effective(const ModelInputs& in, const InferenceSettings& s);
+
   std::shared_ptr<const ModelWeights> w_;
+  InferenceSettings all_agents_;
   nn::Mat stacked_first_layers_;  // [2C, C]: f_imp.fc1 (its Q' half) over heads.motion.fc1
   // Buffers kept between replans; each has one use so that shapes stay fixed.
   struct Workspace {

@@ -33,6 +33,13 @@ std::optional<GraphStructure> parse_graph(std::string_view s);
 // Fixed by the weights.
 struct Architecture {
   int C = 64, heads = 4, M = 6, M_ego = 6, T = 12, L = 4, map_points = 10;
+  // Module ablations: without ECIG the ego queries attend to every agent (no radius, no K);
+  // without WSCP the flow leaves W at W_cur and every alpha is 1.
+  bool ecig = true, wscp = true;
+  // Decoded trajectories are offsets from the constant-velocity extrapolation of the current
+  // state (ego and agents), one point per step_seconds.
+  bool velocity_prior = false;
+  float step_seconds = 0.5f;
 };
 
 // Changeable between replans without reloading.

@@ -1,0 +1,168 @@
+#include <Eigen/Core>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "gw/eval/evaluation.hpp"
+#include "gw/eval/report.hpp"
+#include "gw/eval/sweep_grid.hpp"
+#include "gw/scene_io.hpp"
+#include "inference_options.hpp"
+#include "progress_bar.hpp"
+#include "view_options.hpp"
+
+namespace gw::app {
+
+namespace {
+
+struct EvalOptions {
+  std::vector<std::string> inputs;
+  std::string model, csv, markdown, grid, title;
+  std::vector<std::string> compare;  // NAME=WEIGHTS
+  std::vector<int> horizons{1, 2, 3, 4, 5, 6};
+  bool no_baseline = false, quiet = false;
+  int jobs = 1;
+  InferenceOptions inference;
+};
+
+std::vector<std::string> scene_paths(const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> paths;
+  for (const std::string& in : inputs) {
+    if (fs::is_directory(in)) {
+      std::vector<std::string> found;
+      for (const auto& e : fs::directory_iterator(in)) {
+        const std::string name = e.path().filename().string();
+        if (name.size() > 13 && name.ends_with(".gwscene.json")) found.push_back(e.path().string());
+      }
+      if (found.empty())
+        throw CLI::ValidationError(in, "no NAME.gwscene.json files in this folder");
+      std::sort(found.begin(), found.end());
+      paths.insert(paths.end(), found.begin(), found.end());
+    } else if (fs::exists(in)) {
+      paths.push_back(in);
+    } else {
+      throw CLI::ValidationError(in, "no such file or folder");
+    }
+  }
+  return paths;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".part";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error(path + ": cannot write");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+int run_eval(const EvalOptions& o) {
+  Eigen::setNbThreads(1);
+  const std::string model_path = !o.model.empty() ? o.model
+                                 : std::filesystem::exists(default_model_path())
+                                     ? default_model_path()
+                                     : "";
+  std::vector<std::pair<std::string, std::string>> models;  // (row name, weights)
+  if (!model_path.empty()) models.emplace_back("GraphWorld", model_path);
+  for (const std::string& c : o.compare) {
+    const auto eq = c.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == c.size())
+      throw CLI::ValidationError("--compare", "expected NAME=WEIGHTS, found '" + c + "'");
+    models.emplace_back(c.substr(0, eq), c.substr(eq + 1));
+  }
+  if (!o.grid.empty() && model_path.empty())
+    throw CLI::ValidationError("--grid", "needs a model (--model W)");
+
+  for (const int h : o.horizons) {
+    if (h < 1 || h > 6) throw CLI::ValidationError("--horizons", "whole seconds in [1, 6]");
+  }
+  std::vector<Scene> scenes;
+  for (const std::string& p : scene_paths(o.inputs)) scenes.push_back(load_scene(p));
+  std::vector<std::shared_ptr<const model::ModelWeights>> weights;
+  for (const auto& m : models) weights.push_back(model::ModelWeights::load(m.second));
+
+  std::vector<eval::EvalRow> rows;
+  struct Job {
+    std::string label;
+    int model = -1;  // -1: constant velocity
+    model::InferenceSettings settings;
+  };
+  std::vector<Job> jobs;
+  if (!o.grid.empty()) {
+    const auto base = o.inference.resolve(weights[0]->config.defaults);
+    std::vector<eval::SweepPoint> points;
+    try {
+      points = eval::expand_grid(o.grid, base);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("--grid", e.what());
+    }
+    for (auto& p : points) jobs.push_back({p.label, 0, p.settings});
+  } else {
+    if (!o.no_baseline) jobs.push_back({"constant velocity", -1, {}});
+    for (std::size_t i = 0; i < models.size(); ++i) {
+      jobs.push_back(
+          {models[i].first, static_cast<int>(i), o.inference.resolve(weights[i]->config.defaults)});
+    }
+  }
+  if (jobs.empty())
+    throw CLI::ValidationError("eval", "nothing to evaluate (no model, --no-baseline)");
+
+  const int frames = eval::evaluable_frames(scenes, 1);
+  ProgressBar bar(std::cerr, !o.quiet);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    const Job& job = jobs[j];
+    auto progress = [&](int done, int total) {
+      bar.update(
+          static_cast<double>(j) / jobs.size() + static_cast<double>(done) / total / jobs.size(),
+          "row " + std::to_string(j + 1) + "/" + std::to_string(jobs.size()) + " " + job.label);
+    };
+    rows.push_back(job.model < 0
+                       ? eval::evaluate_constant_velocity(scenes, progress)
+                       : eval::evaluate_model(scenes, weights[static_cast<std::size_t>(job.model)],
+                                              job.settings, job.label, o.jobs, progress));
+  }
+  bar.finish();
+  const bool all = o.horizons.size() == 6;
+  std::string md = o.title.empty() ? "" : "### " + o.title + "\n\n";
+  md += eval::markdown_table(rows, o.horizons, all, true);
+  md += "\n" + std::to_string(scenes.size()) + " scenes, " + std::to_string(frames) +
+        " frames with a ground-truth future; " + std::to_string(rows.front().frames) +
+        " with the complete one the metrics need.\n";
+  std::cout << md;
+  if (!o.csv.empty()) write_file(o.csv, eval::csv_table(rows));
+  if (!o.markdown.empty()) write_file(o.markdown, md);
+  return 0;
+}
+
+}  // namespace
+
+Action add_eval_command(CLI::App& app) {
+  auto o = std::make_shared<EvalOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "eval", "Open-loop planning metrics (L2, collision rate) over scenes, with sweeps");
+  cmd->add_option("scenes", o->inputs, "Scene files or folders of them")->required();
+  cmd->add_option("--model", o->model, "Weights (default: the demo model)");
+  cmd->add_option("--compare", o->compare, "More models as rows: NAME=WEIGHTS (repeatable)");
+  cmd->add_flag("--no-baseline", o->no_baseline, "Leave out the constant-velocity row");
+  cmd->add_option("--grid", o->grid,
+                  "Sweep: \"tau=5,10 K=4,8 S=1,2 solver=euler,heun strategy=radius,nearest\"");
+  cmd->add_option("--horizons", o->horizons, "Seconds shown in the Markdown table (1..6)")
+      ->delimiter(',');
+  cmd->add_option("--csv", o->csv, "Write every row with all columns as CSV");
+  cmd->add_option("--markdown", o->markdown, "Write the Markdown table to this file");
+  cmd->add_option("--title", o->title, "Heading above the Markdown table");
+  cmd->add_option("--jobs", o->jobs, "Threads, one head each (replan times compare within a run)")
+      ->check(CLI::Range(1, 64));
+  cmd->add_flag("--quiet", o->quiet, "No progress bar");
+  o->inference.add_to(*cmd);
+  return [o]() { return run_eval(*o); };
+}
+
+}  // namespace gw::app

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gw/model/model_config.hpp"
+#include "gw/model/model_weights.hpp"
+#include "gw/scene.hpp"
+
+namespace gw::eval {
+
+// One row of an evaluation table: open-loop planning metrics over a scene set, SparseDrive's
+// convention (metrics::HorizonAccumulator), at the whole-second horizons 1..6 s.
+struct EvalRow {
+  std::string method;
+  int scenes = 0, frames = 0;
+  std::array<double, 6> l2{}, collision{};  // metres; percent
+  double l2_avg = 0, collision_avg = 0;     // mean over the six horizons
+  double replan_ms = 0;                     // median over frames; 0 for baselines without a model
+};
+
+// Called after each frame: frames done so far of this row, and the row's total.
+using Progress = std::function<void(int done, int total)>;
+
+// Frames the metrics can use (a complete ground-truth future), over all scenes.
+int evaluable_frames(const std::vector<Scene>& scenes, int steps);
+
+EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const Progress& progress = {});
+
+// Replans every frame with `settings`; `jobs` threads, each with its own head (replan times are
+// only comparable between rows run with the same number of jobs).
+EvalRow evaluate_model(const std::vector<Scene>& scenes,
+                       std::shared_ptr<const model::ModelWeights> weights,
+                       const model::InferenceSettings& settings, const std::string& method,
+                       int jobs, const Progress& progress = {});
+
+}  // namespace gw::eval

@@ -1,0 +1,18 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gw/eval/evaluation.hpp"
+
+namespace gw::eval {
+
+// The CSV columns: method,scenes,frames,l2_1s..l2_6s,l2_avg,col_1s..col_6s,col_avg,replan_ms.
+std::string csv_table(const std::vector<EvalRow>& rows);
+
+// A Markdown table with L2 and collision columns at the given whole-second horizons (1..6), the
+// averages when `averages`, and the median replan time when `replan_time`.
+std::string markdown_table(const std::vector<EvalRow>& rows, const std::vector<int>& horizons,
+                           bool averages, bool replan_time);
+
+}  // namespace gw::eval

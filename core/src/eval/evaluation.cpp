@@ -1,0 +1,140 @@
+#include "gw/eval/evaluation.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "gw/debug/frame_planner.hpp"
+#include "gw/metrics/planning_metrics.hpp"
+
+namespace gw::eval {
+
+namespace {
+
+struct FrameRef {
+  std::size_t scene, frame;
+};
+
+std::vector<FrameRef> all_frames(const std::vector<Scene>& scenes) {
+  std::vector<FrameRef> refs;
+  for (std::size_t s = 0; s < scenes.size(); ++s) {
+    for (std::size_t k = 0; k < scenes[s].frames.size(); ++k) refs.push_back({s, k});
+  }
+  return refs;
+}
+
+double common_period(const std::vector<Scene>& scenes) {
+  if (scenes.empty()) throw std::invalid_argument("no scenes to evaluate");
+  const double p = scenes.front().period;
+  for (const Scene& s : scenes) {
+    if (std::abs(s.period - p) > 1e-9) {
+      throw std::invalid_argument("scene '" + s.name + "' has period " + std::to_string(s.period) +
+                                  " s, '" + scenes.front().name + "' " + std::to_string(p) +
+                                  " s: evaluate scenes of one period together");
+    }
+  }
+  return p;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+EvalRow summarise(const std::vector<Scene>& scenes, const std::string& method,
+                  const std::vector<std::optional<metrics::FramePlanMetrics>>& per_frame) {
+  metrics::HorizonAccumulator acc(common_period(scenes));
+  for (const auto& m : per_frame) {
+    if (m) acc.add(*m);
+  }
+  EvalRow row;
+  row.method = method;
+  row.scenes = static_cast<int>(scenes.size());
+  row.frames = acc.frames();
+  for (int h = 1; h <= 6; ++h) {
+    row.l2[static_cast<std::size_t>(h - 1)] = acc.l2_at(h);
+    row.collision[static_cast<std::size_t>(h - 1)] = acc.collision_percent_at(h);
+    row.l2_avg += acc.l2_at(h) / 6;
+    row.collision_avg += acc.collision_percent_at(h) / 6;
+  }
+  return row;
+}
+
+}  // namespace
+
+int evaluable_frames(const std::vector<Scene>& scenes, int steps) {
+  int n = 0;
+  for (const Scene& s : scenes) {
+    for (const Frame& f : s.frames) n += static_cast<int>(f.ego.future.size()) >= steps;
+  }
+  return n;
+}
+
+EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const Progress& progress) {
+  const auto refs = all_frames(scenes);
+  std::vector<std::optional<metrics::FramePlanMetrics>> per_frame(refs.size());
+  for (std::size_t i = 0; i < refs.size(); ++i) {
+    const Scene& s = scenes[refs[i].scene];
+    per_frame[i] =
+        metrics::evaluate_plan(s, refs[i].frame, metrics::constant_velocity_plan(s, refs[i].frame));
+    if (progress) progress(static_cast<int>(i + 1), static_cast<int>(refs.size()));
+  }
+  return summarise(scenes, "constant velocity", per_frame);
+}
+
+EvalRow evaluate_model(const std::vector<Scene>& scenes,
+                       std::shared_ptr<const model::ModelWeights> weights,
+                       const model::InferenceSettings& settings, const std::string& method,
+                       int jobs, const Progress& progress) {
+  if (auto p = settings.problem(); !p.empty()) throw std::invalid_argument(method + ": " + p);
+  common_period(scenes);
+  const auto refs = all_frames(scenes);
+  const int T = weights->config.arch.T;
+  std::vector<std::optional<metrics::FramePlanMetrics>> per_frame(refs.size());
+  std::vector<double> times(refs.size(), -1.0);
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> done{0};
+  std::exception_ptr error;
+  std::atomic<bool> failed{false};
+  auto worker = [&](bool reports) {
+    try {
+      debug::FramePlanner planner(weights);
+      for (std::size_t i = next++; i < refs.size() && !failed; i = next++) {
+        const Scene& s = scenes[refs[i].scene];
+        const std::size_t k = refs[i].frame;
+        ++done;
+        if (static_cast<int>(s.frames[k].ego.future.size()) < T) continue;  // skipped by metrics
+        const auto t0 = std::chrono::steady_clock::now();
+        planner.plan(s, k, settings);
+        times[i] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                       .count();
+        const auto& d = planner.trace().decoded;
+        per_frame[i] = metrics::evaluate_plan(s, k, debug::plan_points(d, d.chosen_mode));
+        if (reports && progress) progress(done, static_cast<int>(refs.size()));
+      }
+    } catch (...) {
+      if (!failed.exchange(true)) error = std::current_exception();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < std::max(1, jobs); ++j) threads.emplace_back(worker, false);
+  worker(true);
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  if (progress) progress(static_cast<int>(refs.size()), static_cast<int>(refs.size()));
+  EvalRow row = summarise(scenes, method, per_frame);
+  std::vector<double> measured;
+  for (double t : times) {
+    if (t >= 0) measured.push_back(t);
+  }
+  row.replan_ms = median(measured);
+  return row;
+}
+
+}  // namespace gw::eval

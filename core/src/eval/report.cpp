@@ -1,0 +1,70 @@
+#include "gw/eval/report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace gw::eval {
+
+namespace {
+
+std::string num(double v, int decimals) {
+  if (std::isnan(v)) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+std::string csv_table(const std::vector<EvalRow>& rows) {
+  std::ostringstream out;
+  out << "method,scenes,frames";
+  for (int h = 1; h <= 6; ++h) out << ",l2_" << h << "s";
+  out << ",l2_avg";
+  for (int h = 1; h <= 6; ++h) out << ",col_" << h << "s";
+  out << ",col_avg,replan_ms\n";
+  for (const EvalRow& r : rows) {
+    out << csv_field(r.method) << "," << r.scenes << "," << r.frames;
+    for (double v : r.l2) out << "," << num(v, 4);
+    out << "," << num(r.l2_avg, 4);
+    for (double v : r.collision) out << "," << num(v, 4);
+    out << "," << num(r.collision_avg, 4) << "," << num(r.replan_ms, 3) << "\n";
+  }
+  return out.str();
+}
+
+std::string markdown_table(const std::vector<EvalRow>& rows, const std::vector<int>& horizons,
+                           bool averages, bool replan_time) {
+  std::ostringstream out;
+  out << "| method | frames |";
+  for (int h : horizons) out << " L2@" << h << "s (m) |";
+  if (averages) out << " L2 avg |";
+  for (int h : horizons) out << " Col.@" << h << "s (%) |";
+  if (averages) out << " Col. avg |";
+  if (replan_time) out << " replan (ms) |";
+  out << "\n|---|---:|";
+  const std::size_t cols = 2 * horizons.size() + (averages ? 2 : 0) + (replan_time ? 1 : 0);
+  for (std::size_t i = 0; i < cols; ++i) out << "---:|";
+  out << "\n";
+  for (const EvalRow& r : rows) {
+    out << "| " << r.method << " | " << r.frames << " |";
+    for (int h : horizons) out << " " << num(r.l2[static_cast<std::size_t>(h - 1)], 2) << " |";
+    if (averages) out << " " << num(r.l2_avg, 2) << " |";
+    for (int h : horizons)
+      out << " " << num(r.collision[static_cast<std::size_t>(h - 1)], 2) << " |";
+    if (averages) out << " " << num(r.collision_avg, 2) << " |";
+    if (replan_time) out << " " << (r.replan_ms > 0 ? num(r.replan_ms, 2) : "–") << " |";
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace gw::eval

@@ -1,0 +1,355 @@
+"""ScenarioNet scenario descriptions (.pkl: nuScenes, Waymo, nuPlan, Argoverse 2, ... as unified by
+ScenarioNet) -> gwscene files.
+
+  /usr/bin/python3 -m gwimport.scenarionet FILE_OR_DIR... -o OUT_DIR [--period 0.5] [--future-steps 12]
+
+Tracks are resampled to the scene period (2 Hz by default, as nuScenes keyframes) by taking every
+n-th source step; the ego is metadata['sdc_id']; the scene covers the longest stretch, from the
+ego's first valid step, in which the ego stays valid. Everything not carried over is counted in the
+printed summary.
+"""
+
+import argparse
+import math
+import os
+import re
+import sys
+from collections import Counter
+
+import numpy as np
+
+from gwscene.scene_writer import SceneWriter
+
+from .safe_pickle import RefusedPickle, load
+
+TYPE_CLASSES = {"VEHICLE": "car", "PEDESTRIAN": "pedestrian", "CYCLIST": "bicycle",
+                "TRAFFIC_BARRIER": "barrier", "TRAFFIC_CONE": "traffic_cone", "OTHER": "other"}
+# nuScenes categories (track metadata 'type') are finer than ScenarioNet's types.
+CATEGORY_PREFIXES = (("vehicle.car", "car"), ("vehicle.truck", "truck"), ("vehicle.bus", "bus"),
+                     ("vehicle.trailer", "trailer"), ("vehicle.construction", "construction_vehicle"),
+                     ("vehicle.bicycle", "bicycle"), ("vehicle.motorcycle", "motorcycle"),
+                     ("vehicle.emergency", "car"), ("human.pedestrian", "pedestrian"),
+                     ("movable_object.barrier", "barrier"),
+                     ("movable_object.trafficcone", "traffic_cone"))
+MAP_PIECE_METRES = 30.0   # long polylines are split so that every element is local
+MAP_CROP_METRES = 100.0   # map features farther than this from every ego position are left out
+COMMAND_THRESHOLD = 0.349  # rad, as core/src/driving_command.cpp
+
+
+class ImportError_(ValueError):
+    pass
+
+
+def fail(path, field, what):
+    raise ImportError_(f"{path}: {field}: {what}")
+
+
+def wrap(a):
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def command_for(yaw_now, future):
+    if not future:
+        return "straight"
+    d = wrap(future[-1][2] - yaw_now)
+    return "left" if d > COMMAND_THRESHOLD else "right" if d < -COMMAND_THRESHOLD else "straight"
+
+
+def _array(path, field, value, shape_tail, length):
+    a = np.asarray(value)
+    if a.dtype == object or a.ndim < 1 or a.shape[0] != length:
+        fail(path, field, f"expected {length} rows, found shape {a.shape}")
+    if shape_tail is not None and a.shape[1:] not in shape_tail:
+        fail(path, field, f"expected shape ({length}, {' or '.join(str(s) for s in shape_tail)}), "
+                          f"found {a.shape}")
+    return a
+
+
+def read_track(path, tid, t, length):
+    if not isinstance(t, dict) or "state" not in t or "type" not in t:
+        fail(path, f"tracks[{tid!r}]", "expected a dict with type and state")
+    st = t["state"]
+    f = f"tracks[{tid!r}].state"
+    if not isinstance(st, dict):
+        fail(path, f, "expected a dict")
+    for key in ("position", "heading", "velocity", "valid", "length", "width"):
+        if key not in st:
+            fail(path, f"{f}.{key}", "missing")
+    pos = _array(path, f"{f}.position", st["position"], ((2,), (3,)), length).astype(np.float64)
+    return {
+        "type": str(t["type"]),
+        "category": str((t.get("metadata") or {}).get("type", "")),
+        "position": pos[:, :2],
+        "heading": _array(path, f"{f}.heading", st["heading"], ((), (1,)), length).reshape(length).astype(np.float64),
+        "velocity": _array(path, f"{f}.velocity", st["velocity"], ((2,), (3,)), length)[:, :2].astype(np.float64),
+        "valid": _array(path, f"{f}.valid", st["valid"], ((), (1,)), length).reshape(length).astype(bool),
+        "length": _array(path, f"{f}.length", st["length"], ((), (1,)), length).reshape(length).astype(np.float64),
+        "width": _array(path, f"{f}.width", st["width"], ((), (1,)), length).reshape(length).astype(np.float64),
+        "height": (_array(path, f"{f}.height", st["height"], ((), (1,)), length).reshape(length).astype(np.float64)
+                   if "height" in st else np.full(length, 1.5)),
+    }
+
+
+def class_for(track):
+    for prefix, cls in CATEGORY_PREFIXES:
+        if track["category"].startswith(prefix):
+            return cls
+    return TYPE_CLASSES.get(track["type"])
+
+
+def map_type_for(kind):
+    if kind.startswith("LANE_"):
+        return "lane_centerline"
+    if kind.startswith("ROAD_LINE_"):
+        return "lane_divider"
+    if kind.startswith("ROAD_EDGE_"):
+        return "road_boundary"
+    if kind == "CROSSWALK":
+        return "crosswalk"
+    return None
+
+
+def split_polyline(pts, piece):
+    """Pieces of at most `piece` metres along the line; neighbouring pieces share an end point."""
+    seg = np.hypot(*(pts[1:] - pts[:-1]).T)
+    out, start, run = [], 0, 0.0
+    for i, d in enumerate(seg):
+        run += d
+        if run >= piece and i + 1 - start >= 1:
+            out.append(pts[start:i + 2])
+            start, run = i + 1, 0.0
+    if start < len(pts) - 1:
+        out.append(pts[start:])
+    return out
+
+
+def sampling(path, scenario, length, period):
+    meta = scenario.get("metadata") or {}
+    ts = meta.get("ts")
+    if ts is not None:
+        ts = np.asarray(ts, dtype=np.float64).reshape(-1)
+        if len(ts) != length or not np.all(np.isfinite(ts)) or np.any(np.diff(ts) <= 0):
+            fail(path, "metadata.ts", f"expected {length} increasing timestamps")
+        dt = float(np.median(np.diff(ts))) if length > 1 else period
+    elif meta.get("sample_rate"):
+        dt = 1.0 / float(meta["sample_rate"]) if float(meta["sample_rate"]) > 1 else float(meta["sample_rate"])
+        ts = np.arange(length) * dt
+    else:
+        fail(path, "metadata.ts", "missing (and no sample_rate)")
+    stride = period / dt
+    if abs(stride - round(stride)) > 0.02 or round(stride) < 1:
+        fail(path, "metadata.ts", f"source step {dt:.4f} s does not divide the period {period} s")
+    return ts, dt, int(round(stride))
+
+
+def convert(path, period=0.5, future_steps=12):
+    """Returns (SceneWriter, summary lines, sampled source indices)."""
+    try:
+        sc = load(path)
+    except RefusedPickle as e:
+        raise ImportError_(str(e)) from None
+    if not isinstance(sc, dict):
+        fail(path, "top level", f"expected a dict, found {type(sc).__name__}")
+    for key in ("tracks", "metadata", "map_features", "length"):
+        if key not in sc:
+            fail(path, key, "missing")
+    length = int(sc["length"])
+    meta = sc["metadata"]
+    sdc = str(meta.get("sdc_id", ""))
+    tracks_in = sc["tracks"]
+    if not isinstance(tracks_in, dict):
+        fail(path, "tracks", "expected a dict")
+    if sdc not in {str(k) for k in tracks_in}:
+        fail(path, "metadata.sdc_id", f"{sdc!r} is not a track")
+    tracks = {str(k): read_track(path, str(k), v, length) for k, v in tracks_in.items()}
+    ts, dt, stride = sampling(path, sc, length, period)
+
+    ego = tracks.pop(sdc)
+    valid_idx = np.nonzero(ego["valid"])[0]
+    if len(valid_idx) == 0:
+        fail(path, f"tracks[{sdc!r}].state.valid", "the ego is never valid")
+    idx = []
+    i = int(valid_idx[0])
+    while i < length and ego["valid"][i]:
+        idx.append(i)
+        i += stride
+    idx = np.asarray(idx)
+    dropped = Counter()
+
+    # Track ids: the source's own when they are all integers (Waymo), else 1, 2, ... in order.
+    keys = list(tracks)
+    numeric = all(re.fullmatch(r"\d{1,15}", k) for k in keys)
+    ids = {k: (int(k) if numeric else j + 1) for j, k in enumerate(keys)}
+    classes = {}
+    for k, t in tracks.items():
+        cls = class_for(t)
+        if cls is None:
+            dropped[f"tracks of type {t['type']}"] += 1
+        elif not t["valid"][idx].any():
+            dropped["tracks not valid at any kept step"] += 1
+        else:
+            classes[k] = cls
+
+    def pose(t, i):
+        return (float(t["position"][i, 0]), float(t["position"][i, 1]), float(t["heading"][i]))
+
+    def future(t, k):
+        out = []
+        for j in range(k + 1, min(k + 1 + future_steps, len(idx))):
+            if not t["valid"][idx[j]]:
+                break
+            out.append(pose(t, idx[j]))
+        return out
+
+    def size(t, i, k):
+        l, w, h = t["length"][i], t["width"][i], t["height"][i]
+        if not (np.isfinite(l) and np.isfinite(w) and l > 0 and w > 0):
+            ok = t["valid"] & np.isfinite(t["length"]) & (t["length"] > 0) & (t["width"] > 0)
+            if not ok.any():
+                return None
+            l, w = float(np.median(t["length"][ok])), float(np.median(t["width"][ok]))
+        h = h if np.isfinite(h) and h > 0 else 1.5
+        return (float(l), float(w), float(h))
+
+    ego_l = float(np.median(ego["length"][ego["valid"]]))
+    ego_w = float(np.median(ego["width"][ego["valid"]]))
+    ego_h = float(np.median(ego["height"][ego["valid"]]))
+    swapped = ego_w > ego_l  # nuScenes pickles can carry the ego's length and width swapped
+    if swapped:
+        ego_l, ego_w = ego_w, ego_l
+    if not (ego_l > 0 and ego_w > 0 and math.isfinite(ego_l) and math.isfinite(ego_w)):
+        ego_l, ego_w = 4.084, 1.85
+    if not (ego_h > 0 and math.isfinite(ego_h)):
+        ego_h = 1.56
+
+    dataset = str(meta.get("dataset", "scenarionet"))
+    scenario_id = str(meta.get("scenario_id", sc.get("id", os.path.basename(path))))
+    name = re.sub(r"[^A-Za-z0-9_-]+", "_", f"{dataset}_{scenario_id}").strip("_")
+    provenance = {"importer": "gwimport.scenarionet", "source_file": os.path.basename(path),
+                  "dataset": dataset, "scenario_id": scenario_id, "source_steps": length,
+                  "source_step_seconds": dt, "stride": stride,
+                  "first_source_step": int(idx[0]), "ego_track": sdc,
+                  "ego_length_width_swapped": swapped,
+                  "track_ids": {str(ids[k]): k for k in classes}}
+    w = SceneWriter(name, period=period, future_steps=future_steps, ego_size=(ego_l, ego_w, ego_h),
+                    description=f"Imported from ScenarioNet ({dataset}, scenario {scenario_id})",
+                    source="ScenarioNet import", provenance=provenance)
+
+    # Map: converted types, split into local pieces, cropped to the ego's surroundings.
+    ego_xy = ego["position"][idx]
+    mtypes = Counter()
+    features = sc["map_features"] if isinstance(sc["map_features"], dict) else {}
+    for fid, feat in features.items():
+        kind = str(feat.get("type", "")) if isinstance(feat, dict) else ""
+        mtype = map_type_for(kind)
+        if mtype is None:
+            dropped[f"map features of type {kind or '?'}"] += 1
+            continue
+        raw = feat.get("polygon") if mtype == "crosswalk" else feat.get("polyline")
+        if raw is None:
+            raw = feat.get("polyline") if mtype == "crosswalk" else feat.get("polygon")
+        pts = np.asarray(raw if raw is not None else [], dtype=np.float64)
+        if pts.ndim != 2 or pts.shape[1] < 2 or not np.all(np.isfinite(pts)):
+            dropped[f"map features without usable points ({kind})"] += 1
+            continue
+        pts = pts[:, :2]
+        keep = np.concatenate([[True], np.hypot(*(pts[1:] - pts[:-1]).T) > 1e-6])
+        pts = pts[keep]
+        if mtype == "crosswalk" and len(pts) > 3 and np.allclose(pts[0], pts[-1]):
+            pts = pts[:-1]
+        if len(pts) < (3 if mtype == "crosswalk" else 2):
+            dropped[f"map features without usable points ({kind})"] += 1
+            continue
+        d = np.min(np.hypot(pts[:, None, 0] - ego_xy[None, :, 0], pts[:, None, 1] - ego_xy[None, :, 1]))
+        if d > MAP_CROP_METRES:
+            dropped[f"map features farther than {MAP_CROP_METRES:.0f} m from the ego"] += 1
+            continue
+        pieces = [pts] if mtype == "crosswalk" else split_polyline(pts, MAP_PIECE_METRES)
+        for piece in pieces:
+            w.add_map_element(mtype, piece)
+            mtypes[mtype] += 1
+    if isinstance(sc.get("dynamic_map_states"), dict) and sc["dynamic_map_states"]:
+        dropped["traffic light states (not in the scene format)"] += len(sc["dynamic_map_states"])
+
+    per_class = Counter()
+    for k in range(len(idx)):
+        i = int(idx[k])
+        agents = []
+        for key, cls in classes.items():
+            t = tracks[key]
+            if not t["valid"][i]:
+                continue
+            sz = size(t, i, k)
+            if sz is None:
+                dropped["agent states without a size"] += 1
+                continue
+            agents.append({"id": ids[key], "class": cls, "size": sz, "pose": pose(t, i),
+                           "velocity": tuple(float(v) for v in t["velocity"][i]),
+                           "future": future(t, k)})
+        ego_future = future(ego, k)
+        vel = ego["velocity"][i]
+        prev = ego["velocity"][int(idx[k - 1])] if k > 0 else vel
+        acc = (vel - prev) / period if k > 0 else np.zeros(2)
+        w.add_frame(timestamp=float(ts[i] - ts[idx[0]]), ego_pose=pose(ego, i),
+                    ego_velocity=tuple(float(v) for v in vel), ego_future=ego_future, agents=agents,
+                    command=command_for(float(ego["heading"][i]), ego_future),
+                    ego_acceleration=tuple(float(a) for a in acc))
+    for key, cls in classes.items():
+        per_class[cls] += 1
+    summary = [
+        f"{os.path.basename(path)} -> {name}: {len(idx)} frames at {period} s (every {stride} of "
+        f"{length} source steps at {dt:.2f} s, from step {int(idx[0])}), ego track {sdc}"
+        + (" (length and width swapped back)" if swapped else ""),
+        f"  {len(classes)} tracks: " + ", ".join(f"{c} {n}" for c, n in sorted(per_class.items())),
+        f"  {sum(mtypes.values())} map elements: " + ", ".join(f"{t} {n}" for t, n in sorted(mtypes.items())),
+    ]
+    if dropped:
+        summary.append("  dropped: " + "; ".join(f"{n} {what}" for what, n in sorted(dropped.items())))
+    else:
+        summary.append("  dropped: nothing")
+    return w, summary, idx
+
+
+def input_files(inputs):
+    files = []
+    for p in inputs:
+        if os.path.isdir(p):
+            found = sorted(os.path.join(p, f) for f in os.listdir(p) if f.endswith(".pkl"))
+            if not found:
+                raise ImportError_(f"{p}: no .pkl files in this folder")
+            files += found
+        elif os.path.exists(p):
+            files.append(p)
+        else:
+            raise ImportError_(f"{p}: no such file or folder")
+    return files
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="gwimport.scenarionet", description=__doc__.splitlines()[0])
+    ap.add_argument("inputs", nargs="+", help="ScenarioNet .pkl files or folders of them")
+    ap.add_argument("-o", "--out", required=True, help="output folder")
+    ap.add_argument("--period", type=float, default=0.5, help="scene period, seconds")
+    ap.add_argument("--future-steps", type=int, default=12)
+    a = ap.parse_args(argv)
+    try:
+        if not (0 < a.period <= 10):
+            raise ImportError_(f"--period: expected a number in (0, 10], found {a.period}")
+        if not (1 <= a.future_steps <= 200):
+            raise ImportError_(f"--future-steps: expected an integer in [1, 200], found {a.future_steps}")
+        files = input_files(a.inputs)
+        os.makedirs(a.out, exist_ok=True)
+        for f in files:
+            w, summary, _ = convert(f, a.period, a.future_steps)
+            out = os.path.join(a.out, w.name + ".gwscene.json")
+            w.write(out)
+            print("\n".join(summary))
+            print(f"  wrote {out}")
+    except (ImportError_, OSError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
