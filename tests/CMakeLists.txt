@@ -22,7 +22,10 @@ gw_add_gtest(gwcore_tests
   core/test_scene_validation.cpp
   eval/test_evaluation.cpp
   eval/test_sweep_grid.cpp
+  import/test_commonroad_import.cpp
 )
+find_package(tinyxml2 REQUIRED)
+target_link_libraries(gwcore_tests PRIVATE tinyxml2::tinyxml2)
 gw_add_gtest(gwscenes_tests scenes/test_generator.cpp)
 
 # Tests that render through Mesa (EGL or GLX). Mesa's driver keeps two small blocks to the end and
@@ -159,6 +162,29 @@ gw_cli_test(eval_bad_horizon 2 "--horizons" eval --quiet --model ${SMALL_WEIGHTS
             ${BUILTIN}/highway_merge.gwscene.json)
 gw_cli_test(eval_truncated_scene 1 "truncated.gwscene.json" eval --model ${SMALL_WEIGHTS}
             ${BAD}/truncated.gwscene.json)
+
+# gwdebug import on the shared samples (read in place; skipped where ../shared/data is absent).
+set(GW_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data CACHE PATH "Recorded samples for import tests")
+set(GW_IMPORT_OUT ${CMAKE_CURRENT_BINARY_DIR}/imported)
+if(EXISTS ${GW_SHARED_DATA}/commonroad AND EXISTS ${GW_SHARED_DATA}/scenarionet)
+  gw_cli_test(import_commonroad 0 "22 obstacles: car 22" import ${GW_SHARED_DATA}/commonroad/USA_US101-4_1_T-1.xml
+              -o ${GW_IMPORT_OUT})
+  gw_cli_test(import_commonroad_ego 0 "ego from the planning problem 458, recorded track of obstacle 373|ego from the recorded track of obstacle 373"
+              import ${GW_SHARED_DATA}/commonroad/USA_US101-4_1_T-1.xml --ego 373 -o ${GW_IMPORT_OUT}/ego373)
+  gw_cli_test(import_scenarionet_folder 0 "waymo_eb4b91b10ca94ff2: 40 frames" import ${GW_SHARED_DATA}/scenarionet
+              -o ${GW_IMPORT_OUT})
+  gw_cli_test(import_ego_on_pickle 2 "--ego: applies to CommonRoad files only" import
+              ${GW_SHARED_DATA}/scenarionet --ego 3 -o ${GW_IMPORT_OUT})
+else()
+  message(STATUS "import tests on recorded data skipped: ${GW_SHARED_DATA} not found")
+endif()
+gw_cli_test(import_pickle_that_runs_code 1 "runs_code.pkl: pickle names posix.system, which a scenario does not need"
+            import ${BAD}/runs_code.pkl -o ${GW_IMPORT_OUT}/bad)
+gw_cli_test(import_unknown_type 2 "unknown file type \\(expected .pkl" import ${BAD}/truncated.gwscene.json
+            -o ${GW_IMPORT_OUT}/bad)
+gw_cli_test(import_missing 2 "nowhere.xml: no such file or folder" import nowhere.xml -o ${GW_IMPORT_OUT}/bad)
+gw_cli_test(import_malformed_xml 1 "bad_scene.xml: not well-formed XML" import ${BAD}/bad_scene.xml
+            -o ${GW_IMPORT_OUT}/bad)
 
 # The PyTorch reference's own unit tests (losses, probe, zero rows).
 add_test(NAME python_reference_unit_tests

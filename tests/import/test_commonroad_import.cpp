@@ -1,0 +1,193 @@
+// The CommonRoad importer against the NGSIM samples in ../shared/data/commonroad (read in place,
+// never copied), checked against values read from the XML here with tinyxml2, and malformed files.
+
+#include <gtest/gtest.h>
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "gw/import/commonroad_import.hpp"
+#include "gw/load_error.hpp"
+
+namespace gw::import {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string data_dir() {
+  if (const char* d = std::getenv("GW_SHARED_DATA")) return std::string(d) + "/commonroad";
+  return std::string(GW_SOURCE_DIR) + "/../shared/data/commonroad";
+}
+
+std::string us101() {
+  return data_dir() + "/USA_US101-4_1_T-1.xml";
+}
+std::string lanker() {
+  return data_dir() + "/USA_Lanker-1_1_T-1.xml";
+}
+
+struct XmlState {
+  double x, y, yaw, v;
+};
+
+// Obstacle id -> time step -> state, straight from the file (2020a layout).
+std::map<long, std::map<long, XmlState>> read_tracks(const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  EXPECT_EQ(doc.LoadFile(path.c_str()), tinyxml2::XML_SUCCESS);
+  std::map<long, std::map<long, XmlState>> tracks;
+  auto read = [](const tinyxml2::XMLElement* s) {
+    const auto* p = s->FirstChildElement("position")->FirstChildElement("point");
+    return std::make_pair(
+        std::lround(s->FirstChildElement("time")->FirstChildElement("exact")->DoubleText()),
+        XmlState{p->FirstChildElement("x")->DoubleText(), p->FirstChildElement("y")->DoubleText(),
+                 s->FirstChildElement("orientation")->FirstChildElement("exact")->DoubleText(),
+                 s->FirstChildElement("velocity")->FirstChildElement("exact")->DoubleText()});
+  };
+  for (auto* o = doc.RootElement()->FirstChildElement("dynamicObstacle"); o;
+       o = o->NextSiblingElement("dynamicObstacle")) {
+    auto& t = tracks[o->Int64Attribute("id")];
+    t.insert(read(o->FirstChildElement("initialState")));
+    for (auto* s = o->FirstChildElement("trajectory")->FirstChildElement("state"); s;
+         s = s->NextSiblingElement("state"))
+      t.insert(read(s));
+  }
+  return tracks;
+}
+
+class CommonRoadSamples : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(us101()) || !fs::exists(lanker()))
+      GTEST_SKIP() << "the CommonRoad samples are not in " << data_dir();
+  }
+};
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = (fs::temp_directory_path() / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string error_of(const std::string& path, CommonRoadOptions o = {}) {
+  ImportReport r;
+  try {
+    import_commonroad(path, o, r);
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_F(CommonRoadSamples, PlanningProblemWithoutATrackGivesOneFrameWithEveryObstacle) {
+  ImportReport report;
+  const Scene s = import_commonroad(us101(), {}, report);
+  ASSERT_EQ(s.frames.size(), 1u);
+  const Frame& f = s.frames[0];
+  EXPECT_DOUBLE_EQ(f.ego.pose.x, 0.0);
+  EXPECT_DOUBLE_EQ(f.ego.pose.yaw, -0.76501);
+  EXPECT_NEAR(std::hypot(f.ego.vx, f.ego.vy), 5.331, 1e-12);
+  EXPECT_TRUE(f.ego.future.empty());
+  const auto tracks = read_tracks(us101());
+  ASSERT_EQ(tracks.size(), 22u);
+  EXPECT_EQ(f.agents.size(), 22u);
+  for (const AgentState& a : f.agents) {
+    const auto& t = tracks.at(static_cast<long>(a.id));
+    const XmlState& x0 = t.at(0);
+    EXPECT_DOUBLE_EQ(a.pose.x, x0.x);
+    EXPECT_DOUBLE_EQ(a.pose.y, x0.y);
+    EXPECT_DOUBLE_EQ(a.pose.yaw, x0.yaw);
+    EXPECT_NEAR(a.vx, x0.v * std::cos(x0.yaw), 1e-12);
+    EXPECT_NEAR(a.vy, x0.v * std::sin(x0.yaw), 1e-12);
+    // Future: every fifth step (0.5 s of 0.1 s steps) while the track lasts, at most 12.
+    std::size_t expected = 0;
+    while (expected < 12 && t.count(5 * static_cast<long>(expected + 1))) ++expected;
+    ASSERT_EQ(a.future.size(), expected) << a.id;
+    for (std::size_t j = 0; j < expected; ++j) {
+      EXPECT_DOUBLE_EQ(a.future[j].x, t.at(5 * static_cast<long>(j + 1)).x);
+      EXPECT_DOUBLE_EQ(a.future[j].yaw, t.at(5 * static_cast<long>(j + 1)).yaw);
+    }
+  }
+  EXPECT_NE(report.lines[1].find("no recorded track"), std::string::npos);
+}
+
+TEST_F(CommonRoadSamples, AChosenObstacleBecomesTheEgoWithItsTrackAsGroundTruth) {
+  CommonRoadOptions o;
+  o.ego_obstacle = 373;
+  ImportReport report;
+  const Scene s = import_commonroad(us101(), o, report);
+  const auto tracks = read_tracks(us101());
+  const auto& t = tracks.at(373);
+  const std::size_t frames = static_cast<std::size_t>(t.rbegin()->first / 5 + 1);
+  ASSERT_EQ(s.frames.size(), frames);
+  for (std::size_t k = 0; k < frames; ++k) {
+    const Frame& f = s.frames[k];
+    EXPECT_DOUBLE_EQ(f.timestamp, 0.5 * static_cast<double>(k));
+    EXPECT_DOUBLE_EQ(f.ego.pose.x, t.at(5 * static_cast<long>(k)).x);
+    EXPECT_EQ(f.find_agent(373), nullptr);  // the ego is not also an agent
+    EXPECT_EQ(f.ego.future.size(), std::min<std::size_t>(12, frames - 1 - k));
+  }
+  EXPECT_DOUBLE_EQ(s.ego_size.length, 4.7244);
+  EXPECT_DOUBLE_EQ(s.ego_size.width, 2.1031);
+}
+
+TEST_F(CommonRoadSamples, LaneletsGiveCentreLinesAndEachBoundOnce) {
+  ImportReport report;
+  const Scene s = import_commonroad(lanker(), {}, report);  // the 2018b <obstacle> layout
+  int centre = 0, lines = 0;
+  for (const MapElement& m : s.map) {
+    centre += m.type == MapElementType::LaneCenterline;
+    lines += m.type == MapElementType::LaneDivider || m.type == MapElementType::RoadBoundary;
+  }
+  EXPECT_EQ(centre, 91);
+  EXPECT_LT(lines, 2 * 91);  // shared bounds of adjacent lanelets appear once
+  EXPECT_GT(lines, 91);
+  EXPECT_EQ(s.frames[0].agents.size(), 24u);
+
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.LoadFile(lanker().c_str()), tinyxml2::XML_SUCCESS);
+  const auto* l = doc.RootElement()->FirstChildElement("lanelet");
+  const auto* lp = l->FirstChildElement("leftBound")->FirstChildElement("point");
+  const auto* rp = l->FirstChildElement("rightBound")->FirstChildElement("point");
+  const double cx =
+      0.5 * (lp->FirstChildElement("x")->DoubleText() + rp->FirstChildElement("x")->DoubleText());
+  EXPECT_NEAR(s.map[0].points[0].x, cx, 1e-9);  // the first lanelet's centre-line comes first
+}
+
+TEST(CommonRoadErrors, MalformedFilesNameTheFileAndField) {
+  const std::string truncated = write_temp("gw_truncated.xml", "<commonRoad timeStepSize=\"0.1\">");
+  EXPECT_NE(error_of(truncated).find("gw_truncated.xml: not well-formed XML"), std::string::npos)
+      << error_of(truncated);
+  const std::string root = write_temp("gw_root.xml", "<scenario/>");
+  EXPECT_NE(error_of(root).find("root: expected a <commonRoad>"), std::string::npos);
+  const std::string step = write_temp("gw_step.xml", "<commonRoad/>");
+  EXPECT_NE(error_of(step).find("commonRoad.timeStepSize: missing"), std::string::npos);
+  const std::string odd = write_temp("gw_odd.xml", "<commonRoad timeStepSize=\"0.3\"/>");
+  EXPECT_NE(error_of(odd).find("is not a multiple of the time step"), std::string::npos);
+  const std::string bad_number = write_temp(
+      "gw_number.xml",
+      "<commonRoad timeStepSize=\"0.1\"><dynamicObstacle id=\"4\"><type>car</type><shape>"
+      "<rectangle><length>4x</length><width>2</width></rectangle></shape></dynamicObstacle>"
+      "</commonRoad>");
+  EXPECT_NE(
+      error_of(bad_number)
+          .find("dynamicObstacle[id=4].shape.rectangle.length: expected a number, found '4x'"),
+      std::string::npos)
+      << error_of(bad_number);
+  const std::string no_problem =
+      write_temp("gw_noproblem.xml", "<commonRoad timeStepSize=\"0.1\"/>");
+  EXPECT_NE(error_of(no_problem).find("planningProblem: missing"), std::string::npos);
+  CommonRoadOptions o;
+  o.ego_obstacle = 99;
+  EXPECT_NE(error_of(no_problem, o).find("--ego: no dynamic obstacle with id 99"),
+            std::string::npos);
+  for (const auto& p : {truncated, root, step, odd, bad_number, no_problem}) fs::remove(p);
+}
+
+}  // namespace gw::import

@@ -1,0 +1,191 @@
+"""The ScenarioNet importer against the sample pickles in ../shared/data/scenarionet (read in place,
+never copied): counts, positions, headings, validity and futures checked against the source
+arrays; the restricted unpickler and malformed files."""
+
+import math
+import os
+import pickle
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
+sys.path.insert(0, os.path.join(ROOT, "python"))
+
+from gwimport import safe_pickle  # noqa: E402
+from gwimport.scenarionet import ImportError_, command_for, convert  # noqa: E402
+
+DATA = os.environ.get("GW_SHARED_DATA", os.path.join(ROOT, "..", "shared", "data"))
+NUSCENES = os.path.join(DATA, "scenarionet", "sd_nuscenes_v1.0-mini_scene-0553.pkl")
+WAYMO = os.path.join(DATA, "scenarionet", "sd_waymo_v1.2_eb4b91b10ca94ff2.pkl")
+
+
+def frames_of(writer):
+    return writer.frames
+
+
+@unittest.skipUnless(os.path.exists(NUSCENES) and os.path.exists(WAYMO),
+                     f"the ScenarioNet samples are not in {DATA}")
+class SampleScenarios(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.src = {p: safe_pickle.load(p) for p in (NUSCENES, WAYMO)}
+        cls.out = {p: convert(p) for p in (NUSCENES, WAYMO)}
+
+    def test_frames_are_every_fifth_source_step(self):
+        for path, (w, _, idx) in self.out.items():
+            sc = self.src[path]
+            ego = sc["tracks"][sc["metadata"]["sdc_id"]]["state"]
+            first = int(np.nonzero(ego["valid"])[0][0])
+            expected = len(range(first, sc["length"], 5))  # the ego is valid throughout both
+            self.assertEqual(len(w.frames), expected, path)
+            self.assertEqual(list(idx), list(range(first, first + 5 * expected, 5)))
+            ts = sc["metadata"]["ts"]
+            for k in (0, 1, len(idx) - 1):
+                self.assertAlmostEqual(w.frames[k]["timestamp"], ts[idx[k]] - ts[idx[0]], places=6)
+
+    def test_ego_pose_velocity_and_future_follow_the_sdc_track(self):
+        for path, (w, _, idx) in self.out.items():
+            sc = self.src[path]
+            ego = sc["tracks"][sc["metadata"]["sdc_id"]]["state"]
+            for k in (0, 7, len(idx) - 1):
+                f = w.frames[k]
+                i = idx[k]
+                np.testing.assert_allclose(f["ego"]["pose"][:2], ego["position"][i, :2])
+                self.assertAlmostEqual(f["ego"]["pose"][2], float(ego["heading"][i]))
+                np.testing.assert_allclose(f["ego"]["velocity"], ego["velocity"][i, :2])
+                fut = f["ego"]["future"]
+                self.assertEqual(len(fut), min(12, len(idx) - 1 - k))
+                for j, p in enumerate(fut):
+                    np.testing.assert_allclose(p[:2], ego["position"][idx[k + j + 1], :2])
+                self.assertEqual(f["command"], command_for(float(ego["heading"][i]), fut))
+
+    def test_agents_appear_and_disappear_with_their_validity(self):
+        path = NUSCENES
+        sc, (w, _, idx) = self.src[path], self.out[path]
+        keys = [k for k in sc["tracks"] if k != sc["metadata"]["sdc_id"]]
+        ids = {int(v): k for v, k in w.provenance["track_ids"].items()}
+        partial = [k for k in keys if 0 < sc["tracks"][k]["state"]["valid"][idx].sum() < len(idx)]
+        self.assertTrue(partial, "the sample has tracks that come and go")
+        checked = 0
+        for k, frame in enumerate(w.frames):
+            present = {ids[a["id"]]: a for a in frame["agents"]}
+            for key in partial:
+                st = sc["tracks"][key]["state"]
+                self.assertEqual(key in present, bool(st["valid"][idx[k]]), (key, k))
+                if key in present:
+                    a = present[key]
+                    np.testing.assert_allclose(a["pose"][:2], st["position"][idx[k], :2])
+                    self.assertAlmostEqual(a["pose"][2], float(st["heading"][idx[k]]))
+                    self.assertAlmostEqual(a["size"][0], float(np.ravel(st["length"])[idx[k]]))
+                    for j, p in enumerate(a["future"]):
+                        self.assertTrue(st["valid"][idx[k + j + 1]])
+                        np.testing.assert_allclose(p[:2], st["position"][idx[k + j + 1], :2])
+                    n = len(a["future"])
+                    if k + n + 1 < len(idx) and n < 12:
+                        self.assertFalse(st["valid"][idx[k + n + 1]], "a future stops where the track does")
+                    checked += 1
+        self.assertGreater(checked, 10)
+
+    def test_track_counts_and_classes(self):
+        sc, (w, summary, _) = self.src[NUSCENES], self.out[NUSCENES]
+        n_tracks = len(sc["tracks"]) - 1
+        self.assertEqual(len(w.provenance["track_ids"]), n_tracks)  # all 56 have a known type
+        classes = {}
+        for f in w.frames:
+            for a in f["agents"]:
+                classes[a["id"]] = a["class"]
+        by_type = {}
+        for key, t in sc["tracks"].items():
+            if key != sc["metadata"]["sdc_id"]:
+                by_type[t["type"]] = by_type.get(t["type"], 0) + 1
+        self.assertEqual(sum(c == "pedestrian" for c in classes.values()), by_type["PEDESTRIAN"])
+        self.assertEqual(sum(c == "barrier" for c in classes.values()), by_type["TRAFFIC_BARRIER"])
+        self.assertEqual(sum(c in ("car", "truck", "bus", "trailer") for c in classes.values()),
+                         by_type["VEHICLE"])  # the ego (a VEHICLE too) is not among them
+        self.assertIn("56 tracks", summary[1])
+
+    def test_waymo_keeps_its_numeric_track_ids_and_map_types(self):
+        sc, (w, summary, _) = self.src[WAYMO], self.out[WAYMO]
+        for f in w.frames:
+            for a in f["agents"]:
+                self.assertIn(str(a["id"]), sc["tracks"])
+        types = {m["type"] for m in w.map}
+        self.assertEqual(types, {"lane_centerline", "lane_divider", "road_boundary", "crosswalk"})
+        n_cross = sum(1 for m in sc["map_features"].values() if m["type"] == "CROSSWALK")
+        self.assertEqual(sum(m["type"] == "crosswalk" for m in w.map), n_cross)
+        self.assertIn("14 traffic light states", summary[-1])
+        self.assertIn("1 map features of type STOP_SIGN", summary[-1])
+
+    def test_nuscenes_ego_size_swap_is_undone(self):
+        w, summary, _ = self.out[NUSCENES]
+        self.assertGreater(w.ego_size[0], w.ego_size[1])
+        self.assertTrue(w.provenance["ego_length_width_swapped"])
+
+    def test_map_pieces_are_local(self):
+        for path, (w, _, _) in self.out.items():
+            for m in w.map:
+                if m["type"] == "crosswalk":
+                    continue
+                pts = np.asarray(m["points"])
+                length = np.hypot(*(pts[1:] - pts[:-1]).T).sum()
+                seg = np.hypot(*(pts[1:] - pts[:-1]).T).max()
+                self.assertLess(length, 30.0 + seg + 1e-6)
+
+
+class _Evil:
+    def __reduce__(self):
+        return (os.system, ("echo pwned",))
+
+
+class RestrictedUnpickler(unittest.TestCase):
+    def write(self, data):
+        fd, path = tempfile.mkstemp(suffix=".pkl")
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        self.addCleanup(os.remove, path)
+        return path
+
+    def test_code_in_a_pickle_is_refused_before_it_runs(self):
+        path = self.write(pickle.dumps({"x": _Evil()}))
+        with self.assertRaises(safe_pickle.RefusedPickle) as cm:
+            safe_pickle.load(path)
+        msg = str(cm.exception)
+        self.assertIn(path, msg)
+        self.assertIn("posix.system", msg)
+
+    def test_numpy_arrays_and_defaultdicts_load(self):
+        from collections import defaultdict
+        d = defaultdict(int, {"a": np.arange(3.0)})
+        path = self.write(pickle.dumps({"d": d, "s": np.float64(2.5)}))
+        out = safe_pickle.load(path)
+        np.testing.assert_array_equal(out["d"]["a"], np.arange(3.0))
+        self.assertEqual(out["s"], 2.5)
+
+    def test_truncated_pickle_is_an_error_naming_the_file(self):
+        path = self.write(pickle.dumps({"a": np.zeros(100)})[:50])
+        with self.assertRaises(safe_pickle.RefusedPickle) as cm:
+            safe_pickle.load(path)
+        self.assertIn("not a complete pickle", str(cm.exception))
+
+    def test_scenario_errors_name_the_field(self):
+        path = self.write(pickle.dumps({"tracks": {}, "metadata": {"sdc_id": "ego"},
+                                        "map_features": {}, "length": 3}))
+        with self.assertRaises(ImportError_) as cm:
+            convert(path)
+        self.assertIn("metadata.sdc_id: 'ego' is not a track", str(cm.exception))
+        state = {"position": np.zeros((3, 3)), "heading": np.zeros(2), "velocity": np.zeros((3, 2)),
+                 "valid": np.ones(3, bool), "length": np.ones(3), "width": np.ones(3)}
+        path = self.write(pickle.dumps({"tracks": {"ego": {"type": "VEHICLE", "state": state}},
+                                        "metadata": {"sdc_id": "ego", "ts": np.arange(3) * 0.1},
+                                        "map_features": {}, "length": 3}))
+        with self.assertRaises(ImportError_) as cm:
+            convert(path)
+        self.assertIn("tracks['ego'].state.heading: expected 3 rows", str(cm.exception))
+        self.assertEqual(command_for(0.0, [(0, 0, math.radians(30))]), "left")
+
+
+if __name__ == "__main__":
+    unittest.main()
