@@ -80,6 +80,21 @@ TEST(PlanningMetrics, CollisionUsesTheShiftedEgoBox) {
   EXPECT_DOUBLE_EQ(acc.collision_percent_at(2.0), 37.5);  // (0.75 + 0) / 2
 }
 
+TEST(PlanningMetrics, AStandingPlanKeepsTheStartHeading) {
+  Scene s = straight_scene();
+  // A car beside the ego: its box spans y in [1.6, 3.6]; the ego box (half width 0.925) is clear
+  // while it points along x, but turned by 90 degrees it would reach y = 0.5 + 2.042 > 1.6.
+  s.frames[0].agents.push_back(parked_car(0.5, 2.6, 4));
+  // A jittering stop: sideways centimetre steps, 5 cm from the start at the end (< 0.5 m).
+  const auto m = evaluate_plan(s, 0, {{0, 0.03}, {0, 0.05}, {0.01, 0.05}, {0, 0.05}});
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->collision, (std::vector<char>{0, 0, 0, 0}));
+  // The same sideways steps on a moving plan (ends 0.6 m away) do turn the box.
+  const auto moving = evaluate_plan(s, 0, {{0, 0.03}, {0, 0.6}, {0, 0.6}, {0, 0.6}});
+  ASSERT_TRUE(moving);
+  EXPECT_EQ(moving->collision[0], 1);
+}
+
 TEST(PlanningMetrics, StepsWhereTheGroundTruthCollidesAreNotCounted) {
   Scene s = straight_scene();
   // An agent on the ground-truth path at step 1 only (its future ends there).

@@ -97,31 +97,56 @@ void displacement_plot(debug::Session& s, const std::vector<Node>& nodes, ImVec2
   dl->AddText(ImVec2(a.x + pad, a.y + 1), IM_COL32(200, 200, 200, 255), buf);
 }
 
-void projection_plot(const debug::Session& s, const std::vector<Node>& nodes, ImVec2 size) {
+// Principal axes of every active node's states (solver steps and target), computed once per
+// replan: the eigen-decomposition is the panel's only costly part and W changes only on replans.
+struct Projection {
+  const debug::Session* session = nullptr;
+  int replans = -1;
+  Eigen::VectorXf mean, e1, e2;
+  Eigen::Vector2f lo, hi;
+  float explained = 0;
+};
+
+const Projection& projection_for(const debug::Session& s, const std::vector<Node>& nodes) {
+  static Projection p;
+  if (p.session == &s && p.replans == s.replans()) return p;
   const auto& tr = s.trace();
   const Eigen::Index C = tr.w_cur.cols();
-  // Principal axes of every active node's states (solver steps and target).
   std::vector<Eigen::VectorXf> samples;
   for (const Node& n : nodes) {
     for (const auto& w : tr.w_steps) samples.push_back(w.row(n.row).transpose());
     samples.push_back(tr.w_tgt.row(n.row).transpose());
   }
-  Eigen::VectorXf mean = Eigen::VectorXf::Zero(C);
-  for (const auto& x : samples) mean += x;
-  mean /= static_cast<float>(samples.size());
+  p.mean = Eigen::VectorXf::Zero(C);
+  for (const auto& x : samples) p.mean += x;
+  p.mean /= static_cast<float>(std::max<std::size_t>(samples.size(), 1));
   Eigen::MatrixXf cov = Eigen::MatrixXf::Zero(C, C);
-  for (const auto& x : samples) cov += (x - mean) * (x - mean).transpose();
+  for (const auto& x : samples) cov += (x - p.mean) * (x - p.mean).transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXf> eig(cov);
-  const Eigen::VectorXf e1 = eig.eigenvectors().col(C - 1), e2 = eig.eigenvectors().col(C - 2);
-  auto project = [&](const Eigen::VectorXf& x) {
-    return Eigen::Vector2f((x - mean).dot(e1), (x - mean).dot(e2));
-  };
-  Eigen::Vector2f lo(1e30f, 1e30f), hi(-1e30f, -1e30f);
+  p.e1 = eig.eigenvectors().col(C - 1);
+  p.e2 = eig.eigenvectors().col(C - 2);
+  const float total = eig.eigenvalues().sum();
+  p.explained =
+      total > 0 ? 100.0f * (eig.eigenvalues()(C - 1) + eig.eigenvalues()(C - 2)) / total : 0.0f;
+  p.lo = Eigen::Vector2f(1e30f, 1e30f);
+  p.hi = Eigen::Vector2f(-1e30f, -1e30f);
   for (const auto& x : samples) {
-    const Eigen::Vector2f p = project(x);
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+    const Eigen::Vector2f q((x - p.mean).dot(p.e1), (x - p.mean).dot(p.e2));
+    p.lo = p.lo.cwiseMin(q);
+    p.hi = p.hi.cwiseMax(q);
   }
+  p.session = &s;
+  p.replans = s.replans();
+  return p;
+}
+
+void projection_plot(const debug::Session& s, const std::vector<Node>& nodes, ImVec2 size) {
+  const auto& tr = s.trace();
+  const Projection& pr = projection_for(s, nodes);
+  auto project = [&](const Eigen::VectorXf& x) {
+    return Eigen::Vector2f((x - pr.mean).dot(pr.e1), (x - pr.mean).dot(pr.e2));
+  };
+  const Eigen::Vector2f lo = pr.lo, hi = pr.hi;
   const ImVec2 a = ImGui::GetCursorScreenPos();
   const ImVec2 b(a.x + size.x, a.y + size.y);
   ImGui::Dummy(size);
@@ -148,11 +173,8 @@ void projection_plot(const debug::Session& s, const std::vector<Node>& nodes, Im
     dl->AddCircleFilled(now, 4, col);
     dl->AddText(ImVec2(now.x + 5, now.y - 6), col, n.label.c_str());
   }
-  const float total = eig.eigenvalues().sum();
   char buf[96];
-  std::snprintf(
-      buf, sizeof buf, "PCA of W: PC1+PC2 %.0f%% of variance; x = W_tgt",
-      total > 0 ? 100.0f * (eig.eigenvalues()(C - 1) + eig.eigenvalues()(C - 2)) / total : 0.0f);
+  std::snprintf(buf, sizeof buf, "PCA of W: PC1+PC2 %.0f%% of variance; x = W_tgt", pr.explained);
   dl->AddText(ImVec2(a.x + 4, a.y + 1), IM_COL32(200, 200, 200, 255), buf);
 }
 

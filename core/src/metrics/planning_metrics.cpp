@@ -15,14 +15,18 @@ Point2 to_scene(const Pose& ego, const Point2& p) {
 }
 
 // Ego boxes along a scene-frame trajectory starting at `start`: the heading of step k is the
-// direction from step k-1; a step shorter than 1 cm keeps the previous heading.
+// direction from step k-1; a step shorter than 1 cm keeps the previous heading. A trajectory that
+// ends less than kStaticMetres from its start keeps the start heading throughout, as SparseDrive
+// does: the direction of centimetre-sized steps of a standing plan is noise.
 std::vector<OrientedBox> ego_boxes(const Pose& start, const std::vector<Point2>& pts) {
   std::vector<OrientedBox> boxes;
   double yaw = start.yaw;
   Point2 prev{start.x, start.y};
+  const bool standing =
+      !pts.empty() && std::hypot(pts.back().x - start.x, pts.back().y - start.y) < kStaticMetres;
   for (const Point2& p : pts) {
     const double dx = p.x - prev.x, dy = p.y - prev.y;
-    if (std::hypot(dx, dy) > 0.01) yaw = std::atan2(dy, dx);
+    if (!standing && std::hypot(dx, dy) > 0.01) yaw = std::atan2(dy, dx);
     const double c = std::cos(yaw), s = std::sin(yaw);
     boxes.push_back(
         {p.x + kEgoCentreAhead * c, p.y + kEgoCentreAhead * s, yaw, kEgoLength, kEgoWidth});

@@ -11,6 +11,8 @@ namespace gw::metrics {
 // The ego box used for planning collisions, as in SparseDrive's metric: nuScenes ego size with
 // its centre 0.5 m ahead of the trajectory point.
 inline constexpr double kEgoLength = 4.084, kEgoWidth = 1.85, kEgoCentreAhead = 0.5;
+// A trajectory ending closer than this to its start is standing: its boxes keep the start heading.
+inline constexpr double kStaticMetres = 0.5;
 
 // Per future step k = 1..T of one frame's plan.
 struct FramePlanMetrics {
