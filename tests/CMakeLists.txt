@@ -132,6 +132,21 @@ foreach(variant no_ecig no_wscp)
                        ENVIRONMENT GW_HEAD_SMALL_DIR=${dir})
 endforeach()
 
+# The shipped demo model itself, on a built-in frame: every traced tensor against the reference.
+set(GW_DEMO_MODEL ${PROJECT_SOURCE_DIR}/assets/models/graphworld-demo.safetensors)
+if(EXISTS ${GW_DEMO_MODEL})
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/head_demo)
+  add_test(NAME reference_writes_demo_model_fixture
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python
+                   ${GW_PYTHON} -m graphworld.make_fixture --size small --weights ${GW_DEMO_MODEL}
+                   --scene ${PROJECT_SOURCE_DIR}/scenes/builtin/highway_cut_in.gwscene.json
+                   --frame 24 --out ${dir})
+  set_tests_properties(reference_writes_demo_model_fixture PROPERTIES FIXTURES_SETUP head_demo)
+  add_test(NAME cpp_matches_reference_demo_model COMMAND gwmodel_tests --gtest_filter=HeadParitySmall.*)
+  set_tests_properties(cpp_matches_reference_demo_model PROPERTIES FIXTURES_REQUIRED head_demo
+                       ENVIRONMENT GW_HEAD_SMALL_DIR=${dir})
+endif()
+
 set(SMALL_WEIGHTS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/head_small/weights.safetensors)
 gw_cli_test(bench_small_model 0 "replan total" bench --model ${SMALL_WEIGHTS} --repeat 3 --warmup 1
             ${BUILTIN}/urban_stop_and_go.gwscene.json)

@@ -18,7 +18,7 @@ import torch
 from gwscene.safetensors_io import write_safetensors
 
 from .config import GraphWorldConfig
-from .export import save_weights
+from .export import load_weights, save_weights
 from .features import frame_inputs
 from .model import GraphWorldHead
 
@@ -89,16 +89,21 @@ def main():
     ap.add_argument("--agents", type=int, default=900)
     ap.add_argument("--variant", choices=("full", "no_ecig", "no_wscp"), default="full",
                     help="module ablation of the weights (see config.py)")
+    ap.add_argument("--weights", help="small size: take these trained weights instead of seeded ones")
     ap.add_argument("--velocity-prior", action="store_true",
                     help="trajectories as offsets from constant velocity (config.velocity_prior)")
     args = ap.parse_args()
     torch.manual_seed(args.seed)
     torch.set_num_threads(1)
-    cfg = small_config() if args.size == "small" else full_config()
-    cfg.ecig = args.variant != "no_ecig"
-    cfg.wscp = args.variant != "no_wscp"
-    cfg.velocity_prior = args.velocity_prior
-    model = GraphWorldHead(cfg).eval()
+    if args.weights:  # trained weights (e.g. the demo model) instead of seeded ones
+        model, _ = load_weights(args.weights)
+        cfg = model.cfg
+    else:
+        cfg = small_config() if args.size == "small" else full_config()
+        cfg.ecig = args.variant != "no_ecig"
+        cfg.wscp = args.variant != "no_wscp"
+        cfg.velocity_prior = args.velocity_prior
+        model = GraphWorldHead(cfg).eval()
     os.makedirs(args.out, exist_ok=True)
     save_weights(model, os.path.join(args.out, "weights.safetensors"), {"seed": args.seed})
 
