@@ -18,11 +18,9 @@ namespace gw::viewer {
 
 namespace {
 
-float g_top = 0;  // height of the menu bar above the tiled panels
-
 bool place(const PanelRect& r) {
   if (!r.visible) return false;
-  ImGui::SetNextWindowPos(ImVec2(r.x, r.y + g_top), ImGuiCond_Always);
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
   return true;
 }
@@ -42,8 +40,8 @@ void DebuggerUi::draw(debug::Session& s, ViewState& v, float width, float height
   for (const std::string& path : v.dropped_files) open_any_file(s, v, path);
   v.dropped_files.clear();
   s.update();
-  g_top = v.panels == PanelSet::All ? menu_bar_.draw(s, v) : 0.0f;
-  const Layout l = compute_layout(width, height - g_top, v.panels);
+  const float menu_h = v.panels == PanelSet::All ? menu_bar_.draw(s, v) : 0.0f;
+  const Layout l = compute_layout(width, height, menu_h, v.panels);
   if (place(l.timeline)) draw_timeline_panel(s, v, dt);
   s.update();  // a frame change from the timeline shows in this very frame
   if (place(l.scene)) scene_view_.draw(s, v);

@@ -4,7 +4,9 @@
 
 namespace gw::viewer {
 
-Layout compute_layout(float width, float height, PanelSet panels) {
+namespace {
+
+Layout tiles(float width, float height, PanelSet panels) {
   Layout l;
   if (panels == PanelSet::SceneOnly) {
     l.scene = {0, 0, width, height, true};
@@ -29,6 +31,17 @@ Layout compute_layout(float width, float height, PanelSet panels) {
   const float f_x = ws_w + m_w + c_w, f_w = width - f_x;
   l.failures = {f_x, bottom_y, f_w, 0.6f * bottom_h, true};
   l.bookmarks = {f_x, bottom_y + 0.6f * bottom_h, f_w, 0.4f * bottom_h, true};
+  return l;
+}
+
+}  // namespace
+
+Layout compute_layout(float width, float height, float top, PanelSet panels) {
+  Layout l = tiles(width, height - top, panels);
+  for (PanelRect* r :
+       {&l.scene, &l.parameters, &l.inspector, &l.attention, &l.importance, &l.timeline,
+        &l.world_state, &l.metrics, &l.compare, &l.failures, &l.bookmarks})
+    r->y += top;
   return l;
 }
 

@@ -17,6 +17,7 @@ struct Layout {
       compare, failures, bookmarks;
 };
 
-Layout compute_layout(float width, float height, PanelSet panels);
+// `top` is taken off the display's height above the tiles (the menu bar's).
+Layout compute_layout(float width, float height, float top, PanelSet panels);
 
 }  // namespace gw::viewer
