@@ -56,6 +56,7 @@ endfunction()
 set(BUILTIN ${PROJECT_SOURCE_DIR}/scenes/builtin)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
 gw_cli_test(info_builtin 0 "frames +40 at 0.500 s" info ${BUILTIN}/highway_cut_in.gwscene.json)
+gw_cli_test(info_weights 0 "model +C 16, heads 2, M 3" info ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/head_small/weights.safetensors)
 add_test(NAME cli_open_without_display
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
                  ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 1 "cannot open a window .*DISPLAY"
