@@ -65,7 +65,7 @@ gw_cli_test(info_all_builtin 0 "overtake_slow_vehicle" info ${BUILTIN}/highway_c
             ${BUILTIN}/unprotected_left_turn.gwscene.json ${BUILTIN}/pedestrian_crossing.gwscene.json
             ${BUILTIN}/highway_merge.gwscene.json ${BUILTIN}/urban_stop_and_go.gwscene.json
             ${BUILTIN}/overtake_slow_vehicle.gwscene.json)
-gw_cli_test(info_missing_file 2 "scene: File does not exist" info /nonexistent.gwscene.json)
+gw_cli_test(info_missing_file 2 "files: File does not exist" info /nonexistent.gwscene.json)
 gw_cli_test(unknown_option 2 "--frobnicate" info --frobnicate ${BUILTIN}/highway_cut_in.gwscene.json)
 gw_cli_test(unknown_subcommand_file 1 "cannot open" no-such-scene.gwscene.json)
 gw_cli_test(info_truncated 1 "^error: .*truncated.gwscene.json: not valid JSON" info ${BAD}/truncated.gwscene.json)
