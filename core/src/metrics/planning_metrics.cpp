@@ -14,23 +14,26 @@ Point2 to_scene(const Pose& ego, const Point2& p) {
   return {ego.x + c * p.x - s * p.y, ego.y + s * p.x + c * p.y};
 }
 
-// Ego boxes along a scene-frame trajectory starting at `start`: the heading of step k is the
-// direction from step k-1; a step shorter than 1 cm keeps the previous heading. A trajectory that
-// ends less than kStaticMetres from its start keeps the start heading throughout, as SparseDrive
-// does: the direction of centimetre-sized steps of a standing plan is noise.
+// Ego boxes along a scene-frame trajectory starting at `start`, with SparseDrive's headings: a
+// trajectory that ends less than kStaticMetres from its start keeps the start heading (the
+// direction of a standing plan's centimetre steps is noise); otherwise step k points along the
+// central difference from step k-1 to step k+1 (the start standing in for step 0's predecessor)
+// and the last step along its final segment. A difference under 1 cm keeps the previous heading.
 std::vector<OrientedBox> ego_boxes(const Pose& start, const std::vector<Point2>& pts) {
   std::vector<OrientedBox> boxes;
+  if (pts.empty()) return boxes;
+  std::vector<Point2> q{{start.x, start.y}};
+  q.insert(q.end(), pts.begin(), pts.end());
+  const bool standing = std::hypot(pts.back().x - start.x, pts.back().y - start.y) < kStaticMetres;
   double yaw = start.yaw;
-  Point2 prev{start.x, start.y};
-  const bool standing =
-      !pts.empty() && std::hypot(pts.back().x - start.x, pts.back().y - start.y) < kStaticMetres;
-  for (const Point2& p : pts) {
-    const double dx = p.x - prev.x, dy = p.y - prev.y;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const Point2& a = q[k];  // the point before step k
+    const Point2& b = k + 1 < pts.size() ? q[k + 2] : q[k + 1];
+    const double dx = b.x - a.x, dy = b.y - a.y;
     if (!standing && std::hypot(dx, dy) > 0.01) yaw = std::atan2(dy, dx);
     const double c = std::cos(yaw), s = std::sin(yaw);
-    boxes.push_back(
-        {p.x + kEgoCentreAhead * c, p.y + kEgoCentreAhead * s, yaw, kEgoLength, kEgoWidth});
-    prev = p;
+    boxes.push_back({pts[k].x + kEgoCentreAhead * c, pts[k].y + kEgoCentreAhead * s, yaw,
+                     kEgoLength, kEgoWidth});
   }
   return boxes;
 }
