@@ -19,7 +19,8 @@ struct EvalRow {
   int scenes = 0, frames = 0;
   std::array<double, 6> l2{}, collision{};  // metres; percent
   double l2_avg = 0, collision_avg = 0;     // mean over the six horizons
-  double replan_ms = 0;                     // median over frames; 0 for baselines without a model
+  double replan_ms = 0;  // median over frames of the head's replan (neighbour selection to decode;
+                         // scene features and encoders excluded); 0 for baselines without a model
 };
 
 // Called after each frame: frames done so far of this row, and the row's total.
