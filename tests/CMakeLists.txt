@@ -202,6 +202,24 @@ gw_cli_test(import_missing 2 "nowhere.xml: no such file or folder" import nowher
 gw_cli_test(import_malformed_xml 1 "bad_scene.xml: not well-formed XML" import ${BAD}/bad_scene.xml
             -o ${GW_IMPORT_OUT}/bad)
 
+# The training command end to end on the built-in scenes (one epoch per stage), then the C++ side
+# reads and evaluates what it wrote.
+set(GW_TINY_MODEL ${CMAKE_CURRENT_BINARY_DIR}/tiny_model/weights.safetensors)
+add_test(NAME python_trains_tiny_model
+         COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python
+                 ${GW_PYTHON} -m graphworld.train --corpus ${BUILTIN} --out ${GW_TINY_MODEL}
+                 --epochs1 1 --epochs2 1 --batch 32 --max-agents 8)
+set_tests_properties(python_trains_tiny_model PROPERTIES FIXTURES_SETUP tiny_model
+                     PASS_REGULAR_EXPRESSION "stage 2 epoch 1/1: loss .*wrote")
+add_test(NAME python_train_without_scenes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 1 "eval: no .gwscene.json files"
+                 ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python ${GW_PYTHON}
+                 -m graphworld.train --corpus ${CMAKE_CURRENT_SOURCE_DIR}/eval --out ${CMAKE_CURRENT_BINARY_DIR}/never.safetensors)
+gw_cli_test(info_trained_model 0 "epochs_stage1 +1" info ${GW_TINY_MODEL})
+gw_cli_test(eval_trained_model 0 "GraphWorld \\| 40 \\|" eval --quiet --model ${GW_TINY_MODEL}
+            ${BUILTIN}/highway_merge.gwscene.json)
+set_tests_properties(cli_info_trained_model cli_eval_trained_model PROPERTIES FIXTURES_REQUIRED tiny_model)
+
 # The PyTorch reference's own unit tests (losses, probe, zero rows).
 add_test(NAME python_reference_unit_tests
          COMMAND ${GW_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
