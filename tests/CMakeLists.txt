@@ -24,8 +24,6 @@ gw_add_gtest(gwcore_tests
   eval/test_sweep_grid.cpp
   import/test_commonroad_import.cpp
 )
-find_package(tinyxml2 REQUIRED)
-target_link_libraries(gwcore_tests PRIVATE tinyxml2::tinyxml2)
 gw_add_gtest(gwscenes_tests scenes/test_generator.cpp)
 
 # Tests that render through Mesa (EGL or GLX). Mesa's driver keeps two small blocks to the end and
@@ -180,7 +178,16 @@ gw_cli_test(eval_truncated_scene 1 "truncated.gwscene.json" eval --model ${SMALL
             ${BAD}/truncated.gwscene.json)
 
 # gwdebug import on the shared samples (read in place; skipped where ../shared/data is absent).
-set(GW_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data CACHE PATH "Recorded samples for import tests")
+# The samples live beside the checkout (../shared/data); a clone elsewhere finds them at the
+# machine's shared folder. Set GW_SHARED_DATA to point anywhere else.
+set(GW_SHARED_DATA "" CACHE PATH "Recorded samples for import tests (default: search)")
+if(NOT GW_SHARED_DATA)
+  foreach(candidate ${PROJECT_SOURCE_DIR}/../shared/data /work/shared/data)
+    if(EXISTS ${candidate}/commonroad AND NOT GW_SHARED_DATA)
+      get_filename_component(GW_SHARED_DATA ${candidate} ABSOLUTE)
+    endif()
+  endforeach()
+endif()
 set(GW_IMPORT_OUT ${CMAKE_CURRENT_BINARY_DIR}/imported)
 if(EXISTS ${GW_SHARED_DATA}/commonroad AND EXISTS ${GW_SHARED_DATA}/scenarionet)
   gw_cli_test(import_commonroad 0 "22 obstacles: car 22" import ${GW_SHARED_DATA}/commonroad/USA_US101-4_1_T-1.xml
@@ -192,8 +199,11 @@ if(EXISTS ${GW_SHARED_DATA}/commonroad AND EXISTS ${GW_SHARED_DATA}/scenarionet)
   gw_cli_test(import_ego_on_pickle 2 "--ego: applies to CommonRoad files only" import
               ${GW_SHARED_DATA}/scenarionet --ego 3 -o ${GW_IMPORT_OUT})
 else()
-  message(STATUS "import tests on recorded data skipped: ${GW_SHARED_DATA} not found")
+  message(STATUS "import tests on recorded data skipped: no ../shared/data found")
 endif()
+find_package(tinyxml2 REQUIRED)
+target_link_libraries(gwcore_tests PRIVATE tinyxml2::tinyxml2)
+target_compile_definitions(gwcore_tests PRIVATE GW_SHARED_DATA_DIR="${GW_SHARED_DATA}")
 gw_cli_test(import_pickle_that_runs_code 1 "runs_code.pkl: pickle names posix.system, which a scenario does not need"
             import ${BAD}/runs_code.pkl -o ${GW_IMPORT_OUT}/bad)
 gw_cli_test(import_unknown_type 2 "unknown file type \\(expected .pkl" import ${BAD}/truncated.gwscene.json
@@ -222,7 +232,8 @@ set_tests_properties(cli_info_trained_model cli_eval_trained_model PROPERTIES FI
 
 # The PyTorch reference's own unit tests (losses, probe, zero rows).
 add_test(NAME python_reference_unit_tests
-         COMMAND ${GW_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
+         COMMAND ${CMAKE_COMMAND} -E env GW_SHARED_DATA=${GW_SHARED_DATA}
+                 ${GW_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
 
 # Golden-image tests of the headless snapshot (tests/golden, regenerate with
 # tools/update-goldens.sh). Every picture uses the committed small model so that the goldens do

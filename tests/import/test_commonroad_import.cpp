@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 std::string data_dir() {
   if (const char* d = std::getenv("GW_SHARED_DATA")) return std::string(d) + "/commonroad";
-  return std::string(GW_SOURCE_DIR) + "/../shared/data/commonroad";
+  return std::string(GW_SHARED_DATA_DIR) + "/commonroad";  // found by tests/CMakeLists.txt
 }
 
 std::string us101() {

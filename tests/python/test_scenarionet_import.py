@@ -17,7 +17,7 @@ sys.path.insert(0, os.path.join(ROOT, "python"))
 from gwimport import safe_pickle  # noqa: E402
 from gwimport.scenarionet import ImportError_, command_for, convert  # noqa: E402
 
-DATA = os.environ.get("GW_SHARED_DATA", os.path.join(ROOT, "..", "shared", "data"))
+DATA = os.environ.get("GW_SHARED_DATA") or os.path.join(ROOT, "..", "shared", "data")
 NUSCENES = os.path.join(DATA, "scenarionet", "sd_nuscenes_v1.0-mini_scene-0553.pkl")
 WAYMO = os.path.join(DATA, "scenarionet", "sd_waymo_v1.2_eb4b91b10ca94ff2.pkl")
 
