@@ -204,8 +204,13 @@ endif()
 find_package(tinyxml2 REQUIRED)
 target_link_libraries(gwcore_tests PRIVATE tinyxml2::tinyxml2)
 target_compile_definitions(gwcore_tests PRIVATE GW_SHARED_DATA_DIR="${GW_SHARED_DATA}")
+set(GW_CODE_PICKLE ${CMAKE_CURRENT_BINARY_DIR}/runs_code.pkl)
+add_test(NAME python_writes_code_pickle
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_code_pickle.py ${GW_CODE_PICKLE})
+set_tests_properties(python_writes_code_pickle PROPERTIES FIXTURES_SETUP code_pickle)
 gw_cli_test(import_pickle_that_runs_code 1 "runs_code.pkl: pickle names posix.system, which a scenario does not need"
-            import ${BAD}/runs_code.pkl -o ${GW_IMPORT_OUT}/bad)
+            import ${GW_CODE_PICKLE} -o ${GW_IMPORT_OUT}/bad)
+set_tests_properties(cli_import_pickle_that_runs_code PROPERTIES FIXTURES_REQUIRED code_pickle)
 gw_cli_test(import_unknown_type 2 "unknown file type \\(expected .pkl" import ${BAD}/truncated.gwscene.json
             -o ${GW_IMPORT_OUT}/bad)
 gw_cli_test(import_missing 2 "nowhere.xml: no such file or folder" import nowhere.xml -o ${GW_IMPORT_OUT}/bad)
