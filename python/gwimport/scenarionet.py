@@ -201,7 +201,7 @@ def convert(path, period=0.5, future_steps=12):
             out.append(pose(t, idx[j]))
         return out
 
-    def size(t, i, k):
+    def size(t, i):
         l, w, h = t["length"][i], t["width"][i], t["height"][i]
         if not (np.isfinite(l) and np.isfinite(w) and l > 0 and w > 0):
             ok = t["valid"] & np.isfinite(t["length"]) & (t["length"] > 0) & (t["width"] > 0)
@@ -279,7 +279,7 @@ def convert(path, period=0.5, future_steps=12):
             t = tracks[key]
             if not t["valid"][i]:
                 continue
-            sz = size(t, i, k)
+            sz = size(t, i)
             if sz is None:
                 dropped["agent states without a size"] += 1
                 continue

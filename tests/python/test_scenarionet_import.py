@@ -22,10 +22,6 @@ NUSCENES = os.path.join(DATA, "scenarionet", "sd_nuscenes_v1.0-mini_scene-0553.p
 WAYMO = os.path.join(DATA, "scenarionet", "sd_waymo_v1.2_eb4b91b10ca94ff2.pkl")
 
 
-def frames_of(writer):
-    return writer.frames
-
-
 @unittest.skipUnless(os.path.exists(NUSCENES) and os.path.exists(WAYMO),
                      f"the ScenarioNet samples are not in {DATA}")
 class SampleScenarios(unittest.TestCase):
