@@ -3,7 +3,7 @@
 # docs/results/: the module ablation on a held-out generated set and on the built-in scenes, the
 # neighbour-selection sweep and the flow steps/solver sweep. Needs a Release build
 # (build/app/gwdebug) and the three trained models in assets/models (tools/train-demo.sh --all).
-# About 5 minutes on 2 cores.
+# About 1.5 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 gwdebug=build/app/gwdebug

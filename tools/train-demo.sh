@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Generates the training corpus and trains the demo model (and, with --all, the two module
-# ablations), writing assets/models/graphworld-demo*.safetensors. About 13 minutes per model on
+# ablations), writing assets/models/graphworld-demo*.safetensors. About 8.5 minutes per model on
 # 2 cores. Usage: tools/train-demo.sh [--all] [--count N] [--seed S]
 set -euo pipefail
 cd "$(dirname "$0")/.."
