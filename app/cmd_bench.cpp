@@ -92,7 +92,7 @@ int run_bench(const BenchOptions& o) {
     dec.push_back(tr.times.decode_ms);
   }
   const int rows = tr.selection.selected() + 1;
-  const double flops = model::replan_flops(arch, s, in.agents(), rows);
+  const double flops = model::replan_flops(arch, s, in.agents(), rows, enc.q_motion_is_f_plus_mode);
   const double med = median(total);
   const double peak = measured_peak_gflops(arch.C, std::max(512, in.agents() * arch.M));
   const double gflops = flops / (med * 1e-3) / 1e9;

@@ -142,7 +142,8 @@ int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) 
     int frames_to_draw = 3;  // ImGui needs a few frames after an input to settle
     while (!glfwWindowShouldClose(window)) {
       const int events_before = g_events;
-      const bool animating = v.playing || session.series().running();
+      const bool animating = v.playing || session.series().running() || v.redraw_requested;
+      v.redraw_requested = false;
       if (animating || frames_to_draw > 0) {
         glfwPollEvents();
       } else {

@@ -12,6 +12,7 @@ add_library(gwcore STATIC
   src/scene_summary.cpp
   src/scene_validation.cpp
   src/nn/activations.cpp
+  src/nn/streamed_product.cpp
   src/nn/gru_cell.cpp
   src/nn/layer_norm.cpp
   src/nn/linear.cpp

@@ -23,6 +23,7 @@ gw_add_gtest(gwcore_tests
   eval/test_evaluation.cpp
   eval/test_sweep_grid.cpp
   import/test_commonroad_import.cpp
+  nn/test_streamed_product.cpp
 )
 gw_add_gtest(gwscenes_tests scenes/test_generator.cpp)
 
@@ -94,6 +95,9 @@ gw_add_gtest(gwmodel_tests
 find_package(benchmark REQUIRED)
 add_executable(gwui_bench bench/bench_ui_frame.cpp)
 target_link_libraries(gwui_bench PRIVATE gwheadless benchmark::benchmark)
+# Layer-kernel benchmark (not a test): build/tests/gwnn_bench
+add_executable(gwnn_bench bench/bench_streamed_product.cpp)
+target_link_libraries(gwnn_bench PRIVATE gwcore benchmark::benchmark)
 target_compile_definitions(gwui_bench PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 gw_add_gtest(gwviewer_tests viewer/test_mesh_library.cpp viewer/test_persistent_state.cpp)
@@ -112,6 +116,12 @@ add_executable(gwmodel_full_tests model/test_head_parity_full.cpp)
 target_link_libraries(gwmodel_full_tests PRIVATE gwcore GTest::gtest_main)
 add_test(NAME cpp_matches_reference_at_full_size COMMAND gwmodel_full_tests)
 set_tests_properties(cpp_matches_reference_at_full_size PROPERTIES FIXTURES_REQUIRED head_full
+                     ENVIRONMENT GW_HEAD_FULL_DIR=${GW_HEAD_FULL_DIR})
+# Its own binary too (it replaces malloc).
+add_executable(gwalloc_full_tests model/test_replan_allocations_full.cpp)
+target_link_libraries(gwalloc_full_tests PRIVATE gwcore GTest::gtest_main)
+add_test(NAME replan_allocates_nothing_at_full_size COMMAND gwalloc_full_tests)
+set_tests_properties(replan_allocates_nothing_at_full_size PROPERTIES FIXTURES_REQUIRED head_full
                      ENVIRONMENT GW_HEAD_FULL_DIR=${GW_HEAD_FULL_DIR})
 
 # The module ablations (no ECIG, no WSCP) and the velocity prior: fresh small fixtures from the reference, the same parity

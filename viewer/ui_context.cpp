@@ -38,7 +38,8 @@ void UiContext::begin_frame(float width, float height, float dt) {
 void UiContext::end_frame(int framebuffer_width, int framebuffer_height) {
   ImGui::Render();
   glViewport(0, 0, framebuffer_width, framebuffer_height);
-  glClearColor(0.08f, 0.085f, 0.095f, 1);
+  const ImVec4 bg = panel_background();
+  glClearColor(bg.x, bg.y, bg.z, 1);
   glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }

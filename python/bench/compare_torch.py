@@ -4,9 +4,12 @@
 
 Prints one line per case:
   case=<name> cpp_ms=<median> torch_ms=<median> ratio=<torch/cpp> gflops=<achieved> peak=<measured>
-Both time the head only (neighbour selection -> plans, all S steps) on recorded features, which is
-what the debugger reruns when a setting changes. Case typical: N=64 agents, one thread; case
-nuscenes: N=900 anchors, both cores for both implementations.
+Both time the head only (neighbour selection -> plans, all S steps), which is what the debugger
+reruns when a setting changes; the encoders run once per frame and are outside the timing.
+Case typical: N=64 agents, one thread, features and queries from the model's encoders (as for
+every generated or imported scene); typical_recorded: the same with recorded tensors (arbitrary
+motion queries, as a SparseDrive export carries); nuscenes: N=900 anchors with recorded tensors,
+both cores for both implementations.
 """
 
 import argparse
@@ -29,8 +32,9 @@ from graphworld.make_fixture import full_config  # noqa: E402
 from graphworld.model import GraphWorldHead  # noqa: E402
 
 
-def synthetic_scene(path, cfg, n_agents, seed):
-    """L frames of agents at constant velocity around the ego; recorded features on the last."""
+def synthetic_scene(path, cfg, n_agents, seed, recorded=True):
+    """L frames of agents at constant velocity around the ego; recorded features on the last
+    unless `recorded` is false."""
     rng = np.random.default_rng(seed)
     r = rng.uniform(0, 55, n_agents)
     r[: min(24, n_agents)] = rng.uniform(2, 14, min(24, n_agents))
@@ -46,7 +50,7 @@ def synthetic_scene(path, cfg, n_agents, seed):
                    "pose": (float(x0[i] + 10 * dt + vx[i] * dt), float(y0[i]), 0.0),
                    "velocity": (float(vx[i]), 0.0), "future": []} for i in range(n_agents)]
         tensors = None
-        if k == last:
+        if k == last and recorded:
             tensors = {"instance_features": rng.standard_normal((n_agents, cfg.C), dtype=np.float32),
                        "ego_feature": rng.standard_normal(cfg.C, dtype=np.float32),
                        "motion_queries": rng.standard_normal((n_agents, cfg.M, cfg.C), dtype=np.float32),
@@ -62,9 +66,11 @@ def torch_median_ms(model, scene_path, frame, threads, repeat, warmup):
     torch.set_num_threads(threads)
     scene, tensors = gwscene.read_scene(scene_path)
     x = {k: torch.from_numpy(v) for k, v in frame_inputs(scene, frame, model.cfg).items()}
-    enc = recorded_encoded(tensors, frame)
     times = []
     with torch.no_grad():
+        enc = recorded_encoded(tensors, frame)
+        if enc is None:
+            enc = model.encoders(x)
         for i in range(warmup + repeat):
             t0 = time.perf_counter()
             model(x, enc=enc)
@@ -85,9 +91,11 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         weights = os.path.join(tmp, "weights.safetensors")
         save_weights(model, weights)
-        for name, n_agents, threads in (("typical", 64, 1), ("nuscenes", 900, 2)):
+        for name, n_agents, threads, recorded in (("typical", 64, 1, False),
+                                                  ("typical_recorded", 64, 1, True),
+                                                  ("nuscenes", 900, 2, True)):
             scene = os.path.join(tmp, f"{name}.gwscene.json")
-            frame = synthetic_scene(scene, cfg, n_agents, seed=n_agents)
+            frame = synthetic_scene(scene, cfg, n_agents, seed=n_agents, recorded=recorded)
             out = subprocess.run([args.gwdebug, "bench", "--model", weights, scene, "--frame", str(frame),
                                   "--threads", str(threads), "--repeat", str(args.repeat),
                                   "--warmup", str(args.warmup), "--json"],

@@ -27,7 +27,8 @@ struct Fixture {
     session.set_model(gw::model::ModelWeights::load(
         GW_SOURCE_DIR "/tests/fixtures/head_small/weights.safetensors"));
     session.set_frame(20);
-    view.deterministic = true;
+    view.deterministic =
+        false;  // as in the window: a picture that changes every frame is not multisampled
     target.resize(1600, 900);
   }
   void frame() {

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,31 @@ struct HeadFixture {
   }
 };
 
+inline nn::Mat fixture_matrix(const TensorView& t, Eigen::Index rows, Eigen::Index cols) {
+  nn::Mat m(rows, cols);
+  EXPECT_EQ(static_cast<std::size_t>(m.size()), t.numel()) << t.name;
+  t.copy_to(std::span<float>(m.data(), static_cast<std::size_t>(m.size())));
+  return m;
+}
+
+// The inputs of the full-size fixture (recorded features, no map polylines).
+inline void full_size_inputs(const HeadFixture& fx, const model::Architecture& a,
+                             model::ModelInputs& in, model::EncodedFrame& enc) {
+  const TensorView& hist = fx.tensor("input.agent_hist");
+  const auto N = static_cast<Eigen::Index>(hist.shape[1]);
+  in.agent_hist = fixture_matrix(hist, N, a.L * model::kStateDim);
+  in.ego_hist = fixture_matrix(fx.tensor("input.ego_hist"), a.L, model::kStateDim);
+  for (Eigen::Index i = 0; i < N; ++i) in.agent_ids.push_back(i);
+  in.agent_class.assign(static_cast<std::size_t>(N), 0);
+  in.agent_size = nn::Mat::Zero(N, 2);
+  in.map_pts.resize(0, a.map_points * 2);
+  enc.f = fixture_matrix(fx.tensor("input.f_agents"), N, a.C);
+  enc.f_ego = fixture_matrix(fx.tensor("input.f_ego"), 1, a.C).row(0);
+  enc.q_motion = fixture_matrix(fx.tensor("input.q_motion"), N * a.M, a.C);
+  enc.q_ego = fixture_matrix(fx.tensor("input.q_ego"), a.M_ego, a.C);
+  enc.map_pooled = fixture_matrix(fx.tensor("input.map_pooled"), 1, a.C).row(0);
+}
+
 // max |a - b| / max(max |b|, 1e-6), the measure.
 inline double relative_error(const float* a, const TensorView& b) {
   double diff = 0, scale = 0;
@@ -56,6 +82,13 @@ inline double relative_error(const float* a, const TensorView& b) {
     scale = std::max(scale, std::fabs(static_cast<double>(b.at(i))));
   }
   return diff / std::max(scale, 1e-6);
+}
+
+// The same measure between two C++ results of one shape.
+inline double relative_error(const nn::Mat& a, const nn::Mat& b) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return INFINITY;
+  const double scale = std::max(static_cast<double>(b.cwiseAbs().maxCoeff()), 1e-6);
+  return static_cast<double>((a - b).cwiseAbs().maxCoeff()) / scale;
 }
 
 inline void expect_matches(const std::string& what, const float* a, std::size_t n,

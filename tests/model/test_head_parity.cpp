@@ -68,26 +68,33 @@ TEST_F(HeadParitySmall, EncodersMatch) {
   test::expect_matches("map_pooled", enc.map_pooled, fx->tensor("case0.map_pooled"), kTolerance);
 }
 
+// Both ways of computing the motion queries' first layers are held to the reference: the one for
+// encoder-made queries (agent and mode parts apart) and the one for any recorded queries.
 TEST_F(HeadParitySmall, EveryCaseAndProbeMatches) {
   model::Encoders encoders(weights);
   model::EncodedFrame enc;
   encoders.run(inputs, enc);
+  ASSERT_TRUE(enc.q_motion_is_f_plus_mode);
   model::GraphWorldHead head(weights);
-  for (std::size_t i = 0; i < fx->cases.size(); ++i) {
-    SCOPED_TRACE("case " + std::to_string(i) + ": " + fx->cases[i].dump());
-    model::InferenceSettings s = fx->settings(i);
-    // The fixture excludes agents by row; the head takes track ids.
-    std::set<std::int64_t> ids;
-    for (auto row : s.excluded) ids.insert(inputs.agent_ids[static_cast<std::size_t>(row)]);
-    s.excluded = ids;
-    model::Trace tr;
-    head.replan(inputs, enc, s, tr);
-    test::expect_trace_matches(*fx, i, tr, kTolerance);
-    for (std::size_t j = 0; j < fx->probe_times.size(); ++j) {
-      nn::Mat w_t;
-      model::Decoded d;
-      head.probe(tr, inputs, enc, static_cast<float>(fx->probe_times[j]), w_t, d);
-      test::expect_probe_matches(*fx, i, j, w_t, d, kTolerance);
+  for (bool factored : {true, false}) {
+    SCOPED_TRACE(factored ? "agent and mode parts apart" : "every (agent, mode) pair");
+    enc.q_motion_is_f_plus_mode = factored;
+    for (std::size_t i = 0; i < fx->cases.size(); ++i) {
+      SCOPED_TRACE("case " + std::to_string(i) + ": " + fx->cases[i].dump());
+      model::InferenceSettings s = fx->settings(i);
+      // The fixture excludes agents by row; the head takes track ids.
+      std::set<std::int64_t> ids;
+      for (auto row : s.excluded) ids.insert(inputs.agent_ids[static_cast<std::size_t>(row)]);
+      s.excluded = ids;
+      model::Trace tr;
+      head.replan(inputs, enc, s, tr);
+      test::expect_trace_matches(*fx, i, tr, kTolerance);
+      for (std::size_t j = 0; j < fx->probe_times.size(); ++j) {
+        nn::Mat w_t;
+        model::Decoded d;
+        head.probe(tr, inputs, enc, static_cast<float>(fx->probe_times[j]), w_t, d);
+        test::expect_probe_matches(*fx, i, j, w_t, d, kTolerance);
+      }
     }
   }
 }

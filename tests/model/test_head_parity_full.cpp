@@ -9,17 +9,6 @@
 
 namespace gw {
 
-namespace {
-
-nn::Mat to_mat(const TensorView& t, Eigen::Index rows, Eigen::Index cols) {
-  nn::Mat m(rows, cols);
-  EXPECT_EQ(static_cast<std::size_t>(m.size()), t.numel()) << t.name;
-  t.copy_to(std::span<float>(m.data(), static_cast<std::size_t>(m.size())));
-  return m;
-}
-
-}  // namespace
-
 TEST(HeadParityFull, EveryCaseMatchesAtNuScenesScale) {
   const char* dir = std::getenv("GW_HEAD_FULL_DIR");
   ASSERT_NE(dir, nullptr) << "run through ctest: a fixture step writes the full-size fixture";
@@ -28,23 +17,10 @@ TEST(HeadParityFull, EveryCaseMatchesAtNuScenesScale) {
   const auto& a = weights->config.arch;
   ASSERT_EQ(a.C, 256);
   ASSERT_EQ(a.heads, 8);
-  const TensorView& hist = fx.tensor("input.agent_hist");
-  const auto N = static_cast<Eigen::Index>(hist.shape[1]);
-  ASSERT_EQ(N, 900);
-
   model::ModelInputs in;
-  in.agent_hist = to_mat(hist, N, a.L * model::kStateDim);
-  in.ego_hist = to_mat(fx.tensor("input.ego_hist"), a.L, model::kStateDim);
-  for (Eigen::Index i = 0; i < N; ++i) in.agent_ids.push_back(i);
-  in.agent_class.assign(static_cast<std::size_t>(N), 0);
-  in.agent_size = nn::Mat::Zero(N, 2);
-  in.map_pts.resize(0, a.map_points * 2);
   model::EncodedFrame enc;
-  enc.f = to_mat(fx.tensor("input.f_agents"), N, a.C);
-  enc.f_ego = to_mat(fx.tensor("input.f_ego"), 1, a.C).row(0);
-  enc.q_motion = to_mat(fx.tensor("input.q_motion"), N * a.M, a.C);
-  enc.q_ego = to_mat(fx.tensor("input.q_ego"), a.M_ego, a.C);
-  enc.map_pooled = to_mat(fx.tensor("input.map_pooled"), 1, a.C).row(0);
+  test::full_size_inputs(fx, a, in, enc);
+  ASSERT_EQ(in.agents(), 900);
 
   model::GraphWorldHead head(weights);
   for (std::size_t i = 0; i < fx.cases.size(); ++i) {
@@ -58,6 +34,43 @@ TEST(HeadParityFull, EveryCaseMatchesAtNuScenesScale) {
       head.probe(tr, in, enc, static_cast<float>(fx.probe_times[j]), w_t, d);
       test::expect_probe_matches(fx, i, j, w_t, d, 1e-4);
     }
+  }
+}
+
+// At full size, motion queries made as the encoders make them (f_n + mode query m) through the
+// path that keeps agent and mode parts apart, against the per-pair path the test above holds to the
+// reference, on every decoded tensor.
+TEST(HeadParityFull, AgentAndModePartsApartMatchThePerPairPath) {
+  const char* dir = std::getenv("GW_HEAD_FULL_DIR");
+  ASSERT_NE(dir, nullptr) << "run through ctest: a fixture step writes the full-size fixture";
+  auto weights = model::ModelWeights::load(std::string(dir) + "/weights.safetensors");
+  const test::HeadFixture fx(std::string(dir) + "/fixture.safetensors");
+  const auto& a = weights->config.arch;
+  model::ModelInputs in;
+  model::EncodedFrame enc;
+  test::full_size_inputs(fx, a, in, enc);
+  const Eigen::Index N = in.agents();
+  enc.q_motion.resize(N * a.M, a.C);
+  for (Eigen::Index n = 0; n < N; ++n) {
+    for (int m = 0; m < a.M; ++m)
+      enc.q_motion.row(n * a.M + m) = enc.f.row(n) + weights->mode_queries.row(m);
+  }
+  model::GraphWorldHead head(weights);
+  for (std::size_t i = 0; i < fx.cases.size(); ++i) {
+    SCOPED_TRACE("case " + std::to_string(i) + ": " + fx.cases[i].dump());
+    model::Trace per_pair, apart;
+    enc.q_motion_is_f_plus_mode = false;
+    head.replan(in, enc, fx.settings(i), per_pair);
+    enc.q_motion_is_f_plus_mode = true;
+    head.replan(in, enc, fx.settings(i), apart);
+    const model::Decoded& want = per_pair.decoded;
+    const model::Decoded& got = apart.decoded;
+    EXPECT_LE(test::relative_error(got.q_motion_prime, want.q_motion_prime), 1e-4);
+    EXPECT_LE(test::relative_error(got.alpha, want.alpha), 1e-4);
+    EXPECT_LE(test::relative_error(got.motion_logits, want.motion_logits), 1e-4);
+    EXPECT_LE(test::relative_error(got.motion_traj, want.motion_traj), 1e-4);
+    EXPECT_LE(test::relative_error(got.plan_traj, want.plan_traj), 1e-4);
+    EXPECT_EQ(got.chosen_mode, want.chosen_mode);
   }
 }
 

@@ -3,26 +3,11 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-
 #include "gw/model/encoders.hpp"
 #include "gw/model/graphworld_head.hpp"
 #include "gw/scene_io.hpp"
 
-#if !defined(__SANITIZE_ADDRESS__)
-extern "C" void* __libc_malloc(std::size_t);
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-extern "C" void* malloc(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed))
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(n);
-}
-#define GW_COUNTS_ALLOCATIONS 1
-#endif
+#include "allocation_counter.hpp"
 
 namespace gw {
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "panels/panel_common.hpp"
+#include "render/gl.hpp"
 
 namespace gw::viewer {
 
@@ -165,15 +166,37 @@ SceneViewPanel::Key SceneViewPanel::key_of(const debug::Session& s, const ViewSt
   return k;
 }
 
+namespace {
+
+// The scene picture is opaque and drawn at its own size: without blending (and with nearest
+// sampling, set on the texture) a software rasteriser spends much less on its half a million
+// pixels.
+void disable_blending(const ImDrawList*, const ImDrawCmd*) {
+  glDisable(GL_BLEND);
+}
+
+}  // namespace
+
+void SceneViewPanel::render(const debug::Session& s, const ViewState& v, int w, int h,
+                            bool smooth) {
+  RenderTarget& target = smooth ? smooth_ : fast_;
+  target.resize(w, h);
+  target.bind_for_drawing();
+  renderer_.render(s, v, w, h, labels_);
+  target.resolve();
+  shown_ = &target;
+}
+
 void SceneViewPanel::draw(debug::Session& s, ViewState& v) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4, 4));
   const bool open = ImGui::Begin("Scene", nullptr,
                                  ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   ImGui::PopStyleVar();
-  if (!open) {
-    ImGui::End();
-    return;
-  }
+  if (open) content(s, v);
+  ImGui::End();
+}
+
+void SceneViewPanel::content(debug::Session& s, ViewState& v) {
   toolbar(v);
   if (s.has_scene()) {
     ImGui::SameLine();
@@ -181,26 +204,29 @@ void SceneViewPanel::draw(debug::Session& s, ViewState& v) {
                         v.camera.pixels_per_metre);
   }
   const ImVec2 size = ImGui::GetContentRegionAvail();
-  if (size.x < 8 || size.y < 8) {
-    ImGui::End();
-    return;
-  }
+  if (size.x < 8 || size.y < 8) return;
   const int w = static_cast<int>(size.x), h = static_cast<int>(size.y);
   follow(s, v, size.y);
   const Key key = key_of(s, v, w, h);
+  const double now = ImGui::GetTime();
   if (!rendered_ || !(*rendered_ == key)) {
-    target_.resize(w, h);
-    target_.bind_for_drawing();
-    renderer_.render(s, v, w, h, labels_);
-    target_.resolve();
+    const bool streaming = now - changed_at_ < kSettleSeconds;
+    render(s, v, w, h, v.deterministic || !streaming);
     rendered_ = key;
+    changed_at_ = now;
+  } else if (shown_ == &fast_ && now - changed_at_ >= kSettleSeconds) {
+    render(s, v, w, h, true);
   }
+  if (shown_ == &fast_) v.redraw_requested = true;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
-  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(target_.texture())),
-               ImVec2(static_cast<float>(w), static_cast<float>(h)), ImVec2(0, 1), ImVec2(1, 0));
-  interact(s, v, origin, ImVec2(static_cast<float>(w), static_cast<float>(h)));
-  overlay_text(s, v, origin, ImVec2(static_cast<float>(w), static_cast<float>(h)));
-  ImGui::End();
+  const ImVec2 extent(static_cast<float>(w), static_cast<float>(h));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddCallback(disable_blending, nullptr);
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(shown_->texture())), extent,
+               ImVec2(0, 1), ImVec2(1, 0));
+  dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+  interact(s, v, origin, extent);
+  overlay_text(s, v, origin, extent);
 }
 
 }  // namespace gw::viewer

@@ -24,6 +24,7 @@ class SceneViewPanel {
 
  private:
   void toolbar(ViewState& v);
+  void content(debug::Session& s, ViewState& v);
   void follow(const debug::Session& s, ViewState& v, float height);
   void interact(const debug::Session& s, ViewState& v, const ImVec2& origin, const ImVec2& size);
   void overlay_text(const debug::Session& s, const ViewState& v, const ImVec2& origin,
@@ -46,7 +47,15 @@ class SceneViewPanel {
   };
   static Key key_of(const debug::Session& s, const ViewState& v, int w, int h);
 
-  RenderTarget target_;
+  // While the picture changes frame after frame (playing, dragging a slider or the view), it is
+  // drawn without multisampling, which costs a software rasteriser about as much as all the rest
+  // of the UI; once it has held still for kSettleSeconds, and for a change after a pause, with 4×
+  // MSAA. Snapshots always get the multisampled picture.
+  static constexpr double kSettleSeconds = 0.25;
+  void render(const debug::Session& s, const ViewState& v, int w, int h, bool smooth);
+  RenderTarget smooth_{4}, fast_{0};
+  const RenderTarget* shown_ = nullptr;
+  double changed_at_ = -1e9;
   std::optional<Key> rendered_;
   SceneRenderer renderer_;
   std::vector<SceneLabel> labels_;

@@ -41,6 +41,7 @@ void Encoders::run(const ModelInputs& in, EncodedFrame& out) {
     for (int m = 0; m < a.M; ++m)
       out.q_motion.row(n * a.M + m) = out.f.row(n) + w_->mode_queries.row(m);
   }
+  out.q_motion_is_f_plus_mode = true;
 
   const int P = in.map_elements(), Pp = a.map_points;
   nn::ensure(points_, P * Pp, 2 + kNumMapTypes);

@@ -6,6 +6,8 @@
 
 #include "gw/model/encoders.hpp"
 #include "gw/nn/activations.hpp"
+#include "gw/nn/parallel_rows.hpp"
+#include "gw/nn/streamed_product.hpp"
 
 namespace gw::model {
 
@@ -39,6 +41,21 @@ GraphWorldHead::GraphWorldHead(std::shared_ptr<const ModelWeights> weights)
   stacked_first_layers_.resize(2 * C, C);
   stacked_first_layers_.topRows(C) = w_->f_imp.fc1.weight.leftCols(C);
   stacked_first_layers_.bottomRows(C) = w_->motion_head.fc1.weight;
+  const nn::LayerNorm& norm = w_->motion_norm;
+  stacked_gamma_ = stacked_first_layers_ * norm.weight.asDiagonal();
+  stacked_beta_ = (stacked_first_layers_ * norm.bias.transpose()).transpose();
+  modes_centred_ = w_->mode_queries;
+  const auto M = modes_centred_.rows();
+  modes_sq_.resize(M);
+  for (Eigen::Index m = 0; m < M; ++m) {
+    auto row = modes_centred_.row(m);
+    row.array() -= row.mean();
+    modes_sq_[m] = row.squaredNorm();
+  }
+  modes_projected_ = modes_centred_ * stacked_gamma_.transpose();
+  stacked_gamma_t_ = nn::transposed_padded(stacked_gamma_);
+  modes_centred_t_ = nn::transposed_padded(modes_centred_);
+  stacked_first_layers_t_ = nn::transposed_padded(stacked_first_layers_);
 }
 
 const InferenceSettings& GraphWorldHead::effective(const ModelInputs& in,
@@ -102,14 +119,14 @@ void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
 
   // GRU world encoder over the L-frame history of the ego and its neighbours, with the map.
   // The inputs do not depend on the hidden state, so all L steps are projected through W_ih
-  // in one product; only W_hh h stays sequential.
-  nn::ensure(ws.gru_in, L, 3 * C);
+  // in one product; only W_hh h stays sequential. The map third of the input is the same at every
+  // step and goes through W_ih once.
+  nn::ensure(ws.gru_in, L, 2 * C);
   nn::ensure(ws.nbr_rows, K, kStateDim);
   scale_states(in.ego_hist, ws.ego_scaled);
   w.hist_ego.forward(ws.ego_scaled, ws.ego_h);
   nn::relu_inplace(ws.ego_h);
   ws.gru_in.leftCols(C) = ws.ego_h;
-  ws.gru_in.rightCols(C) = enc.map_pooled.replicate(L, 1);
   for (int l = 0; l < L; ++l) {
     for (int j = 0; j < K; ++j) {
       const int i = sel.index[at(j)];
@@ -133,9 +150,14 @@ void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
     }
     nbr_mean /= std::max(count, 1.0f);
   }
+  const nn::Mat& wih_t = w.gru.weight_ih_t;
+  nn::ensure(ws.gru_map, 1, 3 * C);
+  nn::multiply_streamed(nn::ConstMatMap(enc.map_pooled.data(), 1, C), wih_t.bottomRows(C),
+                        ws.gru_map);
+  ws.gru_map += w.gru.bias_ih;
   nn::ensure(ws.gru_gi, L, 3 * C);
-  ws.gru_gi.noalias() = ws.gru_in * w.gru.weight_ih.transpose();
-  ws.gru_gi.rowwise() += w.gru.bias_ih;
+  nn::multiply_streamed(ws.gru_in, wih_t.topRows(2 * C), ws.gru_gi);
+  ws.gru_gi.rowwise() += ws.gru_map.row(0);
   nn::ensure(ws.state, 1, C);
   ws.state.setZero();
   for (int l = 0; l < L; ++l) {
@@ -165,10 +187,10 @@ void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
     ws.rel_in(j, C + 1) = i >= 0 ? in.y(i) * kInvPosScale : 0.0f;
   }
   w.rel_mlp.forward(ws.rel_in, ws.rel_hidden, ws.rel);
-  nn::ensure(ws.phi_in, K, 2 * C);
-  ws.phi_in.leftCols(C) = ws.c_int.replicate(K, 1);
-  ws.phi_in.rightCols(C) = ws.rel;
-  w.phi_a.forward(ws.phi_in, ws.phi_a_hidden, ws.phi_out);
+  // phi_a's first layer on [c_int, r_j]: the c_int half is the same for every neighbour.
+  w.phi_a.fc1.forward_with_shared(ws.rel, ws.c_int, true, ws.phi_a_shared, ws.phi_a_hidden);
+  nn::relu_inplace(ws.phi_a_hidden);
+  w.phi_a.fc2.forward(ws.phi_a_hidden, ws.phi_out);
   nn::ensure(tr.w_cur, N + 1, C);
   tr.w_cur.setZero();
   tr.row_mask.assign(at(N + 1), 0);
@@ -186,24 +208,29 @@ void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
     if (tr.row_mask[at(r)]) ws.active_rows.push_back(r);
   }
 
-  // W_tgt = phi_tgt([mean_m Q_motion, mean_m Q~_ego, M]) on the selected rows only.
+  // W_tgt = phi_tgt([mean_m Q_motion, mean_m Q~_ego, M]) on the selected rows only; the
+  // [mean_m Q~_ego, M] half is the same for every row.
   nn::ensure(ws.qe_bar, C);
   ws.qe_bar = tr.q_ego_tilde.colwise().sum() / static_cast<float>(Me);
   const nn::Vec& qe_bar = ws.qe_bar;
   const auto R = static_cast<Eigen::Index>(ws.active_rows.size());
-  nn::ensure(ws.tgt_in, R, 3 * C);
+  nn::ensure(ws.tgt_in, R, C);
   for (Eigen::Index k = 0; k < R; ++k) {
     const int r = ws.active_rows[static_cast<std::size_t>(k)];
     if (r < N) {
-      ws.tgt_in.block(k, 0, 1, C) =
+      ws.tgt_in.row(k) =
           enc.q_motion.middleRows(r * a.M, a.M).colwise().sum() / static_cast<float>(a.M);
     } else {
-      ws.tgt_in.block(k, 0, 1, C) = qe_bar;
+      ws.tgt_in.row(k) = qe_bar;
     }
-    ws.tgt_in.block(k, C, 1, C) = qe_bar;
-    ws.tgt_in.block(k, 2 * C, 1, C) = enc.map_pooled;
   }
-  w.phi_tgt.forward(ws.tgt_in, ws.tgt_hidden, ws.tgt_out);
+  nn::ensure(ws.tgt_shared_in, 1, 2 * C);
+  ws.tgt_shared_in.leftCols(C) = qe_bar;
+  ws.tgt_shared_in.rightCols(C) = enc.map_pooled;
+  w.phi_tgt.fc1.forward_with_shared(ws.tgt_in, ws.tgt_shared_in, false, ws.tgt_shared,
+                                    ws.tgt_hidden);
+  nn::relu_inplace(ws.tgt_hidden);
+  w.phi_tgt.fc2.forward(ws.tgt_hidden, ws.tgt_out);
   nn::ensure(tr.w_tgt, N + 1, C);
   tr.w_tgt.setZero();
   for (Eigen::Index k = 0; k < R; ++k)
@@ -243,14 +270,15 @@ void GraphWorldHead::velocity_field(const nn::Mat& wstate, float t, const Trace&
   // fc1([w_r, g]) = W_a w_r + (W_b g + b): the second term is the same for every row.
   const nn::Linear& fc1 = w.velocity.fc1;
   nn::ensure(ws.v_shared, C);
-  ws.v_shared.transpose().noalias() = fc1.weight.rightCols(C) * ws.g.transpose();
+  nn::multiply_streamed(nn::ConstMatMap(ws.g.data(), 1, C), fc1.weight_t.bottomRows(C),
+                        nn::MatMap(ws.v_shared.data(), 1, C));
   ws.v_shared += fc1.bias;
   const auto R = static_cast<Eigen::Index>(ws.active_rows.size());
   nn::ensure(ws.w_active, R, C);
   for (Eigen::Index k = 0; k < R; ++k)
     ws.w_active.row(k) = wstate.row(ws.active_rows[static_cast<std::size_t>(k)]);
   nn::ensure(ws.v_hidden, R, C);
-  nn::multiply_transposed(ws.w_active, fc1.weight.leftCols(C), ws.v_hidden);
+  nn::multiply_streamed(ws.w_active, fc1.weight_t.topRows(C), ws.v_hidden);
   ws.v_hidden.rowwise() += ws.v_shared;
   nn::relu_inplace(ws.v_hidden);
   w.velocity.fc2.forward(ws.v_hidden, ws.v_out);
@@ -310,59 +338,55 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
   for (Eigen::Index k = 0; k < agents_active; ++k)
     ws.phi_c_rows.row(ws.active_rows[static_cast<std::size_t>(k)]) = ws.phi_c_out.row(k);
   nn::ensure(out.q_motion_prime, N * M, C);
-  // Viewed as [N, M * C], mode m of every agent is the column block m * C.
-  const nn::ConstMatMap qm(enc.q_motion.data(), N, M * C);
-  nn::MatMap qp(out.q_motion_prime.data(), N, M * C);
-#pragma omp parallel for num_threads(Eigen::nbThreads()) if (Eigen::nbThreads() > 1 && \
-                                                             N * M >= 2048)
-  for (int m = 0; m < M; ++m) qp.middleCols(m * C, C) = qm.middleCols(m * C, C) + ws.phi_c_rows;
-  w.motion_norm.forward_inplace(out.q_motion_prime);
+  nn::ensure(ws.fused, N * M, 2 * C);
+  if (enc.q_motion_is_f_plus_mode) {
+    first_layers_factored(enc, N, out.q_motion_prime);
+  } else {
+    first_layers_dense(enc, N, out.q_motion_prime);
+  }
 
   // One product serves both consumers of Q'_motion: Z = Q' [W_imp,a; W_motion,1]ᵀ. f_imp's first
   // layer on [Q' + W_i, f_ego] is Z_imp + W_i W_imp,aᵀ (non-zero only for selected agents) plus
   // W_imp,b f_ego + b, computed once; the motion head's first layer on α ⊙ Q' is α ⊙ Z_motion + b.
   const nn::Linear& fc1 = w.f_imp.fc1;
   nn::ensure(ws.imp_shared, C);
-  ws.imp_shared.transpose().noalias() = fc1.weight.rightCols(C) * enc.f_ego.transpose();
+  nn::multiply_streamed(nn::ConstMatMap(enc.f_ego.data(), 1, C), fc1.weight_t.bottomRows(C),
+                        nn::MatMap(ws.imp_shared.data(), 1, C));
   ws.imp_shared += fc1.bias;
   const nn::Vec& shared = ws.imp_shared;
-  nn::ensure(ws.fused, N * M, 2 * C);
-  ws.fused.noalias() = out.q_motion_prime * stacked_first_layers_.transpose();
+  nn::ensure(ws.corrections, agents_active, C);
+  nn::multiply_streamed(ws.phi_c_in.topRows(agents_active), fc1.weight_t.topRows(C),
+                        ws.corrections);
   for (Eigen::Index k = 0; k < agents_active; ++k) {
     const int n = ws.active_rows[static_cast<std::size_t>(k)];
-    nn::ensure(ws.correction, C);
-    ws.correction.transpose().noalias() = fc1.weight.leftCols(C) * wstate.row(n).transpose();
-    for (int m = 0; m < M; ++m) ws.fused.block(n * M + m, 0, 1, C) += ws.correction;
+    for (int m = 0; m < M; ++m) ws.fused.block(n * M + m, 0, 1, C) += ws.corrections.row(k);
   }
-  const int threads = Eigen::nbThreads();
-  const bool parallel = threads > 1 && N * M >= 2048;
+  const bool parallel = Eigen::nbThreads() > 1 && N * M >= 2048;
   auto imp_hidden = ws.fused.leftCols(C);
-#pragma omp parallel for num_threads(threads) if (parallel)
-  for (int r = 0; r < N * M; ++r) imp_hidden.row(r) = (imp_hidden.row(r) + shared).cwiseMax(0.0f);
+  nn::for_each_row(N * M, parallel,
+                   [&](int r) { imp_hidden.row(r) = (imp_hidden.row(r) + shared).cwiseMax(0.0f); });
   nn::ensure(ws.imp_out, N * M, 1);
   ws.imp_out.noalias() = imp_hidden * w.f_imp.fc2.weight.transpose();
   nn::ensure(out.alpha, N, M);
   const float b2 = w.f_imp.fc2.bias[0];
-#pragma omp parallel for num_threads(threads) if (parallel)
-  for (int r = 0; r < N * M; ++r) out.alpha.data()[r] = nn::sigmoid(ws.imp_out(r, 0) + b2);
+  nn::for_each_row(N * M, parallel,
+                   [&](int r) { out.alpha.data()[r] = nn::sigmoid(ws.imp_out(r, 0) + b2); });
   if (!a.wscp) out.alpha.setOnes();
 
   // Motion head on alpha ⊙ Q'_motion.
   auto motion_hidden = ws.fused.rightCols(C);
   const nn::Vec& motion_b1 = w.motion_head.fc1.bias;
-#pragma omp parallel for num_threads(threads) if (parallel)
-  for (int r = 0; r < N * M; ++r) {
+  nn::for_each_row(N * M, parallel, [&](int r) {
     motion_hidden.row(r) = (out.alpha.data()[r] * motion_hidden.row(r) + motion_b1).cwiseMax(0.0f);
-  }
+  });
   nn::ensure(ws.motion_out, N * M, w.motion_head.fc2.out());
-  ws.motion_out.noalias() = motion_hidden * w.motion_head.fc2.weight.transpose();
+  nn::multiply_streamed(motion_hidden, w.motion_head.fc2.weight_t, ws.motion_out);
   ws.motion_out.rowwise() += w.motion_head.fc2.bias;
   nn::ensure(out.motion_logits, N, M);
   nn::ensure(out.motion_traj, N * M, 2 * T);
   const int vcol = (a.L - 1) * kStateDim + 4;  // current vx, vy in the history rows
   const bool prior = a.velocity_prior;
-#pragma omp parallel for num_threads(threads) if (parallel)
-  for (int r = 0; r < N * M; ++r) {
+  nn::for_each_row(N * M, parallel, [&](int r) {
     const int n = r / M;
     out.motion_logits.data()[r] = ws.motion_out(r, 0);
     for (int k = 0; k < T; ++k) {
@@ -374,7 +398,7 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
         out.motion_traj(r, 2 * k + 1) += in.agent_hist(n, vcol + 1) * t;
       }
     }
-  }
+  });
   out.motion_prob = out.motion_logits;
   nn::softmax_rows(out.motion_prob);
 
@@ -396,6 +420,52 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
   Eigen::Index best = 0;
   out.plan_prob.maxCoeff(&best);
   out.chosen_mode = static_cast<int>(best);
+}
+
+// Q'_motion = LN(Q_motion + phi_c(W_n)) for every (agent, mode) pair, then Z = Q' Sᵀ.
+void GraphWorldHead::first_layers_dense(const EncodedFrame& enc, int N, nn::Mat& q_prime) {
+  Workspace& ws = ws_;
+  const int M = w_->config.arch.M, C = w_->config.arch.C;
+  // Viewed as [N, M * C], mode m of every agent is the column block m * C.
+  const nn::ConstMatMap qm(enc.q_motion.data(), N, M * C);
+  nn::MatMap qp(q_prime.data(), N, M * C);
+  nn::for_each_row(M, Eigen::nbThreads() > 1 && N * M >= 2048, [&](int m) {
+    qp.middleCols(m * C, C) = qm.middleCols(m * C, C) + ws.phi_c_rows;
+  });
+  w_->motion_norm.forward_inplace(q_prime);
+  nn::multiply_streamed(q_prime, stacked_first_layers_t_, ws.fused);
+}
+
+// Q_motion + phi_c(W_n) = a_n + e_m (agent part, mode query). With both centred,
+// LN(a_n + e_m) = γ ⊙ (ã_n + ẽ_m) s_nm + β where s_nm = 1 / sqrt(|ã_n + ẽ_m|² / C + eps) and
+// |ã_n + ẽ_m|² = |ã_n|² + |ẽ_m|² + 2 ã_n·ẽ_m. So Z = Q' Sᵀ = s_nm (ã_n Gᵀ + ẽ_m Gᵀ) + S β with
+// G = S diag(γ): one product per agent and one per mode (at load) instead of one per pair.
+void GraphWorldHead::first_layers_factored(const EncodedFrame& enc, int N, nn::Mat& q_prime) {
+  Workspace& ws = ws_;
+  const int M = w_->config.arch.M, C = w_->config.arch.C;
+  const nn::LayerNorm& norm = w_->motion_norm;
+  nn::ensure(ws.agents_centred, N, C);
+  nn::ensure(ws.agents_sq, N);
+  ws.agents_centred = enc.f + ws.phi_c_rows;
+  for (int n = 0; n < N; ++n) {
+    auto row = ws.agents_centred.row(n);
+    row.array() -= row.mean();
+    ws.agents_sq[n] = row.squaredNorm();
+  }
+  nn::ensure(ws.pair_dots, N, M);
+  nn::multiply_streamed(ws.agents_centred, modes_centred_t_, ws.pair_dots);
+  nn::ensure(ws.agents_projected, N, 2 * C);
+  nn::multiply_streamed(ws.agents_centred, stacked_gamma_t_, ws.agents_projected);
+  const float inv_c = 1.0f / static_cast<float>(C);
+  nn::for_each_row(N * M, Eigen::nbThreads() > 1 && N * M >= 2048, [&](int r) {
+    const int n = r / M, m = r % M;
+    const float sq = ws.agents_sq[n] + modes_sq_[m] + 2.0f * ws.pair_dots(n, m);
+    const float inv = 1.0f / std::sqrt(sq * inv_c + norm.eps);
+    ws.fused.row(r) = inv * (ws.agents_projected.row(n) + modes_projected_.row(m)) + stacked_beta_;
+    q_prime.row(r) =
+        (inv * (ws.agents_centred.row(n) + modes_centred_.row(m))).cwiseProduct(norm.weight) +
+        norm.bias;
+  });
 }
 
 void GraphWorldHead::probe(const Trace& tr, const ModelInputs& in, const EncodedFrame& enc, float t,

@@ -28,7 +28,9 @@ class ParameterReader {
     return v;
   }
   nn::Linear linear(const std::string& prefix, int in, int out) {
-    return {matrix(prefix + ".weight", out, in), vector(prefix + ".bias", out)};
+    nn::Linear l{matrix(prefix + ".weight", out, in), vector(prefix + ".bias", out), {}};
+    l.prepare();
+    return l;
   }
   nn::Mlp mlp(const std::string& prefix, int in, int hidden, int out) {
     return {linear(prefix + ".fc1", in, hidden), linear(prefix + ".fc2", hidden, out)};
@@ -42,12 +44,18 @@ class ParameterReader {
     a.in_proj_weight = matrix(prefix + ".in_proj_weight", 3 * C, C);
     a.in_proj_bias = vector(prefix + ".in_proj_bias", 3 * C);
     a.out_proj = linear(prefix + ".out_proj", C, C);
+    a.prepare();
     return a;
   }
   nn::GruCell gru(const std::string& prefix, int in, int hidden) {
-    return {matrix(prefix + ".weight_ih", 3 * hidden, in),
-            matrix(prefix + ".weight_hh", 3 * hidden, hidden),
-            vector(prefix + ".bias_ih", 3 * hidden), vector(prefix + ".bias_hh", 3 * hidden)};
+    nn::GruCell g{matrix(prefix + ".weight_ih", 3 * hidden, in),
+                  matrix(prefix + ".weight_hh", 3 * hidden, hidden),
+                  vector(prefix + ".bias_ih", 3 * hidden),
+                  vector(prefix + ".bias_hh", 3 * hidden),
+                  {},
+                  {}};
+    g.prepare();
+    return g;
   }
   void check_nothing_left() const {
     for (const auto& t : file_.tensors()) {

@@ -45,6 +45,7 @@ void encoded_from_recorded(const Scene& scene, std::size_t k, const Architecture
   copy(require(scene, k, tensor_names::kEgoFeature, {a.C}), out.f_ego);
   out.q_motion.resize(N * a.M, a.C);
   copy(require(scene, k, tensor_names::kMotionQueries, {N, a.M, a.C}), out.q_motion);
+  out.q_motion_is_f_plus_mode = false;
   out.q_ego.resize(a.M_ego, a.C);
   copy(require(scene, k, tensor_names::kPlanningQueries, {a.M_ego, a.C}), out.q_ego);
   out.map_pooled = nn::Vec::Zero(a.C);

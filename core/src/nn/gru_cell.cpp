@@ -10,7 +10,7 @@ namespace gw::nn {
 void GruCell::forward(const MatRef& x, const MatRef& h, Mat& gi, Mat& gh, Mat& h_out) const {
   const Eigen::Index H = hidden();
   ensure(gi, x.rows(), 3 * H);
-  multiply_transposed(x, weight_ih, gi);
+  multiply_streamed(x, weight_ih_t, gi);
   gi.rowwise() += bias_ih;
   step(gi, h, gh, h_out);
 }
@@ -18,7 +18,7 @@ void GruCell::forward(const MatRef& x, const MatRef& h, Mat& gi, Mat& gh, Mat& h
 void GruCell::step(const MatRef& gi, const MatRef& h, Mat& gh, Mat& h_out) const {
   const Eigen::Index H = hidden();
   ensure(gh, h.rows(), 3 * H);
-  multiply_transposed(h, weight_hh, gh);
+  multiply_streamed(h, weight_hh_t, gh);
   gh.rowwise() += bias_hh;
   ensure(h_out, h.rows(), H);
   for (Eigen::Index b = 0; b < h.rows(); ++b) {

@@ -15,11 +15,11 @@ void MultiheadAttention::forward(const MatRef& query, const MatRef& kv,
   ensure(s.q, nq, C);
   ensure(s.k, nk, C);
   ensure(s.v, nk, C);
-  multiply_transposed(query, in_proj_weight.topRows(C), s.q);
+  multiply_streamed(query, in_proj_weight_t.middleCols(0, C), s.q);
   s.q.rowwise() += in_proj_bias.segment(0, C);
-  multiply_transposed(kv, in_proj_weight.middleRows(C, C), s.k);
+  multiply_streamed(kv, in_proj_weight_t.middleCols(C, C), s.k);
   s.k.rowwise() += in_proj_bias.segment(C, C);
-  multiply_transposed(kv, in_proj_weight.bottomRows(C), s.v);
+  multiply_streamed(kv, in_proj_weight_t.middleCols(2 * C, C), s.v);
   s.v.rowwise() += in_proj_bias.segment(2 * C, C);
   // torch divides q by sqrt(head_dim) before the product.
   s.q /= static_cast<float>(std::sqrt(static_cast<double>(d)));

@@ -12,6 +12,9 @@ struct EncodedFrame {
   nn::Mat q_ego;         // [M_ego, C] planning queries
   nn::Mat map_elements;  // [P, C] (empty when a scene records only the pooled map)
   nn::Vec map_pooled;    // [C] M, the pooled map embedding
+  // True when row n * M + m of q_motion is f_n + mode_queries[m] (the encoders make them so);
+  // the head then normalises and projects agents and modes separately instead of every pair.
+  bool q_motion_is_f_plus_mode = false;
 };
 
 }  // namespace gw::model

@@ -30,6 +30,9 @@ class GraphWorldHead {
   void velocity_field(const nn::Mat& w, float t, const Trace& tr, nn::Mat& v);
   void decode(const nn::Mat& w, const ModelInputs& in, const EncodedFrame& enc, const Trace& tr,
               Decoded& out);
+  // Q'_motion and the stacked first-layer product Z = Q' Sᵀ (into the workspace's fused).
+  void first_layers_dense(const EncodedFrame& enc, int N, nn::Mat& q_prime);
+  void first_layers_factored(const EncodedFrame& enc, int N, nn::Mat& q_prime);
 
   // The settings the head runs with: s itself, or for a model without ECIG every agent as a key.
   const InferenceSettings& effective(const ModelInputs& in, const InferenceSettings& s);
@@ -37,6 +40,11 @@ class GraphWorldHead {
   std::shared_ptr<const ModelWeights> w_;
   InferenceSettings all_agents_;
   nn::Mat stacked_first_layers_;  // [2C, C]: f_imp.fc1 (its Q' half) over heads.motion.fc1
+  // For encoder-made motion queries: S diag(γ) and S β of the motion LayerNorm, the centred mode
+  // queries, their squared norms and their projection through S diag(γ).
+  nn::Mat stacked_first_layers_t_, stacked_gamma_, stacked_gamma_t_, modes_centred_,
+      modes_centred_t_, modes_projected_;
+  nn::Vec stacked_beta_, modes_sq_;
   // Buffers kept between replans; each has one use so that shapes stay fixed.
   struct Workspace {
     nn::MultiheadAttention::Scratch self_attn, cross_attn, int_attn;
@@ -44,9 +52,13 @@ class GraphWorldHead {
     nn::Mat rel_hidden, phi_a_hidden, phi_e_hidden, tgt_hidden;
     nn::Mat state, state_next, gru_in, gru_gi, gru_gh, ego_scaled, ego_h, nbr_rows, nbr_scaled,
         nbr_h;
-    nn::Mat kv, c_int, rel_in, rel, phi_in, phi_out, phi_e_out, tgt_in, tgt_out, cond_in, cond_out;
-    nn::Vec qe_bar, g, v_shared, imp_shared, correction;
+    nn::Mat kv, c_int, rel_in, rel, phi_out, phi_e_out, tgt_in, tgt_out, cond_in, cond_out;
+    nn::Mat gru_map, phi_a_shared, tgt_shared_in, tgt_shared;
+    nn::Vec qe_bar, g, v_shared, imp_shared;
+    nn::Mat corrections;
     nn::Mat time_in, time_out, w_active, v_hidden, v_out, v2, predicted;
+    nn::Mat agents_centred, pair_dots, agents_projected;
+    nn::Vec agents_sq;
     nn::Mat phi_c_in, phi_c_out, phi_c_rows, fused, imp_out, motion_out, plan_hidden, plan_out,
         plan_logits;
     std::vector<char> key_valid;

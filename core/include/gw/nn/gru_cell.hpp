@@ -1,5 +1,6 @@
 #pragma once
 
+#include "gw/nn/streamed_product.hpp"
 #include "gw/nn/tensor.hpp"
 
 namespace gw::nn {
@@ -9,6 +10,12 @@ namespace gw::nn {
 struct GruCell {
   Mat weight_ih, weight_hh;
   Vec bias_ih, bias_hh;
+  Mat weight_ih_t, weight_hh_t;  // transposes padded for multiply_streamed, made by prepare()
+
+  void prepare() {
+    weight_ih_t = transposed_padded(weight_ih);
+    weight_hh_t = transposed_padded(weight_hh);
+  }
 
   int hidden() const { return static_cast<int>(weight_hh.cols()); }
   void forward(const MatRef& x, const MatRef& h, Mat& gi, Mat& gh, Mat& h_out) const;

@@ -14,6 +14,12 @@ struct MultiheadAttention {
   Mat in_proj_weight;  // [3C, C]
   Vec in_proj_bias;    // [3C]
   Linear out_proj;
+  Mat in_proj_weight_t;  // its transpose padded for multiply_streamed, made by prepare()
+
+  void prepare() {
+    in_proj_weight_t = transposed_padded(in_proj_weight);
+    out_proj.prepare();
+  }
 
   struct Scratch {
     Mat q, k, v, scores, context;

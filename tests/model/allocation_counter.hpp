@@ -1,0 +1,20 @@
+#pragma once
+// Interposes malloc to count heap allocations while g_counting is set. Include in exactly one
+// file of a test binary; off under sanitizers, which own malloc.
+
+#include <atomic>
+#include <cstddef>
+
+#if !defined(__SANITIZE_ADDRESS__)
+extern "C" void* __libc_malloc(std::size_t);
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+extern "C" void* malloc(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed))
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+#define GW_COUNTS_ALLOCATIONS 1
+#endif
