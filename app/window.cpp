@@ -157,6 +157,7 @@ int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) 
       int fw = 0, fh = 0, ww = 0, wh = 0;
       glfwGetFramebufferSize(window, &fw, &fh);
       glfwGetWindowSize(window, &ww, &wh);
+      const auto frame_start = std::chrono::steady_clock::now();
       v.dropped_files.insert(v.dropped_files.end(), g_dropped.begin(), g_dropped.end());
       g_dropped.clear();
       ImGui_ImplGlfw_NewFrame();
@@ -184,6 +185,9 @@ int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) 
       f12_was_down = f12;
       if (v.quit_requested) glfwSetWindowShouldClose(window, GLFW_TRUE);
       glfwSwapBuffers(window);
+      v.frame_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start)
+              .count();
     }
     ImGui_ImplGlfw_Shutdown();
   }

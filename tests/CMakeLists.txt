@@ -326,6 +326,14 @@ add_test(NAME window_matches_snapshot
                  ${BUILTIN}/pedestrian_crossing.gwscene.json --model ${GW_GOLDEN_MODEL} --frame 14
                  --select 37 --radius 9)
 gw_gl_test(window_matches_snapshot)
+# A new user's first minute in the real window, driven by xdotool: keys, a table row, Ctrl+click
+# typing into a slider, F12, Ctrl+Q; the result must match the snapshot of the same state.
+add_test(NAME window_click_through
+         COMMAND timeout 300 xvfb-run -a -s "-screen 0 1600x900x24"
+                 ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window/click_through.py
+                 $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS} ${BUILTIN}/urban_stop_and_go.gwscene.json
+                 ${CMAKE_CURRENT_BINARY_DIR}/click_through)
+gw_gl_test(window_click_through)
 # Same inputs, same bytes.
 add_test(NAME snapshot_is_deterministic
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_deterministic.sh $<TARGET_FILE:gwdebug>

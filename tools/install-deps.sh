@@ -6,8 +6,8 @@ packages=(
   build-essential cmake pkg-config clang-format
   libimgui-dev libglfw3-dev libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
   libeigen3-dev libassimp-dev libtinyxml2-dev libgtest-dev libgmock-dev libbenchmark-dev
-  nlohmann-json3-dev libstb-dev libcli11-dev libtinyxml2-dev
-  xvfb xauth
+  nlohmann-json3-dev libstb-dev libcli11-dev
+  xvfb xauth xdotool
   python3-torch python3-numpy libopenblas0-pthread
 )
 

@@ -41,7 +41,9 @@ struct ViewState {
   std::string scene_path, model_path;      // what is open, for dialogs and bookmarks
   std::vector<std::string> dropped_files;  // from the window's drag and drop, opened next frame
   bool quit_requested = false;
-  bool redraw_requested = false;  // a panel wants another frame soon (the window would sleep)
+  bool redraw_requested = false;
+  double frame_ms = 0;  // the window's last frame, from building the UI to the buffer swap  // a
+                        // panel wants another frame soon (the window would sleep)
 };
 
 }  // namespace gw::viewer

@@ -59,10 +59,10 @@ float MenuBar::draw(debug::Session& s, ViewState& v) {
     }
     if (!v.deterministic) {
       ImGui::TextDisabled("  drop a .gwscene.json or .safetensors file on the window to open it");
-      // Frame time of the UI itself, so a slow panel or scene is noticed.
-      const float ms = 1000.0f * ImGui::GetIO().DeltaTime;
+      // The last frame's drawing time (not the time between frames, which includes sleeping while
+      // nothing changes), so a slow panel or scene is noticed.
       ImGui::SameLine(ImGui::GetWindowWidth() - 150);
-      ImGui::TextDisabled("%.1f ms/frame", ms);
+      ImGui::TextDisabled("frame %.1f ms", v.frame_ms);
     }
     ImGui::EndMainMenuBar();
   }

@@ -1,0 +1,113 @@
+"""A new user's first minute, in the real window under Xvfb, driven by xdotool.
+
+  xvfb-run -a -s "-screen 0 1600x900x24" /usr/bin/python3 click_through.py GWDEBUG MODEL SCENE OUT_DIR
+
+Opens SCENE at frame 20 in a 1600x900 window, steps three frames with the right arrow key,
+inspects agent #53 by clicking its row in the importance table, types K = 5 into the K slider
+(ctrl+click), waits for the picture to settle, saves a screenshot with F12 and quits with
+Ctrl+Q. Then checks, each failure a line naming what went wrong:
+- the window exited 0 and printed the screenshot's name;
+- the parameters it remembers (HOME/.config/gwdebug/state.json) have K = 5;
+- the screenshot matches a headless snapshot of frame 23, agent #53 inspected, K = 5, up to the
+  few pixels the window shows and a snapshot does not (timings).
+Coordinates are the layout's at 1600x900 (viewer/layout.cpp).
+"""
+
+import json
+import os
+import subprocess
+import sys
+import time
+
+KEY_DELAY = 0.25
+STEP_FRAMES = 3
+IMPORTANCE_ROW_53 = (1300, 518)  # the agent column of #53's row at frame 23, sorted by id
+K_SLIDER = (1060, 97)
+NEUTRAL = (800, 8)  # the empty end of the menu bar: hovering it highlights nothing
+
+
+def xdotool(*args):
+    subprocess.run(["xdotool", *[str(a) for a in args]], check=True, timeout=30)
+
+
+def fail(message):
+    print(f"error: {message}")
+    sys.exit(1)
+
+
+def main():
+    gwdebug, model, scene, out = (os.path.abspath(a) for a in sys.argv[1:5])
+    os.makedirs(out, exist_ok=True)
+    env = dict(os.environ, HOME=out)
+    state = os.path.join(out, ".config", "gwdebug", "state.json")
+    if os.path.exists(state):
+        os.remove(state)
+    proc = subprocess.Popen([gwdebug, scene, "--model", model, "--frame", "20", "--size", "1600x900"],
+                            cwd=out, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True)
+    try:
+        found = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "gwdebug"],
+                               capture_output=True, text=True, timeout=60)
+        if found.returncode != 0:
+            fail("no gwdebug window appeared within 60 s")
+        time.sleep(3.0)  # first frames, the all-frames series (slower under sanitizers)
+        xdotool("mousemove", *NEUTRAL)
+        time.sleep(KEY_DELAY)
+        for _ in range(STEP_FRAMES):
+            xdotool("key", "Right")
+            time.sleep(KEY_DELAY)
+        xdotool("mousemove", *IMPORTANCE_ROW_53)
+        time.sleep(KEY_DELAY)
+        xdotool("click", "1")
+        time.sleep(KEY_DELAY)
+        xdotool("mousemove", *K_SLIDER)
+        time.sleep(KEY_DELAY)
+        # ImGui 1.86 reads the modifiers once per frame: hold Ctrl across frames around the click.
+        xdotool("keydown", "ctrl")
+        time.sleep(KEY_DELAY)
+        xdotool("click", "1")
+        time.sleep(KEY_DELAY)
+        xdotool("keyup", "ctrl")
+        time.sleep(KEY_DELAY)
+        xdotool("key", "ctrl+a")
+        xdotool("type", "5")
+        xdotool("key", "Return")
+        time.sleep(KEY_DELAY)
+        xdotool("mousemove", *NEUTRAL)
+        time.sleep(3.0)  # replan, series, the multisampled picture once it holds still
+        xdotool("key", "F12")
+        time.sleep(1.0)
+        xdotool("key", "ctrl+q")
+        output, _ = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        fail("the window did not quit within 60 s of Ctrl+Q")
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    print(output, end="")
+    if proc.returncode != 0:
+        fail(f"gwdebug exited {proc.returncode}")
+    shot = os.path.join(out, "gwdebug-urban_stop_and_go-frame023.png")
+    if f"saved {os.path.basename(shot)}" not in output or not os.path.exists(shot):
+        fail(f"F12 did not save {shot} (at frame 23 after three right-arrow steps)")
+    try:
+        with open(state) as f:
+            k = json.load(f)["parameters"]["K"]
+    except (OSError, KeyError, ValueError) as e:
+        fail(f"{state}: no remembered parameters.K ({e})")
+    if k != 5:
+        fail(f"{state}: parameters.K is {k}, typed 5")
+    expected = os.path.join(out, "snapshot.png")
+    check = subprocess.run([gwdebug, scene, "--model", model, "--frame", "23", "--select", "53",
+                            "--k", "5", "--size", "1600x900", "--snapshot", expected,
+                            "--compare", shot, "--threshold", "0.01"],
+                           capture_output=True, text=True, timeout=120)
+    print(check.stdout + check.stderr, end="")
+    if check.returncode != 0:
+        fail("the window after the clicks does not show what a snapshot of frame 23, #53, K = 5 shows")
+    print("click-through: frame 23, #53 inspected, K = 5; window matches the snapshot")
+
+
+if __name__ == "__main__":
+    main()
