@@ -60,9 +60,10 @@ def wheels(m, xs, half_width, radius_z=0.28, thickness=0.1, length=0.16):
 def car():
     m = Mesh()
     m.box(-0.5, 0.5, -0.5, 0.5, 0.12, 0.45)               # body
-    m.wedge(-0.28, 0.18, -0.44, 0.44, 0.45, 0.95, 0.95, "glass")  # cabin
-    m.wedge(0.18, 0.32, -0.44, 0.44, 0.45, 0.95, 0.5, "glass")    # windscreen
-    m.wedge(-0.42, -0.28, -0.44, 0.44, 0.45, 0.55, 0.95, "glass") # rear window
+    m.wedge(-0.28, 0.18, -0.44, 0.44, 0.45, 0.87, 0.87, "glass")  # side windows
+    m.box(-0.3, 0.2, -0.45, 0.45, 0.87, 0.95)             # roof, body-coloured: seen from above
+    m.wedge(0.18, 0.32, -0.44, 0.44, 0.45, 0.87, 0.5, "glass")    # windscreen
+    m.wedge(-0.42, -0.28, -0.44, 0.44, 0.45, 0.55, 0.87, "glass") # rear window
     wheels(m, [-0.32, 0.32], 0.5)
     return m
 
