@@ -40,4 +40,33 @@ TEST(ReplanAllocations, NoneAfterWarmUpAtTheSmallConfiguration) {
 #endif
 }
 
+// A model without ECIG runs with every agent as a key (the head's own copy of the settings): with
+// an agent excluded, that copy must not allocate on every replan either.
+TEST(ReplanAllocations, NoneAfterWarmUpForTheModelWithoutEcig) {
+#ifndef GW_COUNTS_ALLOCATIONS
+  GTEST_SKIP() << "allocation counting is off under sanitizers";
+#else
+  const auto weights = model::ModelWeights::load(
+      std::string(GW_SOURCE_DIR) + "/assets/models/graphworld-demo-no_ecig.safetensors");
+  ASSERT_FALSE(weights->config.arch.ecig);
+  const Scene scene =
+      load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/urban_stop_and_go.gwscene.json");
+  const auto in = model::build_model_inputs(scene, 20, weights->config.arch);
+  model::Encoders encoders(weights);
+  model::EncodedFrame enc;
+  encoders.run(in, enc);
+  model::GraphWorldHead head(weights);
+  model::Trace tr;
+  model::InferenceSettings s = weights->config.defaults;
+  s.excluded = {in.agent_ids.at(0), in.agent_ids.at(1)};
+  head.replan(in, enc, s, tr);
+  head.replan(in, enc, s, tr);
+  g_allocations = 0;
+  g_counting = true;
+  head.replan(in, enc, s, tr);
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0) << "allocations in one replan";
+#endif
+}
+
 }  // namespace gw

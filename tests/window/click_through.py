@@ -15,11 +15,13 @@ Coordinates are the layout's at 1600x900 (viewer/layout.cpp).
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
 
 KEY_DELAY = 0.25
+KEY_HOLD = 0.2
 STEP_FRAMES = 3
 IMPORTANCE_ROW_53 = (1300, 518)  # the agent column of #53's row at frame 23, sorted by id
 K_SLIDER = (1060, 97)
@@ -28,6 +30,19 @@ NEUTRAL = (800, 8)  # the empty end of the menu bar: hovering it highlights noth
 
 def xdotool(*args):
     subprocess.run(["xdotool", *[str(a) for a in args]], check=True, timeout=30)
+
+
+def press(*keys):
+    """Holds the keys for a few frames, as a hand does: ImGui 1.86 reads the keyboard once per frame
+    and misses a press and release that fall between two frames (xdotool's `key` does that)."""
+    for k in keys:
+        xdotool("keydown", k)
+        time.sleep(0.05)
+    time.sleep(KEY_HOLD)
+    for k in reversed(keys):
+        xdotool("keyup", k)
+        time.sleep(0.05)
+    time.sleep(KEY_DELAY)
 
 
 def fail(message):
@@ -39,9 +54,9 @@ def main():
     gwdebug, model, scene, out = (os.path.abspath(a) for a in sys.argv[1:5])
     os.makedirs(out, exist_ok=True)
     env = dict(os.environ, HOME=out)
-    state = os.path.join(out, ".config", "gwdebug", "state.json")
-    if os.path.exists(state):
-        os.remove(state)
+    config = os.path.join(out, ".config", "gwdebug")
+    state = os.path.join(config, "state.json")
+    shutil.rmtree(config, ignore_errors=True)  # a first run: no remembered state or layout
     proc = subprocess.Popen([gwdebug, scene, "--model", model, "--frame", "20", "--size", "1600x900"],
                             cwd=out, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True)
@@ -54,33 +69,33 @@ def main():
         xdotool("mousemove", *NEUTRAL)
         time.sleep(KEY_DELAY)
         for _ in range(STEP_FRAMES):
-            xdotool("key", "Right")
-            time.sleep(KEY_DELAY)
+            press("Right")
         xdotool("mousemove", *IMPORTANCE_ROW_53)
         time.sleep(KEY_DELAY)
         xdotool("click", "1")
         time.sleep(KEY_DELAY)
         xdotool("mousemove", *K_SLIDER)
         time.sleep(KEY_DELAY)
-        # ImGui 1.86 reads the modifiers once per frame: hold Ctrl across frames around the click.
+        # Ctrl held across frames around the click (see press).
         xdotool("keydown", "ctrl")
         time.sleep(KEY_DELAY)
         xdotool("click", "1")
         time.sleep(KEY_DELAY)
         xdotool("keyup", "ctrl")
         time.sleep(KEY_DELAY)
-        xdotool("key", "ctrl+a")
+        press("ctrl", "a")
         xdotool("type", "5")
-        xdotool("key", "Return")
         time.sleep(KEY_DELAY)
+        press("Return")
         xdotool("mousemove", *NEUTRAL)
         time.sleep(3.0)  # replan, series, the multisampled picture once it holds still
-        xdotool("key", "F12")
+        press("F12")
         time.sleep(1.0)
-        xdotool("key", "ctrl+q")
+        press("ctrl", "q")
         output, _ = proc.communicate(timeout=60)
     except subprocess.TimeoutExpired:
         proc.kill()
+        print(proc.communicate()[0], end="")
         fail("the window did not quit within 60 s of Ctrl+Q")
     finally:
         if proc.poll() is None:
