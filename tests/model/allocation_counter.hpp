@@ -17,4 +17,16 @@ extern "C" void* malloc(std::size_t n) {
   return __libc_malloc(n);
 }
 #define GW_COUNTS_ALLOCATIONS 1
+
+// Heap allocations during the third of three calls of f (the first two warm up).
+template <typename F>
+long allocations_after_warm_up(F&& f) {
+  f();
+  f();
+  g_allocations = 0;
+  g_counting = true;
+  f();
+  g_counting = false;
+  return g_allocations.load();
+}
 #endif

@@ -28,13 +28,7 @@ TEST(ReplanAllocations, NoneAfterWarmUpAtTheSmallConfiguration) {
   for (const auto solver : {model::Solver::Euler, model::Solver::Heun}) {
     model::InferenceSettings s = weights->config.defaults;
     s.solver = solver;
-    head.replan(in, enc, s, tr);
-    head.replan(in, enc, s, tr);
-    g_allocations = 0;
-    g_counting = true;
-    head.replan(in, enc, s, tr);
-    g_counting = false;
-    EXPECT_EQ(g_allocations.load(), 0)
+    EXPECT_EQ(allocations_after_warm_up([&] { head.replan(in, enc, s, tr); }), 0)
         << "allocations in one replan (" << model::to_string(solver) << ")";
   }
 #endif
@@ -59,13 +53,8 @@ TEST(ReplanAllocations, NoneAfterWarmUpForTheModelWithoutEcig) {
   model::Trace tr;
   model::InferenceSettings s = weights->config.defaults;
   s.excluded = {in.agent_ids.at(0), in.agent_ids.at(1)};
-  head.replan(in, enc, s, tr);
-  head.replan(in, enc, s, tr);
-  g_allocations = 0;
-  g_counting = true;
-  head.replan(in, enc, s, tr);
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0) << "allocations in one replan";
+  EXPECT_EQ(allocations_after_warm_up([&] { head.replan(in, enc, s, tr); }), 0)
+      << "allocations in one replan";
 #endif
 }
 

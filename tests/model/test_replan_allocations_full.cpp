@@ -36,20 +36,10 @@ TEST(ReplanAllocationsFull, NoneAfterWarmUpAtNuScenesScale) {
     for (std::size_t i = 0; i < fx.cases.size(); ++i) {
       SCOPED_TRACE(std::to_string(threads) + " thread(s), case " + fx.cases[i].dump());
       const model::InferenceSettings s = fx.settings(i);
-      head.replan(in, enc, s, tr);
-      head.replan(in, enc, s, tr);
-      g_allocations = 0;
-      g_counting = true;
-      head.replan(in, enc, s, tr);
-      g_counting = false;
-      EXPECT_EQ(g_allocations.load(), 0) << "allocations in one replan (recorded queries)";
-      head.replan(in, made, s, tr);
-      head.replan(in, made, s, tr);
-      g_allocations = 0;
-      g_counting = true;
-      head.replan(in, made, s, tr);
-      g_counting = false;
-      EXPECT_EQ(g_allocations.load(), 0) << "allocations in one replan (encoder-made queries)";
+      EXPECT_EQ(allocations_after_warm_up([&] { head.replan(in, enc, s, tr); }), 0)
+          << "allocations in one replan (recorded queries)";
+      EXPECT_EQ(allocations_after_warm_up([&] { head.replan(in, made, s, tr); }), 0)
+          << "allocations in one replan (encoder-made queries)";
     }
   }
 #endif

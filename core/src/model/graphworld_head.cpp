@@ -38,12 +38,12 @@ nn::Mat Trace::ecig_attn_mean(int heads) const {
 GraphWorldHead::GraphWorldHead(std::shared_ptr<const ModelWeights> weights)
     : w_(std::move(weights)) {
   const int C = w_->config.arch.C;
-  stacked_first_layers_.resize(2 * C, C);
-  stacked_first_layers_.topRows(C) = w_->f_imp.fc1.weight.leftCols(C);
-  stacked_first_layers_.bottomRows(C) = w_->motion_head.fc1.weight;
+  nn::Mat stacked(2 * C, C);  // S: f_imp.fc1 (its Q' half) over heads.motion.fc1
+  stacked.topRows(C) = w_->f_imp.fc1.weight.leftCols(C);
+  stacked.bottomRows(C) = w_->motion_head.fc1.weight;
   const nn::LayerNorm& norm = w_->motion_norm;
-  stacked_gamma_ = stacked_first_layers_ * norm.weight.asDiagonal();
-  stacked_beta_ = (stacked_first_layers_ * norm.bias.transpose()).transpose();
+  const nn::Mat stacked_gamma = stacked * norm.weight.asDiagonal();
+  stacked_beta_ = (stacked * norm.bias.transpose()).transpose();
   modes_centred_ = w_->mode_queries;
   const auto M = modes_centred_.rows();
   modes_sq_.resize(M);
@@ -52,10 +52,10 @@ GraphWorldHead::GraphWorldHead(std::shared_ptr<const ModelWeights> weights)
     row.array() -= row.mean();
     modes_sq_[m] = row.squaredNorm();
   }
-  modes_projected_ = modes_centred_ * stacked_gamma_.transpose();
-  stacked_gamma_t_ = nn::transposed_padded(stacked_gamma_);
+  modes_projected_ = modes_centred_ * stacked_gamma.transpose();
+  stacked_gamma_t_ = nn::transposed_padded(stacked_gamma);
   modes_centred_t_ = nn::transposed_padded(modes_centred_);
-  stacked_first_layers_t_ = nn::transposed_padded(stacked_first_layers_);
+  stacked_first_layers_t_ = nn::transposed_padded(stacked);
 }
 
 const InferenceSettings& GraphWorldHead::effective(const ModelInputs& in,

@@ -39,11 +39,11 @@ class GraphWorldHead {
 
   std::shared_ptr<const ModelWeights> w_;
   InferenceSettings all_agents_;
-  nn::Mat stacked_first_layers_;  // [2C, C]: f_imp.fc1 (its Q' half) over heads.motion.fc1
-  // For encoder-made motion queries: S diag(γ) and S β of the motion LayerNorm, the centred mode
-  // queries, their squared norms and their projection through S diag(γ).
-  nn::Mat stacked_first_layers_t_, stacked_gamma_, stacked_gamma_t_, modes_centred_,
-      modes_centred_t_, modes_projected_;
+  // S = [f_imp.fc1 (its Q' half); heads.motion.fc1] [2C, C], transposed for multiply_streamed. For
+  // encoder-made motion queries also (S diag γ)ᵀ and S β of the motion LayerNorm, the centred mode
+  // queries (and transposed), their squared norms and their projection through S diag γ.
+  nn::Mat stacked_first_layers_t_, stacked_gamma_t_, modes_centred_, modes_centred_t_,
+      modes_projected_;
   nn::Vec stacked_beta_, modes_sq_;
   // Buffers kept between replans; each has one use so that shapes stay fixed.
   struct Workspace {
