@@ -12,12 +12,27 @@ endif()
 option(GW_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(GW_BUILD_TESTS "Build the test suite" ON)
 option(GW_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+option(GW_CCACHE "Compile through ccache when it is installed" ON)
+
+if(GW_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(GW_CCACHE_PROGRAM ccache)
+  if(GW_CCACHE_PROGRAM)
+    # The sloppiness lets ccache cache compilations that use a precompiled header.
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+        ${GW_CCACHE_PROGRAM})
+  endif()
+endif()
 
 add_compile_options(-Wall -Wextra)
 if(GW_NATIVE)
   add_compile_options(-march=native)
 endif()
 if(GW_SANITIZE)
+  # Assertions on (no NDEBUG in any build type) at -O1: the sanitizers check logic, not speed.
+  foreach(config DEBUG RELEASE RELWITHDEBINFO MINSIZEREL)
+    set(CMAKE_CXX_FLAGS_${config} "-O1 -g1")  # -g1: line tables for the reports' stacks
+  endforeach()
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -12,6 +12,8 @@ add_executable(gwdebug
   cmd_bench.cpp
   cmd_eval.cpp
   cmd_import.cpp
+  importers.cpp
+  scenarionet_importer.cpp
   progress_bar.cpp
   cmd_info.cpp
   inference_options.cpp
@@ -22,3 +24,6 @@ add_executable(gwdebug
 target_compile_definitions(gwdebug PRIVATE GW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
                            GW_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python" GW_PYTHON="${GW_PYTHON}")
 target_link_libraries(gwdebug PRIVATE gwcore gwscenegen gwviewer gwheadless CLI11::CLI11 glfw)
+# CLI11 is header-only and costs more to compile than the code that registers the options: one
+# translation unit for the command-line files compiles it once.
+set_target_properties(gwdebug PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)

@@ -1,3 +1,4 @@
+#include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <cstdio>
 #include <filesystem>
@@ -11,9 +12,11 @@
 #include "gw/eval/evaluation.hpp"
 #include "gw/eval/report.hpp"
 #include "gw/eval/sweep_grid.hpp"
+#include "gw/output_file.hpp"
 #include "gw/scene_io.hpp"
 #include "inference_options.hpp"
 #include "progress_bar.hpp"
+#include "usage_error.hpp"
 #include "view_options.hpp"
 
 namespace gw::app {
@@ -40,27 +43,20 @@ std::vector<std::string> scene_paths(const std::vector<std::string>& inputs) {
         const std::string name = e.path().filename().string();
         if (name.size() > 13 && name.ends_with(".gwscene.json")) found.push_back(e.path().string());
       }
-      if (found.empty())
-        throw CLI::ValidationError(in, "no NAME.gwscene.json files in this folder");
+      if (found.empty()) throw UsageError(in, "no NAME.gwscene.json files in this folder");
       std::sort(found.begin(), found.end());
       paths.insert(paths.end(), found.begin(), found.end());
     } else if (fs::exists(in)) {
       paths.push_back(in);
     } else {
-      throw CLI::ValidationError(in, "no such file or folder");
+      throw UsageError(in, "no such file or folder");
     }
   }
   return paths;
 }
 
 void write_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error(path + ": cannot write");
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomically(path, text);
 }
 
 int run_eval(const EvalOptions& o) {
@@ -74,14 +70,14 @@ int run_eval(const EvalOptions& o) {
   for (const std::string& c : o.compare) {
     const auto eq = c.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == c.size())
-      throw CLI::ValidationError("--compare", "expected NAME=WEIGHTS, found '" + c + "'");
+      throw UsageError("--compare", "expected NAME=WEIGHTS, found '" + c + "'");
     models.emplace_back(c.substr(0, eq), c.substr(eq + 1));
   }
   if (!o.grid.empty() && model_path.empty())
-    throw CLI::ValidationError("--grid", "needs a model (--model W)");
+    throw UsageError("--grid", "needs a model (--model W)");
 
   for (const int h : o.horizons) {
-    if (h < 1 || h > 6) throw CLI::ValidationError("--horizons", "whole seconds in [1, 6]");
+    if (h < 1 || h > 6) throw UsageError("--horizons", "whole seconds in [1, 6]");
   }
   std::vector<Scene> scenes;
   for (const std::string& p : scene_paths(o.inputs)) scenes.push_back(load_scene(p));
@@ -101,7 +97,7 @@ int run_eval(const EvalOptions& o) {
     try {
       points = eval::expand_grid(o.grid, base);
     } catch (const std::invalid_argument& e) {
-      throw CLI::ValidationError("--grid", e.what());
+      throw UsageError("--grid", e.what());
     }
     for (auto& p : points) jobs.push_back({p.label, 0, p.settings});
   } else {
@@ -111,8 +107,7 @@ int run_eval(const EvalOptions& o) {
           {models[i].first, static_cast<int>(i), o.inference.resolve(weights[i]->config.defaults)});
     }
   }
-  if (jobs.empty())
-    throw CLI::ValidationError("eval", "nothing to evaluate (no model, --no-baseline)");
+  if (jobs.empty()) throw UsageError("eval", "nothing to evaluate (no model, --no-baseline)");
 
   const int frames = eval::evaluable_frames(scenes, 1);
   ProgressBar bar(std::cerr, !o.quiet);

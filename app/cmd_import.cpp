@@ -1,17 +1,17 @@
-#include <sys/wait.h>
-#include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
-#include "gw/import/commonroad_import.hpp"
-#include "gw/scene_io.hpp"
+#include "gw/input_file.hpp"
+#include "importers.hpp"
+#include "usage_error.hpp"
 
 namespace gw::app {
 
@@ -19,103 +19,78 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct ImportOptions {
+struct ImportCommand {
   std::vector<std::string> inputs;
   std::string out;
-  double period = 0.5;
-  int future_steps = 12;
-  std::optional<std::int64_t> ego;
+  import::ImportOptions options;
 };
 
-enum class Kind { ScenarioNet, CommonRoad, Unknown };
-
-Kind kind_of(const fs::path& p) {
-  const std::string ext = p.extension().string();
-  if (ext == ".pkl") return Kind::ScenarioNet;
-  if (ext == ".xml") return Kind::CommonRoad;
-  return Kind::Unknown;
-}
-
-// The ScenarioNet importer is numpy code (python/gwimport); it prints its own summary.
-int run_python_importer(const std::vector<std::string>& files, const ImportOptions& o) {
-  const char* python_env = std::getenv("GW_PYTHON");
-  const std::string python = python_env ? python_env : GW_PYTHON;
-  std::vector<std::string> args = {python, "-m", "gwimport.scenarionet"};
-  args.insert(args.end(), files.begin(), files.end());
-  args.insert(args.end(), {"-o", o.out, "--period", std::to_string(o.period), "--future-steps",
-                           std::to_string(o.future_steps)});
-  std::cout << std::flush;
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("import: cannot start " + python);
-  if (pid == 0) {
-    const char* old = std::getenv("PYTHONPATH");
-    const std::string path = std::string(GW_PYTHON_DIR) + (old ? ":" + std::string(old) : "");
-    setenv("PYTHONPATH", path.c_str(), 1);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(python.c_str(), argv.data());
-    std::cerr << "error: import: cannot run " << python << " (the ScenarioNet importer needs it)\n";
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-}
-
-int run_import(const ImportOptions& o) {
-  std::vector<std::string> pkl, xml;
-  for (const std::string& in : o.inputs) {
+// The files of each format among the inputs (a folder gives the files in it that some importer
+// reads), in the registry's order.
+std::map<const import::Importer*, std::vector<std::string>> files_by_importer(
+    const std::vector<std::string>& inputs) {
+  std::map<const import::Importer*, std::vector<std::string>> by;
+  for (const std::string& in : inputs) {
     if (fs::is_directory(in)) {
       std::vector<fs::path> found;
       for (const auto& e : fs::directory_iterator(in)) {
-        if (e.is_regular_file() && kind_of(e.path()) != Kind::Unknown) found.push_back(e.path());
+        if (e.is_regular_file() && importer_for(e.path().string())) found.push_back(e.path());
       }
-      if (found.empty())
-        throw CLI::ValidationError(in, "no .pkl (ScenarioNet) or .xml (CommonRoad) files here");
+      if (found.empty()) throw UsageError(in, "no " + importer_list() + " files here");
       std::sort(found.begin(), found.end());
-      for (const auto& p : found) (kind_of(p) == Kind::ScenarioNet ? pkl : xml).push_back(p);
+      for (const auto& p : found) by[importer_for(p.string())].push_back(p.string());
     } else if (!fs::exists(in)) {
-      throw CLI::ValidationError(in, "no such file or folder");
-    } else if (kind_of(in) == Kind::Unknown) {
-      throw CLI::ValidationError(
-          in, "unknown file type (expected .pkl for ScenarioNet or .xml for CommonRoad)");
+      throw UsageError(in, "no such file or folder");
+    } else if (const import::Importer* i = importer_for(in)) {
+      require_regular_file(in, kMaxBinaryFileBytes);  // before the importer opens it
+      by[i].push_back(in);
     } else {
-      (kind_of(in) == Kind::ScenarioNet ? pkl : xml).push_back(in);
+      throw UsageError(in, "unknown file type (expected " + importer_list() + ")");
     }
   }
-  if (o.ego && !pkl.empty())
-    throw CLI::ValidationError("--ego", "applies to CommonRoad files only");
-  fs::create_directories(o.out);
-  for (const std::string& f : xml) {
-    import::CommonRoadOptions co;
-    co.period = o.period;
-    co.future_steps = o.future_steps;
-    co.ego_obstacle = o.ego;
-    import::ImportReport report;
-    const Scene scene = import::import_commonroad(f, co, report);
-    const std::string out = (fs::path(o.out) / (scene.name + ".gwscene.json")).string();
-    save_scene(scene, out);
-    for (const auto& line : report.lines) std::cout << line << "\n";
-    std::cout << "  wrote " << out << "\n";
+  return by;
+}
+
+int run_import(const ImportCommand& c) {
+  const auto by = files_by_importer(c.inputs);
+  if (c.options.ego_agent) {
+    for (const auto& [importer, files] : by) {
+      if (!importer->takes_ego_choice()) {
+        std::string takers;
+        for (const auto& i : importers()) {
+          if (i->takes_ego_choice()) takers += (takers.empty() ? "" : ", ") + i->name();
+        }
+        throw UsageError("--ego", "applies to " + takers + " files only");
+      }
+    }
   }
-  if (!pkl.empty()) return run_python_importer(pkl, o);
-  return 0;
+  fs::create_directories(c.out);
+  int status = 0;
+  for (const auto& importer : importers()) {
+    const auto it = by.find(importer.get());
+    if (it == by.end()) continue;
+    const int s = importer->import_all(it->second, c.options, c.out, std::cout);
+    if (s != 0) status = s;
+  }
+  return status;
 }
 
 }  // namespace
 
 Action add_import_command(CLI::App& app) {
-  auto o = std::make_shared<ImportOptions>();
+  auto c = std::make_shared<ImportCommand>();
   CLI::App* cmd = app.add_subcommand(
       "import", "Convert recordings (ScenarioNet .pkl, CommonRoad .xml) into scenes");
-  cmd->add_option("inputs", o->inputs, "Files or folders")->required();
-  cmd->add_option("-o,--out", o->out, "Output folder")->required();
-  cmd->add_option("--period", o->period, "Scene period, seconds")->check(CLI::Range(0.01, 10.0));
-  cmd->add_option("--future-steps", o->future_steps, "Ground-truth future length")
+  cmd->add_option("inputs", c->inputs, "Files or folders")->required();
+  cmd->add_option("-o,--out", c->out, "Output folder")->required();
+  cmd->add_option("--period", c->options.period, "Scene period, seconds")
+      ->check(CLI::Range(0.01, 10.0));
+  cmd->add_option("--future-steps", c->options.future_steps, "Ground-truth future length")
       ->check(CLI::Range(1, 200));
-  cmd->add_option("--ego", o->ego, "CommonRoad: the obstacle id whose recorded track is the ego");
-  return [o]() { return run_import(*o); };
+  cmd->add_flag("--force", c->options.force, "Replace scenes already in the output folder");
+  cmd->add_option("--ego", c->options.ego_agent,
+                  "CommonRoad: the obstacle id whose recorded track is the ego");
+  return [c]() { return run_import(*c); };
 }
 
 }  // namespace gw::app

@@ -1,13 +1,16 @@
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <functional>
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace gw::app {
 
 // Each sub-command registers its options on the parser and returns the action to run. Actions
-// may throw: main turns CLI::ValidationError into exit 2 and any other exception into exit 1, with
-// the message on one line.
+// may throw: main turns UsageError (and CLI11 parse errors) into exit 2 and any other exception
+// into exit 1, with the message on one line.
 using Action = std::function<int()>;
 
 Action add_info_command(CLI::App& app);

@@ -1,5 +1,9 @@
 #include "inference_options.hpp"
 
+#include <CLI/CLI.hpp>
+
+#include "usage_error.hpp"
+
 namespace gw::app {
 
 void InferenceOptions::add_to(CLI::App& cmd) {
@@ -23,7 +27,7 @@ model::InferenceSettings InferenceOptions::resolve(const model::InferenceSetting
   if (strategy) s.strategy = *model::parse_strategy(*strategy);
   if (graph) s.graph = *model::parse_graph(*graph);
   s.excluded.insert(exclude.begin(), exclude.end());
-  if (auto p = s.problem(); !p.empty()) throw CLI::ValidationError(p);
+  if (auto p = s.problem(); !p.empty()) throw UsageError(p);
   return s;
 }
 

@@ -1,12 +1,15 @@
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "gw/model/model_config.hpp"
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace gw::app {
 
@@ -19,7 +22,7 @@ struct InferenceOptions {
   std::vector<std::int64_t> exclude;
 
   void add_to(CLI::App& cmd);
-  // Applies the options over `defaults`; throws CLI::ValidationError on a bad combination.
+  // Applies the options over `defaults`; throws UsageError on a bad combination.
   model::InferenceSettings resolve(const model::InferenceSettings& defaults) const;
 };
 

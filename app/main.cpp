@@ -8,7 +8,9 @@
 #include <string>
 
 #include "commands.hpp"
+#include "gw/load_error.hpp"
 #include "snapshot.hpp"
+#include "usage_error.hpp"
 #include "view_options.hpp"
 #include "window.hpp"
 
@@ -39,7 +41,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << "error: " << gw::printable(e.what(), 1600) << "\n";
     std::cerr << "Run with --help for the options.\n";
     return 2;
   }
@@ -56,11 +58,11 @@ int main(int argc, char** argv) {
     }
     if (snapshot.requested()) return gw::app::run_snapshot(view, snapshot);
     return gw::app::run_window(view, screenshot_and_exit);
-  } catch (const CLI::ValidationError& e) {
-    std::cerr << "error: " << e.what() << "\n";
+  } catch (const gw::app::UsageError& e) {
+    std::cerr << "error: " << gw::printable(e.what(), 1600) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << "error: " << gw::printable(e.what(), 1600) << "\n";
     return 1;
   }
 }

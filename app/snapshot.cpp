@@ -1,5 +1,7 @@
 #include "snapshot.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +14,7 @@
 #include "render/read_pixels.hpp"
 #include "render/render_target.hpp"
 #include "ui_context.hpp"
+#include "usage_error.hpp"
 
 namespace gw::app {
 
@@ -21,9 +24,10 @@ namespace {
 image::RgbaImage render(debug::Session& s, viewer::ViewState& v, viewer::DebuggerUi& ui,
                         viewer::UiContext& ctx, viewer::RenderTarget& target, int warmup) {
   const int w = target.width(), h = target.height();
+  viewer::HostLink host;
   for (int i = 0; i < warmup; ++i) {
     ctx.begin_frame(static_cast<float>(w), static_cast<float>(h), 1.0f / 60.0f);
-    ui.draw(s, v, static_cast<float>(w), static_cast<float>(h), 0.0);
+    ui.draw(s, v, host, static_cast<float>(w), static_cast<float>(h), 0.0);
     target.bind_for_drawing();
     ctx.end_frame(w, h);
     target.resolve();
@@ -87,10 +91,9 @@ void SnapshotOptions::add_to(CLI::App& app) {
 
 int run_snapshot(const ViewOptions& view, const SnapshotOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (o.frames && o.out_dir.empty()) throw CLI::ValidationError("--frames", "needs --out DIR");
-  if (o.frames && o.compare)
-    throw CLI::ValidationError("--compare", "compares one --snapshot only");
-  if (!o.frames && o.output.empty()) throw CLI::ValidationError("--snapshot", "needs a file name");
+  if (o.frames && o.out_dir.empty()) throw UsageError("--frames", "needs --out DIR");
+  if (o.frames && o.compare) throw UsageError("--compare", "compares one --snapshot only");
+  if (!o.frames && o.output.empty()) throw UsageError("--snapshot", "needs a file name");
 
   debug::Session session;
   session.set_series_in_background(false);  // the whole series is in every picture
@@ -99,19 +102,27 @@ int run_snapshot(const ViewOptions& view, const SnapshotOptions& o) {
   view.open(session, v);
   std::size_t first = session.frame(), last = session.frame();
   if (o.frames && !parse_range(*o.frames, session.frame_count(), first, last)) {
-    throw CLI::ValidationError("--frames", *o.frames + " is not A:B with 0 <= A <= B <= " +
-                                               std::to_string(session.frame_count() - 1));
+    throw UsageError("--frames", *o.frames + " is not A:B with 0 <= A <= B <= " +
+                                     std::to_string(session.frame_count() - 1));
   }
 
   const auto context = HeadlessContext::create();
   viewer::UiContext ui_context("");
   viewer::DebuggerUi ui(GW_ASSETS_DIR);
+  if (const std::string unknown = ui.unknown_panel(v.panels); !unknown.empty()) {
+    throw UsageError("--panels",
+                     "no panel named '" + unknown + "' (panels: " + ui.panel_ids() + ")");
+  }
   viewer::RenderTarget target(0);  // ImGui anti-aliases itself, as in the window
   target.resize(view.width(), view.height());
   int status = 0;
   if (o.frames) std::filesystem::create_directories(o.out_dir);
   for (std::size_t k = first; k <= last; ++k) {
     session.set_frame(k);
+    session.update();
+    if (!session.plan_problem().empty()) {
+      throw std::runtime_error(view.scene + ": " + session.plan_problem());
+    }
     const image::RgbaImage img = render(session, v, ui, ui_context, target, o.warmup);
     std::string path = o.output;
     if (o.frames) {

@@ -1,10 +1,13 @@
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 
 #include "view_options.hpp"
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace gw::app {
 

@@ -1,11 +1,15 @@
 #include "view_options.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 
 #include "gw/load_error.hpp"
 #include "gw/scene_io.hpp"
+#include "usage_error.hpp"
 
 namespace gw::app {
 
@@ -35,7 +39,8 @@ void ViewOptions::add_to(CLI::App& app) {
   app.add_option("--view", view, "bev | chase")->check(CLI::IsMember({"bev", "chase"}));
   app.add_option("--zoom", zoom, "Bird's-eye scale, pixels per metre")
       ->check(CLI::Range(0.5, 80.0));
-  app.add_option("--panels", panels, "all | scene")->check(CLI::IsMember({"all", "scene"}));
+  app.add_option("--panels", panels,
+                 "all, or the panels to show by id, comma-separated (scene,metrics,...)");
   app.add_option("--size", size, "Picture or window size WxH")
       ->check(CLI::Validator(
           [](std::string& s) {
@@ -65,16 +70,14 @@ int ViewOptions::height() const {
 }
 
 void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
-  auto scene = std::make_shared<Scene>(load_scene(this->scene));
-  if (scene->frames.empty()) throw LoadError(this->scene, "frames", "the scene has no frames");
-  const std::size_t frames = scene->frames.size();
+  s.open_scene(this->scene);
+  const std::size_t frames = s.frame_count();
   if (frame && static_cast<std::size_t>(*frame) >= frames) {
-    throw CLI::ValidationError("--frame", std::to_string(*frame) + " is past the last frame (" +
-                                              std::to_string(frames - 1) + ")");
+    throw UsageError("--frame", std::to_string(*frame) + " is past the last frame (" +
+                                    std::to_string(frames - 1) + ")");
   }
-  s.set_scene(scene);
   v.scene_path = this->scene;
-  s.set_frame(frame ? static_cast<std::size_t>(*frame) : frames / 2);
+  if (frame) s.set_frame(static_cast<std::size_t>(*frame));
   std::string model_path;
   if (model) {
     model_path = *model;
@@ -82,17 +85,17 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
     model_path = default_model_path();
   }
   if (!model_path.empty()) {
-    s.set_model(model::ModelWeights::load(model_path));
+    s.open_model(model_path);
     v.model_path = model_path;
     s.set_settings(inference.resolve(s.default_settings()));
   } else if (sets_parameters()) {
-    throw CLI::ValidationError("model parameters given but no model: pass --model FILE");
+    throw UsageError("model parameters given but no model: pass --model FILE");
   }
   if (flow_t) s.set_flow_t(*flow_t);
   if (select) {
     if (!s.current_frame().find_agent(*select)) {
-      throw CLI::ValidationError("--select", "no agent with track id " + std::to_string(*select) +
-                                                 " in frame " + std::to_string(s.frame()));
+      throw UsageError("--select", "no agent with track id " + std::to_string(*select) +
+                                       " in frame " + std::to_string(s.frame()));
     }
     v.selected_agent = *select;
   }
@@ -100,7 +103,11 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
     v.camera.mode = *view == "chase" ? viewer::Camera::Mode::Chase : viewer::Camera::Mode::Bev;
   }
   if (zoom) v.camera.pixels_per_metre = *zoom;
-  v.panels = panels == "scene" ? viewer::PanelSet::SceneOnly : viewer::PanelSet::All;
+  v.panels.clear();
+  if (panels != "all") {
+    std::stringstream ids(panels);
+    for (std::string id; std::getline(ids, id, ',');) v.panels.push_back(id);
+  }
 }
 
 }  // namespace gw::app

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -8,6 +7,10 @@
 #include "gw/debug/session.hpp"
 #include "inference_options.hpp"
 #include "view_state.hpp"
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace gw::app {
 
@@ -31,7 +34,7 @@ struct ViewOptions {
   int width() const;
   int height() const;
   // Loads the scene and model into the session and applies every option; throws LoadError for
-  // bad files and CLI::ValidationError for values out of range for this scene.
+  // bad files and UsageError for values out of range for this scene.
   void open(debug::Session& s, viewer::ViewState& v) const;
 };
 

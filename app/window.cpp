@@ -15,10 +15,12 @@
 
 #include "debugger_ui.hpp"
 #include "gw/image/rgba_image.hpp"
+#include "gw/output_file.hpp"
 #include "persistent_state.hpp"
 #include "render/gl.hpp"
 #include "render/read_pixels.hpp"
 #include "ui_context.hpp"
+#include "usage_error.hpp"
 
 namespace gw::app {
 
@@ -82,19 +84,54 @@ std::string screenshot_name(const debug::Session& s) {
 // Scripted runs draw this many frames, like a snapshot's warm-up, before the picture is taken.
 constexpr int kScriptedFrames = 3;
 
-}  // namespace
+GLFWwindow* open_glfw_window(int width, int height, const std::string& title) {
+  glfwSetErrorCallback(glfw_error);
+  if (!glfwInit()) {
+    throw std::runtime_error("cannot open a window (" + g_glfw_error +
+                             "); set DISPLAY, or render headless with --snapshot");
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!window) {
+    glfwTerminate();
+    throw std::runtime_error("cannot open a window with an OpenGL 3.3 core context (" +
+                             g_glfw_error + ")");
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  glfwSetCursorPosCallback(window, count_cursor);
+  glfwSetMouseButtonCallback(window, count_button);
+  glfwSetScrollCallback(window, count_scroll);
+  glfwSetKeyCallback(window, count_key);
+  glfwSetCharCallback(window, count_char);
+  glfwSetFramebufferSizeCallback(window, count_size);
+  glfwSetDropCallback(window, on_drop);
+  return window;
+}
 
-int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) {
-  const bool scripted = !screenshot_and_exit.empty();
-  const std::string state_path = settings_dir() + "/state.json";
+// The session and view at start: the options over what the last run remembered.
+// Returns a message for the status line, or "".
+std::string open_session(const ViewOptions& view, bool scripted, const std::string& state_path,
+                         debug::Session& session, viewer::ViewState& v) {
   viewer::PersistentState remembered;
+  std::string message;
   if (!scripted) {
     if (const auto text = viewer::read_persistent_state(state_path)) {
       remembered = viewer::from_json(*text);
+      if (!remembered.readable) {
+        // It is replaced on exit; keep the user's copy.
+        try {
+          message = "the unreadable window state was kept as " + move_aside(state_path);
+        } catch (const std::exception& e) {
+          message = e.what();
+        }
+      }
     }
   }
-  debug::Session session;
-  viewer::ViewState v = remembered.view;
+  v = remembered.view;
   view.open(session, v);
   // The last parameters come back only for the weight file they were used with.
   if (remembered.settings && session.has_model() && remembered.model_path == v.model_path &&
@@ -105,90 +142,100 @@ int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) 
     v.deterministic = true;
     session.set_series_in_background(false);
   }
+  return message;
+}
 
-  glfwSetErrorCallback(glfw_error);
-  if (!glfwInit()) {
-    throw std::runtime_error("cannot open a window (" + g_glfw_error +
-                             "); set DISPLAY, or render headless with --snapshot");
+// F12 saves the window's picture (on the press, not while held).
+class ScreenshotKey {
+ public:
+  void poll(GLFWwindow* window, const debug::Session& s, int w, int h, viewer::HostLink& host) {
+    const bool down = glfwGetKey(window, GLFW_KEY_F12) == GLFW_PRESS;
+    if (down && !was_down_) {
+      try {
+        const std::string name = screenshot_name(s);
+        save_screenshot(w, h, name);
+        host.status = "saved " + name;
+      } catch (const std::exception& e) {
+        host.status = e.what();
+      }
+      std::cout << host.status << std::endl;
+    }
+    was_down_ = down;
   }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  const std::string title = "gwdebug - " + session.scene().name;
+
+ private:
+  bool was_down_ = false;
+};
+
+// Draws frames until the window closes; an idle window sleeps between input events.
+void frame_loop(GLFWwindow* window, debug::Session& session, viewer::ViewState& v,
+                viewer::UiContext& ui_context, const std::string& screenshot_and_exit,
+                const std::string& first_status) {
+  const bool scripted = !screenshot_and_exit.empty();
+  viewer::DebuggerUi ui(GW_ASSETS_DIR);
+  if (const std::string unknown = ui.unknown_panel(v.panels); !unknown.empty()) {
+    throw UsageError("--panels",
+                     "no panel named '" + unknown + "' (panels: " + ui.panel_ids() + ")");
+  }
+  viewer::HostLink host;
+  host.status = first_status;
+  ScreenshotKey f12;
+  int scripted_frames = 0;
+  auto last = std::chrono::steady_clock::now();
+  int frames_to_draw = 3;  // ImGui needs a few frames after an input to settle
+  while (!glfwWindowShouldClose(window)) {
+    const int events_before = g_events;
+    const bool animating = v.playing || session.series().running() || host.redraw_requested;
+    host.redraw_requested = false;
+    if (animating || frames_to_draw > 0) {
+      glfwPollEvents();
+    } else {
+      glfwWaitEventsTimeout(0.5);
+    }
+    const bool input = g_events != events_before;
+    frames_to_draw = input || animating ? 3 : std::max(frames_to_draw - 1, 0);
+    const auto now = std::chrono::steady_clock::now();
+    const double dt = std::chrono::duration<double>(now - last).count();
+    last = now;
+    int fw = 0, fh = 0, ww = 0, wh = 0;
+    glfwGetFramebufferSize(window, &fw, &fh);
+    glfwGetWindowSize(window, &ww, &wh);
+    const auto frame_start = std::chrono::steady_clock::now();
+    host.dropped_files.insert(host.dropped_files.end(), g_dropped.begin(), g_dropped.end());
+    g_dropped.clear();
+    ImGui_ImplGlfw_NewFrame();
+    ui_context.begin_frame(static_cast<float>(ww), static_cast<float>(wh), static_cast<float>(dt));
+    ui.draw(session, v, host, static_cast<float>(ww), static_cast<float>(wh), dt);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    ui_context.end_frame(fw, fh);
+    if (scripted && ++scripted_frames == kScriptedFrames) {
+      save_screenshot(fw, fh, screenshot_and_exit);
+      std::cout << "wrote " << screenshot_and_exit << " (" << fw << "x" << fh << ")" << std::endl;
+      glfwSetWindowShouldClose(window, GLFW_TRUE);
+    }
+    f12.poll(window, session, fw, fh, host);
+    if (host.quit_requested) glfwSetWindowShouldClose(window, GLFW_TRUE);
+    glfwSwapBuffers(window);
+    host.frame_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start)
+            .count();
+  }
+}
+
+}  // namespace
+
+int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) {
+  const bool scripted = !screenshot_and_exit.empty();
+  const std::string state_path = settings_dir() + "/state.json";
+  debug::Session session;
+  viewer::ViewState v;
+  const std::string first_status = open_session(view, scripted, state_path, session, v);
   GLFWwindow* window =
-      glfwCreateWindow(view.width(), view.height(), title.c_str(), nullptr, nullptr);
-  if (!window) {
-    glfwTerminate();
-    throw std::runtime_error("cannot open a window with an OpenGL 3.3 core context (" +
-                             g_glfw_error + ")");
-  }
-  glfwMakeContextCurrent(window);
-  glfwSwapInterval(1);
+      open_glfw_window(view.width(), view.height(), "gwdebug - " + session.scene().name);
   {
     viewer::UiContext ui_context(scripted ? "" : settings_dir() + "/imgui.ini");
-    int scripted_frames = 0;
-    glfwSetCursorPosCallback(window, count_cursor);
-    glfwSetMouseButtonCallback(window, count_button);
-    glfwSetScrollCallback(window, count_scroll);
-    glfwSetKeyCallback(window, count_key);
-    glfwSetCharCallback(window, count_char);
-    glfwSetFramebufferSizeCallback(window, count_size);
-    glfwSetDropCallback(window, on_drop);
     ImGui_ImplGlfw_InitForOpenGL(window, true);
-    viewer::DebuggerUi ui(GW_ASSETS_DIR);
-    auto last = std::chrono::steady_clock::now();
-    bool f12_was_down = false;
-    int frames_to_draw = 3;  // ImGui needs a few frames after an input to settle
-    while (!glfwWindowShouldClose(window)) {
-      const int events_before = g_events;
-      const bool animating = v.playing || session.series().running() || v.redraw_requested;
-      v.redraw_requested = false;
-      if (animating || frames_to_draw > 0) {
-        glfwPollEvents();
-      } else {
-        glfwWaitEventsTimeout(0.5);
-      }
-      const bool input = g_events != events_before;
-      frames_to_draw = input || animating ? 3 : std::max(frames_to_draw - 1, 0);
-      const auto now = std::chrono::steady_clock::now();
-      const double dt = std::chrono::duration<double>(now - last).count();
-      last = now;
-      int fw = 0, fh = 0, ww = 0, wh = 0;
-      glfwGetFramebufferSize(window, &fw, &fh);
-      glfwGetWindowSize(window, &ww, &wh);
-      const auto frame_start = std::chrono::steady_clock::now();
-      v.dropped_files.insert(v.dropped_files.end(), g_dropped.begin(), g_dropped.end());
-      g_dropped.clear();
-      ImGui_ImplGlfw_NewFrame();
-      ui_context.begin_frame(static_cast<float>(ww), static_cast<float>(wh),
-                             static_cast<float>(dt));
-      ui.draw(session, v, static_cast<float>(ww), static_cast<float>(wh), dt);
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      ui_context.end_frame(fw, fh);
-      if (scripted && ++scripted_frames == kScriptedFrames) {
-        save_screenshot(fw, fh, screenshot_and_exit);
-        std::cout << "wrote " << screenshot_and_exit << " (" << fw << "x" << fh << ")" << std::endl;
-        glfwSetWindowShouldClose(window, GLFW_TRUE);
-      }
-      const bool f12 = glfwGetKey(window, GLFW_KEY_F12) == GLFW_PRESS;
-      if (f12 && !f12_was_down) {
-        try {
-          const std::string name = screenshot_name(session);
-          save_screenshot(fw, fh, name);
-          v.status = "saved " + name;
-        } catch (const std::exception& e) {
-          v.status = e.what();
-        }
-        std::cout << v.status << std::endl;
-      }
-      f12_was_down = f12;
-      if (v.quit_requested) glfwSetWindowShouldClose(window, GLFW_TRUE);
-      glfwSwapBuffers(window);
-      v.frame_ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start)
-              .count();
-    }
+    frame_loop(window, session, v, ui_context, screenshot_and_exit, first_status);
     ImGui_ImplGlfw_Shutdown();
   }
   if (!scripted) {

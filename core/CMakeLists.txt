@@ -4,8 +4,11 @@ find_package(OpenMP REQUIRED)  # Eigen's multi-threaded matrix products
 add_library(gwcore STATIC
   src/driving_command.cpp
   src/dtype.cpp
-  src/mapped_file.cpp
+  src/json_input.cpp
+  src/load_error.cpp
+  src/input_file.cpp
   src/oriented_box.cpp
+  src/output_file.cpp
   src/safetensors.cpp
   src/scene.cpp
   src/scene_json.cpp
@@ -37,8 +40,12 @@ add_library(gwcore STATIC
   src/eval/report.cpp
   src/eval/sweep_grid.cpp
   src/import/commonroad_import.cpp
+  src/import/importer.cpp
 )
-target_include_directories(gwcore PUBLIC include PRIVATE src)
+include(${PROJECT_SOURCE_DIR}/cmake/generate_model_schema.cmake)
+gw_generate_model_schema(${PROJECT_SOURCE_DIR}/python/graphworld/model_schema.json
+                         ${CMAKE_CURRENT_BINARY_DIR}/generated/gw/model/model_schema.hpp)
+target_include_directories(gwcore PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated PRIVATE src)
 find_package(Threads REQUIRED)
 find_package(tinyxml2 REQUIRED)  # the CommonRoad importer
 target_link_libraries(gwcore PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen OpenMP::OpenMP_CXX
@@ -46,3 +53,6 @@ target_link_libraries(gwcore PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen O
 # GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen is
 # inlined with -march=native; every other warning stays on.
 target_compile_options(gwcore PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+# The headers nearly every file parses (Eigen, nlohmann::json, the standard library), once a build.
+target_precompile_headers(gwcore PRIVATE <Eigen/Core> <nlohmann/json.hpp> <algorithm> <cmath>
+                          <filesystem> <map> <memory> <set> <string> <vector>)

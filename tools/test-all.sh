@@ -1,20 +1,29 @@
 #!/usr/bin/env bash
 # Installs what the project needs, builds everything and runs every test: first a Release build,
-# then the same tests built with AddressSanitizer and UndefinedBehaviorSanitizer.
+# then the same C++ tests built with AddressSanitizer and UndefinedBehaviorSanitizer (assertions
+# on, -O1). Compilation goes through ccache (its cache in the user's home survives between runs);
+# reference fixtures are cached likewise (tests/model/cached_fixture.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./tools/install-deps.sh
 jobs="$(nproc)"
+start=$(date +%s)
+stamp() { echo "== $1 ($(($(date +%s) - start)) s)"; }
+# Ninja for a new build tree (an existing one keeps the generator it was made with).
+generator() { [ -f "$1/CMakeCache.txt" ] || echo "-GNinja"; }
 
-echo "== Release build and tests"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGW_BUILD_TESTS=ON
+stamp "Release build"
+cmake -S . -B build $(generator build) -DCMAKE_BUILD_TYPE=Release -DGW_BUILD_TESTS=ON
 cmake --build build -j"$jobs"
+stamp "Release tests"
 ctest --test-dir build -j"$jobs" --output-on-failure
 
-echo "== ASan + UBSan build and tests"
+stamp "ASan + UBSan build"
 # Portable code generation here: with -march=native GCC 12 warns falsely inside its AVX-512
 # intrinsics at this optimisation level, and the sanitizers check logic, not speed.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGW_SANITIZE=ON -DGW_NATIVE=OFF -DGW_BUILD_TESTS=ON
+cmake -S . -B build-asan $(generator build-asan) -DCMAKE_BUILD_TYPE=Debug -DGW_SANITIZE=ON -DGW_NATIVE=OFF -DGW_BUILD_TESTS=ON
 cmake --build build-asan -j"$jobs"
+stamp "ASan + UBSan tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan -j"$jobs" --output-on-failure
+stamp "done"

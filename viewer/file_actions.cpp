@@ -1,49 +1,40 @@
 #include "file_actions.hpp"
 
 #include <exception>
-#include <memory>
-
-#include "gw/scene_io.hpp"
 
 namespace gw::viewer {
 
-bool open_scene_file(debug::Session& s, ViewState& v, const std::string& path) {
+bool open_scene_file(debug::Session& s, ViewState& v, HostLink& h, const std::string& path) {
   try {
-    auto scene = std::make_shared<Scene>(load_scene(path));
-    if (scene->frames.empty()) {
-      v.status = "error: " + path + ": frames: the scene has no frames";
-      return false;
-    }
-    s.set_scene(std::move(scene));
-    s.set_frame(s.frame_count() / 2);
+    s.open_scene(path);
     v.selected_agent.reset();
     v.playing = false;
     v.scene_path = path;
-    v.status = "opened " + path;
+    h.status = "opened " + path;
     return true;
   } catch (const std::exception& e) {
-    v.status = std::string("error: ") + e.what();
+    h.status = std::string("error: ") + e.what();
     return false;
   }
 }
 
-bool open_model_file(debug::Session& s, ViewState& v, const std::string& path) {
+bool open_model_file(debug::Session& s, ViewState& v, HostLink& h, const std::string& path) {
   try {
-    s.set_model(model::ModelWeights::load(path));
+    s.open_model(path);
     v.model_path = path;
-    v.status = "loaded model " + path;
+    h.status = "loaded model " + path;
     return true;
   } catch (const std::exception& e) {
-    v.status = std::string("error: ") + e.what();
+    h.status = std::string("error: ") + e.what();
     return false;
   }
 }
 
-bool open_any_file(debug::Session& s, ViewState& v, const std::string& path) {
+bool open_any_file(debug::Session& s, ViewState& v, HostLink& h, const std::string& path) {
   const std::string ext = ".safetensors";
   const bool is_model =
       path.size() >= ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0;
-  return is_model ? open_model_file(s, v, path) : open_scene_file(s, v, path);
+  return is_model ? open_model_file(s, v, h, path) : open_scene_file(s, v, h, path);
 }
 
 }  // namespace gw::viewer

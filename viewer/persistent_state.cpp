@@ -5,6 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "gw/input_file.hpp"
+#include "gw/json_input.hpp"
+#include "gw/output_file.hpp"
+
 namespace gw::viewer {
 
 using nlohmann::json;
@@ -26,7 +30,8 @@ std::string to_json(const ViewState& v, const std::string& model_path,
                {"default_plan", v.show_default_plan},
                {"labels", v.show_labels},
                {"failure_metric", v.failure_metric},
-               {"metrics_horizon", v.metrics_horizon}};
+               {"metrics_horizon", v.metrics_horizon},
+               {"hidden_panels", v.hidden_panels}};
   j["model"] = model_path;
   if (s) {
     j["parameters"] = {{"K", s->K},
@@ -41,8 +46,17 @@ std::string to_json(const ViewState& v, const std::string& model_path,
 
 PersistentState from_json(const std::string& text) {
   PersistentState st;
-  const json j = json::parse(text, nullptr, false);
-  if (!j.is_object()) return st;
+  json j;
+  try {
+    j = parse_json_input(text, "state.json");
+  } catch (const std::exception&) {
+    st.readable = false;
+    return st;
+  }
+  if (!j.is_object()) {
+    st.readable = false;
+    return st;
+  }
   auto get = [](const json& o, const char* key, auto fallback) {
     if (!o.is_object() || !o.contains(key)) return fallback;
     const json& x = o[key];
@@ -74,6 +88,11 @@ PersistentState from_json(const std::string& text) {
   if (fm >= 0 && fm <= 3) v.failure_metric = fm;
   const int mh = get(view, "metrics_horizon", v.metrics_horizon);
   if (mh >= 0 && mh <= 5) v.metrics_horizon = mh;
+  if (view.contains("hidden_panels") && view["hidden_panels"].is_array()) {
+    for (const json& id : view["hidden_panels"]) {
+      if (id.is_string()) v.hidden_panels.insert(id.get<std::string>());
+    }
+  }
   st.model_path = get(j, "model", std::string());
   if (j.contains("parameters") && j["parameters"].is_object()) {
     const json& p = j["parameters"];
@@ -97,21 +116,20 @@ PersistentState from_json(const std::string& text) {
 bool save_persistent_state(const std::string& path, const std::string& json_text) {
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!(out << json_text)) return false;
+  try {
+    write_file_atomically(path, json_text);
+    return true;
+  } catch (const std::exception&) {
+    return false;
   }
-  std::filesystem::rename(tmp, path, ec);
-  return !ec;
 }
 
 std::optional<std::string> read_persistent_state(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  try {
+    return std::string(FileBytes::read(path, kMaxJsonFileBytes)->text());
+  } catch (const std::exception&) {
+    return std::nullopt;  // missing, or not a file the window should read
+  }
 }
 
 }  // namespace gw::viewer

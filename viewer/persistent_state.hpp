@@ -14,6 +14,7 @@ struct PersistentState {
   ViewState view;
   std::string model_path;
   std::optional<model::InferenceSettings> settings;
+  bool readable = true;  // false: the text was not a JSON object (defaults were taken)
 };
 
 std::string to_json(const ViewState& v, const std::string& model_path,

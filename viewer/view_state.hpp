@@ -1,7 +1,9 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -9,11 +11,8 @@
 
 namespace gw::viewer {
 
-// Which panels the layout shows.
-enum class PanelSet { All, SceneOnly };
-
 // What the user chose to look at, beside the session's parameters: camera, overlays, selection,
-// playback. Shared by the window and the snapshot.
+// playback, which panels. Shared by the window and the snapshot.
 struct ViewState {
   Camera camera;
   bool follow_ego = true;
@@ -27,7 +26,10 @@ struct ViewState {
 
   std::optional<std::int64_t> selected_agent;  // inspected track id
 
-  PanelSet panels = PanelSet::All;
+  // Panels by id (see panel_registry.cpp): `panels` lists the ones shown (empty: all of them),
+  // `hidden_panels` those the user closed from the View menu.
+  std::vector<std::string> panels;
+  std::set<std::string> hidden_panels;
   bool deterministic = false;  // snapshots: no clocks, timings or frame rates in the picture
 
   bool playing = false;
@@ -36,14 +38,13 @@ struct ViewState {
 
   int failure_metric = 0;   // FailureFinder ranking criterion
   int metrics_horizon = 5;  // index into 1..6 s for the curve
-  std::string status;       // last message for the status line (errors included)
 
-  std::string scene_path, model_path;      // what is open, for dialogs and bookmarks
-  std::vector<std::string> dropped_files;  // from the window's drag and drop, opened next frame
-  bool quit_requested = false;
-  bool redraw_requested = false;
-  double frame_ms = 0;  // the window's last frame, from building the UI to the buffer swap  // a
-                        // panel wants another frame soon (the window would sleep)
+  std::string scene_path, model_path;  // what is open, for dialogs and bookmarks
+
+  bool panel_shown(const std::string& id) const {
+    if (hidden_panels.count(id)) return false;
+    return panels.empty() || std::find(panels.begin(), panels.end(), id) != panels.end();
+  }
 };
 
 }  // namespace gw::viewer

@@ -3,7 +3,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "gw/input_file.hpp"
+#include "gw/json_input.hpp"
 #include "gw/load_error.hpp"
+#include "gw/output_file.hpp"
 #include "gw/scene_io.hpp"
 #include "gw/scene_validation.hpp"
 #include "json_fields.hpp"
@@ -180,12 +183,7 @@ std::string tensors_path_for(const std::string& json_path) {
 }
 
 Scene parse_scene_json(const std::string& text, const std::string& file) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for e.g. 1e999
-    throw LoadError(file, "", std::string("not valid JSON: ") + e.what());
-  }
+  const json root = parse_json_input(text, file);
   Reader r(file);
   Scene s;
   try {
@@ -241,9 +239,8 @@ Scene parse_scene_json(const std::string& text, const std::string& file) {
 }
 
 Scene load_scene(const std::string& json_path) {
-  auto file = MappedFile::open(json_path);
-  std::string text(reinterpret_cast<const char*>(file->data()), file->size());
-  return parse_scene_json(text, json_path);
+  const auto file = FileBytes::read(json_path, kMaxJsonFileBytes);
+  return parse_scene_json(std::string(file->text()), json_path);
 }
 
 std::string scene_to_json(const Scene& s, const std::string& tensors_file) {
@@ -253,7 +250,9 @@ std::string scene_to_json(const Scene& s, const std::string& tensors_file) {
   root["name"] = s.name;
   root["description"] = s.description;
   root["source"] = s.source;
-  if (!s.provenance.empty()) root["provenance"] = ojson::parse(s.provenance);
+  if (!s.provenance.empty()) {
+    root["provenance"] = parse_ordered_json_input(s.provenance, s.name, "provenance");
+  }
   root["period"] = s.period;
   root["future_steps"] = s.future_steps;
   root["ego_size"] = ojson::array({s.ego_size.length, s.ego_size.width, s.ego_size.height});
@@ -305,18 +304,9 @@ void save_scene(const Scene& scene, const std::string& json_path,
   if (tensors && !tensors->empty()) {
     // Checked against the frames before anything replaces an existing file.
     const std::string tpath = tensors_path_for(json_path);
-    const std::string candidate = tpath + ".new";
-    tensors->write(candidate);
-    try {
-      validate_scene_tensors(scene, SafeTensorsFile::open(candidate));
-    } catch (const LoadError& e) {
-      std::remove(candidate.c_str());
-      throw LoadError(tpath, e.field(), e.message());
-    }
-    if (std::rename(candidate.c_str(), tpath.c_str()) != 0) {
-      std::remove(candidate.c_str());
-      throw LoadError(tpath, "", "cannot replace the file");
-    }
+    const std::string bytes = tensors->bytes();
+    validate_scene_tensors(scene, SafeTensorsFile::parse(FileBytes::of(tpath, bytes)));
+    write_file_atomically(tpath, bytes);
     tensors_file = std::filesystem::path(tpath).filename().string();
   }
   write_file_atomically(json_path, scene_to_json(scene, tensors_file));

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <set>
@@ -22,6 +23,36 @@ void check_size(const BoxSize& s, const std::string& file, const std::string& fi
   }
 }
 
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+void check_bound(double v, double bound, const char* what, const std::string& file,
+                 const std::string& field) {
+  if (!(std::fabs(v) <= bound)) {
+    throw LoadError(
+        file, field,
+        std::string("expected ") + what + " within +-" + number(bound) + ", found " + number(v));
+  }
+}
+
+void check_point(double x, double y, const std::string& file, const std::string& field) {
+  check_bound(x, kMaxSceneCoordinate, "a coordinate (m)", file, field + ".x");
+  check_bound(y, kMaxSceneCoordinate, "a coordinate (m)", file, field + ".y");
+}
+
+void check_pose(const Pose& p, const std::string& file, const std::string& field) {
+  check_point(p.x, p.y, file, field);
+  check_bound(p.yaw, 100.0, "a heading (rad)", file, field + ".yaw");
+}
+
+void check_velocity(double vx, double vy, const std::string& file, const std::string& field) {
+  check_bound(vx, kMaxSceneSpeed, "a speed (m/s)", file, field + ".vx");
+  check_bound(vy, kMaxSceneSpeed, "a speed (m/s)", file, field + ".vy");
+}
+
 void check_future(const std::vector<Pose>& future, int steps, const std::string& file,
                   const std::string& field) {
   if (future.size() > static_cast<std::size_t>(steps)) {
@@ -29,6 +60,7 @@ void check_future(const std::vector<Pose>& future, int steps, const std::string&
                     "has " + std::to_string(future.size()) +
                         " poses, more than future_steps = " + std::to_string(steps));
   }
+  for (std::size_t i = 0; i < future.size(); ++i) check_pose(future[i], file, idx(field, i));
 }
 
 }  // namespace
@@ -50,6 +82,9 @@ void validate_scene(const Scene& s, const std::string& file) {
     const std::string field = idx("map", i);
     if (!map_ids.insert(m.id).second) {
       throw LoadError(file, field + ".id", "duplicate map element id " + std::to_string(m.id));
+    }
+    for (std::size_t k = 0; k < m.points.size(); ++k) {
+      check_point(m.points[k].x, m.points[k].y, file, idx(field + ".points", k));
     }
     const std::size_t min_points = m.type == MapElementType::Crosswalk ? 3 : 2;
     if (m.points.size() < min_points) {
@@ -76,6 +111,11 @@ void validate_scene(const Scene& s, const std::string& file) {
                             " s) after the previous frame, found " + std::to_string(dt) + " s");
       }
     }
+    check_bound(f.timestamp, kMaxSceneTimestamp, "a timestamp (s)", file, field + ".timestamp");
+    check_pose(f.ego.pose, file, field + ".ego.pose");
+    check_velocity(f.ego.vx, f.ego.vy, file, field + ".ego");
+    check_bound(f.ego.ax, kMaxSceneAcceleration, "an acceleration (m/s2)", file, field + ".ego.ax");
+    check_bound(f.ego.ay, kMaxSceneAcceleration, "an acceleration (m/s2)", file, field + ".ego.ay");
     check_future(f.ego.future, s.future_steps, file, field + ".ego.future");
     std::set<std::int64_t> ids;
     for (std::size_t ai = 0; ai < f.agents.size(); ++ai) {
@@ -87,6 +127,8 @@ void validate_scene(const Scene& s, const std::string& file) {
             "duplicate track id " + std::to_string(a.id) + " in frame " + std::to_string(fi));
       }
       check_size(a.size, file, af + ".size");
+      check_pose(a.pose, file, af + ".pose");
+      check_velocity(a.vx, a.vy, file, af);
       if (a.score && !(*a.score >= 0 && *a.score <= 1)) {
         throw LoadError(file, af + ".score", "expected a detection score in [0, 1]");
       }

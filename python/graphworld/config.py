@@ -1,55 +1,79 @@
-"""Architecture and inference settings; they travel in the weight file's metadata."""
+"""Architecture and inference settings; they travel in the weight file's metadata.
+
+Fields, defaults, ranges and the shared constants are declared once, in model_schema.json beside
+this file; the C++ side compiles the same file into gw/model/model_schema.hpp.
+"""
 
 import dataclasses
 import json
+import numbers
+import pathlib
 
-STATE_DIM = 7          # x, y, cos(yaw), sin(yaw), vx, vy, valid — in the current ego frame
-NUM_CLASSES = 11       # gw::AgentClass
-NUM_MAP_TYPES = 5      # gw::MapElementType
-NUM_COMMANDS = 3       # left, straight, right
+SCHEMA_PATH = pathlib.Path(__file__).with_name("model_schema.json")
+SCHEMA = json.loads(SCHEMA_PATH.read_text())
+_CONSTANTS = {c["name"]: c["value"] for c in SCHEMA["constants"]}
+
+STATE_DIM = _CONSTANTS["STATE_DIM"]          # x, y, cos(yaw), sin(yaw), vx, vy, valid (ego frame)
+NUM_CLASSES = _CONSTANTS["NUM_CLASSES"]      # gw::AgentClass
+NUM_MAP_TYPES = _CONSTANTS["NUM_MAP_TYPES"]  # gw::MapElementType
+NUM_COMMANDS = _CONSTANTS["NUM_COMMANDS"]    # left, straight, right
 # Fixed input/output scales (always applied as a float32 multiply by the inverse, so C++ rounds the
 # same way): positions are fed as metres × (1 / POS_SCALE), velocities as
 # (m/s) / VEL_SCALE, and decoded trajectories are TRAJ_SCALE × the head output (metres).
-POS_SCALE = 20.0
-VEL_SCALE = 10.0
-TRAJ_SCALE = 10.0
-SIZE_SCALE = 0.2       # box length and width, metres -> input units
+POS_SCALE = float(_CONSTANTS["POS_SCALE"])
+VEL_SCALE = float(_CONSTANTS["VEL_SCALE"])
+TRAJ_SCALE = float(_CONSTANTS["TRAJ_SCALE"])
+SIZE_SCALE = float(_CONSTANTS["SIZE_SCALE"])  # box length and width, metres -> input units
+TURN_COMMAND_THRESHOLD = float(_CONSTANTS["TURN_COMMAND_THRESHOLD"])  # rad
+
+_TYPES = {"int": int, "float": float, "bool": bool, "enum": str}
+FIELDS = SCHEMA["config"]
 
 
-@dataclasses.dataclass
-class GraphWorldConfig:
-    # architecture (fixed by the weights)
-    C: int = 64             # feature width
-    heads: int = 4          # attention heads
-    M: int = 6              # motion modes per agent
-    M_ego: int = 6          # ego planning modes
-    T: int = 12             # future steps decoded
-    L: int = 4              # history frames (current one included)
-    map_points: int = 10    # points per map polyline after resampling
-    # module ablations (fixed by the weights): without ECIG the ego queries attend to every agent
-    # (no radius, no K); without WSCP the world state is not refined by the flow and alpha is 1
-    ecig: bool = True
-    wscp: bool = True
-    # decoded trajectories are offsets from a constant-velocity extrapolation of the current state
-    # (ego and agents) instead of from the current position; step_seconds is the future step
-    velocity_prior: bool = False
-    step_seconds: float = 0.5
-    # inference settings (defaults; the debugger changes them without reloading)
-    K: int = 8              # neighbours kept by PadOrTrim
-    tau: float = 10.0       # neighbour radius, metres
-    S: int = 2              # flow-matching solver steps
-    solver: str = "euler"   # "euler" or "heun"
-    strategy: str = "radius"  # "radius": within tau then nearest K; "nearest": nearest K regardless
-    graph: str = "star"     # "star": ego <- neighbours; "full": neighbours also attend to each other
+def _check(field, value):
+    """The value of one config field as the schema allows it, or ValueError naming the field."""
+    name, kind = field["name"], field["type"]
+    is_bool = type(value).__name__ in ("bool", "bool_")
+    if kind == "float" and isinstance(value, numbers.Real) and not is_bool:
+        value = float(value)
+    elif kind == "int" and isinstance(value, numbers.Integral) and not is_bool:
+        value = int(value)
+    elif kind == "bool" and is_bool:
+        value = bool(value)
+    if type(value) is not _TYPES[kind]:
+        raise ValueError(f"config: {name}: expected {kind}, found {value!r}")
+    if kind in ("int", "float") and not field["min"] <= value <= field["max"]:
+        raise ValueError(f"config: {name}: expected a value in [{field['min']}, {field['max']}], "
+                         f"found {value!r}")
+    if kind == "enum" and value not in field["values"]:
+        raise ValueError(f"config: {name}: expected one of {field['values']}, found {value!r}")
+    return value
 
-    def to_json(self):
-        return json.dumps(dataclasses.asdict(self), sort_keys=True)
 
-    @staticmethod
-    def from_json(text):
-        fields = {f.name for f in dataclasses.fields(GraphWorldConfig)}
-        data = json.loads(text)
-        unknown = set(data) - fields
-        if unknown:
-            raise ValueError(f"config: unknown fields {sorted(unknown)}")
-        return GraphWorldConfig(**data)
+def _post_init(self):
+    for field in FIELDS:
+        setattr(self, field["name"], _check(field, getattr(self, field["name"])))
+
+
+def _to_json(self):
+    return json.dumps(dataclasses.asdict(self), sort_keys=True)
+
+
+def _from_json(text):
+    data = json.loads(text)
+    unknown = set(data) - {f["name"] for f in FIELDS}
+    if unknown:
+        raise ValueError(f"config: unknown fields {sorted(unknown)}")
+    return GraphWorldConfig(**data)
+
+
+# Architecture fields are fixed by the weights; inference ones are defaults the debugger changes
+# without reloading (see model_schema.json for what each means).
+GraphWorldConfig = dataclasses.make_dataclass(
+    "GraphWorldConfig",
+    [(f["name"], _TYPES[f["type"]], dataclasses.field(default=f["default"])) for f in FIELDS],
+    namespace={"__post_init__": _post_init, "to_json": _to_json,
+               "from_json": staticmethod(_from_json),
+               "__doc__": "The head's config: " + ", ".join(f["name"] for f in FIELDS)},
+)
+GraphWorldConfig.__module__ = __name__

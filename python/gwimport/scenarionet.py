@@ -10,8 +10,10 @@ printed summary.
 """
 
 import argparse
+import json
 import math
 import os
+import pathlib
 import re
 import sys
 from collections import Counter
@@ -33,7 +35,10 @@ CATEGORY_PREFIXES = (("vehicle.car", "car"), ("vehicle.truck", "truck"), ("vehic
                      ("movable_object.trafficcone", "traffic_cone"))
 MAP_PIECE_METRES = 30.0   # long polylines are split so that every element is local
 MAP_CROP_METRES = 100.0   # map features farther than this from every ego position are left out
-COMMAND_THRESHOLD = 0.349  # rad, as core/src/driving_command.cpp
+# rad: declared once for both sides (the C++ one is gw::kTurnCommandThreshold)
+COMMAND_THRESHOLD = next(c["value"] for c in json.loads(
+    (pathlib.Path(__file__).resolve().parents[1] / "graphworld" / "model_schema.json").read_text())
+    ["constants"] if c["name"] == "TURN_COMMAND_THRESHOLD")
 
 
 class ImportError_(ValueError):
@@ -142,8 +147,8 @@ def sampling(path, scenario, length, period):
     return ts, dt, int(round(stride))
 
 
-def convert(path, period=0.5, future_steps=12):
-    """Returns (SceneWriter, summary lines, sampled source indices)."""
+def _load_scenario(path):
+    """The pickled scenario dict, with its required keys."""
     try:
         sc = load(path)
     except RefusedPickle as e:
@@ -153,18 +158,11 @@ def convert(path, period=0.5, future_steps=12):
     for key in ("tracks", "metadata", "map_features", "length"):
         if key not in sc:
             fail(path, key, "missing")
-    length = int(sc["length"])
-    meta = sc["metadata"]
-    sdc = str(meta.get("sdc_id", ""))
-    tracks_in = sc["tracks"]
-    if not isinstance(tracks_in, dict):
-        fail(path, "tracks", "expected a dict")
-    if sdc not in {str(k) for k in tracks_in}:
-        fail(path, "metadata.sdc_id", f"{sdc!r} is not a track")
-    tracks = {str(k): read_track(path, str(k), v, length) for k, v in tracks_in.items()}
-    ts, dt, stride = sampling(path, sc, length, period)
+    return sc
 
-    ego = tracks.pop(sdc)
+
+def _kept_steps(path, sdc, ego, length, stride):
+    """Source indices of the scene's frames: every stride-th step while the ego stays valid."""
     valid_idx = np.nonzero(ego["valid"])[0]
     if len(valid_idx) == 0:
         fail(path, f"tracks[{sdc!r}].state.valid", "the ego is never valid")
@@ -173,10 +171,12 @@ def convert(path, period=0.5, future_steps=12):
     while i < length and ego["valid"][i]:
         idx.append(i)
         i += stride
-    idx = np.asarray(idx)
-    dropped = Counter()
+    return np.asarray(idx)
 
-    # Track ids: the source's own when they are all integers (Waymo), else 1, 2, ... in order.
+
+def _track_ids_and_classes(tracks, idx, dropped):
+    """Track ids: the source's own when they are all integers (Waymo), else 1, 2, ... in order;
+    and the scene class of every track kept."""
     keys = list(tracks)
     numeric = all(re.fullmatch(r"\d{1,15}", k) for k in keys)
     ids = {k: (int(k) if numeric else j + 1) for j, k in enumerate(keys)}
@@ -189,28 +189,35 @@ def convert(path, period=0.5, future_steps=12):
             dropped["tracks not valid at any kept step"] += 1
         else:
             classes[k] = cls
+    return ids, classes
 
-    def pose(t, i):
-        return (float(t["position"][i, 0]), float(t["position"][i, 1]), float(t["heading"][i]))
 
-    def future(t, k):
-        out = []
-        for j in range(k + 1, min(k + 1 + future_steps, len(idx))):
-            if not t["valid"][idx[j]]:
-                break
-            out.append(pose(t, idx[j]))
-        return out
+def _pose(t, i):
+    return (float(t["position"][i, 0]), float(t["position"][i, 1]), float(t["heading"][i]))
 
-    def size(t, i):
-        l, w, h = t["length"][i], t["width"][i], t["height"][i]
-        if not (np.isfinite(l) and np.isfinite(w) and l > 0 and w > 0):
-            ok = t["valid"] & np.isfinite(t["length"]) & (t["length"] > 0) & (t["width"] > 0)
-            if not ok.any():
-                return None
-            l, w = float(np.median(t["length"][ok])), float(np.median(t["width"][ok]))
-        h = h if np.isfinite(h) and h > 0 else 1.5
-        return (float(l), float(w), float(h))
 
+def _future(t, idx, k, future_steps):
+    out = []
+    for j in range(k + 1, min(k + 1 + future_steps, len(idx))):
+        if not t["valid"][idx[j]]:
+            break
+        out.append(_pose(t, idx[j]))
+    return out
+
+
+def _agent_size(t, i):
+    l, w, h = t["length"][i], t["width"][i], t["height"][i]
+    if not (np.isfinite(l) and np.isfinite(w) and l > 0 and w > 0):
+        ok = t["valid"] & np.isfinite(t["length"]) & (t["length"] > 0) & (t["width"] > 0)
+        if not ok.any():
+            return None
+        l, w = float(np.median(t["length"][ok])), float(np.median(t["width"][ok]))
+    h = h if np.isfinite(h) and h > 0 else 1.5
+    return (float(l), float(w), float(h))
+
+
+def _ego_size(ego):
+    """(length, width, height) and whether length and width came swapped."""
     ego_l = float(np.median(ego["length"][ego["valid"]]))
     ego_w = float(np.median(ego["width"][ego["valid"]]))
     ego_h = float(np.median(ego["height"][ego["valid"]]))
@@ -221,22 +228,11 @@ def convert(path, period=0.5, future_steps=12):
         ego_l, ego_w = 4.084, 1.85
     if not (ego_h > 0 and math.isfinite(ego_h)):
         ego_h = 1.56
+    return (ego_l, ego_w, ego_h), swapped
 
-    dataset = str(meta.get("dataset", "scenarionet"))
-    scenario_id = str(meta.get("scenario_id", sc.get("id", os.path.basename(path))))
-    name = re.sub(r"[^A-Za-z0-9_-]+", "_", f"{dataset}_{scenario_id}").strip("_")
-    provenance = {"importer": "gwimport.scenarionet", "source_file": os.path.basename(path),
-                  "dataset": dataset, "scenario_id": scenario_id, "source_steps": length,
-                  "source_step_seconds": dt, "stride": stride,
-                  "first_source_step": int(idx[0]), "ego_track": sdc,
-                  "ego_length_width_swapped": swapped,
-                  "track_ids": {str(ids[k]): k for k in classes}}
-    w = SceneWriter(name, period=period, future_steps=future_steps, ego_size=(ego_l, ego_w, ego_h),
-                    description=f"Imported from ScenarioNet ({dataset}, scenario {scenario_id})",
-                    source="ScenarioNet import", provenance=provenance)
 
-    # Map: converted types, split into local pieces, cropped to the ego's surroundings.
-    ego_xy = ego["position"][idx]
+def _add_map(w, sc, ego_xy, dropped):
+    """Map: converted types, split into local pieces, cropped to the ego's surroundings."""
     mtypes = Counter()
     features = sc["map_features"] if isinstance(sc["map_features"], dict) else {}
     for fid, feat in features.items():
@@ -270,8 +266,10 @@ def convert(path, period=0.5, future_steps=12):
             mtypes[mtype] += 1
     if isinstance(sc.get("dynamic_map_states"), dict) and sc["dynamic_map_states"]:
         dropped["traffic light states (not in the scene format)"] += len(sc["dynamic_map_states"])
+    return mtypes
 
-    per_class = Counter()
+
+def _add_frames(w, ego, tracks, classes, ids, idx, ts, period, future_steps, dropped):
     for k in range(len(idx)):
         i = int(idx[k])
         agents = []
@@ -279,23 +277,58 @@ def convert(path, period=0.5, future_steps=12):
             t = tracks[key]
             if not t["valid"][i]:
                 continue
-            sz = size(t, i)
+            sz = _agent_size(t, i)
             if sz is None:
                 dropped["agent states without a size"] += 1
                 continue
-            agents.append({"id": ids[key], "class": cls, "size": sz, "pose": pose(t, i),
+            agents.append({"id": ids[key], "class": cls, "size": sz, "pose": _pose(t, i),
                            "velocity": tuple(float(v) for v in t["velocity"][i]),
-                           "future": future(t, k)})
-        ego_future = future(ego, k)
+                           "future": _future(t, idx, k, future_steps)})
+        ego_future = _future(ego, idx, k, future_steps)
         vel = ego["velocity"][i]
         prev = ego["velocity"][int(idx[k - 1])] if k > 0 else vel
         acc = (vel - prev) / period if k > 0 else np.zeros(2)
-        w.add_frame(timestamp=float(ts[i] - ts[idx[0]]), ego_pose=pose(ego, i),
+        w.add_frame(timestamp=float(ts[i] - ts[idx[0]]), ego_pose=_pose(ego, i),
                     ego_velocity=tuple(float(v) for v in vel), ego_future=ego_future, agents=agents,
                     command=command_for(float(ego["heading"][i]), ego_future),
                     ego_acceleration=tuple(float(a) for a in acc))
-    for key, cls in classes.items():
-        per_class[cls] += 1
+
+
+def convert(path, period=0.5, future_steps=12):
+    """Returns (SceneWriter, summary lines, sampled source indices)."""
+    sc = _load_scenario(path)
+    length = int(sc["length"])
+    meta = sc["metadata"]
+    sdc = str(meta.get("sdc_id", ""))
+    tracks_in = sc["tracks"]
+    if not isinstance(tracks_in, dict):
+        fail(path, "tracks", "expected a dict")
+    if sdc not in {str(k) for k in tracks_in}:
+        fail(path, "metadata.sdc_id", f"{sdc!r} is not a track")
+    tracks = {str(k): read_track(path, str(k), v, length) for k, v in tracks_in.items()}
+    ts, dt, stride = sampling(path, sc, length, period)
+    ego = tracks.pop(sdc)
+    idx = _kept_steps(path, sdc, ego, length, stride)
+    dropped = Counter()
+    ids, classes = _track_ids_and_classes(tracks, idx, dropped)
+    ego_size, swapped = _ego_size(ego)
+
+    dataset = str(meta.get("dataset", "scenarionet"))
+    scenario_id = str(meta.get("scenario_id", sc.get("id", os.path.basename(path))))
+    name = re.sub(r"[^A-Za-z0-9_-]+", "_", f"{dataset}_{scenario_id}").strip("_")
+    provenance = {"importer": "gwimport.scenarionet", "source_file": os.path.basename(path),
+                  "dataset": dataset, "scenario_id": scenario_id, "source_steps": length,
+                  "source_step_seconds": dt, "stride": stride,
+                  "first_source_step": int(idx[0]), "ego_track": sdc,
+                  "ego_length_width_swapped": swapped,
+                  "track_ids": {str(ids[k]): k for k in classes}}
+    w = SceneWriter(name, period=period, future_steps=future_steps, ego_size=ego_size,
+                    description=f"Imported from ScenarioNet ({dataset}, scenario {scenario_id})",
+                    source="ScenarioNet import", provenance=provenance)
+    mtypes = _add_map(w, sc, ego["position"][idx], dropped)
+    _add_frames(w, ego, tracks, classes, ids, idx, ts, period, future_steps, dropped)
+
+    per_class = Counter(classes.values())
     summary = [
         f"{os.path.basename(path)} -> {name}: {len(idx)} frames at {period} s (every {stride} of "
         f"{length} source steps at {dt:.2f} s, from step {int(idx[0])}), ego track {sdc}"
@@ -331,6 +364,7 @@ def main(argv=None):
     ap.add_argument("-o", "--out", required=True, help="output folder")
     ap.add_argument("--period", type=float, default=0.5, help="scene period, seconds")
     ap.add_argument("--future-steps", type=int, default=12)
+    ap.add_argument("--force", action="store_true", help="replace scenes already in the folder")
     a = ap.parse_args(argv)
     try:
         if not (0 < a.period <= 10):
@@ -339,9 +373,18 @@ def main(argv=None):
             raise ImportError_(f"--future-steps: expected an integer in [1, 200], found {a.future_steps}")
         files = input_files(a.inputs)
         os.makedirs(a.out, exist_ok=True)
+        written = {}
         for f in files:
             w, summary, _ = convert(f, a.period, a.future_steps)
+            if not w.name:
+                raise ImportError_(f"{f}: metadata.scenario_id: gives an empty scene name")
             out = os.path.join(a.out, w.name + ".gwscene.json")
+            if out in written:
+                raise ImportError_(f"{f}: scene name {w.name!r} is also the name of {written[out]}'s "
+                                   "scene in this run; import them into separate folders")
+            if os.path.lexists(out) and not a.force:
+                raise ImportError_(f"{out}: already exists (pass --force to replace it)")
+            written[out] = f
             w.write(out)
             print("\n".join(summary))
             print(f"  wrote {out}")

@@ -1,8 +1,10 @@
 """The safetensors layout with numpy: 8-byte little-endian header length, JSON header, raw data."""
 
+import contextlib
 import json
 import os
 import struct
+import tempfile
 
 import numpy as np
 
@@ -55,13 +57,31 @@ def write_safetensors(path, tensors, metadata=None, dtypes=None):
         offset += len(raw)
     text = json.dumps(header, separators=(",", ":")).encode("utf-8")
     text += b" " * ((8 - len(text) % 8) % 8)
-    tmp = path + ".tmp"
-    with open(tmp, "wb") as f:
+    with atomic_output(path, "wb") as f:
         f.write(struct.pack("<Q", len(text)))
         f.write(text)
         for raw in blobs:
             f.write(raw)
-    os.replace(tmp, path)
+
+
+@contextlib.contextmanager
+def atomic_output(path, mode):
+    """A file that becomes `path` when the block ends without an error. It is created exclusively
+    beside `path` (mkstemp: never a link someone planted) as .NAME.gwdebug-tmp-XXXXXX, as the C++
+    side's write_file_atomically does, and removed if the block fails."""
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix="." + os.path.basename(path) + ".gwdebug-tmp-")
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.fchmod(fd, 0o666 & ~umask)
+        with os.fdopen(fd, mode) as f:
+            yield f
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.lexists(tmp):
+            os.unlink(tmp)
+        raise
 
 
 def read_safetensors(path):

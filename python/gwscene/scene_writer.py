@@ -6,7 +6,7 @@ import os
 
 import numpy as np
 
-from .safetensors_io import as_numpy, write_safetensors
+from .safetensors_io import as_numpy, atomic_output, write_safetensors
 
 FORMAT_VERSION = 1
 CLASSES = ("car", "truck", "bus", "trailer", "construction_vehicle", "bicycle", "motorcycle",
@@ -110,8 +110,6 @@ class SceneWriter:
         doc.update({"period": self.period, "future_steps": self.future_steps,
                     "ego_size": self.ego_size, "tensors": tensors_file, "map": self.map,
                     "frames": self.frames})
-        tmp = json_path + ".tmp"
-        with open(tmp, "w") as f:
+        with atomic_output(json_path, "w") as f:
             json.dump(doc, f, separators=(",", ":"), allow_nan=False)
             f.write("\n")
-        os.replace(tmp, json_path)

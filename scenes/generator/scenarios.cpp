@@ -37,11 +37,26 @@ Scene make_builtin_scene(const BuiltinScene& b) {
   return b.build({b.name, b.description, b.seed, false});
 }
 
+namespace {
+
+Rng corpus_rng(std::uint64_t seed) {
+  return Rng(seed ^ 0x6a09e667f3bcc909ull);
+}
+
+std::size_t draw_kind(Rng& rng) {
+  return static_cast<std::size_t>(rng.integer(0, static_cast<int>(builtin_scenes().size()) - 1));
+}
+
+}  // namespace
+
+std::size_t corpus_kind(std::uint64_t seed) {
+  Rng rng = corpus_rng(seed);
+  return draw_kind(rng);
+}
+
 Scene make_corpus_scene(std::uint64_t seed) {
-  Rng rng(seed ^ 0x6a09e667f3bcc909ull);
-  const auto& kinds = builtin_scenes();
-  const auto& kind =
-      kinds[static_cast<std::size_t>(rng.integer(0, static_cast<int>(kinds.size()) - 1))];
+  Rng rng = corpus_rng(seed);
+  const auto& kind = builtin_scenes()[draw_kind(rng)];
   const std::string name = "corpus_" + kind.name + "_" + std::to_string(seed);
   return kind.build({name, "Generated corpus scene (" + kind.name + " family, randomised knobs).",
                      rng.next(), true});

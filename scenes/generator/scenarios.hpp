@@ -30,5 +30,7 @@ Scene make_builtin_scene(const BuiltinScene& b);
 // One scene of the training/evaluation corpus: the scenario kind and all its knobs are drawn
 // from `seed`. Corpus seeds never coincide with a built-in scene's request (randomized = true).
 Scene make_corpus_scene(std::uint64_t seed);
+// Index into builtin_scenes() of the scenario kind that seed's corpus scene has.
+std::size_t corpus_kind(std::uint64_t seed);
 
 }  // namespace gw::gen

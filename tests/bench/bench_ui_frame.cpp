@@ -20,12 +20,11 @@ struct Fixture {
   gw::viewer::RenderTarget target{0};
   gw::debug::Session session;
   gw::viewer::ViewState view;
+  gw::viewer::HostLink host;
 
   explicit Fixture(const char* scene) {
-    session.set_scene(std::make_shared<gw::Scene>(
-        gw::load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/" + scene + ".gwscene.json")));
-    session.set_model(gw::model::ModelWeights::load(
-        GW_SOURCE_DIR "/tests/fixtures/head_small/weights.safetensors"));
+    session.open_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/" + scene + ".gwscene.json");
+    session.open_model(GW_SOURCE_DIR "/tests/fixtures/head_small/weights.safetensors");
     session.set_frame(20);
     view.deterministic =
         false;  // as in the window: a picture that changes every frame is not multisampled
@@ -33,7 +32,7 @@ struct Fixture {
   }
   void frame() {
     ui_context.begin_frame(1600, 900, 1.0f / 60.0f);
-    ui.draw(session, view, 1600, 900, 1.0 / 60.0);
+    ui.draw(session, view, host, 1600, 900, 1.0 / 60.0);
     target.bind_for_drawing();
     ui_context.end_frame(1600, 900);
     target.resolve();

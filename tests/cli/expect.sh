@@ -3,7 +3,7 @@
 # (stdout and stderr) matches the extended regular expression REGEX.
 set -u
 code="$1"; regex="$2"; shift 2
-out=$(timeout 60 "$@" 2>&1 < /dev/null)
+out=$(timeout "${GW_EXPECT_TIMEOUT:-60}" "$@" 2>&1 < /dev/null)
 status=$?
 if [ "$status" != "$code" ]; then
   echo "expected exit $code, got $status from: $*"; echo "$out"; exit 1

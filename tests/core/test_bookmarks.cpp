@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "../support/test_support.hpp"
 #include "gw/debug/bookmarks.hpp"
 #include "gw/load_error.hpp"
 
@@ -13,8 +14,8 @@ TEST(Bookmarks, PathSitsBesideTheScene) {
 }
 
 TEST(Bookmarks, RoundTripAndMissingFile) {
-  const std::string path = ::testing::TempDir() + "/gw_bookmarks_test.json";
-  std::remove(path.c_str());
+  const test::TempDir dir;
+  const std::string path = dir.file("cut_in.bookmarks.json");
   EXPECT_TRUE(load_bookmarks(path).empty());
   Bookmark a;
   a.frame = 12;
@@ -34,7 +35,8 @@ TEST(Bookmarks, RoundTripAndMissingFile) {
 }
 
 TEST(Bookmarks, MalformedFilesNameTheField) {
-  const std::string path = ::testing::TempDir() + "/gw_bookmarks_bad.json";
+  const test::TempDir dir;
+  const std::string path = dir.file("bad.bookmarks.json");
   auto expect_error = [&](const std::string& text, const std::string& what) {
     std::ofstream(path) << text;
     try {

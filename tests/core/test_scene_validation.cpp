@@ -29,10 +29,14 @@ class SceneJsonInvalid : public ::testing::TestWithParam<JsonCase> {};
 TEST_P(SceneJsonInvalid, IsRejectedNamingTheFileAndField) {
   json j = valid_json();
   GetParam().mutate(j);
-  test::expect_load_error([&] { parse_scene_json(j.dump(), "bad.gwscene.json"); }, GetParam().field,
+  std::string text = j.dump();
+  if (const auto at = text.find("\"DUPLICATE_ME\":1"); at != std::string::npos) {
+    text.replace(at, 16, "\"id\":9");
+  }
+  test::expect_load_error([&] { parse_scene_json(text, "bad.gwscene.json"); }, GetParam().field,
                           GetParam().message);
   try {
-    parse_scene_json(j.dump(), "bad.gwscene.json");
+    parse_scene_json(text, "bad.gwscene.json");
   } catch (const LoadError& e) {
     // A missing tensor part is named by its own path; everything else by the scene's.
     if (std::string(GetParam().name) != "tensors_missing") {
@@ -99,7 +103,24 @@ INSTANTIATE_TEST_SUITE_P(
         JsonCase{"tensors_missing", [](json& j) { j["tensors"] = "absent.safetensors"; }, "",
                  "cannot open"},
         JsonCase{"agent_not_object", [](json& j) { j["frames"][0]["agents"][0] = 5; },
-                 "frames[0].agents[0]", "expected an object"}),
+                 "frames[0].agents[0]", "expected an object"},
+        // Numbers within their bounds (docs/scene-format.md): a map point at 2^62 m would make the
+        // renderer walk a dashed line for ever.
+        JsonCase{"map_point_far_away", [](json& j) { j["map"][1]["points"][1][1] = 4.6e18; },
+                 "map[1].points[1].y", "expected a coordinate (m) within +-1e+07, found 4.6e+18"},
+        JsonCase{"agent_far_away", [](json& j) { j["frames"][1]["agents"][0]["pose"][0] = 1e300; },
+                 "frames[1].agents[0].pose.x", "within +-1e+07"},
+        JsonCase{"ego_future_far_away",
+                 [](json& j) { j["frames"][0]["ego"]["future"][0][1] = -2e7; },
+                 "frames[0].ego.future[0].y", "within +-1e+07"},
+        JsonCase{"speed_absurd", [](json& j) { j["frames"][0]["agents"][1]["velocity"][1] = 3e8; },
+                 "frames[0].agents[1].vy", "a speed (m/s) within +-1000"},
+        JsonCase{"duplicate_key",
+                 [](json& j) {
+                   // nlohmann keeps one value per key; the duplicate is made in the text below.
+                   j["frames"][0]["agents"][0]["DUPLICATE_ME"] = 1;
+                 },
+                 "frames[0].agents[0]", "key 'id' appears twice"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(SceneJson, NonFiniteNumbersAreRejected) {

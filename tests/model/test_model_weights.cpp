@@ -2,10 +2,13 @@
 
 #include <functional>
 #include <limits>
+#include <memory>
 
 #include "../support/test_support.hpp"
+#include "gw/debug/session.hpp"
 #include "gw/model/model_weights.hpp"
 #include "gw/safetensors.hpp"
+#include "gw/scene_io.hpp"
 
 namespace gw {
 
@@ -109,6 +112,35 @@ TEST(ModelWeights, WrongFormatTagOrConfigIsRejected) {
           {{"config", "{nope"}});
   test::expect_load_error([&] { model::ModelWeights::load(dir.file("c.safetensors")); },
                           "__metadata__.config", "not valid JSON");
+  rewrite(dir.file("d.safetensors"), [](const TensorView&, SafeTensorsWriter&) { return true; },
+          {{"format_version", "2"}});
+  test::expect_load_error([&] { model::ModelWeights::load(dir.file("d.safetensors")); },
+                          "__metadata__.format_version", "expected \"1\", found \"2\"");
+}
+
+// Weights that overflow give a plan of infinities: an error naming the frame and the settings,
+// not an "n/a" metric.
+TEST(ModelWeights, OverflowingWeightsGiveAnErrorNotAMetric) {
+  test::TempDir dir;
+  rewrite(dir.file("huge.safetensors"), [](const TensorView& t, SafeTensorsWriter& w) {
+    if (t.name != "heads.plan.fc2.bias") return true;
+    std::vector<float> v(t.numel(), 3e38f);
+    w.add(t.name, t.dtype, t.shape, v);
+    return false;
+  });
+  const auto weights = model::ModelWeights::load(dir.file("huge.safetensors"));
+  Scene scene =
+      load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/highway_merge.gwscene.json");
+  debug::Session s;
+  s.set_series_in_background(false);
+  s.set_scene(std::make_shared<Scene>(scene));
+  s.set_model(weights);
+  s.set_frame(10);
+  s.update();
+  EXPECT_NE(s.plan_problem().find("frame 10: the model's output is not finite (plan_traj["),
+            std::string::npos)
+      << s.plan_problem();
+  EXPECT_NE(s.plan_problem().find("with K="), std::string::npos);
 }
 
 TEST(ModelWeights, TruncatedOrForeignFilesAreErrorsNotCrashes) {

@@ -11,10 +11,8 @@ namespace {
 
 void open_session(Session& s) {
   s.set_series_in_background(false);
-  s.set_scene(std::make_shared<Scene>(
-      load_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/urban_stop_and_go.gwscene.json")));
-  s.set_model(model::ModelWeights::load(std::string(GW_SOURCE_DIR) +
-                                        "/tests/fixtures/head_small/weights.safetensors"));
+  s.open_scene(GW_SOURCE_DIR "/scenes/builtin/urban_stop_and_go.gwscene.json");
+  s.open_model(GW_SOURCE_DIR "/tests/fixtures/head_small/weights.safetensors");
   s.set_frame(20);
 }
 

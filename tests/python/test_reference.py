@@ -1,5 +1,6 @@
 """Unit tests of the PyTorch reference: losses on hand-made cases, batching, flow-time probe."""
 
+import dataclasses
 import json
 import os
 import sys
@@ -98,3 +99,24 @@ class Reference(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class ConfigSchema(unittest.TestCase):
+    """The config is declared once (graphworld/model_schema.json); C++ reads the same file."""
+
+    def test_fields_and_defaults_are_the_schema_ones(self):
+        from graphworld.config import SCHEMA
+        c = GraphWorldConfig()
+        names = [f.name for f in dataclasses.fields(c)]
+        self.assertEqual(names, [f["name"] for f in SCHEMA["config"]])
+        for f in SCHEMA["config"]:
+            self.assertEqual(getattr(c, f["name"]), f["default"], f["name"])
+
+    def test_unknown_or_out_of_range_fields_are_refused_by_name(self):
+        with self.assertRaisesRegex(ValueError, "unknown fields \\['dropout'\\]"):
+            GraphWorldConfig.from_json('{"dropout": 0.1}')
+        with self.assertRaisesRegex(ValueError, "step_seconds: expected a value in"):
+            GraphWorldConfig(step_seconds=1e-50)
+        with self.assertRaisesRegex(ValueError, "solver: expected one of"):
+            GraphWorldConfig(solver="rk4")
+        self.assertEqual(GraphWorldConfig.from_json(GraphWorldConfig(K=3).to_json()).K, 3)

@@ -195,17 +195,31 @@ TEST(BuiltinBehaviour, OvertakeGoesLeftPassesTheSlowTruckAndComesBack) {
   EXPECT_LT(rel(s.frames.back(), 2), -10);
 }
 
-TEST(Corpus, CoversEveryScenarioKindAndLoads) {
-  test::TempDir dir;
-  std::set<std::string> kinds;
-  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
-    const Scene s = gen::make_corpus_scene(seed);
-    kinds.insert(s.name.substr(0, s.name.rfind('_')));
-    ASSERT_EQ(s.frames.size(), 40u);
-    save_scene(s, dir.file("c.gwscene.json"));
-    EXPECT_TRUE(load_scene(dir.file("c.gwscene.json")).same_content(s));
-  }
+constexpr std::uint64_t kCorpusSeeds = 24;
+
+TEST(Corpus, FirstSeedsCoverEveryScenarioKind) {
+  std::set<std::size_t> kinds;
+  for (std::uint64_t seed = 1; seed <= kCorpusSeeds; ++seed) kinds.insert(gen::corpus_kind(seed));
   EXPECT_EQ(kinds.size(), gen::builtin_scenes().size());
 }
+
+// One scene per kind (the first seed of that kind), each its own test so they run in parallel.
+class CorpusKind : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(CorpusKind, FirstSceneHasFortyFramesAndRoundTrips) {
+  std::uint64_t seed = 1;
+  while (seed <= kCorpusSeeds && gen::corpus_kind(seed) != GetParam()) ++seed;
+  ASSERT_LE(seed, kCorpusSeeds) << "no seed of this kind";
+  const Scene s = gen::make_corpus_scene(seed);
+  EXPECT_EQ(s.name,
+            "corpus_" + gen::builtin_scenes()[GetParam()].name + "_" + std::to_string(seed));
+  ASSERT_EQ(s.frames.size(), 40u);
+  test::TempDir dir;
+  save_scene(s, dir.file("c.gwscene.json"));
+  EXPECT_TRUE(load_scene(dir.file("c.gwscene.json")).same_content(s));
+}
+
+INSTANTIATE_TEST_SUITE_P(All, CorpusKind, ::testing::Range<std::size_t>(0, 6),
+                         [](const auto& info) { return gen::builtin_scenes()[info.param].name; });
 
 }  // namespace gw

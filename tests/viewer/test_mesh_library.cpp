@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "../support/test_support.hpp"
 #include "render/mesh_library.hpp"
 
 namespace gw::viewer {
@@ -37,7 +38,8 @@ TEST(MeshLibrary, MissingOrBrokenFilesAreReportedNotFatal) {
   lib.load("/nonexistent/meshes");
   EXPECT_NE(lib.problems().find("/nonexistent/meshes/car.obj"), std::string::npos);
   EXPECT_TRUE(lib.for_class(AgentClass::Car).empty());
-  const std::string bad = ::testing::TempDir() + "/broken.obj";
+  const test::TempDir dir;
+  const std::string bad = dir.file("broken.obj");
   std::ofstream(bad) << "v 0 0 0\nf 1 2 3\nthis is not obj\n";
   std::string problem;
   const AgentMesh m = load_agent_mesh(bad, problem);

@@ -32,6 +32,11 @@ TEST(PersistentState, RoundTripsViewChoicesAndParameters) {
 TEST(PersistentState, StaleOrBrokenFilesGiveDefaults) {
   EXPECT_FALSE(from_json("not json").settings);
   EXPECT_FALSE(from_json("[1, 2]").settings);
+  // The window keeps a copy of a file it could not read before replacing it on exit.
+  EXPECT_FALSE(from_json("not json").readable);
+  EXPECT_FALSE(from_json("[1, 2]").readable);
+  EXPECT_FALSE(from_json(R"({"view": {}, "view": {}})").readable);
+  EXPECT_TRUE(from_json("{}").readable);
   const PersistentState bad = from_json(
       R"({"view": {"pixels_per_metre": 9999, "edges": "yes", "failure_metric": 42},
           "parameters": {"K": 0, "tau": 8, "S": 2, "solver": "euler", "strategy": "radius",
@@ -44,6 +49,13 @@ TEST(PersistentState, StaleOrBrokenFilesGiveDefaults) {
       R"({"parameters": {"K": 4, "tau": 8, "S": 2, "solver": "rk4", "strategy": "radius",
                          "graph": "star"}})");
   EXPECT_FALSE(unknown_solver.settings);
+}
+
+TEST(PersistentState, HiddenPanelsAreRemembered) {
+  ViewState v;
+  v.hidden_panels = {"compare", "bookmarks"};
+  const PersistentState back = from_json(to_json(v, "", nullptr));
+  EXPECT_EQ(back.view.hidden_panels, v.hidden_panels);
 }
 
 }  // namespace gw::viewer

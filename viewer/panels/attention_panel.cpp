@@ -80,14 +80,6 @@ int heatmap(const char* id, const std::vector<std::vector<float>>& values,
 }  // namespace
 
 void draw_attention_panel(debug::Session& s, ViewState& v) {
-  if (!ImGui::Begin("Attention")) {
-    ImGui::End();
-    return;
-  }
-  if (explain_missing_model(s)) {
-    ImGui::End();
-    return;
-  }
   const auto& tr = s.trace();
   const int heads = s.weights()->config.arch.heads;
   const int q_count = static_cast<int>(tr.ecig_attn.rows()) / heads;
@@ -160,7 +152,6 @@ void draw_attention_panel(debug::Session& s, ViewState& v) {
   ImGui::Spacing();
   ImGui::TextDisabled("c_int: world state s_t -> queries and neighbours");
   heatmap("cint", int_values, int_rows, int_cols, int_valid, -1);
-  ImGui::End();
 }
 
 }  // namespace gw::viewer

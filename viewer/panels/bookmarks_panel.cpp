@@ -2,40 +2,45 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
+#include "gw/output_file.hpp"
 #include "panels/panel_common.hpp"
 
 namespace gw::viewer {
 
-void BookmarksPanel::reload(ViewState& v) {
+void BookmarksPanel::reload(const ViewState& v, HostLink& h) {
   scene_path_ = v.scene_path;
   marks_.clear();
+  unreadable_ = false;
   if (scene_path_.empty()) return;
   try {
     marks_ = debug::load_bookmarks(debug::bookmarks_path_for(scene_path_));
   } catch (const std::exception& e) {
-    v.status = std::string("bookmarks not loaded: ") + e.what();
+    unreadable_ = true;  // kept as it is until a bookmark is added, then moved aside
+    h.status = std::string("bookmarks not loaded: ") + e.what();
   }
 }
 
-void BookmarksPanel::save(ViewState& v) {
+void BookmarksPanel::save(HostLink& h) {
   try {
-    debug::save_bookmarks(debug::bookmarks_path_for(scene_path_), marks_);
+    const std::string path = debug::bookmarks_path_for(scene_path_);
+    if (unreadable_) {
+      // The user's file is not ours to overwrite: keep it under another name, and say where.
+      std::error_code ec;
+      if (std::filesystem::exists(std::filesystem::symlink_status(path, ec))) {
+        h.status = "the unreadable bookmarks file was kept as " + move_aside(path);
+      }
+      unreadable_ = false;
+    }
+    debug::save_bookmarks(path, marks_);
   } catch (const std::exception& e) {
-    v.status = std::string("error: ") + e.what();
+    h.status = std::string("error: ") + e.what();
   }
 }
 
-void BookmarksPanel::draw(debug::Session& s, ViewState& v) {
-  if (!ImGui::Begin("Bookmarks")) {
-    ImGui::End();
-    return;
-  }
-  if (v.scene_path != scene_path_) reload(v);
-  if (explain_missing_model(s)) {
-    ImGui::End();
-    return;
-  }
+void BookmarksPanel::draw(debug::Session& s, const ViewState& v, HostLink& h) {
+  if (v.scene_path != scene_path_) reload(v, h);
   ImGui::SetNextItemWidth(-60);
   const bool enter = ImGui::InputTextWithHint("##note", "note for this frame and parameters", note_,
                                               sizeof note_, ImGuiInputTextFlags_EnterReturnsTrue);
@@ -43,7 +48,7 @@ void BookmarksPanel::draw(debug::Session& s, ViewState& v) {
   if ((ImGui::Button("Add") || enter) && !scene_path_.empty()) {
     marks_.push_back({s.frame(), s.settings(), s.flow_t(), note_});
     note_[0] = '\0';
-    save(v);
+    save(h);
   }
   int erase = -1;
   for (std::size_t i = 0; i < marks_.size(); ++i) {
@@ -57,19 +62,18 @@ void BookmarksPanel::draw(debug::Session& s, ViewState& v) {
     const bool here = m.frame == s.frame() && m.settings == s.settings() && m.flow_t == s.flow_t();
     if (ImGui::Selectable(label, here)) {
       s.set_frame(m.frame);
-      apply_settings(s, v, m.settings);
+      apply_settings(s, h, m.settings);
       s.set_flow_t(m.flow_t);
     }
     ImGui::PopID();
   }
   if (erase >= 0) {
     marks_.erase(marks_.begin() + erase);
-    save(v);
+    save(h);
   }
   if (marks_.empty()) {
     ImGui::TextDisabled("No bookmarks yet; they are saved beside the scene file.");
   }
-  ImGui::End();
 }
 
 }  // namespace gw::viewer

@@ -5,6 +5,7 @@
 
 #include "gw/debug/bookmarks.hpp"
 #include "gw/debug/session.hpp"
+#include "host_link.hpp"
 #include "view_state.hpp"
 
 namespace gw::viewer {
@@ -13,14 +14,15 @@ namespace gw::viewer {
 // file; click one to go back to it.
 class BookmarksPanel {
  public:
-  void draw(debug::Session& s, ViewState& v);
+  void draw(debug::Session& s, const ViewState& v, HostLink& h);
 
  private:
-  void reload(ViewState& v);
-  void save(ViewState& v);
+  void reload(const ViewState& v, HostLink& h);
+  void save(HostLink& h);
   std::string scene_path_;  // whose bookmarks are loaded
   std::vector<debug::Bookmark> marks_;
   char note_[256] = {};
+  bool unreadable_ = false;  // the file beside the scene did not load
 };
 
 }  // namespace gw::viewer

@@ -52,14 +52,6 @@ void plans_plot(const std::vector<Point2>& cur, const std::vector<Point2>& def,
 }  // namespace
 
 void draw_compare_panel(debug::Session& s, ViewState& v) {
-  if (!ImGui::Begin("Compare")) {
-    ImGui::End();
-    return;
-  }
-  if (explain_missing_model(s)) {
-    ImGui::End();
-    return;
-  }
   const auto& cur = s.trace().decoded;
   const auto& def = s.default_trace().decoded;
   const auto cur_pts = debug::plan_points(cur, cur.chosen_mode);
@@ -95,7 +87,6 @@ void draw_compare_panel(debug::Session& s, ViewState& v) {
   }
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   plans_plot(cur_pts, def_pts, gt, ImVec2(avail.x, std::max(avail.y, 40.0f)));
-  ImGui::End();
 }
 
 }  // namespace gw::viewer

@@ -27,14 +27,6 @@ double score(const debug::FrameStats& st, int criterion, int steps) {
 }  // namespace
 
 void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
-  if (!ImGui::Begin("Failure finder")) {
-    ImGui::End();
-    return;
-  }
-  if (explain_missing_model(s)) {
-    ImGui::End();
-    return;
-  }
   ImGui::SetNextItemWidth(-1);
   ImGui::Combo("##criterion", &v.failure_metric,
                "collision (fraction of steps)\0L2 (longest horizon)\0attention entropy\0alpha "
@@ -92,7 +84,6 @@ void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
     }
     ImGui::EndTable();
   }
-  ImGui::End();
 }
 
 }  // namespace gw::viewer

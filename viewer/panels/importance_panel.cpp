@@ -29,14 +29,6 @@ const char* role_name(AgentRole r) {
 }  // namespace
 
 void draw_importance_panel(debug::Session& s, ViewState& v) {
-  if (!ImGui::Begin("Importance alpha")) {
-    ImGui::End();
-    return;
-  }
-  if (explain_missing_model(s)) {
-    ImGui::End();
-    return;
-  }
   const auto& d = s.decoded_at_flow_t();
   const auto& in = s.planner().inputs();
   const auto& sel = s.trace().selection;
@@ -48,7 +40,6 @@ void draw_importance_panel(debug::Session& s, ViewState& v) {
                                 ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX |
                                 ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit;
   if (!ImGui::BeginTable("alpha", columns, flags)) {
-    ImGui::End();
     return;
   }
   ImGui::TableSetupScrollFreeze(1, 1);
@@ -112,7 +103,6 @@ void draw_importance_panel(debug::Session& s, ViewState& v) {
     }
   }
   ImGui::EndTable();
-  ImGui::End();
 }
 
 }  // namespace gw::viewer

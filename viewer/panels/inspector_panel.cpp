@@ -117,18 +117,13 @@ void modes(const debug::Session& s, int row) {
 
 }  // namespace
 
-void draw_inspector_panel(debug::Session& s, ViewState& v) {
-  if (!ImGui::Begin("Inspector")) {
-    ImGui::End();
-    return;
-  }
+void draw_inspector_panel(debug::Session& s, ViewState& v, HostLink& h) {
   const AgentState* a =
       v.selected_agent && s.has_scene() ? s.current_frame().find_agent(*v.selected_agent) : nullptr;
   if (!a) {
     ImGui::TextDisabled(v.selected_agent ? "The inspected agent is not in this frame."
                                          : "Click an agent in the scene or a row of the alpha "
                                            "table to inspect it.");
-    ImGui::End();
     return;
   }
   const Pose& e = s.current_frame().ego.pose;
@@ -153,7 +148,7 @@ void draw_inspector_panel(debug::Session& s, ViewState& v) {
       } else {
         next.excluded.insert(a->id);
       }
-      apply_settings(s, v, next);
+      apply_settings(s, h, next);
     }
     ImGui::SameLine();
     if (ImGui::Button("Stop inspecting")) v.selected_agent.reset();
@@ -169,7 +164,6 @@ void draw_inspector_panel(debug::Session& s, ViewState& v) {
       modes(s, row);
     }
   }
-  ImGui::End();
 }
 
 }  // namespace gw::viewer

@@ -17,7 +17,8 @@ std::string folder_of(const std::string& path) {
 
 }  // namespace
 
-float MenuBar::draw(debug::Session& s, ViewState& v) {
+float MenuBar::draw(debug::Session& s, ViewState& v, HostLink& h,
+                    const std::vector<PanelSpec>& panels) {
   float height = 0;
   if (ImGui::BeginMainMenuBar()) {
     height = ImGui::GetWindowSize().y;
@@ -31,7 +32,7 @@ float MenuBar::draw(debug::Session& s, ViewState& v) {
         pending_ = Pending::Model;
       }
       ImGui::Separator();
-      if (ImGui::MenuItem("Quit", "Ctrl+Q")) v.quit_requested = true;
+      if (ImGui::MenuItem("Quit", "Ctrl+Q")) h.quit_requested = true;
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
@@ -57,12 +58,26 @@ float MenuBar::draw(debug::Session& s, ViewState& v) {
       ImGui::MenuItem("labels", nullptr, &v.show_labels);
       ImGui::EndMenu();
     }
+    if (ImGui::BeginMenu("Panels")) {
+      for (const PanelSpec& p : panels) {
+        if (p.id == "scene") continue;
+        const bool shown = !v.hidden_panels.count(p.id);
+        if (ImGui::MenuItem(p.title.c_str(), nullptr, shown)) {
+          if (shown) {
+            v.hidden_panels.insert(p.id);
+          } else {
+            v.hidden_panels.erase(p.id);
+          }
+        }
+      }
+      ImGui::EndMenu();
+    }
     if (!v.deterministic) {
       ImGui::TextDisabled("  drop a .gwscene.json or .safetensors file on the window to open it");
       // The last frame's drawing time (not the time between frames, which includes sleeping while
       // nothing changes), so a slow panel or scene is noticed.
       ImGui::SameLine(ImGui::GetWindowWidth() - 150);
-      ImGui::TextDisabled("frame %.1f ms", v.frame_ms);
+      ImGui::TextDisabled("frame %.1f ms", h.frame_ms);
     }
     ImGui::EndMainMenuBar();
   }
@@ -71,10 +86,10 @@ float MenuBar::draw(debug::Session& s, ViewState& v) {
     dialog_.open("Open scene", folder_of(v.scene_path), {".gwscene.json"});
     pending_ = Pending::Scene;
   }
-  if (io.KeyCtrl && ImGui::IsKeyPressed('Q', false)) v.quit_requested = true;
+  if (io.KeyCtrl && ImGui::IsKeyPressed('Q', false)) h.quit_requested = true;
   if (const auto chosen = dialog_.draw()) {
-    if (pending_ == Pending::Scene) open_scene_file(s, v, *chosen);
-    if (pending_ == Pending::Model) open_model_file(s, v, *chosen);
+    if (pending_ == Pending::Scene) open_scene_file(s, v, h, *chosen);
+    if (pending_ == Pending::Model) open_model_file(s, v, h, *chosen);
     pending_ = Pending::None;
   }
   return height;

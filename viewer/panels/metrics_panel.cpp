@@ -113,14 +113,6 @@ void curve(debug::Session& s, ViewState& v) {
 }  // namespace
 
 void draw_metrics_panel(debug::Session& s, ViewState& v) {
-  if (!ImGui::Begin("Metrics")) {
-    ImGui::End();
-    return;
-  }
-  if (explain_missing_model(s)) {
-    ImGui::End();
-    return;
-  }
   const Scene& scene = s.scene();
   if (ImGui::BeginTable("l2", kHorizons + 1,
                         ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchSame)) {
@@ -141,7 +133,6 @@ void draw_metrics_panel(debug::Session& s, ViewState& v) {
                         s.plan_metrics()->collision.size());
   }
   curve(s, v);
-  ImGui::End();
 }
 
 }  // namespace gw::viewer

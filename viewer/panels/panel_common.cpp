@@ -19,11 +19,11 @@ int input_row(const debug::Session& s, std::int64_t id) {
   return it == ids.end() ? -1 : static_cast<int>(it - ids.begin());
 }
 
-void apply_settings(debug::Session& s, ViewState& v, const model::InferenceSettings& next) {
+void apply_settings(debug::Session& s, HostLink& h, const model::InferenceSettings& next) {
   try {
     s.set_settings(next);
   } catch (const std::exception& e) {
-    v.status = std::string("parameters not applied: ") + e.what();
+    h.status = std::string("parameters not applied: ") + e.what();
   }
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gw/debug/session.hpp"
+#include "host_link.hpp"
 #include "render/colour.hpp"
 #include "view_state.hpp"
 
@@ -16,22 +17,6 @@ inline ImVec4 to_imvec4(const Rgba& c) {
 }
 inline ImU32 to_imu32(const Rgba& c) {
   return c.packed();
-}
-
-// The line a panel shows instead of its content when there is nothing to show yet.
-inline bool explain_missing_model(const debug::Session& s) {
-  if (!s.has_scene()) {
-    ImGui::TextDisabled("No scene open.");
-    return true;
-  }
-  if (!s.has_model()) {
-    ImGui::PushTextWrapPos(0);
-    ImGui::TextDisabled(
-        "No model loaded: File > Open model, drop a .safetensors file here, or pass --model FILE.");
-    ImGui::PopTextWrapPos();
-    return true;
-  }
-  return false;
 }
 
 // "q3", "#12": a prefix and a number (GCC 12 warns falsely on "literal" + std::to_string).
@@ -45,6 +30,6 @@ int input_row(const debug::Session& s, std::int64_t id);
 
 // Changes the session's parameters through a copy; shows the reason in the status line when the
 // new set is invalid.
-void apply_settings(debug::Session& s, ViewState& v, const model::InferenceSettings& next);
+void apply_settings(debug::Session& s, HostLink& h, const model::InferenceSettings& next);
 
 }  // namespace gw::viewer

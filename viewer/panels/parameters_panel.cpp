@@ -9,7 +9,7 @@ namespace gw::viewer {
 
 namespace {
 
-void ecig_section(debug::Session& s, ViewState& v) {
+void ecig_section(debug::Session& s, HostLink& h) {
   model::InferenceSettings next = s.settings();
   ImGui::TextColored(to_imvec4(palette::kSelected), "ECIG");
   if (!s.weights()->config.arch.ecig) {
@@ -29,10 +29,10 @@ void ecig_section(debug::Session& s, ViewState& v) {
   if (ImGui::Combo("graph", &graph, "star (ego <- neighbours)\0fully connected\0")) {
     next.graph = graph == 0 ? model::GraphStructure::Star : model::GraphStructure::Full;
   }
-  apply_settings(s, v, next);
+  apply_settings(s, h, next);
 }
 
-void wscp_section(debug::Session& s, ViewState& v) {
+void wscp_section(debug::Session& s, HostLink& h) {
   model::InferenceSettings next = s.settings();
   ImGui::TextColored(to_imvec4(palette::kDefaultPlan), "WSCP");
   if (!s.weights()->config.arch.wscp) {
@@ -44,12 +44,12 @@ void wscp_section(debug::Session& s, ViewState& v) {
   if (ImGui::Combo("solver", &solver, "Euler\0Heun\0")) {
     next.solver = solver == 0 ? model::Solver::Euler : model::Solver::Heun;
   }
-  apply_settings(s, v, next);
+  apply_settings(s, h, next);
   float t = s.flow_t();
   if (ImGui::SliderFloat("flow time t", &t, 0.0f, 1.0f, "%.3f")) s.set_flow_t(t);
 }
 
-void exclusions_section(debug::Session& s, ViewState& v) {
+void exclusions_section(debug::Session& s, HostLink& h) {
   const auto& excluded = s.settings().excluded;
   if (excluded.empty()) {
     ImGui::TextDisabled("No agent excluded (inspect one to exclude it).");
@@ -63,45 +63,38 @@ void exclusions_section(debug::Session& s, ViewState& v) {
     if (ImGui::SmallButton(label.c_str())) {
       model::InferenceSettings next = s.settings();
       next.excluded.erase(id);
-      apply_settings(s, v, next);
+      apply_settings(s, h, next);
     }
   }
 }
 
 }  // namespace
 
-void draw_parameters_panel(debug::Session& s, ViewState& v) {
-  if (!ImGui::Begin("Parameters")) {
-    ImGui::End();
-    return;
+void draw_parameters_panel(debug::Session& s, const ViewState& v, HostLink& h) {
+  ImGui::PushItemWidth(-110);
+  ecig_section(s, h);
+  ImGui::Separator();
+  wscp_section(s, h);
+  ImGui::PopItemWidth();
+  ImGui::Separator();
+  exclusions_section(s, h);
+  const bool changed = !(s.settings() == s.default_settings());
+  ImGui::BeginDisabled(!changed);
+  if (ImGui::Button("Reset to the model's defaults")) {
+    apply_settings(s, h, s.default_settings());
+    s.set_flow_t(1.0f);
   }
-  if (!explain_missing_model(s)) {
-    ImGui::PushItemWidth(-110);
-    ecig_section(s, v);
-    ImGui::Separator();
-    wscp_section(s, v);
-    ImGui::PopItemWidth();
-    ImGui::Separator();
-    exclusions_section(s, v);
-    const bool changed = !(s.settings() == s.default_settings());
-    ImGui::BeginDisabled(!changed);
-    if (ImGui::Button("Reset to the model's defaults")) {
-      apply_settings(s, v, s.default_settings());
-      s.set_flow_t(1.0f);
-    }
-    ImGui::EndDisabled();
-    const auto& d = s.default_settings();
-    ImGui::TextDisabled("defaults: tau %.1f m, K %d, S %d, %s", d.tau, d.K, d.S,
-                        std::string(model::to_string(d.solver)).c_str());
-    if (!v.deterministic) {
-      const auto& t = s.trace().times;
-      ImGui::TextDisabled(
-          "replan %.2f ms (select %.2f, ECIG %.2f, world %.2f, flow %.2f, "
-          "decode %.2f)",
-          t.total_ms(), t.selection_ms, t.ecig_ms, t.world_ms, t.flow_ms, t.decode_ms);
-    }
+  ImGui::EndDisabled();
+  const auto& d = s.default_settings();
+  ImGui::TextDisabled("defaults: tau %.1f m, K %d, S %d, %s", d.tau, d.K, d.S,
+                      std::string(model::to_string(d.solver)).c_str());
+  if (!v.deterministic) {
+    const auto& t = s.trace().times;
+    ImGui::TextDisabled(
+        "replan %.2f ms (select %.2f, ECIG %.2f, world %.2f, flow %.2f, "
+        "decode %.2f)",
+        t.total_ms(), t.selection_ms, t.ecig_ms, t.world_ms, t.flow_ms, t.decode_ms);
   }
-  ImGui::End();
 }
 
 }  // namespace gw::viewer

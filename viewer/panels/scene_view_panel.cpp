@@ -187,16 +187,7 @@ void SceneViewPanel::render(const debug::Session& s, const ViewState& v, int w, 
   shown_ = &target;
 }
 
-void SceneViewPanel::draw(debug::Session& s, ViewState& v) {
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4, 4));
-  const bool open = ImGui::Begin("Scene", nullptr,
-                                 ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
-  ImGui::PopStyleVar();
-  if (open) content(s, v);
-  ImGui::End();
-}
-
-void SceneViewPanel::content(debug::Session& s, ViewState& v) {
+void SceneViewPanel::draw(debug::Session& s, ViewState& v, HostLink& host) {
   toolbar(v);
   if (s.has_scene()) {
     ImGui::SameLine();
@@ -217,7 +208,7 @@ void SceneViewPanel::content(debug::Session& s, ViewState& v) {
   } else if (shown_ == &fast_ && now - changed_at_ >= kSettleSeconds) {
     render(s, v, w, h, true);
   }
-  if (shown_ == &fast_) v.redraw_requested = true;
+  if (shown_ == &fast_) host.redraw_requested = true;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 extent(static_cast<float>(w), static_cast<float>(h));
   ImDrawList* dl = ImGui::GetWindowDrawList();

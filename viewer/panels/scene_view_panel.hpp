@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gw/debug/session.hpp"
+#include "host_link.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_renderer.hpp"
 #include "view_state.hpp"
@@ -19,12 +20,12 @@ namespace gw::viewer {
 // inspects the nearest agent.
 class SceneViewPanel {
  public:
-  void draw(debug::Session& s, ViewState& v);
+  // The panel's content (the registry's window holds it).
+  void draw(debug::Session& s, ViewState& v, HostLink& host);
   void set_meshes(const MeshLibrary* m) { renderer_.set_meshes(m); }
 
  private:
   void toolbar(ViewState& v);
-  void content(debug::Session& s, ViewState& v);
   void follow(const debug::Session& s, ViewState& v, float height);
   void interact(const debug::Session& s, ViewState& v, const ImVec2& origin, const ImVec2& size);
   void overlay_text(const debug::Session& s, const ViewState& v, const ImVec2& origin,

@@ -40,16 +40,7 @@ void advance_playback(debug::Session& s, ViewState& v, double dt) {
 
 }  // namespace
 
-void draw_timeline_panel(debug::Session& s, ViewState& v, double dt) {
-  if (!ImGui::Begin("Timeline")) {
-    ImGui::End();
-    return;
-  }
-  if (!s.has_scene() || s.frame_count() == 0) {
-    ImGui::TextDisabled("No scene open.");
-    ImGui::End();
-    return;
-  }
+void draw_timeline_panel(debug::Session& s, ViewState& v, const HostLink& h, double dt) {
   handle_keys(s, v);
   advance_playback(s, v, dt);
   const int last = static_cast<int>(s.frame_count()) - 1;
@@ -86,8 +77,7 @@ void draw_timeline_panel(debug::Session& s, ViewState& v, double dt) {
   if (ImGui::SliderInt("##frame", &frame, 0, last, text)) {
     s.set_frame(static_cast<std::size_t>(frame));
   }
-  if (!v.status.empty()) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1), "%s", v.status.c_str());
-  ImGui::End();
+  if (!h.status.empty()) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1), "%s", h.status.c_str());
 }
 
 }  // namespace gw::viewer

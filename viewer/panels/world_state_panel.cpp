@@ -182,21 +182,12 @@ void projection_plot(const debug::Session& s, const std::vector<Node>& nodes, Im
 
 void draw_world_state_panel(debug::Session& s, ViewState& v) {
   (void)v;
-  if (!ImGui::Begin("World state over flow time")) {
-    ImGui::End();
-    return;
-  }
-  if (explain_missing_model(s)) {
-    ImGui::End();
-    return;
-  }
   const std::vector<Node> nodes = active_nodes(s);
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const float w = 0.5f * (avail.x - ImGui::GetStyle().ItemSpacing.x);
   displacement_plot(s, nodes, ImVec2(w, avail.y));
   ImGui::SameLine();
   projection_plot(s, nodes, ImVec2(w, avail.y));
-  ImGui::End();
 }
 
 }  // namespace gw::viewer

@@ -1,10 +1,47 @@
 #include "render/geometry_batch.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gw::viewer {
 
 namespace {
+
+// The parameter interval [enter, leave] of a + d t, t in [enter, leave], inside the box
+// (Liang-Barsky); false when none of it is.
+bool clip_segment(const Eigen::Vector2f& a, const Eigen::Vector2f& d, const Eigen::Vector2f& lo,
+                  const Eigen::Vector2f& hi, float& enter, float& leave) {
+  for (int k = 0; k < 2; ++k) {
+    if (std::fabs(d[k]) < 1e-12f) {
+      if (a[k] < lo[k] || a[k] > hi[k]) return false;
+      continue;
+    }
+    float t0 = (lo[k] - a[k]) / d[k], t1 = (hi[k] - a[k]) / d[k];
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+    if (enter >= leave) return false;
+  }
+  return true;
+}
+
+// The dash pattern's state after `length` more metres, without drawing them.
+void advance_pattern(float length, float dash, float gap, bool& on, float& left) {
+  if (!(length > 0)) return;
+  if (length < left) {
+    left -= length;
+    return;
+  }
+  length = std::fmod(length - left, dash + gap);
+  on = !on;
+  left = on ? dash : gap;
+  if (length >= left) {
+    length -= left;
+    on = !on;
+    left = on ? dash : gap;
+  }
+  left -= length;
+}
 
 constexpr float kPi = 3.14159265358979f;
 
@@ -95,17 +132,27 @@ void GeometryBatch::polyline(const std::vector<V2>& pts, float width, const Rgba
 void GeometryBatch::dashed(const std::vector<V2>& pts, float width, float dash, float gap,
                            const Rgba& col, float z) {
   if (dash <= 0 || gap <= 0) return polyline(pts, width, col, z);
-  // Walk the polyline with the pattern's state carried across vertices.
+  // Walk the polyline with the pattern's state carried across vertices; only the part of each
+  // segment inside the clip box is walked (the pattern's phase is kept across the part cut off).
   bool on = true;
   float left = dash;  // length left in the current dash or gap
+  const float period = dash + gap;
   for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
     const V2 a = pts[i], b = pts[i + 1];
     const float len = (b - a).norm();
-    if (len < 1e-6f) continue;
+    if (!(len >= 1e-6f) || !std::isfinite(len)) continue;
     const V2 d = (b - a) / len;
-    float s = 0;
-    while (s < len) {
-      const float step = std::min(left, len - s);
+    float enter = 0, leave = len;
+    if (!clip_segment(a, d, clip_lo_, clip_hi_, enter, leave)) {
+      advance_pattern(len, dash, gap, on, left);
+      continue;
+    }
+    advance_pattern(enter, dash, gap, on, left);
+    float s = enter;
+    // Far from the origin a step may not change s in float arithmetic: bound the walk.
+    const auto max_steps = static_cast<long>(2 * (leave - enter) / period) + 4;
+    for (long n = 0; s < leave && n < max_steps; ++n) {
+      const float step = std::min(left, leave - s);
       if (on) segment(a + d * s, a + d * (s + step), width, col, z);
       s += step;
       left -= step;
@@ -114,6 +161,7 @@ void GeometryBatch::dashed(const std::vector<V2>& pts, float width, float dash, 
         left = on ? dash : gap;
       }
     }
+    advance_pattern(len - leave, dash, gap, on, left);
   }
 }
 

@@ -19,6 +19,12 @@ class GeometryBatch {
   using V3 = Eigen::Vector3f;
 
   void clear() { vertices_.clear(); }
+  // Dashed lines are cut to this box (what can be seen, with a margin): their work is then bounded
+  // by the visible length, not by the line's, which a recording may make thousands of km long.
+  void set_dash_clip(const V2& lo, const V2& hi) {
+    clip_lo_ = lo;
+    clip_hi_ = hi;
+  }
   bool empty() const { return vertices_.empty(); }
 
   void triangle(const V3& a, const V3& b, const V3& c, const Rgba& col, const V3& n = {0, 0, 1});
@@ -52,6 +58,7 @@ class GeometryBatch {
   };
   void ensure_gl();
   std::vector<Vertex> vertices_;
+  V2 clip_lo_{-1e30f, -1e30f}, clip_hi_{1e30f, 1e30f};
   GLuint vao_ = 0, vbo_ = 0;
   std::unique_ptr<ShaderProgram> program_;
   GLint mvp_loc_ = -1, lit_loc_ = -1;

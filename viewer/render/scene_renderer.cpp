@@ -299,6 +299,14 @@ void SceneRenderer::render(const debug::Session& s, const ViewState& v, int widt
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (!s.has_scene() || s.frame_count() == 0) return;
 
+  // What the camera can see, generously: the BEV picture's half diagonal, or the chase camera's
+  // horizon; dashed lines are cut to it.
+  const float half_view =
+      chase_ ? 2000.0f
+             : 2.0f * std::hypot(static_cast<float>(width), static_cast<float>(height)) /
+                   std::max(v.camera.pixels_per_metre, 0.1f);
+  const Eigen::Vector2f margin(half_view, half_view);
+  ground_.set_dash_clip(v.camera.centre - margin, v.camera.centre + margin);
   add_map(s.scene());
   if (v.show_history) add_history(s);
   if (v.show_gt_future) add_ground_truth(s);

@@ -2,11 +2,17 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace gw {
 
+// Input quoted in a message, made safe to print: control characters (terminal escapes, NUL, line
+// breaks) as \xNN, and at most `max` characters (a 50 MB name would be a 50 MB error line).
+std::string printable(std::string_view text, std::size_t max = 200);
+
 // Every problem found while reading user-supplied files. The message is one line of the form
-// "FILE: FIELD: what was expected, what was found" so the CLI and the UI can show it as is.
+// "FILE: FIELD: what was expected, what was found" so the CLI and the UI can show it as is; each
+// part goes through printable() (the message with a larger cap).
 class LoadError : public std::runtime_error {
  public:
   LoadError(const std::string& file, const std::string& field, const std::string& message)
@@ -22,9 +28,9 @@ class LoadError : public std::runtime_error {
  private:
   static std::string compose(const std::string& file, const std::string& field,
                              const std::string& message) {
-    std::string out = file;
-    if (!field.empty()) out += ": " + field;
-    out += ": " + message;
+    std::string out = printable(file, 400);
+    if (!field.empty()) out += ": " + printable(field, 400);
+    out += ": " + printable(message, 1000);
     return out;
   }
 

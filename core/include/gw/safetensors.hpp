@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "gw/dtype.hpp"
-#include "gw/mapped_file.hpp"
+#include "gw/input_file.hpp"
 
 namespace gw {
 
@@ -38,6 +38,8 @@ struct TensorView {
 class SafeTensorsFile {
  public:
   static SafeTensorsFile open(const std::string& path);
+  // The same from bytes already in memory (`path` names them in messages).
+  static SafeTensorsFile parse(std::shared_ptr<const FileBytes> bytes);
 
   const std::string& path() const { return path_; }
   const std::vector<TensorView>& tensors() const { return tensors_; }
@@ -45,7 +47,7 @@ class SafeTensorsFile {
   const std::map<std::string, std::string>& metadata() const { return metadata_; }
 
  private:
-  std::shared_ptr<const MappedFile> file_;
+  std::shared_ptr<const FileBytes> file_;
   std::string path_;
   std::vector<TensorView> tensors_;
   std::map<std::string, std::string> metadata_;
@@ -60,7 +62,8 @@ class SafeTensorsWriter {
   void add(const std::string& name, DType dtype, std::vector<std::int64_t> shape,
            std::span<const float> values);
   void set_metadata(const std::string& key, const std::string& value);
-  void write(const std::string& path) const;
+  void write(const std::string& path) const;  // through write_file_atomically
+  std::string bytes() const;                  // the file's bytes
   bool empty() const { return entries_.empty(); }
 
  private:
@@ -73,8 +76,5 @@ class SafeTensorsWriter {
   std::vector<Entry> entries_;
   std::map<std::string, std::string> metadata_;
 };
-
-// Writes `bytes` to `path` through a temporary file and an atomic rename.
-void write_file_atomically(const std::string& path, std::string_view bytes);
 
 }  // namespace gw

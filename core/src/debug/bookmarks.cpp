@@ -6,7 +6,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "gw/input_file.hpp"
+#include "gw/json_input.hpp"
 #include "gw/load_error.hpp"
+#include "gw/output_file.hpp"
 
 namespace gw::debug {
 
@@ -24,12 +27,10 @@ std::string bookmarks_path_for(const std::string& scene_path) {
 
 std::vector<Bookmark> load_bookmarks(const std::string& path) {
   std::vector<Bookmark> marks;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return marks;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const json j = json::parse(ss.str(), nullptr, false);
-  if (j.is_discarded()) throw LoadError(path, "", "not valid JSON");
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return marks;
+  const auto file = FileBytes::read(path, kMaxJsonFileBytes);
+  const json j = parse_json_input(file->text(), path);
   if (!j.is_object() || !j.contains("bookmarks") || !j["bookmarks"].is_array()) {
     throw LoadError(path, "bookmarks", "expected an array");
   }
@@ -82,15 +83,7 @@ void save_bookmarks(const std::string& path, const std::vector<Bookmark>& marks)
                       {"graph", std::string(model::to_string(m.settings.graph))},
                       {"excluded", m.settings.excluded}}}});
   }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << json{{"version", 1}, {"bookmarks", list}}.dump(2) << "\n";
-    if (!out) throw std::runtime_error(path + ": cannot write bookmarks");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(path + ": cannot write bookmarks: " + ec.message());
+  write_file_atomically(path, json{{"version", 1}, {"bookmarks", list}}.dump(2) + "\n");
 }
 
 }  // namespace gw::debug

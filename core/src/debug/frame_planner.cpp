@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "gw/model/recorded_features.hpp"
 
@@ -23,6 +24,44 @@ void FramePlanner::plan(const Scene& scene, std::size_t frame, const model::Infe
 
 void FramePlanner::probe(float t, nn::Mat& w_t, model::Decoded& out) {
   head_.probe(trace_, inputs_, encoded_, t, w_t, out);
+}
+
+namespace {
+
+std::string first_non_finite(const char* name, const nn::Mat& m) {
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    for (Eigen::Index c = 0; c < m.cols(); ++c) {
+      const float x = m(r, c);
+      if (!std::isfinite(x)) {
+        return std::string(name) + "[" + std::to_string(r) + ", " + std::to_string(c) + "] is " +
+               (std::isnan(x) ? "NaN" : "infinite");
+      }
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string non_finite_output(const model::Decoded& d) {
+  for (const auto& [name, m] : {std::pair<const char*, const nn::Mat*>{"plan_traj", &d.plan_traj},
+                                {"motion_traj", &d.motion_traj},
+                                {"alpha", &d.alpha}}) {
+    if (std::string p = first_non_finite(name, *m); !p.empty()) return p;
+  }
+  for (Eigen::Index i = 0; i < d.plan_prob.size(); ++i) {
+    if (!std::isfinite(d.plan_prob[i])) return "plan_prob[" + std::to_string(i) + "] is not finite";
+  }
+  return "";
+}
+
+std::string describe_settings(const model::InferenceSettings& s) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "K=%d tau=%.1f S=%d solver=%s strategy=%s graph=%s", s.K, s.tau,
+                s.S, std::string(model::to_string(s.solver)).c_str(),
+                std::string(model::to_string(s.strategy)).c_str(),
+                std::string(model::to_string(s.graph)).c_str());
+  return buf;
 }
 
 std::vector<Point2> plan_points(const model::Decoded& d, int mode) {

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "gw/load_error.hpp"
+#include "gw/scene_io.hpp"
+
 namespace gw::debug {
 
 void Session::set_scene(std::shared_ptr<const Scene> scene) {
@@ -20,6 +23,17 @@ void Session::set_model(std::shared_ptr<const model::ModelWeights> weights) {
   default_planner_ = std::make_unique<FramePlanner>(weights_);
   defaults_ = settings_ = weights_->config.defaults;
   plan_dirty_ = default_dirty_ = probe_dirty_ = series_dirty_ = true;
+}
+
+void Session::open_scene(const std::string& path) {
+  auto scene = std::make_shared<Scene>(load_scene(path));
+  if (scene->frames.empty()) throw LoadError(path, "frames", "the scene has no frames");
+  set_scene(std::move(scene));
+  set_frame(frame_count() / 2);
+}
+
+void Session::open_model(const std::string& path) {
+  set_model(model::ModelWeights::load(path));
 }
 
 void Session::set_frame(std::size_t k) {
@@ -51,6 +65,11 @@ void Session::update() {
     metrics_ = metrics::evaluate_plan(*scene_, frame_,
                                       plan_points(trace().decoded, trace().decoded.chosen_mode));
     ++replans_;
+    plan_problem_ = non_finite_output(trace().decoded);
+    if (!plan_problem_.empty()) {
+      plan_problem_ = "frame " + std::to_string(frame_) + ": the model's output is not finite (" +
+                      plan_problem_ + ") with " + describe_settings(settings_);
+    }
     plan_dirty_ = false;
     probe_dirty_ = true;
   }

@@ -112,6 +112,11 @@ EvalRow evaluate_model(const std::vector<Scene>& scenes,
         planner.plan(s, k, settings);
         times[i] = planner.trace().times.total_ms();  // the head's replan, features excluded
         const auto& d = planner.trace().decoded;
+        if (const std::string bad = debug::non_finite_output(d); !bad.empty()) {
+          throw std::runtime_error((s.json_path.empty() ? s.name : s.json_path) + ": frame " +
+                                   std::to_string(k) + ": the model's output is not finite (" +
+                                   bad + ") with " + debug::describe_settings(settings));
+        }
         per_frame[i] = metrics::evaluate_plan(s, k, debug::plan_points(d, d.chosen_mode));
         if (reports && progress) progress(done, static_cast<int>(refs.size()));
       }

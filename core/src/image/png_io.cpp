@@ -6,27 +6,33 @@
 #include <stdexcept>
 
 #include "gw/image/rgba_image.hpp"
+#include "gw/input_file.hpp"
 #include "gw/load_error.hpp"
+#include "gw/output_file.hpp"
 
 namespace gw::image {
 
 void write_png(const std::string& path, const RgbaImage& img) {
-  const std::string tmp = path + ".tmp";
-  if (!stbi_write_png(tmp.c_str(), img.width, img.height, 4, img.pixels.data(), img.width * 4)) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write PNG");
+  std::string bytes;
+  const auto append = [](void* out, void* data, int size) {
+    static_cast<std::string*>(out)->append(static_cast<const char*>(data),
+                                           static_cast<std::size_t>(size));
+  };
+  if (!stbi_write_png_to_func(append, &bytes, img.width, img.height, 4, img.pixels.data(),
+                              img.width * 4)) {
+    throw std::runtime_error(path + ": cannot encode PNG");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write PNG: " + ec.message());
-  }
+  write_file_atomically(path, bytes);
 }
 
 RgbaImage read_png(const std::string& path) {
   int w = 0, h = 0, channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+  const auto file = FileBytes::read(path, kMaxBinaryFileBytes);
+  if (file->size() > static_cast<std::size_t>(INT32_MAX)) {
+    throw LoadError(path, "png", "too large for an image");
+  }
+  unsigned char* data =
+      stbi_load_from_memory(file->data(), static_cast<int>(file->size()), &w, &h, &channels, 4);
   if (!data) {
     throw LoadError(path, "png", std::string("cannot read image: ") + stbi_failure_reason());
   }

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "gw/driving_command.hpp"
+#include "gw/input_file.hpp"
 #include "gw/load_error.hpp"
 #include "gw/scene_validation.hpp"
 
@@ -180,28 +181,10 @@ std::string join_counts(const std::map<std::string, int>& counts) {
   return s.empty() ? "none" : s;
 }
 
-}  // namespace
-
-Scene import_commonroad(const std::string& path, const CommonRoadOptions& o, ImportReport& report) {
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
-    throw LoadError(path, "", std::string("not well-formed XML: ") + doc.ErrorStr());
-  const Reader rd(path);
-  const XMLElement* root = doc.RootElement();
-  if (!root || std::string(root->Name()) != "commonRoad")
-    rd.fail("root", "expected a <commonRoad> element");
-  const double dt = root->DoubleAttribute("timeStepSize", 0.0);
-  if (!(dt > 0 && std::isfinite(dt))) rd.fail("commonRoad.timeStepSize", "missing or not > 0");
-  const double ratio = o.period / dt;
-  const long stride = std::lround(ratio);
-  if (stride < 1 || std::abs(ratio - stride) > 1e-6 * std::max(1.0, ratio)) {
-    rd.fail("commonRoad.timeStepSize", "the period " + std::to_string(o.period) +
-                                           " s is not a multiple of the time step " +
-                                           std::to_string(dt) + " s");
-  }
-  std::map<std::string, int> dropped;
-
-  // Obstacles: 2020a <dynamicObstacle>/<staticObstacle>, 2018b <obstacle><role>.
+// The obstacles' recorded tracks: 2020a <dynamicObstacle>/<staticObstacle>, 2018b
+// <obstacle><role>. Static ones are counted in `dropped`.
+std::vector<Obstacle> read_obstacles(const Reader& rd, const XMLElement* root,
+                                     std::map<std::string, int>& dropped) {
   std::vector<Obstacle> obstacles;
   int index = 0;
   for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement(), ++index) {
@@ -251,21 +234,30 @@ Scene import_commonroad(const std::string& path, const CommonRoadOptions& o, Imp
     }
     obstacles.push_back(std::move(ob));
   }
+  return obstacles;
+}
 
-  // The ego: the planning problem's initial state, and a recorded track when there is one.
+struct EgoTrack {
+  std::map<long, State> track;
+  std::string source;  // where it came from, for the report
+  BoxSize size{4.084, 1.85, 1.56};
+  bool size_known = false;
+};
+
+// The ego: the planning problem's initial state, and a recorded track when there is one (that
+// obstacle leaves `obstacles`).
+EgoTrack choose_ego(const Reader& rd, const XMLElement* root, const CommonRoadOptions& o,
+                    std::vector<Obstacle>& obstacles) {
   const XMLElement* problem = root->FirstChildElement("planningProblem");
-  std::map<long, State> ego_track;
-  std::string ego_source;
+  EgoTrack ego;
   std::optional<std::int64_t> ego_obstacle = o.ego_obstacle;
-  BoxSize ego_size{4.084, 1.85, 1.56};
-  bool ego_size_known = false;
   if (!ego_obstacle) {
     if (!problem) rd.fail("planningProblem", "missing (and no ego obstacle chosen)");
     long step = 0;
     const State init = rd.state(rd.child(problem, "initialState", "planningProblem"),
                                 "planningProblem.initialState", step);
-    ego_track[step] = init;
-    ego_source = "planning problem " + std::to_string(rd.id(problem, "planningProblem"));
+    ego.track[step] = init;
+    ego.source = "planning problem " + std::to_string(rd.id(problem, "planningProblem"));
     for (const Obstacle& ob : obstacles) {
       const auto it = ob.states.find(step);
       if (it == ob.states.end()) continue;
@@ -279,25 +271,23 @@ Scene import_commonroad(const std::string& path, const CommonRoadOptions& o, Imp
                                  [&](const Obstacle& ob) { return ob.id == *ego_obstacle; });
     if (it == obstacles.end())
       rd.fail("--ego", "no dynamic obstacle with id " + std::to_string(*ego_obstacle));
-    ego_track = it->states;
-    ego_size = {it->length, it->width, 1.56};
-    ego_size_known = true;
-    ego_source += (ego_source.empty() ? "" : ", ") + std::string("recorded track of obstacle ") +
+    ego.track = it->states;
+    ego.size = {it->length, it->width, 1.56};
+    ego.size_known = true;
+    ego.source += (ego.source.empty() ? "" : ", ") + std::string("recorded track of obstacle ") +
                   std::to_string(it->id);
     obstacles.erase(it);
   }
+  return ego;
+}
 
-  Scene scene;
-  const char* bench = root->Attribute("benchmarkID");
-  scene.name = bench ? bench : std::filesystem::path(path).stem().string();
-  for (char& c : scene.name) {
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
-  }
-  scene.description = "Imported from CommonRoad (" + scene.name + ")";
-  scene.source = "CommonRoad import";
-  scene.period = o.period;
-  scene.future_steps = o.future_steps;
-  scene.ego_size = ego_size;
+// The scene's frames every `stride` steps of the ego track, with the obstacles of a known class
+// present in at least one of them (counted per class in the report).
+void add_frames(Scene& scene, const EgoTrack& ego, const std::vector<Obstacle>& obstacles,
+                long stride, double dt, const CommonRoadOptions& o,
+                std::map<std::string, int>& dropped, std::map<std::string, int>& per_class,
+                std::set<std::int64_t>& used) {
+  const std::map<long, State>& ego_track = ego.track;
   const long t0 = ego_track.begin()->first;
   std::vector<long> steps;
   for (long s = t0; ego_track.count(s); s += stride) steps.push_back(s);
@@ -313,8 +303,6 @@ Scene import_commonroad(const std::string& path, const CommonRoadOptions& o, Imp
     return f;
   };
 
-  std::map<std::string, int> per_class;
-  std::set<std::int64_t> used;
   for (const Obstacle& ob : obstacles) {
     const auto cls = class_for(ob.type);
     if (!cls) {
@@ -360,10 +348,13 @@ Scene import_commonroad(const std::string& path, const CommonRoadOptions& o, Imp
     }
     scene.frames.push_back(std::move(f));
   }
+}
 
-  // Lanelets: centre-line, and each bound once (a boundary where no lanelet is adjacent).
+// Lanelets: centre-line, and each bound once (a boundary where no lanelet is adjacent); returns
+// how many lanelets there were.
+int add_map(const Reader& rd, const XMLElement* root, Scene& scene,
+            std::map<std::string, int>& map_counts, std::map<std::string, int>& dropped) {
   std::set<std::string> seen;
-  std::map<std::string, int> map_counts;
   auto add = [&](MapElementType type, std::vector<Point2> pts) {
     if (type != MapElementType::Crosswalk && type != MapElementType::LaneCenterline &&
         !seen.insert(line_key(pts)).second)
@@ -404,6 +395,48 @@ Scene import_commonroad(const std::string& path, const CommonRoadOptions& o, Imp
     if (tag == "trafficSign" || tag == "trafficLight" || tag == "intersection")
       ++dropped[tag + " elements (not in the scene format)"];
   }
+  return lanelets;
+}
+
+}  // namespace
+
+Scene import_commonroad(const std::string& path, const CommonRoadOptions& o, ImportReport& report) {
+  const auto bytes = FileBytes::read(path, kMaxJsonFileBytes);
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(reinterpret_cast<const char*>(bytes->data()), bytes->size()) !=
+      tinyxml2::XML_SUCCESS)
+    throw LoadError(path, "", std::string("not well-formed XML: ") + doc.ErrorStr());
+  const Reader rd(path);
+  const XMLElement* root = doc.RootElement();
+  if (!root || std::string(root->Name()) != "commonRoad")
+    rd.fail("root", "expected a <commonRoad> element");
+  const double dt = root->DoubleAttribute("timeStepSize", 0.0);
+  if (!(dt > 0 && std::isfinite(dt))) rd.fail("commonRoad.timeStepSize", "missing or not > 0");
+  const double ratio = o.period / dt;
+  const long stride = std::lround(ratio);
+  if (stride < 1 || std::abs(ratio - stride) > 1e-6 * std::max(1.0, ratio)) {
+    rd.fail("commonRoad.timeStepSize", "the period " + std::to_string(o.period) +
+                                           " s is not a multiple of the time step " +
+                                           std::to_string(dt) + " s");
+  }
+  std::map<std::string, int> dropped, per_class, map_counts;
+  std::vector<Obstacle> obstacles = read_obstacles(rd, root, dropped);
+  const EgoTrack ego = choose_ego(rd, root, o, obstacles);
+
+  Scene scene;
+  const char* bench = root->Attribute("benchmarkID");
+  scene.name = bench ? bench : std::filesystem::path(path).stem().string();
+  for (char& c : scene.name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  }
+  scene.description = "Imported from CommonRoad (" + scene.name + ")";
+  scene.source = "CommonRoad import";
+  scene.period = o.period;
+  scene.future_steps = o.future_steps;
+  scene.ego_size = ego.size;
+  std::set<std::int64_t> used;
+  add_frames(scene, ego, obstacles, stride, dt, o, dropped, per_class, used);
+  const int lanelets = add_map(rd, root, scene, map_counts, dropped);
 
   nlohmann::ordered_json prov;
   prov["importer"] = "gwdebug import (CommonRoad)";
@@ -412,7 +445,7 @@ Scene import_commonroad(const std::string& path, const CommonRoadOptions& o, Imp
       root->Attribute("commonRoadVersion") ? root->Attribute("commonRoadVersion") : "";
   prov["time_step_seconds"] = dt;
   prov["stride"] = stride;
-  prov["ego"] = ego_source;
+  prov["ego"] = ego.source;
   scene.provenance = prov.dump();
   validate_scene(scene, path);
 
@@ -420,8 +453,8 @@ Scene import_commonroad(const std::string& path, const CommonRoadOptions& o, Imp
                          ": " + std::to_string(scene.frames.size()) + " frame(s) at " +
                          std::to_string(o.period).substr(0, 4) + " s (every " +
                          std::to_string(stride) + " steps of " + std::to_string(dt).substr(0, 4) +
-                         " s), ego from the " + ego_source);
-  if (!ego_size_known) {
+                         " s), ego from the " + ego.source);
+  if (!ego.size_known) {
     report.lines.push_back(
         "  the ego has no recorded track in this file: one frame (its initial state), no ground "
         "truth for it, nuScenes ego size (choose a recorded vehicle with --ego ID)");
@@ -433,6 +466,15 @@ Scene import_commonroad(const std::string& path, const CommonRoadOptions& o, Imp
   report.lines.push_back("  dropped: " +
                          (dropped.empty() ? std::string("nothing") : join_counts(dropped)));
   return scene;
+}
+
+Scene CommonRoadImporter::import_file(const std::string& path, const ImportOptions& o,
+                                      ImportReport& report) const {
+  CommonRoadOptions co;
+  co.period = o.period;
+  co.future_steps = o.future_steps;
+  co.ego_obstacle = o.ego_agent;
+  return import_commonroad(path, co, report);
 }
 
 }  // namespace gw::import

@@ -111,9 +111,17 @@ void GraphWorldHead::ecig(const EncodedFrame& enc, const InferenceSettings& s, T
 
 void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
                                  const InferenceSettings& s, Trace& tr) {
+  gru_world_encoder(in, enc, s, tr);
+  interaction_context(s, tr);
+  current_world_state(in, enc, s, tr);
+  target_world_state(in, enc, tr);
+  flow_condition(enc, s, tr);
+}
+
+void GraphWorldHead::gru_world_encoder(const ModelInputs& in, const EncodedFrame& enc,
+                                       const InferenceSettings& s, Trace& tr) {
   const ModelWeights& w = *w_;
-  const Architecture& a = w.config.arch;
-  const int K = s.K, C = a.C, L = a.L, N = in.agents(), Me = a.M_ego;
+  const int K = s.K, C = w.config.arch.C, L = w.config.arch.L;
   const NeighbourSelection& sel = tr.selection;
   Workspace& ws = ws_;
 
@@ -165,6 +173,13 @@ void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
     ws.state.swap(ws.state_next);
   }
   tr.gru_state = ws.state.row(0);
+}
+
+void GraphWorldHead::interaction_context(const InferenceSettings& s, Trace& tr) {
+  const ModelWeights& w = *w_;
+  const int K = s.K, C = w.config.arch.C, Me = w.config.arch.M_ego;
+  const NeighbourSelection& sel = tr.selection;
+  Workspace& ws = ws_;
 
   // c_int = LN(s_t + CrossAttn(s_t, Q~_ego ∪ F_nbr)).
   nn::ensure(ws.kv, Me + K, C);
@@ -177,6 +192,14 @@ void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
   ws.c_int = ws.state + ws.int_out;
   w.int_norm.forward_inplace(ws.c_int);
   tr.c_int = ws.c_int.row(0);
+}
+
+void GraphWorldHead::current_world_state(const ModelInputs& in, const EncodedFrame& enc,
+                                         const InferenceSettings& s, Trace& tr) {
+  const ModelWeights& w = *w_;
+  const int K = s.K, C = w.config.arch.C, N = in.agents();
+  const NeighbourSelection& sel = tr.selection;
+  Workspace& ws = ws_;
 
   // w_i = f_i + phi_a(c_int, MLP([f_i, p_i - p_ego])); w_ego = f_ego + phi_e(c_int).
   nn::ensure(ws.rel_in, K, C + 2);
@@ -207,6 +230,13 @@ void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
   for (int r = 0; r <= N; ++r) {
     if (tr.row_mask[at(r)]) ws.active_rows.push_back(r);
   }
+}
+
+void GraphWorldHead::target_world_state(const ModelInputs& in, const EncodedFrame& enc, Trace& tr) {
+  const ModelWeights& w = *w_;
+  const Architecture& a = w.config.arch;
+  const int C = a.C, N = in.agents(), Me = a.M_ego;
+  Workspace& ws = ws_;
 
   // W_tgt = phi_tgt([mean_m Q_motion, mean_m Q~_ego, M]) on the selected rows only; the
   // [mean_m Q~_ego, M] half is the same for every row.
@@ -235,6 +265,15 @@ void GraphWorldHead::world_state(const ModelInputs& in, const EncodedFrame& enc,
   tr.w_tgt.setZero();
   for (Eigen::Index k = 0; k < R; ++k)
     tr.w_tgt.row(ws.active_rows[static_cast<std::size_t>(k)]) = ws.tgt_out.row(k);
+}
+
+void GraphWorldHead::flow_condition(const EncodedFrame& enc, const InferenceSettings& s,
+                                    Trace& tr) {
+  const ModelWeights& w = *w_;
+  const int K = s.K, C = w.config.arch.C;
+  const NeighbourSelection& sel = tr.selection;
+  Workspace& ws = ws_;
+  const nn::Vec& qe_bar = ws.qe_bar;  // target_world_state's mean of Q~_ego
 
   // Flow condition from mean Q~_ego, mean F_nbr (over the keys) and M.
   nn::ensure(ws.cond_in, 1, 3 * C);
@@ -320,10 +359,19 @@ void GraphWorldHead::flow(const InferenceSettings& s, Trace& tr) {
 
 void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const EncodedFrame& enc,
                             const Trace& tr, Decoded& out) {
+  const int N = in.agents();
+  const Eigen::Index agents_active = motion_queries(wstate, enc, N, out);
+  importance(enc, N, agents_active, out);
+  motion_head(in, N, out);
+  ego_plans(wstate, in, tr, N, out);
+}
+
+// Returns how many selected agents (rows of ws_.phi_c_in) there are.
+Eigen::Index GraphWorldHead::motion_queries(const nn::Mat& wstate, const EncodedFrame& enc, int N,
+                                            Decoded& out) {
   const ModelWeights& w = *w_;
   Workspace& ws = ws_;
-  const Architecture& a = w.config.arch;
-  const int N = in.agents(), M = a.M, C = a.C, T = a.T;
+  const int M = w.config.arch.M, C = w.config.arch.C;
 
   // Q'_motion = LN(Q_motion + phi_c(W_i)); phi_c(0) is its bias for every unselected agent.
   nn::ensure(ws.phi_c_rows, N, C);
@@ -344,6 +392,14 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
   } else {
     first_layers_dense(enc, N, out.q_motion_prime);
   }
+  return agents_active;
+}
+
+void GraphWorldHead::importance(const EncodedFrame& enc, int N, Eigen::Index agents_active,
+                                Decoded& out) {
+  const ModelWeights& w = *w_;
+  Workspace& ws = ws_;
+  const int M = w.config.arch.M, C = w.config.arch.C;
 
   // One product serves both consumers of Q'_motion: Z = Q' [W_imp,a; W_motion,1]ᵀ. f_imp's first
   // layer on [Q' + W_i, f_ego] is Z_imp + W_i W_imp,aᵀ (non-zero only for selected agents) plus
@@ -371,7 +427,15 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
   const float b2 = w.f_imp.fc2.bias[0];
   nn::for_each_row(N * M, parallel,
                    [&](int r) { out.alpha.data()[r] = nn::sigmoid(ws.imp_out(r, 0) + b2); });
-  if (!a.wscp) out.alpha.setOnes();
+  if (!w.config.arch.wscp) out.alpha.setOnes();
+}
+
+void GraphWorldHead::motion_head(const ModelInputs& in, int N, Decoded& out) {
+  const ModelWeights& w = *w_;
+  Workspace& ws = ws_;
+  const Architecture& a = w.config.arch;
+  const int M = a.M, C = a.C, T = a.T;
+  const bool parallel = Eigen::nbThreads() > 1 && N * M >= 2048;
 
   // Motion head on alpha ⊙ Q'_motion.
   auto motion_hidden = ws.fused.rightCols(C);
@@ -401,6 +465,15 @@ void GraphWorldHead::decode(const nn::Mat& wstate, const ModelInputs& in, const 
   });
   out.motion_prob = out.motion_logits;
   nn::softmax_rows(out.motion_prob);
+}
+
+void GraphWorldHead::ego_plans(const nn::Mat& wstate, const ModelInputs& in, const Trace& tr, int N,
+                               Decoded& out) {
+  const ModelWeights& w = *w_;
+  Workspace& ws = ws_;
+  const Architecture& a = w.config.arch;
+  const int T = a.T;
+  const bool prior = a.velocity_prior;
 
   // Ego plans from Q'_plan = Q~_ego + w_ego.
   out.q_plan = tr.q_ego_tilde.rowwise() + wstate.row(N);

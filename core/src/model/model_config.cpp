@@ -1,36 +1,136 @@
 #include "gw/model/model_config.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
 
+#include "gw/json_input.hpp"
 #include "gw/load_error.hpp"
 
 namespace gw::model {
 
-std::string_view to_string(Solver s) {
-  return s == Solver::Euler ? "euler" : "heun";
-}
-std::string_view to_string(NeighbourStrategy s) {
-  return s == NeighbourStrategy::Radius ? "radius" : "nearest";
-}
-std::string_view to_string(GraphStructure g) {
-  return g == GraphStructure::Star ? "star" : "full";
+namespace {
+
+using schema::ConfigField;
+using schema::FieldType;
+
+// "2.5", "\"ten\"", "an array": what a field holds, for messages.
+std::string found(const nlohmann::json& x) {
+  if (x.is_primitive()) return printable(x.dump(), 40);
+  return std::string("an ") + x.type_name();
 }
 
-std::optional<Solver> parse_solver(std::string_view s) {
-  if (s == "euler") return Solver::Euler;
-  if (s == "heun") return Solver::Heun;
-  return std::nullopt;
+std::string number_text(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
 }
-std::optional<NeighbourStrategy> parse_strategy(std::string_view s) {
-  if (s == "radius") return NeighbourStrategy::Radius;
-  if (s == "nearest") return NeighbourStrategy::Nearest;
-  return std::nullopt;
-}
-std::optional<GraphStructure> parse_graph(std::string_view s) {
-  if (s == "star") return GraphStructure::Star;
-  if (s == "full") return GraphStructure::Full;
-  return std::nullopt;
-}
+
+// Reads the fields of a config object as the schema declares them, and knows which it read, so
+// that a schema field the C++ side forgets is a programming error, not a silent default.
+class ConfigReader {
+ public:
+  ConfigReader(const nlohmann::json& j, const std::string& file) : j_(j), file_(file) {
+    for (const auto& [key, value] : j_.items()) {
+      if (!spec(key)) {
+        std::string known;
+        for (const ConfigField& f : schema::kConfigFields)
+          known += (known.empty() ? "" : ", ") + std::string(f.name);
+        fail(key, "unknown field (a weight file of another version?); known: " + known);
+      }
+    }
+  }
+
+  int integer(std::string_view name) {
+    const ConfigField& f = field(name, FieldType::Int);
+    if (!present(f)) return static_cast<int>(f.default_number);
+    const nlohmann::json& x = j_[std::string(name)];
+    if (!x.is_number_integer()) fail(name, "expected an integer, found " + found(x));
+    const auto v = x.get<std::int64_t>();
+    if (v < f.min || v > f.max) {
+      fail(name, "expected an integer in [" + number_text(f.min) + ", " + number_text(f.max) +
+                     "], found " + std::to_string(v));
+    }
+    return static_cast<int>(v);
+  }
+
+  float number(std::string_view name) {
+    const ConfigField& f = field(name, FieldType::Float);
+    if (!present(f)) return static_cast<float>(f.default_number);
+    const nlohmann::json& x = j_[std::string(name)];
+    if (!x.is_number()) fail(name, "expected a number, found " + found(x));
+    const double v = x.get<double>();
+    if (!(v >= f.min && v <= f.max)) {
+      fail(name, "expected a number in [" + number_text(f.min) + ", " + number_text(f.max) +
+                     "], found " + number_text(v));
+    }
+    return static_cast<float>(v);
+  }
+
+  bool flag(std::string_view name) {
+    const ConfigField& f = field(name, FieldType::Bool);
+    if (!present(f)) return f.default_number != 0;
+    const nlohmann::json& x = j_[std::string(name)];
+    if (!x.is_boolean()) fail(name, "expected true or false, found " + found(x));
+    return x.get<bool>();
+  }
+
+  std::string choice(std::string_view name) {
+    const ConfigField& f = field(name, FieldType::Enum);
+    if (!present(f)) return std::string(f.default_text);
+    const nlohmann::json& x = j_[std::string(name)];
+    const std::string expected = "expected one of " + std::string(f.values);
+    if (!x.is_string()) fail(name, expected + ", found " + found(x));
+    const std::string v = x.get<std::string>();
+    std::stringstream values{std::string(f.values)};
+    for (std::string option; std::getline(values, option, '|');) {
+      if (option == v) return v;
+    }
+    fail(name, expected + ", found " + v);
+  }
+
+  // Every schema field has been read.
+  void check_all_read() const {
+    for (const ConfigField& f : schema::kConfigFields) {
+      if (!read_.count(f.name)) {
+        throw std::logic_error("parse_model_config does not read schema field " +
+                               std::string(f.name));
+      }
+    }
+  }
+
+ private:
+  static const ConfigField* spec(std::string_view name) {
+    const auto it = std::find_if(schema::kConfigFields.begin(), schema::kConfigFields.end(),
+                                 [&](const ConfigField& f) { return f.name == name; });
+    return it == schema::kConfigFields.end() ? nullptr : &*it;
+  }
+  const ConfigField& field(std::string_view name, FieldType type) {
+    const ConfigField* f = spec(name);
+    if (!f || f->type != type) {
+      throw std::logic_error("schema has no field " + std::string(name) + " of this type");
+    }
+    read_.insert(f->name);
+    return *f;
+  }
+  bool present(const ConfigField& f) const {
+    if (j_.contains(std::string(f.name))) return true;
+    if (f.required) fail(f.name, "missing");
+    return false;
+  }
+  [[noreturn]] void fail(std::string_view name, const std::string& what) const {
+    throw LoadError(file_, "__metadata__.config." + std::string(name), what);
+  }
+
+  const nlohmann::json& j_;
+  const std::string& file_;
+  std::set<std::string_view> read_;
+};
+
+}  // namespace
 
 std::string InferenceSettings::problem() const {
   if (K < 1 || K > 256) return "K must be in [1, 256]";
@@ -40,79 +140,31 @@ std::string InferenceSettings::problem() const {
 }
 
 ModelConfig parse_model_config(const std::string& text, const std::string& file) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw LoadError(file, "__metadata__.config", std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = parse_json_input(text, file, "__metadata__.config");
   if (!j.is_object()) throw LoadError(file, "__metadata__.config", "expected a JSON object");
-  auto integer = [&](const char* key, int lo, int hi) {
-    if (!j.contains(key) || !j[key].is_number_integer()) {
-      throw LoadError(file, std::string("__metadata__.config.") + key, "missing or not an integer");
-    }
-    const auto v = j[key].get<std::int64_t>();
-    if (v < lo || v > hi) {
-      throw LoadError(file, std::string("__metadata__.config.") + key,
-                      "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                          "], found " + std::to_string(v));
-    }
-    return static_cast<int>(v);
-  };
-  auto text_field = [&](const char* key) {
-    if (!j.contains(key) || !j[key].is_string()) {
-      throw LoadError(file, std::string("__metadata__.config.") + key, "missing or not a string");
-    }
-    return j[key].get<std::string>();
-  };
+  ConfigReader r(j, file);
   ModelConfig c;
-  c.arch.C = integer("C", 2, 4096);
-  c.arch.heads = integer("heads", 1, 64);
+  c.arch.C = r.integer("C");
+  c.arch.heads = r.integer("heads");
   if (c.arch.C % c.arch.heads != 0 || c.arch.C % 2 != 0) {
     throw LoadError(file, "__metadata__.config.heads", "C must be even and divisible by heads");
   }
-  c.arch.M = integer("M", 1, 64);
-  c.arch.M_ego = integer("M_ego", 1, 64);
-  c.arch.T = integer("T", 1, 200);
-  c.arch.L = integer("L", 1, 64);
-  c.arch.map_points = integer("map_points", 2, 256);
-  // Module ablations; weight files written before they existed have both modules.
-  auto flag = [&](const char* key, bool absent) {
-    if (!j.contains(key)) return absent;
-    if (!j[key].is_boolean()) {
-      throw LoadError(file, std::string("__metadata__.config.") + key, "expected true or false");
-    }
-    return j[key].get<bool>();
-  };
-  c.arch.ecig = flag("ecig", true);
-  c.arch.wscp = flag("wscp", true);
-  c.arch.velocity_prior = flag("velocity_prior", false);
-  if (j.contains("step_seconds")) {
-    if (!j["step_seconds"].is_number() || !(j["step_seconds"].get<double>() > 0) ||
-        j["step_seconds"].get<double>() > 60) {
-      throw LoadError(file, "__metadata__.config.step_seconds", "expected a number in (0, 60]");
-    }
-    c.arch.step_seconds = j["step_seconds"].get<float>();
-  }
-  c.defaults.K = integer("K", 1, 256);
-  c.defaults.S = integer("S", 1, 64);
-  if (!j.contains("tau") || !j["tau"].is_number()) {
-    throw LoadError(file, "__metadata__.config.tau", "missing or not a number");
-  }
-  c.defaults.tau = j["tau"].get<float>();
-  const std::string solver = text_field("solver"), strategy = text_field("strategy"),
-                    graph = text_field("graph");
-  if (!parse_solver(solver))
-    throw LoadError(file, "__metadata__.config.solver", "expected euler or heun, found " + solver);
-  if (!parse_strategy(strategy)) {
-    throw LoadError(file, "__metadata__.config.strategy",
-                    "expected radius or nearest, found " + strategy);
-  }
-  if (!parse_graph(graph))
-    throw LoadError(file, "__metadata__.config.graph", "expected star or full, found " + graph);
-  c.defaults.solver = *parse_solver(solver);
-  c.defaults.strategy = *parse_strategy(strategy);
-  c.defaults.graph = *parse_graph(graph);
+  c.arch.M = r.integer("M");
+  c.arch.M_ego = r.integer("M_ego");
+  c.arch.T = r.integer("T");
+  c.arch.L = r.integer("L");
+  c.arch.map_points = r.integer("map_points");
+  c.arch.ecig = r.flag("ecig");
+  c.arch.wscp = r.flag("wscp");
+  c.arch.velocity_prior = r.flag("velocity_prior");
+  c.arch.step_seconds = r.number("step_seconds");
+  c.defaults.K = r.integer("K");
+  c.defaults.tau = r.number("tau");
+  c.defaults.S = r.integer("S");
+  c.defaults.solver = parse_solver(r.choice("solver")).value();
+  c.defaults.strategy = parse_strategy(r.choice("strategy")).value();
+  c.defaults.graph = parse_graph(r.choice("graph")).value();
+  r.check_all_read();
   if (auto p = c.defaults.problem(); !p.empty()) throw LoadError(file, "__metadata__.config", p);
   return c;
 }

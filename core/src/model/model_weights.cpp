@@ -10,6 +10,7 @@ namespace gw::model {
 namespace {
 
 constexpr const char* kFormat = "graphworld-head";
+constexpr const char* kFormatVersion = "1";
 
 class ParameterReader {
  public:
@@ -104,6 +105,13 @@ std::shared_ptr<const ModelWeights> ModelWeights::load(const std::string& path) 
     throw LoadError(
         path, "__metadata__.format",
         std::string("expected \"") + kFormat + "\" (is this a GraphWorld head weight file?)");
+  }
+  // Version 1 is the only layout this reader knows; a file without the key predates it.
+  auto version = w->metadata.find("format_version");
+  if (version != w->metadata.end() && version->second != kFormatVersion) {
+    throw LoadError(path, "__metadata__.format_version",
+                    std::string("expected \"") + kFormatVersion + "\", found \"" +
+                        printable(version->second, 40) + "\" (written by a newer gwdebug?)");
   }
   auto cfg = w->metadata.find("config");
   if (cfg == w->metadata.end()) throw LoadError(path, "__metadata__.config", "missing");

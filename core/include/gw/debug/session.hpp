@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "gw/debug/frame_planner.hpp"
 #include "gw/debug/frame_series.hpp"
@@ -15,6 +16,11 @@ class Session {
  public:
   void set_scene(std::shared_ptr<const Scene> scene);
   void set_model(std::shared_ptr<const model::ModelWeights> weights);  // resets the parameters
+  // Loads a scene file and shows its middle frame; throws LoadError (the session unchanged) for a
+  // file that does not load or has no frames.
+  void open_scene(const std::string& path);
+  // Loads a weight file (resets the parameters); throws LoadError, the session unchanged.
+  void open_model(const std::string& path);
 
   const Scene& scene() const { return *scene_; }
   std::shared_ptr<const Scene> scene_ptr() const { return scene_; }
@@ -38,6 +44,9 @@ class Session {
   // nothing changed.
   void update();
   int replans() const { return replans_; }
+  // After update(): "" when the plan is finite, else "frame 12: the model's output is not finite
+  // (plan_traj[0, 3] is NaN) with K=8 tau=10.0 ..." (every view of it would be meaningless).
+  const std::string& plan_problem() const { return plan_problem_; }
 
   // Valid after update() with a model.
   const FramePlanner& planner() const { return *planner_; }
@@ -66,6 +75,7 @@ class Session {
   bool plan_dirty_ = true, default_dirty_ = true, probe_dirty_ = true, series_dirty_ = true;
   bool series_background_ = true;
   int replans_ = 0;
+  std::string plan_problem_;
   nn::Mat w_t_;
   model::Decoded decoded_t_;
   std::optional<metrics::FramePlanMetrics> metrics_, default_metrics_;

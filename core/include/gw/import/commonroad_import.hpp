@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gw/import/importer.hpp"
 #include "gw/scene.hpp"
 
 namespace gw::import {
@@ -17,15 +18,21 @@ struct CommonRoadOptions {
   std::optional<std::int64_t> ego_obstacle;
 };
 
-struct ImportReport {
-  std::vector<std::string> lines;  // what was imported and what was dropped, for the user
-};
-
 // CommonRoad XML (2020a, and the 2018b <obstacle role="dynamic"> form) -> a scene: lanelets give
 // lane centre-lines and their left/right bounds (road boundaries where no lanelet is adjacent,
 // lane dividers otherwise, shared bounds once); dynamic obstacles give the agents. Throws
 // LoadError(file, field, ...) on malformed input.
 Scene import_commonroad(const std::string& path, const CommonRoadOptions& options,
                         ImportReport& report);
+
+// CommonRoad .xml files for `gwdebug import` (--ego picks the obstacle).
+class CommonRoadImporter : public SceneImporter {
+ public:
+  std::string name() const override { return "CommonRoad"; }
+  std::string extension() const override { return ".xml"; }
+  bool takes_ego_choice() const override { return true; }
+  Scene import_file(const std::string& path, const ImportOptions& o,
+                    ImportReport& report) const override;
+};
 
 }  // namespace gw::import

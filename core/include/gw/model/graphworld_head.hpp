@@ -26,10 +26,23 @@ class GraphWorldHead {
   void ecig(const EncodedFrame& enc, const InferenceSettings& s, Trace& tr);
   void world_state(const ModelInputs& in, const EncodedFrame& enc, const InferenceSettings& s,
                    Trace& tr);
+  // world_state's stages, in order.
+  void gru_world_encoder(const ModelInputs& in, const EncodedFrame& enc, const InferenceSettings& s,
+                         Trace& tr);
+  void interaction_context(const InferenceSettings& s, Trace& tr);
+  void current_world_state(const ModelInputs& in, const EncodedFrame& enc,
+                           const InferenceSettings& s, Trace& tr);
+  void target_world_state(const ModelInputs& in, const EncodedFrame& enc, Trace& tr);
+  void flow_condition(const EncodedFrame& enc, const InferenceSettings& s, Trace& tr);
   void flow(const InferenceSettings& s, Trace& tr);
   void velocity_field(const nn::Mat& w, float t, const Trace& tr, nn::Mat& v);
   void decode(const nn::Mat& w, const ModelInputs& in, const EncodedFrame& enc, const Trace& tr,
               Decoded& out);
+  // decode's stages, in order.
+  Eigen::Index motion_queries(const nn::Mat& w, const EncodedFrame& enc, int N, Decoded& out);
+  void importance(const EncodedFrame& enc, int N, Eigen::Index agents_active, Decoded& out);
+  void motion_head(const ModelInputs& in, int N, Decoded& out);
+  void ego_plans(const nn::Mat& w, const ModelInputs& in, const Trace& tr, int N, Decoded& out);
   // Q'_motion and the stacked first-layer product Z = Q' Sᵀ (into the workspace's fused).
   void first_layers_dense(const EncodedFrame& enc, int N, nn::Mat& q_prime);
   void first_layers_factored(const EncodedFrame& enc, int N, nn::Mat& q_prime);

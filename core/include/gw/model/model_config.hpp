@@ -6,50 +6,71 @@
 #include <string>
 #include <string_view>
 
+#include "gw/model/model_schema.hpp"  // generated from python/graphworld/model_schema.json
+
 namespace gw::model {
 
-inline constexpr int kStateDim = 7;  // x, y, cos yaw, sin yaw, vx, vy, valid (ego frame)
-inline constexpr int kNumClasses = 11;
-inline constexpr int kNumMapTypes = 5;
-inline constexpr int kNumCommands = 3;
-// Input and output scales of the reference (python/graphworld/config.py), applied as a float
-// multiply by the inverse.
-inline constexpr float kInvPosScale = static_cast<float>(1.0 / 20.0);
-inline constexpr float kInvVelScale = static_cast<float>(1.0 / 10.0);
-inline constexpr float kTrajScale = 10.0f;
-inline constexpr float kSizeScale = 0.2f;
+inline constexpr int kStateDim = schema::kStateDim;
+inline constexpr int kNumClasses = schema::kNumClasses;
+inline constexpr int kNumMapTypes = schema::kNumMapTypes;
+inline constexpr int kNumCommands = schema::kNumCommands;
+// Input and output scales of the reference, applied as a float multiply by the inverse.
+inline constexpr float kInvPosScale = static_cast<float>(1.0 / schema::kPosScale);
+inline constexpr float kInvVelScale = static_cast<float>(1.0 / schema::kVelScale);
+inline constexpr float kTrajScale = static_cast<float>(schema::kTrajScale);
+inline constexpr float kSizeScale = static_cast<float>(schema::kSizeScale);
 
 enum class Solver { Euler, Heun };
 enum class NeighbourStrategy { Radius, Nearest };
 enum class GraphStructure { Star, Full };
 
-std::string_view to_string(Solver s);
-std::string_view to_string(NeighbourStrategy s);
-std::string_view to_string(GraphStructure g);
-std::optional<Solver> parse_solver(std::string_view s);
-std::optional<NeighbourStrategy> parse_strategy(std::string_view s);
-std::optional<GraphStructure> parse_graph(std::string_view s);
+constexpr std::string_view to_string(Solver s) {
+  return s == Solver::Euler ? "euler" : "heun";
+}
+constexpr std::string_view to_string(NeighbourStrategy s) {
+  return s == NeighbourStrategy::Radius ? "radius" : "nearest";
+}
+constexpr std::string_view to_string(GraphStructure g) {
+  return g == GraphStructure::Star ? "star" : "full";
+}
+constexpr std::optional<Solver> parse_solver(std::string_view s) {
+  if (s == "euler") return Solver::Euler;
+  if (s == "heun") return Solver::Heun;
+  return std::nullopt;
+}
+constexpr std::optional<NeighbourStrategy> parse_strategy(std::string_view s) {
+  if (s == "radius") return NeighbourStrategy::Radius;
+  if (s == "nearest") return NeighbourStrategy::Nearest;
+  return std::nullopt;
+}
+constexpr std::optional<GraphStructure> parse_graph(std::string_view s) {
+  if (s == "star") return GraphStructure::Star;
+  if (s == "full") return GraphStructure::Full;
+  return std::nullopt;
+}
 
-// Fixed by the weights.
+// Fixed by the weights. Fields, ranges and defaults: python/graphworld/model_schema.json.
 struct Architecture {
-  int C = 64, heads = 4, M = 6, M_ego = 6, T = 12, L = 4, map_points = 10;
+  int C = schema::defaults::C, heads = schema::defaults::heads, M = schema::defaults::M,
+      M_ego = schema::defaults::M_ego, T = schema::defaults::T, L = schema::defaults::L,
+      map_points = schema::defaults::map_points;
   // Module ablations: without ECIG the ego queries attend to every agent (no radius, no K);
   // without WSCP the flow leaves W at W_cur and every alpha is 1.
-  bool ecig = true, wscp = true;
+  bool ecig = schema::defaults::ecig, wscp = schema::defaults::wscp;
   // Decoded trajectories are offsets from the constant-velocity extrapolation of the current
   // state (ego and agents), one point per step_seconds.
-  bool velocity_prior = false;
-  float step_seconds = 0.5f;
+  bool velocity_prior = schema::defaults::velocity_prior;
+  float step_seconds = schema::defaults::step_seconds;
 };
 
 // Changeable between replans without reloading.
 struct InferenceSettings {
-  int K = 8;
-  float tau = 10.0f;
-  int S = 2;
-  Solver solver = Solver::Euler;
-  NeighbourStrategy strategy = NeighbourStrategy::Radius;
-  GraphStructure graph = GraphStructure::Star;
+  int K = schema::defaults::K;
+  float tau = schema::defaults::tau;
+  int S = schema::defaults::S;
+  Solver solver = parse_solver(schema::defaults::solver).value();
+  NeighbourStrategy strategy = parse_strategy(schema::defaults::strategy).value();
+  GraphStructure graph = parse_graph(schema::defaults::graph).value();
   std::set<std::int64_t> excluded;  // track ids treated as absent (counterfactual)
 
   bool operator==(const InferenceSettings&) const = default;
@@ -62,7 +83,9 @@ struct ModelConfig {
   InferenceSettings defaults;
 };
 
-// Parses the "config" JSON of a weight file's metadata; throws LoadError(file, "config...", ...).
+// Parses the "config" JSON of a weight file's metadata against the schema: every field in range,
+// the required ones present, no unknown ones; throws LoadError(file, "__metadata__.config.KEY",
+// ...).
 ModelConfig parse_model_config(const std::string& json_text, const std::string& file);
 
 }  // namespace gw::model

@@ -1,0 +1,31 @@
+# gwdebug info, generate and the top-level options; the sources' formatting.
+gw_cli_test(info_builtin 0 "frames +40 at 0.500 s" info ${BUILTIN}/highway_cut_in.gwscene.json)
+gw_cli_test(info_weights 0 "model +C 16, heads 2, M 3" info ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/head_small/weights.safetensors)
+add_test(NAME cli_open_without_display
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 1 "cannot open a window .*DISPLAY"
+                 $<TARGET_FILE:gwdebug> ${BUILTIN}/unprotected_left_turn.gwscene.json)
+gw_cli_test(info_all_builtin 0 "overtake_slow_vehicle" info ${BUILTIN}/highway_cut_in.gwscene.json
+            ${BUILTIN}/unprotected_left_turn.gwscene.json ${BUILTIN}/pedestrian_crossing.gwscene.json
+            ${BUILTIN}/highway_merge.gwscene.json ${BUILTIN}/urban_stop_and_go.gwscene.json
+            ${BUILTIN}/overtake_slow_vehicle.gwscene.json)
+gw_cli_test(info_missing_file 2 "files: File does not exist" info /nonexistent.gwscene.json)
+gw_cli_test(unknown_option 2 "--frobnicate" info --frobnicate ${BUILTIN}/highway_cut_in.gwscene.json)
+gw_cli_test(unknown_subcommand_file 1 "cannot open" no-such-scene.gwscene.json)
+gw_cli_test(info_truncated 1 "^error: .*truncated.gwscene.json: not valid JSON" info ${BAD}/truncated.gwscene.json)
+gw_cli_test(info_bad_version 1 "^error: .*bad_version.gwscene.json: version: unsupported version 7" info ${BAD}/bad_version.gwscene.json)
+gw_cli_test(info_duplicate_id 1 "frames\\[1\\].agents\\[1\\].id: duplicate track id 4" info ${BAD}/duplicate_id.gwscene.json)
+gw_cli_test(info_bad_tensor 1 "tensor 'frames.0.instance_features': expected shape \\[N, C\\] with N = 1" info ${BAD}/bad_tensor.gwscene.json)
+gw_cli_test(generate_bad_only 2 "no built-in scene named 'nope'" generate builtin -o ${CMAKE_CURRENT_BINARY_DIR}/gen --only nope)
+gw_cli_test(generate_corpus 0 "generated 4/4" generate corpus --count 4 --seed 1000 -o ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+
+# Sources follow the repository's .clang-format (checked once: the formatting is the same in
+# both builds).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT AND NOT GW_SANITIZE)
+  file(GLOB_RECURSE GW_SOURCES CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/app/*.[ch]pp ${PROJECT_SOURCE_DIR}/core/*.[ch]pp
+       ${PROJECT_SOURCE_DIR}/viewer/*.[ch]pp ${PROJECT_SOURCE_DIR}/scenes/*.[ch]pp
+       ${PROJECT_SOURCE_DIR}/tests/*.[ch]pp)
+  add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${GW_SOURCES})
+endif()

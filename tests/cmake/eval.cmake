@@ -1,0 +1,18 @@
+# gwdebug eval: tables, sweeps and its errors.
+gw_cli_test(eval_model_and_baseline 0 "GraphWorld \\| 40 \\|" eval --quiet --model ${SMALL_WEIGHTS}
+            ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_sweep 0 "tau=10 K=8 \\| 40 \\|" eval --quiet --model ${SMALL_WEIGHTS}
+            --grid "tau=5,10 K=4,8" --horizons 1,2 ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_bad_grid 2 "--grid: grid: K: 'x' is not an integer" eval --model ${SMALL_WEIGHTS}
+            --grid "K=4,x" ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_missing_scene 2 "nowhere.gwscene.json: no such file or folder" eval nowhere.gwscene.json)
+gw_cli_test(eval_folder_without_scenes 2 "no NAME.gwscene.json files in this folder" eval
+            ${CMAKE_CURRENT_SOURCE_DIR}/eval)
+gw_cli_test(eval_bad_compare 2 "--compare: expected NAME=WEIGHTS" eval --model ${SMALL_WEIGHTS}
+            --compare nameless ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_scene_as_weights 1 "highway_merge.gwscene.json: header" eval --model
+            ${BUILTIN}/highway_merge.gwscene.json ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_bad_horizon 2 "--horizons" eval --quiet --model ${SMALL_WEIGHTS} --horizons 7
+            ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_truncated_scene 1 "truncated.gwscene.json" eval --model ${SMALL_WEIGHTS}
+            ${BAD}/truncated.gwscene.json)

@@ -1,0 +1,99 @@
+# Golden-image tests of the headless snapshot (tests/golden, regenerate with
+# tools/update-goldens.sh), and the snapshot's errors. Every picture uses the committed small model
+# so that the goldens do not change when the demo model is retrained. The sanitizer build runs the
+# ones marked SMOKE only: every GL test there repeats the Release build's check of the same
+# drawing code, at several times the cost.
+set(GW_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+set(GW_GOLDEN_OUT ${CMAKE_CURRENT_BINARY_DIR}/golden)
+set(GW_GOLDEN_MODEL ${SMALL_WEIGHTS})
+# The panels of the golden pictures, named, so that a panel added to the registry later does not
+# move them (each tile keeps its place, see viewer/layout.hpp); a new panel gets its own goldens.
+set(GW_GOLDEN_PANELS timeline,scene,parameters,inspector,attention,importance,world_state,metrics,compare,failures,bookmarks)
+
+# gw_add_golden_test(NAME SCENE scene FRAME k [SMOKE] [DIFFERS_FROM other] [ARGS gwdebug options...])
+function(gw_add_golden_test name)
+  cmake_parse_arguments(G "SMOKE" "SCENE;FRAME;DIFFERS_FROM" "ARGS" ${ARGN})
+  if(GW_SANITIZE AND NOT G_SMOKE)
+    return()
+  endif()
+  if(NOT "--panels" IN_LIST G_ARGS)
+    list(PREPEND G_ARGS --panels ${GW_GOLDEN_PANELS})
+  endif()
+  add_test(NAME golden_${name}
+           COMMAND ${GW_GOLDEN_DIR}/check_golden.sh $<TARGET_FILE:gwdebug> ${GW_GOLDEN_DIR}
+                   ${GW_GOLDEN_OUT} ${name} ${BUILTIN}/${G_SCENE}.gwscene.json --frame ${G_FRAME}
+                   ${G_ARGS})
+  set_tests_properties(golden_${name} PROPERTIES LABELS golden)
+  gw_gl_test(golden_${name})
+  if(G_DIFFERS_FROM)
+    add_test(NAME golden_${name}_differs_from_${G_DIFFERS_FROM}
+             COMMAND ${GW_GOLDEN_DIR}/check_differs.sh $<TARGET_FILE:gwdebug> ${GW_GOLDEN_DIR}
+                     ${GW_GOLDEN_OUT} ${name} ${G_DIFFERS_FROM} ${BUILTIN}/${G_SCENE}.gwscene.json
+                     --frame ${G_FRAME} ${G_ARGS})
+    set_tests_properties(golden_${name}_differs_from_${G_DIFFERS_FROM} PROPERTIES LABELS golden)
+    gw_gl_test(golden_${name}_differs_from_${G_DIFFERS_FROM})
+  endif()
+endfunction()
+
+# A snapshot error: exit code and one-line message. gw_snapshot_cli_test(NAME [SMOKE] CODE REGEX ARGS...)
+function(gw_snapshot_cli_test name)
+  cmake_parse_arguments(S "SMOKE" "" "" ${ARGN})
+  if(GW_SANITIZE AND NOT S_SMOKE)
+    return()
+  endif()
+  gw_cli_test(${name} ${S_UNPARSED_ARGUMENTS})
+  gw_gl_test(cli_${name})
+endfunction()
+
+foreach(scene highway_cut_in unprotected_left_turn pedestrian_crossing highway_merge
+        overtake_slow_vehicle)
+  gw_add_golden_test(${scene} SCENE ${scene} FRAME 20 ARGS --model ${GW_GOLDEN_MODEL})
+endforeach()
+gw_add_golden_test(urban_stop_and_go SMOKE SCENE urban_stop_and_go FRAME 20 ARGS --model ${GW_GOLDEN_MODEL})
+set(BASE SCENE urban_stop_and_go FRAME 20 DIFFERS_FROM urban_stop_and_go)
+gw_add_golden_test(radius_6 ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --radius 6)
+gw_add_golden_test(k_1 ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --k 1)
+gw_add_golden_test(steps_4 ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --steps 4)
+gw_add_golden_test(heun ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --solver heun)
+gw_add_golden_test(flow_t_half ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --flow-t 0.5)
+gw_add_golden_test(select_4 ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --select 4)
+gw_add_golden_test(exclude_53 ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --exclude 53)
+gw_add_golden_test(nearest_full ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --strategy nearest --graph full)
+gw_add_golden_test(chase SMOKE ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --view chase)
+gw_add_golden_test(scene_only ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --panels scene --size 800x600)
+gw_add_golden_test(no_model SCENE urban_stop_and_go FRAME 20 DIFFERS_FROM urban_stop_and_go ARGS --no-model)
+
+set(BAD_PNG ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
+gw_snapshot_cli_test(snapshot_bad_model SMOKE 1 "header length .* truncated or not a safetensors file"
+                     ${BUILTIN}/highway_cut_in.gwscene.json --model ${BUILTIN}/highway_cut_in.gwscene.json
+                     --snapshot ${BAD_PNG})
+gw_snapshot_cli_test(snapshot_bad_scene SMOKE 1 "truncated.gwscene.json: not valid JSON"
+                     ${BAD}/truncated.gwscene.json --snapshot ${BAD_PNG})
+gw_snapshot_cli_test(snapshot_frame_out_of_range 2 "--frame: 99 is past the last frame \\(39\\)"
+                     ${BUILTIN}/highway_cut_in.gwscene.json --snapshot ${BAD_PNG} --frame 99)
+gw_snapshot_cli_test(snapshot_bad_size 2 "--size: must be WIDTHxHEIGHT" ${BUILTIN}/highway_cut_in.gwscene.json
+                     --snapshot ${BAD_PNG} --size 12x9000)
+gw_snapshot_cli_test(snapshot_bad_flow_t 2 "--flow-t" ${BUILTIN}/highway_cut_in.gwscene.json
+                     --snapshot ${BAD_PNG} --flow-t 1.5)
+gw_snapshot_cli_test(snapshot_unknown_agent 2 "--select: no agent with track id 999 in frame 20"
+                     ${BUILTIN}/highway_cut_in.gwscene.json --snapshot ${BAD_PNG} --select 999)
+gw_snapshot_cli_test(snapshot_bad_frames 2 "--frames: 5:80 is not A:B" ${BUILTIN}/highway_cut_in.gwscene.json
+                     --frames 5:80 --out ${CMAKE_CURRENT_BINARY_DIR}/frames)
+gw_snapshot_cli_test(snapshot_unknown_view 2 "--view" ${BUILTIN}/highway_cut_in.gwscene.json
+                     --snapshot ${BAD_PNG} --view top)
+gw_snapshot_cli_test(snapshot_missing_golden 3 "no golden image.+the candidate is"
+                     ${BUILTIN}/highway_cut_in.gwscene.json --no-model --snapshot ${CMAKE_CURRENT_BINARY_DIR}/cand.png
+                     --compare ${CMAKE_CURRENT_BINARY_DIR}/no-such-golden.png)
+gw_snapshot_cli_test(snapshot_params_without_model 2 "model parameters given but no model"
+                     ${BUILTIN}/highway_cut_in.gwscene.json --no-model --k 4 --snapshot ${BAD_PNG})
+add_test(NAME cli_snapshot_no_egl
+         COMMAND ${CMAKE_COMMAND} -E env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 1 "no EGL display" $<TARGET_FILE:gwdebug>
+                 ${BUILTIN}/highway_cut_in.gwscene.json --no-model --snapshot ${BAD_PNG})
+
+# Same inputs, same bytes.
+add_test(NAME snapshot_is_deterministic
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_deterministic.sh $<TARGET_FILE:gwdebug>
+                 ${CMAKE_CURRENT_BINARY_DIR}/determinism ${BUILTIN}/pedestrian_crossing.gwscene.json
+                 --model ${GW_GOLDEN_MODEL} --frame 12 --select 37)
+gw_gl_test(snapshot_is_deterministic)

@@ -1,0 +1,25 @@
+# Hostile and careless input: valid but absurd scenes must render quickly, invalid ones give one
+# line naming the file and field (issue 14). The inputs are written at test time.
+set(GW_HOSTILE_DIR ${CMAKE_CURRENT_BINARY_DIR}/hostile)
+add_test(NAME python_writes_hostile_scenes
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_hostile_scenes.py ${GW_HOSTILE_DIR})
+set_tests_properties(python_writes_hostile_scenes PROPERTIES FIXTURES_SETUP hostile_scenes)
+
+# A 20,000 km divider used to take minutes and gigabytes (the dashed line was walked in full);
+# now only what the camera sees is. expect.sh's 60 s timeout makes a hang a failure.
+gw_snapshot_cli_test(snapshot_huge_divider SMOKE 0 "wrote .*huge_divider.png"
+                     ${GW_HOSTILE_DIR}/huge_divider.gwscene.json --no-model
+                     --snapshot ${GW_HOSTILE_DIR}/huge_divider.png)
+gw_cli_test(info_map_point_past_the_bound 1
+            "far_map.gwscene.json: map\\[0\\].points\\[1\\].y: expected a coordinate \\(m\\) within"
+            info ${GW_HOSTILE_DIR}/far_map.gwscene.json)
+set_tests_properties(cli_snapshot_huge_divider cli_info_map_point_past_the_bound PROPERTIES
+                     FIXTURES_REQUIRED hostile_scenes)
+# Seconds, not minutes: the old walk of these two lines took far longer (measured: 9.5 s and
+# 1.1 GB for 10,000 km of divider alone).
+set_property(TEST cli_snapshot_huge_divider APPEND PROPERTY ENVIRONMENT GW_EXPECT_TIMEOUT=15)
+
+# Non-regular files are refused before they are opened: a FIFO would block the open for ever.
+add_test(NAME cli_fifo_inputs_are_refused
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fifo_inputs.sh $<TARGET_FILE:gwdebug>
+                 ${CMAKE_CURRENT_BINARY_DIR}/fifo ${BUILTIN}/highway_merge.gwscene.json ${SMALL_WEIGHTS})

@@ -1,0 +1,42 @@
+# gwdebug import on the shared samples (read in place; skipped where ../shared/data is absent).
+# The samples live beside the checkout (../shared/data); a clone elsewhere finds them at the
+# machine's shared folder. Set GW_SHARED_DATA to point anywhere else.
+set(GW_SHARED_DATA "" CACHE PATH "Recorded samples for import tests (default: search)")
+if(NOT GW_SHARED_DATA)
+  foreach(candidate ${PROJECT_SOURCE_DIR}/../shared/data /work/shared/data)
+    if(EXISTS ${candidate}/commonroad AND NOT GW_SHARED_DATA)
+      get_filename_component(GW_SHARED_DATA ${candidate} ABSOLUTE)
+    endif()
+  endforeach()
+endif()
+target_compile_definitions(gwcore_tests PRIVATE GW_SHARED_DATA_DIR="${GW_SHARED_DATA}")
+set(GW_IMPORT_OUT ${CMAKE_CURRENT_BINARY_DIR}/imported)
+if(EXISTS ${GW_SHARED_DATA}/commonroad AND EXISTS ${GW_SHARED_DATA}/scenarionet)
+  # --force: a second ctest run in the same tree finds these scenes from the first.
+  gw_cli_test(import_commonroad 0 "22 obstacles: car 22" import ${GW_SHARED_DATA}/commonroad/USA_US101-4_1_T-1.xml
+              -o ${GW_IMPORT_OUT} --force)
+  gw_cli_test(import_commonroad_ego 0 "ego from the planning problem 458, recorded track of obstacle 373|ego from the recorded track of obstacle 373"
+              import ${GW_SHARED_DATA}/commonroad/USA_US101-4_1_T-1.xml --ego 373 -o ${GW_IMPORT_OUT}/ego373 --force)
+  gw_cli_test(import_scenarionet_folder 0 "waymo_eb4b91b10ca94ff2: 40 frames" import ${GW_SHARED_DATA}/scenarionet
+              -o ${GW_IMPORT_OUT}/scenarionet --force)
+  # The user's scenes are never replaced without --force, nor by another input of the same run.
+  add_test(NAME cli_import_keeps_existing_scenes
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_twice.sh $<TARGET_FILE:gwdebug>
+                   ${CMAKE_CURRENT_BINARY_DIR}/import_twice ${GW_SHARED_DATA})
+  gw_cli_test(import_ego_on_pickle 2 "--ego: applies to CommonRoad files only" import
+              ${GW_SHARED_DATA}/scenarionet --ego 3 -o ${GW_IMPORT_OUT})
+else()
+  message(STATUS "import tests on recorded data skipped: no ../shared/data found")
+endif()
+set(GW_CODE_PICKLE ${CMAKE_CURRENT_BINARY_DIR}/runs_code.pkl)
+add_test(NAME python_writes_code_pickle
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_code_pickle.py ${GW_CODE_PICKLE})
+set_tests_properties(python_writes_code_pickle PROPERTIES FIXTURES_SETUP code_pickle)
+gw_cli_test(import_pickle_that_runs_code 1 "runs_code.pkl: pickle names posix.system, which a scenario does not need"
+            import ${GW_CODE_PICKLE} -o ${GW_IMPORT_OUT}/bad)
+set_tests_properties(cli_import_pickle_that_runs_code PROPERTIES FIXTURES_REQUIRED code_pickle)
+gw_cli_test(import_unknown_type 2 "unknown file type \\(expected .pkl" import ${BAD}/truncated.gwscene.json
+            -o ${GW_IMPORT_OUT}/bad)
+gw_cli_test(import_missing 2 "nowhere.xml: no such file or folder" import nowhere.xml -o ${GW_IMPORT_OUT}/bad)
+gw_cli_test(import_malformed_xml 1 "bad_scene.xml: not well-formed XML" import ${BAD}/bad_scene.xml
+            -o ${GW_IMPORT_OUT}/bad)

@@ -1,0 +1,25 @@
+# The PyTorch side alone: the reference's unit tests and the training command end to end on the
+# built-in scenes (one epoch per stage), whose output the C++ side then reads and evaluates.
+if(NOT GW_PYTHON_ONLY_TESTS)
+  return()
+endif()
+
+add_test(NAME python_reference_unit_tests
+         COMMAND ${CMAKE_COMMAND} -E env GW_SHARED_DATA=${GW_SHARED_DATA}
+                 ${GW_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
+
+set(GW_TINY_MODEL ${CMAKE_CURRENT_BINARY_DIR}/tiny_model/weights.safetensors)
+add_test(NAME python_trains_tiny_model
+         COMMAND ${CMAKE_COMMAND} -E env GW_EXPECT_TIMEOUT=600
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 0 "^wrote .*tiny_model/weights.safetensors"
+                 ${GW_PYTHON_ENV} ${GW_PYTHON} -m graphworld.train --corpus ${BUILTIN}
+                 --out ${GW_TINY_MODEL} --epochs1 1 --epochs2 1 --batch 32 --max-agents 8)
+set_tests_properties(python_trains_tiny_model PROPERTIES FIXTURES_SETUP tiny_model)
+add_test(NAME python_train_without_scenes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 1 "eval: no .gwscene.json files"
+                 ${GW_PYTHON_ENV} ${GW_PYTHON} -m graphworld.train
+                 --corpus ${CMAKE_CURRENT_SOURCE_DIR}/eval --out ${CMAKE_CURRENT_BINARY_DIR}/never.safetensors)
+gw_cli_test(info_trained_model 0 "epochs_stage1 +1" info ${GW_TINY_MODEL})
+gw_cli_test(eval_trained_model 0 "GraphWorld \\| 40 \\|" eval --quiet --model ${GW_TINY_MODEL}
+            ${BUILTIN}/highway_merge.gwscene.json)
+set_tests_properties(cli_info_trained_model cli_eval_trained_model PROPERTIES FIXTURES_REQUIRED tiny_model)

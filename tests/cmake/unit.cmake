@@ -1,0 +1,51 @@
+# GoogleTest suites of the C++ code: core, scenes, model, viewer (no GL), and the benchmarks.
+gw_add_gtest(gwcore_tests
+  core/test_bookmarks.cpp
+  core/test_driving_command.cpp
+  core/test_dtype.cpp
+  core/test_image_compare.cpp
+  core/test_input_file.cpp
+  core/test_json_input.cpp
+  core/test_oriented_box.cpp
+  core/test_output_file.cpp
+  core/test_planning_metrics.cpp
+  core/test_safetensors.cpp
+  core/test_scene_fuzz.cpp
+  core/test_scene_io.cpp
+  core/test_scene_validation.cpp
+  eval/test_evaluation.cpp
+  eval/test_sweep_grid.cpp
+  import/test_commonroad_import.cpp
+  nn/test_streamed_product.cpp
+)
+find_package(tinyxml2 REQUIRED)
+target_link_libraries(gwcore_tests PRIVATE tinyxml2::tinyxml2)
+
+gw_add_gtest(gwscenes_tests scenes/test_generator.cpp)
+
+gw_add_gtest(gwmodel_tests
+  model/test_head_parity.cpp
+  model/test_model_config.cpp
+  model/test_model_weights.cpp
+  model/test_neighbour_selection.cpp
+  model/test_recorded_features.cpp
+  model/test_session.cpp
+)
+
+gw_add_gtest(gwviewer_tests viewer/test_mesh_library.cpp viewer/test_persistent_state.cpp)
+target_link_libraries(gwviewer_tests PRIVATE gwviewer)
+
+# Its own binary: it replaces malloc to count allocations.
+gw_add_gtest(gwalloc_tests model/test_replan_allocations.cpp)
+
+# Benchmarks (not tests, and not built with the sanitizers): build/tests/gwui_bench (UI frame
+# time), build/tests/gwnn_bench (layer kernel).
+if(GW_SANITIZE)
+  return()
+endif()
+find_package(benchmark REQUIRED)
+add_executable(gwui_bench bench/bench_ui_frame.cpp)
+target_link_libraries(gwui_bench PRIVATE gwheadless benchmark::benchmark)
+target_compile_definitions(gwui_bench PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(gwnn_bench bench/bench_streamed_product.cpp)
+target_link_libraries(gwnn_bench PRIVATE gwcore benchmark::benchmark)

@@ -1,0 +1,18 @@
+# The real window under Xvfb (Release build only: the sanitizer build's GL smoke tests are in
+# golden.cmake).
+if(GW_SANITIZE)
+  return()
+endif()
+# The window draws what the snapshot draws.
+add_test(NAME window_matches_snapshot
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_window_matches_snapshot.sh
+                 $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/window
+                 ${BUILTIN}/pedestrian_crossing.gwscene.json --model ${SMALL_WEIGHTS} --frame 14
+                 --select 37 --radius 9)
+# A new user's first minute in the real window, driven by xdotool: keys, a table row, Ctrl+click
+# typing into a slider, F12, Ctrl+Q; the result must match the snapshot of the same state.
+add_test(NAME window_click_through
+         COMMAND timeout 300 xvfb-run -a -s "-screen 0 1600x900x24"
+                 ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window/click_through.py
+                 $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS} ${BUILTIN}/urban_stop_and_go.gwscene.json
+                 ${CMAKE_CURRENT_BINARY_DIR}/click_through)

@@ -1,0 +1,38 @@
+#include "panel_window.hpp"
+
+#include "panels/panel_common.hpp"
+
+namespace gw::viewer {
+
+namespace {
+
+// The line a panel shows instead of its content when there is nothing to show yet.
+bool explain_missing(const debug::Session& s, PanelNeeds needs) {
+  if (needs == PanelNeeds::Nothing) return false;
+  if (!s.has_scene() || s.frame_count() == 0) {
+    ImGui::TextDisabled("No scene open.");
+    return true;
+  }
+  if (needs == PanelNeeds::Model && !s.has_model()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled(
+        "No model loaded: File > Open model, drop a .safetensors file here, or pass --model FILE.");
+    ImGui::PopTextWrapPos();
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void draw_panel_window(const PanelSpec& panel, PanelContext& c) {
+  if (panel.padding >= 0) {
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(panel.padding, panel.padding));
+  }
+  const bool open = ImGui::Begin(panel.title.c_str(), nullptr, panel.window_flags);
+  if (panel.padding >= 0) ImGui::PopStyleVar();
+  if (open && !explain_missing(c.session, panel.needs)) panel.content(c);
+  ImGui::End();
+}
+
+}  // namespace gw::viewer
