@@ -13,6 +13,16 @@ option(GW_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(GW_BUILD_TESTS "Build the test suite" ON)
 option(GW_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 option(GW_CCACHE "Compile through ccache when it is installed" ON)
+option(GW_UNITY "Unity builds (a few translation units per target): about half the compile time"
+       ON)
+
+# gw_unity(TARGET BATCH): BATCH source files per translation unit (0: all). Turn GW_UNITY off to
+# check that every file includes what it uses.
+function(gw_unity target batch)
+  if(GW_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})
+  endif()
+endfunction()
 
 if(GW_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(GW_CCACHE_PROGRAM ccache)

@@ -26,4 +26,6 @@ target_compile_definitions(gwdebug PRIVATE GW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/
 target_link_libraries(gwdebug PRIVATE gwcore gwscenegen gwviewer gwheadless CLI11::CLI11 glfw)
 # CLI11 is header-only and costs more to compile than the code that registers the options: one
 # translation unit for the command-line files compiles it once.
-set_target_properties(gwdebug PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+gw_unity(gwdebug 0)
+# Command-line glue: the work it starts (replans, rendering) is in gwcore and gwviewer at -O3.
+target_compile_options(gwdebug PRIVATE $<$<CONFIG:Release>:-O1>)

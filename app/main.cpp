@@ -4,6 +4,7 @@
 #include <malloc.h>
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -13,6 +14,22 @@
 #include "usage_error.hpp"
 #include "view_options.hpp"
 #include "window.hpp"
+
+namespace {
+
+// A file whose name starts with '-' reads as an option; say so when one is on the command line.
+std::string dash_file_hint(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    std::error_code ec;
+    if (argv[i][0] == '-' && std::filesystem::is_regular_file(argv[i], ec)) {
+      return " (" + gw::printable(argv[i], 200) + " is a file: write ./" +
+             gw::printable(argv[i], 200) + " so that it does not read as an option)";
+    }
+  }
+  return "";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // Eigen allocates its GEMM blocking buffers on every large product; keep such blocks in the heap
@@ -41,7 +58,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "error: " << gw::printable(e.what(), 1600) << "\n";
+    std::cerr << "error: " << gw::printable(e.what(), 1600) << dash_file_hint(argc, argv) << "\n";
     std::cerr << "Run with --help for the options.\n";
     return 2;
   }

@@ -13,4 +13,5 @@ add_library(gwscenegen STATIC
   generator/traffic.cpp
 )
 target_include_directories(gwscenegen PUBLIC generator)
+gw_unity(gwscenegen 0)
 target_link_libraries(gwscenegen PUBLIC gwcore)

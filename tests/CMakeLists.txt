@@ -3,6 +3,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The code under test is built as shipped (core at -O3); the test code itself gains nothing from
+# -O3 but compile time, about a third of the Release build's.
+add_compile_options($<$<CONFIG:Release>:-O1>)
+
 set(BUILTIN ${PROJECT_SOURCE_DIR}/scenes/builtin)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
 set(SMALL_WEIGHTS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/head_small/weights.safetensors)
@@ -23,6 +27,9 @@ function(gw_add_gtest name)
   target_link_libraries(${name} PRIVATE gwscenegen GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gw_precompile_test_headers(${name})
+  # One translation unit per suite: GoogleTest's and nlohmann's templates are then instantiated
+  # once instead of once per file.
+  gw_unity(${name} 0)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
 endfunction()
 

@@ -6,6 +6,7 @@ file(GLOB GW_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/panels/*.cpp)
 add_library(gwviewer STATIC ${GW_VIEWER_SOURCES})
 target_include_directories(gwviewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} /usr/include/imgui)
+gw_unity(gwviewer 8)
 target_precompile_headers(gwviewer PRIVATE <imgui.h> <Eigen/Core> <algorithm> <cmath> <map>
                           <memory> <string> <vector>)
 # Debian's libimgui.a carries the GLFW and OpenGL 3 backends; its font code needs libstb.

@@ -33,6 +33,8 @@ CATEGORY_PREFIXES = (("vehicle.car", "car"), ("vehicle.truck", "truck"), ("vehic
                      ("vehicle.emergency", "car"), ("human.pedestrian", "pedestrian"),
                      ("movable_object.barrier", "barrier"),
                      ("movable_object.trafficcone", "traffic_cone"))
+COORDINATE_BOUND = 1e7  # m, as gw::kMaxSceneCoordinate
+SPEED_BOUND = 1000.0    # m/s, as gw::kMaxSceneSpeed
 MAP_PIECE_METRES = 30.0   # long polylines are split so that every element is local
 MAP_CROP_METRES = 100.0   # map features farther than this from every ego position are left out
 # rad: declared once for both sides (the C++ one is gw::kTurnCommandThreshold)
@@ -43,6 +45,12 @@ COMMAND_THRESHOLD = next(c["value"] for c in json.loads(
 
 class ImportError_(ValueError):
     pass
+
+
+def _printable(text, limit=1000):
+    """Text from the input made safe for a terminal: control characters escaped, length capped."""
+    out = "".join(c if c >= " " and c != "\x7f" else f"\\x{ord(c):02x}" for c in text[:limit])
+    return out + (f"... ({len(text) - limit} more characters)" if len(text) > limit else "")
 
 
 def fail(path, field, what):
@@ -81,7 +89,7 @@ def read_track(path, tid, t, length):
         if key not in st:
             fail(path, f"{f}.{key}", "missing")
     pos = _array(path, f"{f}.position", st["position"], ((2,), (3,)), length).astype(np.float64)
-    return {
+    track = {
         "type": str(t["type"]),
         "category": str((t.get("metadata") or {}).get("type", "")),
         "position": pos[:, :2],
@@ -93,6 +101,16 @@ def read_track(path, tid, t, length):
         "height": (_array(path, f"{f}.height", st["height"], ((), (1,)), length).reshape(length).astype(np.float64)
                    if "height" in st else np.full(length, 1.5)),
     }
+    # Where the track is valid its state must be usable: finite, and within the scene format's
+    # coordinate and speed bounds (docs/scene-format.md), else the scene would be refused later.
+    steps = np.nonzero(track["valid"])[0]
+    for key, bound in (("position", COORDINATE_BOUND), ("heading", 100.0), ("velocity", SPEED_BOUND)):
+        rows = track[key][steps].reshape(len(steps), -1)
+        bad = np.nonzero((~np.isfinite(rows) | (np.abs(rows) > bound)).any(axis=1))[0]
+        if len(bad):
+            fail(path, f"{f}.{key}", f"step {int(steps[bad[0]])} is {rows[bad[0]].tolist()}, "
+                                     f"expected finite values within +-{bound:g}")
+    return track
 
 
 def class_for(track):
@@ -231,10 +249,12 @@ def _ego_size(ego):
     return (ego_l, ego_w, ego_h), swapped
 
 
-def _add_map(w, sc, ego_xy, dropped):
+def _add_map(path, w, sc, ego_xy, dropped):
     """Map: converted types, split into local pieces, cropped to the ego's surroundings."""
     mtypes = Counter()
-    features = sc["map_features"] if isinstance(sc["map_features"], dict) else {}
+    features = sc["map_features"]
+    if not isinstance(features, dict):
+        fail(path, "map_features", f"expected a dict of features by id, found {type(features).__name__}")
     for fid, feat in features.items():
         kind = str(feat.get("type", "")) if isinstance(feat, dict) else ""
         mtype = map_type_for(kind)
@@ -249,6 +269,9 @@ def _add_map(w, sc, ego_xy, dropped):
             dropped[f"map features without usable points ({kind})"] += 1
             continue
         pts = pts[:, :2]
+        if np.abs(pts).max(initial=0) > COORDINATE_BOUND:
+            dropped[f"map features with points beyond +-{COORDINATE_BOUND:g} m"] += 1
+            continue
         keep = np.concatenate([[True], np.hypot(*(pts[1:] - pts[:-1]).T) > 1e-6])
         pts = pts[keep]
         if mtype == "crosswalk" and len(pts) > 3 and np.allclose(pts[0], pts[-1]):
@@ -325,7 +348,7 @@ def convert(path, period=0.5, future_steps=12):
     w = SceneWriter(name, period=period, future_steps=future_steps, ego_size=ego_size,
                     description=f"Imported from ScenarioNet ({dataset}, scenario {scenario_id})",
                     source="ScenarioNet import", provenance=provenance)
-    mtypes = _add_map(w, sc, ego["position"][idx], dropped)
+    mtypes = _add_map(path, w, sc, ego["position"][idx], dropped)
     _add_frames(w, ego, tracks, classes, ids, idx, ts, period, future_steps, dropped)
 
     per_class = Counter(classes.values())
@@ -374,7 +397,9 @@ def main(argv=None):
         files = input_files(a.inputs)
         os.makedirs(a.out, exist_ok=True)
         written = {}
+        current = None
         for f in files:
+            current = f
             w, summary, _ = convert(f, a.period, a.future_steps)
             if not w.name:
                 raise ImportError_(f"{f}: metadata.scenario_id: gives an empty scene name")
@@ -389,7 +414,16 @@ def main(argv=None):
             print("\n".join(summary))
             print(f"  wrote {out}")
     except (ImportError_, OSError) as e:
-        print(f"error: {e}", file=sys.stderr)
+        print(f"error: {_printable(str(e))}", file=sys.stderr)
+        return 1
+    except (ValueError, TypeError, KeyError, IndexError, AttributeError, OverflowError,
+            RecursionError, MemoryError, UnicodeError) as e:
+        # A pickle the field checks above did not foresee: one line naming the file, not a
+        # traceback.
+        what = "not enough memory" if isinstance(e, MemoryError) else \
+            "nested too deeply" if isinstance(e, RecursionError) else f"{type(e).__name__}: {e}"
+        print(f"error: {_printable(str(current))}: not a scenario this importer can read "
+              f"({_printable(what)})", file=sys.stderr)
         return 1
     return 0
 

@@ -23,3 +23,10 @@ set_property(TEST cli_snapshot_huge_divider APPEND PROPERTY ENVIRONMENT GW_EXPEC
 add_test(NAME cli_fifo_inputs_are_refused
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fifo_inputs.sh $<TARGET_FILE:gwdebug>
                  ${CMAKE_CURRENT_BINARY_DIR}/fifo ${BUILTIN}/highway_merge.gwscene.json ${SMALL_WEIGHTS})
+
+# A scene file named like an option: the parse error says what to do.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/dash/-x.gwscene.json "{}")
+add_test(NAME cli_file_named_like_an_option
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 2 "-x.gwscene.json is a file: write ./-x.gwscene.json"
+                 $<TARGET_FILE:gwdebug> info -x.gwscene.json
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/dash)

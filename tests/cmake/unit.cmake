@@ -38,14 +38,15 @@ target_link_libraries(gwviewer_tests PRIVATE gwviewer)
 # Its own binary: it replaces malloc to count allocations.
 gw_add_gtest(gwalloc_tests model/test_replan_allocations.cpp)
 
-# Benchmarks (not tests, and not built with the sanitizers): build/tests/gwui_bench (UI frame
-# time), build/tests/gwnn_bench (layer kernel).
+# Benchmarks (not tests; built on request, `cmake --build build --target gwui_bench gwnn_bench`,
+# and not with the sanitizers): build/tests/gwui_bench (UI frame time), build/tests/gwnn_bench
+# (layer kernel).
 if(GW_SANITIZE)
   return()
 endif()
 find_package(benchmark REQUIRED)
-add_executable(gwui_bench bench/bench_ui_frame.cpp)
+add_executable(gwui_bench EXCLUDE_FROM_ALL bench/bench_ui_frame.cpp)
 target_link_libraries(gwui_bench PRIVATE gwheadless benchmark::benchmark)
 target_compile_definitions(gwui_bench PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_executable(gwnn_bench bench/bench_streamed_product.cpp)
+add_executable(gwnn_bench EXCLUDE_FROM_ALL bench/bench_streamed_product.cpp)
 target_link_libraries(gwnn_bench PRIVATE gwcore benchmark::benchmark)

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 
+#include "../support/test_support.hpp"
 #include "gw/import/commonroad_import.hpp"
 #include "gw/load_error.hpp"
 
@@ -67,8 +68,10 @@ class CommonRoadSamples : public ::testing::Test {
   }
 };
 
+// In a folder of this process's own, so that two test runs at once do not collide.
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = (fs::temp_directory_path() / name).string();
+  static const test::TempDir dir;
+  const std::string path = dir.file(name);
   std::ofstream(path) << text;
   return path;
 }
@@ -188,6 +191,31 @@ TEST(CommonRoadErrors, MalformedFilesNameTheFileAndField) {
   EXPECT_NE(error_of(no_problem, o).find("--ego: no dynamic obstacle with id 99"),
             std::string::npos);
   for (const auto& p : {truncated, root, step, odd, bad_number, no_problem}) fs::remove(p);
+}
+
+// An importer writes a scene that `info` accepts, or fails with one line: absurd time steps and
+// ids that int64 cannot hold used to import (the ids clamped into false duplicates).
+TEST(CommonRoadErrors, AbsurdTimeStepsAndOverflowingIdsAreRefused) {
+  const auto obstacle = [](const char* id, const char* time) {
+    return std::string("<dynamicObstacle id=\"") + id +
+           "\"><type>car</type><shape><rectangle><length>4</length><width>2</width></rectangle>"
+           "</shape><initialState><position><point><x>0</x><y>0</y></point></position>"
+           "<orientation><exact>0</exact></orientation><time><exact>" +
+           time + "</exact></time></initialState></dynamicObstacle>";
+  };
+  for (const char* t : {"1e19", "1e300"}) {
+    const std::string path = write_temp(
+        "gw_time.xml", "<commonRoad timeStepSize=\"0.1\">" + obstacle("4", t) + "</commonRoad>");
+    EXPECT_NE(error_of(path).find("initialState.time: expected a whole time step in [0, 1e7]"),
+              std::string::npos)
+        << error_of(path);
+  }
+  const std::string ids = write_temp(
+      "gw_ids.xml", "<commonRoad timeStepSize=\"0.1\">" + obstacle("99999999999999999999", "0") +
+                        obstacle("99999999999999999998", "0") + "</commonRoad>");
+  EXPECT_NE(error_of(ids).find(".id: expected an integer id of at most 19 digits"),
+            std::string::npos)
+      << error_of(ids);
 }
 
 }  // namespace gw::import

@@ -182,6 +182,46 @@ class RestrictedUnpickler(unittest.TestCase):
         self.assertIn("tracks['ego'].state.heading: expected 3 rows", str(cm.exception))
         self.assertEqual(command_for(0.0, [(0, 0, math.radians(30))]), "left")
 
+    def scenario(self, position):
+        state = {"position": position, "heading": np.zeros(3), "velocity": np.zeros((3, 2)),
+                 "valid": np.ones(3, bool), "length": np.ones(3) * 4, "width": np.ones(3) * 2}
+        return self.write(pickle.dumps({"tracks": {"ego": {"type": "VEHICLE", "state": state}},
+                                        "metadata": {"sdc_id": "ego", "ts": np.arange(3) * 0.5},
+                                        "map_features": {}, "length": 3}))
+
+    def test_non_finite_or_far_positions_name_the_track_and_step(self):
+        for bad in (np.nan, np.inf, 1e12):
+            pos = np.zeros((3, 2))
+            pos[2, 1] = bad
+            with self.assertRaises(ImportError_) as cm:
+                convert(self.scenario(pos))
+            self.assertIn("tracks['ego'].state.position: step 2 is", str(cm.exception))
+            self.assertIn("expected finite values within +-1e+07", str(cm.exception))
+
+    def test_map_features_of_the_wrong_kind_are_an_error_not_an_empty_map(self):
+        sc = safe_pickle.load(self.scenario(np.zeros((3, 2))))
+        sc["map_features"] = [{"type": "LANE_SURFACE_STREET", "polyline": np.zeros((2, 3))}]
+        with self.assertRaises(ImportError_) as cm:
+            convert(self.write(pickle.dumps(sc)))
+        self.assertIn("map_features: expected a dict of features by id, found list", str(cm.exception))
+
+    def test_unforeseen_input_is_one_line_not_a_traceback(self):
+        import subprocess
+        path = self.write(pickle.dumps({"tracks": {"ego": {"type": "VEHICLE", "state": {
+            "position": np.zeros((3, 2)), "heading": np.zeros(3), "velocity": np.zeros((3, 2)),
+            "valid": np.ones(3, bool), "length": "four", "width": np.ones(3)}}},
+            "metadata": {"sdc_id": "ego\x1b[31m", "ts": np.arange(3) * 0.5},
+            "map_features": [], "length": 3}))
+        out = tempfile.mkdtemp()
+        r = subprocess.run([sys.executable, "-m", "gwimport.scenarionet", path, "-o", out],
+                           capture_output=True, text=True,
+                           env=dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python")))
+        self.assertEqual(r.returncode, 1, r.stderr)
+        lines = r.stderr.strip().splitlines()
+        self.assertEqual(len(lines), 1, r.stderr)
+        self.assertTrue(lines[0].startswith("error: " + path), lines[0])
+        self.assertNotIn("\x1b", lines[0])  # escaped, not sent to the terminal
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +20,8 @@
 namespace gw::import {
 
 namespace {
+
+constexpr double kMaxTimeStep = 1e7;
 
 using tinyxml2::XMLElement;
 
@@ -86,8 +89,11 @@ class Reader {
     st.yaw = value(s, "orientation", field);
     st.v = s->FirstChildElement("velocity") ? value(s, "velocity", field) : 0.0;
     const double t = value(s, "time", field);
-    if (t < 0 || std::abs(t - std::round(t)) > 1e-6)
-      fail(field + ".time", "expected a whole time step >= 0, found " + std::to_string(t));
+    // A recording has at most a few thousand steps; 1e7 keeps the step arithmetic exact.
+    if (!(t >= 0 && t <= kMaxTimeStep) || std::abs(t - std::round(t)) > 1e-6) {
+      fail(field + ".time",
+           "expected a whole time step in [0, 1e7], found " + printable(std::to_string(t), 40));
+    }
     step = std::lround(t);
     return st;
   }
@@ -109,8 +115,14 @@ class Reader {
   std::int64_t id(const XMLElement* e, const std::string& field) const {
     const char* text = e->Attribute("id");
     char* end = nullptr;
+    errno = 0;
     const long long v = text ? std::strtoll(text, &end, 10) : 0;
     if (!text || end == text || *end != '\0') fail(field + ".id", "expected an integer attribute");
+    // strtoll clamps out-of-range ids to the same value: distinct ids would become duplicates.
+    if (errno == ERANGE) {
+      fail(field + ".id",
+           "expected an integer id of at most 19 digits, found " + printable(text, 40));
+    }
     return v;
   }
 
