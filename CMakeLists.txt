@@ -27,10 +27,11 @@ endfunction()
 if(GW_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(GW_CCACHE_PROGRAM ccache)
   if(GW_CCACHE_PROGRAM)
-    # The sloppiness lets ccache cache compilations that use a precompiled header.
+    # The sloppiness lets ccache cache compilations that use a precompiled header; the base
+    # folder and no hashed working folder let a fresh clone elsewhere (as CI's) hit the cache.
     set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
         CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
-        ${GW_CCACHE_PROGRAM})
+        CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${GW_CCACHE_PROGRAM})
   endif()
 endif()
 

@@ -21,9 +21,12 @@ add_executable(gwdebug
   view_options.cpp
   window.cpp
 )
-target_compile_definitions(gwdebug PRIVATE GW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+# The build's absolute paths, in one file of their own (see build_paths.hpp).
+add_library(gwpaths STATIC build_paths.cpp)
+target_compile_definitions(gwpaths PRIVATE GW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
                            GW_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python" GW_PYTHON="${GW_PYTHON}")
-target_link_libraries(gwdebug PRIVATE gwcore gwscenegen gwviewer gwheadless CLI11::CLI11 glfw)
+target_link_libraries(gwdebug PRIVATE gwcore gwscenegen gwviewer gwheadless gwpaths CLI11::CLI11
+                      glfw)
 # CLI11 is header-only and costs more to compile than the code that registers the options: one
 # translation unit for the command-line files compiles it once.
 gw_unity(gwdebug 0)

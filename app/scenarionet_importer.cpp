@@ -7,13 +7,15 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "build_paths.hpp"
+
 namespace gw::app {
 
 int ScenarioNetImporter::import_all(const std::vector<std::string>& files,
                                     const import::ImportOptions& o, const std::string& out_dir,
                                     std::ostream& log) const {
   const char* python_env = std::getenv("GW_PYTHON");
-  const std::string python = python_env ? python_env : GW_PYTHON;
+  const std::string python = python_env ? python_env : python_interpreter();
   std::vector<std::string> args = {python, "-m", "gwimport.scenarionet"};
   args.insert(args.end(), files.begin(), files.end());
   args.insert(args.end(), {"-o", out_dir, "--period", std::to_string(o.period), "--future-steps",
@@ -25,7 +27,7 @@ int ScenarioNetImporter::import_all(const std::vector<std::string>& files,
   if (pid < 0) throw std::runtime_error("import: cannot start " + python);
   if (pid == 0) {
     const char* old = std::getenv("PYTHONPATH");
-    const std::string path = std::string(GW_PYTHON_DIR) + (old ? ":" + std::string(old) : "");
+    const std::string path = python_dir() + (old ? ":" + std::string(old) : "");
     setenv("PYTHONPATH", path.c_str(), 1);
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "build_paths.hpp"
 #include "debugger_ui.hpp"
 #include "gw/image/image_compare.hpp"
 #include "gw/image/rgba_image.hpp"
@@ -108,7 +109,7 @@ int run_snapshot(const ViewOptions& view, const SnapshotOptions& o) {
 
   const auto context = HeadlessContext::create();
   viewer::UiContext ui_context("");
-  viewer::DebuggerUi ui(GW_ASSETS_DIR);
+  viewer::DebuggerUi ui(assets_dir());
   if (const std::string unknown = ui.unknown_panel(v.panels); !unknown.empty()) {
     throw UsageError("--panels",
                      "no panel named '" + unknown + "' (panels: " + ui.panel_ids() + ")");

@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 
+#include "build_paths.hpp"
 #include "gw/load_error.hpp"
 #include "gw/scene_io.hpp"
 #include "usage_error.hpp"
@@ -14,7 +15,7 @@
 namespace gw::app {
 
 std::string default_model_path() {
-  return std::string(GW_ASSETS_DIR) + "/models/graphworld-demo.safetensors";
+  return assets_dir() + "/models/graphworld-demo.safetensors";
 }
 
 namespace {

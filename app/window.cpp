@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "build_paths.hpp"
 #include "debugger_ui.hpp"
 #include "gw/image/rgba_image.hpp"
 #include "gw/output_file.hpp"
@@ -172,7 +173,7 @@ void frame_loop(GLFWwindow* window, debug::Session& session, viewer::ViewState& 
                 viewer::UiContext& ui_context, const std::string& screenshot_and_exit,
                 const std::string& first_status) {
   const bool scripted = !screenshot_and_exit.empty();
-  viewer::DebuggerUi ui(GW_ASSETS_DIR);
+  viewer::DebuggerUi ui(assets_dir());
   if (const std::string unknown = ui.unknown_panel(v.panels); !unknown.empty()) {
     throw UsageError("--panels",
                      "no panel named '" + unknown + "' (panels: " + ui.panel_ids() + ")");

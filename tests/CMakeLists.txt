@@ -20,16 +20,35 @@ else()
   set(GW_PYTHON_ONLY_TESTS ON)
 endif()
 
+# The recorded samples for the import tests live beside the checkout (../shared/data); a clone
+# elsewhere finds them at the machine's shared folder. Set GW_SHARED_DATA to point anywhere else.
+set(GW_SHARED_DATA "" CACHE PATH "Recorded samples for import tests (default: search)")
+if(NOT GW_SHARED_DATA)
+  foreach(candidate ${PROJECT_SOURCE_DIR}/../shared/data /work/shared/data)
+    if(EXISTS ${candidate}/commonroad AND NOT GW_SHARED_DATA)
+      get_filename_component(GW_SHARED_DATA ${candidate} ABSOLUTE)
+    endif()
+  endforeach()
+endif()
+
+# Where the tests find the source tree and the samples (support/source_dir.hpp).
+add_library(gw_test_paths STATIC support/source_dir.cpp)
+target_include_directories(gw_test_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(gw_test_paths PRIVATE GW_SOURCE_DIR_PATH="${PROJECT_SOURCE_DIR}"
+                           GW_SHARED_DATA_PATH="${GW_SHARED_DATA}")
+
 # A GoogleTest executable whose tests ctest lists one by one (GTEST_SKIP shows as skipped);
 # GW_SOURCE_DIR names the source tree.
 function(gw_add_gtest name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE gwscenegen GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE gwscenegen gw_test_paths GTest::gtest_main)
   gw_precompile_test_headers(${name})
   # One translation unit per suite: GoogleTest's and nlohmann's templates are then instantiated
   # once instead of once per file.
   gw_unity(${name} 0)
+  # Test files keep their fixtures in anonymous namespaces; included into a unity file they are no
+  # longer the main file, and GCC would warn about every TEST_F/TEST_P base.
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
 endfunction()
 
@@ -38,7 +57,6 @@ function(gw_precompile_test_headers name)
   if(NOT TARGET gw_test_pch)
     add_library(gw_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/pch_anchor.cpp)
     target_link_libraries(gw_test_pch PRIVATE gwcore GTest::gtest)
-    target_compile_definitions(gw_test_pch PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_precompile_headers(gw_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <nlohmann/json.hpp>)
   endif()
   target_precompile_headers(${name} REUSE_FROM gw_test_pch)

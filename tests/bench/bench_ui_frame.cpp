@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "../support/source_dir.hpp"
 #include "debugger_ui.hpp"
 #include "gw/scene_io.hpp"
 #include "headless_context.hpp"
@@ -16,7 +17,7 @@ namespace {
 struct Fixture {
   std::unique_ptr<gw::app::HeadlessContext> context = gw::app::HeadlessContext::create();
   gw::viewer::UiContext ui_context{""};
-  gw::viewer::DebuggerUi ui{GW_SOURCE_DIR "/assets"};
+  gw::viewer::DebuggerUi ui{GW_SOURCE_DIR + "/assets"};
   gw::viewer::RenderTarget target{0};
   gw::debug::Session session;
   gw::viewer::ViewState view;
@@ -24,7 +25,7 @@ struct Fixture {
 
   explicit Fixture(const char* scene) {
     session.open_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/" + scene + ".gwscene.json");
-    session.open_model(GW_SOURCE_DIR "/tests/fixtures/head_small/weights.safetensors");
+    session.open_model(GW_SOURCE_DIR + "/tests/fixtures/head_small/weights.safetensors");
     session.set_frame(20);
     view.deterministic =
         false;  // as in the window: a picture that changes every frame is not multisampled

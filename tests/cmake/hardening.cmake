@@ -30,3 +30,20 @@ add_test(NAME cli_file_named_like_an_option
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 2 "-x.gwscene.json is a file: write ./-x.gwscene.json"
                  $<TARGET_FILE:gwdebug> info -x.gwscene.json
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/dash)
+
+# Weights that overflow: eval and the snapshot stop with the frame and the settings, instead of
+# reporting "n/a" metrics with exit 0.
+set(GW_OVERFLOW_WEIGHTS ${GW_HOSTILE_DIR}/overflowing.safetensors)
+add_test(NAME python_writes_overflowing_weights
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_overflowing_weights.py
+                 ${SMALL_WEIGHTS} ${GW_OVERFLOW_WEIGHTS})
+set_tests_properties(python_writes_overflowing_weights PROPERTIES FIXTURES_SETUP overflowing_weights)
+gw_cli_test(eval_non_finite_plan 1
+            "highway_merge.gwscene.json: frame [0-9]+: the model's output is not finite \\(plan_traj\\[.*with K=3 tau=12.0"
+            eval --quiet --model ${GW_OVERFLOW_WEIGHTS} ${BUILTIN}/highway_merge.gwscene.json)
+gw_snapshot_cli_test(snapshot_non_finite_plan SMOKE 1
+                     "highway_merge.gwscene.json: frame 20: the model's output is not finite"
+                     ${BUILTIN}/highway_merge.gwscene.json --model ${GW_OVERFLOW_WEIGHTS}
+                     --snapshot ${GW_HOSTILE_DIR}/never.png)
+set_tests_properties(cli_eval_non_finite_plan cli_snapshot_non_finite_plan PROPERTIES
+                     FIXTURES_REQUIRED overflowing_weights)

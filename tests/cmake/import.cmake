@@ -1,15 +1,5 @@
-# gwdebug import on the shared samples (read in place; skipped where ../shared/data is absent).
-# The samples live beside the checkout (../shared/data); a clone elsewhere finds them at the
-# machine's shared folder. Set GW_SHARED_DATA to point anywhere else.
-set(GW_SHARED_DATA "" CACHE PATH "Recorded samples for import tests (default: search)")
-if(NOT GW_SHARED_DATA)
-  foreach(candidate ${PROJECT_SOURCE_DIR}/../shared/data /work/shared/data)
-    if(EXISTS ${candidate}/commonroad AND NOT GW_SHARED_DATA)
-      get_filename_component(GW_SHARED_DATA ${candidate} ABSOLUTE)
-    endif()
-  endforeach()
-endif()
-target_compile_definitions(gwcore_tests PRIVATE GW_SHARED_DATA_DIR="${GW_SHARED_DATA}")
+# gwdebug import on the shared samples (read in place; skipped where they are absent, see
+# GW_SHARED_DATA in tests/CMakeLists.txt).
 set(GW_IMPORT_OUT ${CMAKE_CURRENT_BINARY_DIR}/imported)
 if(EXISTS ${GW_SHARED_DATA}/commonroad AND EXISTS ${GW_SHARED_DATA}/scenarionet)
   # --force: a second ctest run in the same tree finds these scenes from the first.

@@ -20,6 +20,10 @@ gw_add_gtest(gwcore_tests
 )
 find_package(tinyxml2 REQUIRED)
 target_link_libraries(gwcore_tests PRIVATE tinyxml2::tinyxml2)
+# Built as one translation unit, the suite inlines Eigen's AVX-512 transpose, inside which GCC 12
+# warns falsely that the intrinsics' own temporaries are uninitialised (as in the library, see
+# core/CMakeLists.txt).
+target_compile_options(gwcore_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized>)
 
 gw_add_gtest(gwscenes_tests scenes/test_generator.cpp)
 
@@ -46,7 +50,6 @@ if(GW_SANITIZE)
 endif()
 find_package(benchmark REQUIRED)
 add_executable(gwui_bench EXCLUDE_FROM_ALL bench/bench_ui_frame.cpp)
-target_link_libraries(gwui_bench PRIVATE gwheadless benchmark::benchmark)
-target_compile_definitions(gwui_bench PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(gwui_bench PRIVATE gwheadless gw_test_paths benchmark::benchmark)
 add_executable(gwnn_bench EXCLUDE_FROM_ALL bench/bench_streamed_product.cpp)
 target_link_libraries(gwnn_bench PRIVATE gwcore benchmark::benchmark)

@@ -59,4 +59,17 @@ TEST(Bookmarks, MalformedFilesNameTheField) {
                "K must be");
 }
 
+TEST(Bookmarks, AnUnreadableFileIsKeptBeforeNewBookmarksReplaceIt) {
+  const test::TempDir dir;
+  const std::string path = dir.file("cut_in.bookmarks.json");
+  test::write_file(path, "{\"bookmarks\": [ {\"frame\": 3,");  // the user's, damaged
+  EXPECT_THROW(load_bookmarks(path), LoadError);
+  Bookmark b;
+  b.frame = 7;
+  EXPECT_EQ(save_bookmarks_keeping_unreadable(path, {b}), path + ".corrupt-1");
+  EXPECT_EQ(test::read_file(path + ".corrupt-1"), "{\"bookmarks\": [ {\"frame\": 3,");
+  ASSERT_EQ(load_bookmarks(path).size(), 1u);
+  EXPECT_EQ(save_bookmarks_keeping_unreadable(dir.file("none.bookmarks.json"), {b}), "");
+}
+
 }  // namespace gw::debug

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 
+#include "../support/source_dir.hpp"
 #include "../support/test_support.hpp"
 #include "gw/import/commonroad_import.hpp"
 #include "gw/load_error.hpp"
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 
 std::string data_dir() {
   if (const char* d = std::getenv("GW_SHARED_DATA")) return std::string(d) + "/commonroad";
-  return std::string(GW_SHARED_DATA_DIR) + "/commonroad";  // found by tests/CMakeLists.txt
+  return gw::test::shared_data_dir() + "/commonroad";  // found by tests/CMakeLists.txt
 }
 
 std::string us101() {

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 
+#include "../support/source_dir.hpp"
 #include "gw/model/encoders.hpp"
 #include "gw/model/model_inputs.hpp"
 #include "gw/scene_io.hpp"

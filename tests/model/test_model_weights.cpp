@@ -4,6 +4,7 @@
 #include <limits>
 #include <memory>
 
+#include "../support/source_dir.hpp"
 #include "../support/test_support.hpp"
 #include "gw/debug/session.hpp"
 #include "gw/model/model_weights.hpp"

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "../support/source_dir.hpp"
 #include "../support/test_support.hpp"
 #include "gw/model/graphworld_head.hpp"
 #include "gw/model/recorded_features.hpp"

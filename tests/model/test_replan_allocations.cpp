@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/source_dir.hpp"
 #include "gw/model/encoders.hpp"
 #include "gw/model/graphworld_head.hpp"
 #include "gw/scene_io.hpp"

@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "../support/source_dir.hpp"
 #include "gw/debug/session.hpp"
 #include "gw/scene_io.hpp"
 
@@ -11,8 +12,8 @@ namespace {
 
 void open_session(Session& s) {
   s.set_series_in_background(false);
-  s.open_scene(GW_SOURCE_DIR "/scenes/builtin/urban_stop_and_go.gwscene.json");
-  s.open_model(GW_SOURCE_DIR "/tests/fixtures/head_small/weights.safetensors");
+  s.open_scene(GW_SOURCE_DIR + "/scenes/builtin/urban_stop_and_go.gwscene.json");
+  s.open_model(GW_SOURCE_DIR + "/tests/fixtures/head_small/weights.safetensors");
   s.set_frame(20);
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "../support/source_dir.hpp"
 #include "../support/test_support.hpp"
 #include "gw/oriented_box.hpp"
 #include "gw/scene_io.hpp"

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "../support/source_dir.hpp"
 #include "../support/test_support.hpp"
 #include "render/mesh_library.hpp"
 

@@ -2,9 +2,7 @@
 
 #include <cstdio>
 #include <exception>
-#include <filesystem>
 
-#include "gw/output_file.hpp"
 #include "panels/panel_common.hpp"
 
 namespace gw::viewer {
@@ -27,13 +25,12 @@ void BookmarksPanel::save(HostLink& h) {
     const std::string path = debug::bookmarks_path_for(scene_path_);
     if (unreadable_) {
       // The user's file is not ours to overwrite: keep it under another name, and say where.
-      std::error_code ec;
-      if (std::filesystem::exists(std::filesystem::symlink_status(path, ec))) {
-        h.status = "the unreadable bookmarks file was kept as " + move_aside(path);
-      }
+      const std::string kept = debug::save_bookmarks_keeping_unreadable(path, marks_);
+      if (!kept.empty()) h.status = "the unreadable bookmarks file was kept as " + kept;
       unreadable_ = false;
+    } else {
+      debug::save_bookmarks(path, marks_);
     }
-    debug::save_bookmarks(path, marks_);
   } catch (const std::exception& e) {
     h.status = std::string("error: ") + e.what();
   }

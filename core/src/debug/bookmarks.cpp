@@ -86,4 +86,13 @@ void save_bookmarks(const std::string& path, const std::vector<Bookmark>& marks)
   write_file_atomically(path, json{{"version", 1}, {"bookmarks", list}}.dump(2) + "\n");
 }
 
+std::string save_bookmarks_keeping_unreadable(const std::string& path,
+                                              const std::vector<Bookmark>& marks) {
+  std::error_code ec;
+  const std::string kept =
+      std::filesystem::exists(std::filesystem::symlink_status(path, ec)) ? move_aside(path) : "";
+  save_bookmarks(path, marks);
+  return kept;
+}
+
 }  // namespace gw::debug

@@ -23,5 +23,9 @@ std::string bookmarks_path_for(const std::string& scene_path);
 std::vector<Bookmark> load_bookmarks(const std::string& path);
 // Atomic (temporary file renamed into place); throws std::runtime_error naming the file.
 void save_bookmarks(const std::string& path, const std::vector<Bookmark>& marks);
+// The same over a file that did not load: the user's file is first kept as PATH.corrupt-N, whose
+// name is returned ("" when there was no file to keep).
+std::string save_bookmarks_keeping_unreadable(const std::string& path,
+                                              const std::vector<Bookmark>& marks);
 
 }  // namespace gw::debug
