@@ -16,7 +16,8 @@ mkdir -p "$cache"
 key=$({
   find "$python_dir" -name '*.py' -type f | LC_ALL=C sort | xargs sha256sum | cut -d' ' -f1
   for arg in "$@"; do
-    if [ -f "$arg" ]; then sha256sum < "$arg" | cut -d' ' -f1; else printf '%s\n' "$arg"; fi
+    # A clone elsewhere has other absolute paths (PYTHONPATH=...): the key must not see them.
+    if [ -f "$arg" ]; then sha256sum < "$arg" | cut -d' ' -f1; else printf '%s\n' "${arg//$python_dir/PYTHON_DIR}"; fi
   done
 } | sha256sum | cut -c1-24)
 entry="$cache/$key"
