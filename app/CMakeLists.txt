@@ -30,5 +30,5 @@ target_link_libraries(gwdebug PRIVATE gwcore gwscenegen gwviewer gwheadless gwpa
 # CLI11 is header-only and costs more to compile than the code that registers the options: one
 # translation unit for the command-line files compiles it once.
 gw_unity(gwdebug 0)
-# Command-line glue: the work it starts (replans, rendering) is in gwcore and gwviewer at -O3.
-target_compile_options(gwdebug PRIVATE $<$<CONFIG:Release>:-O1>)
+# At -O3 like the libraries: at -O1 GCC 12 warns falsely inside the AVX-512 intrinsics that the
+# app's Eigen code inlines.

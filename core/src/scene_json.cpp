@@ -182,7 +182,7 @@ std::string tensors_path_for(const std::string& json_path) {
   return base + ".safetensors";
 }
 
-Scene parse_scene_json(const std::string& text, const std::string& file) {
+Scene parse_scene_json(std::string_view text, const std::string& file) {
   const json root = parse_json_input(text, file);
   Reader r(file);
   Scene s;
@@ -240,7 +240,7 @@ Scene parse_scene_json(const std::string& text, const std::string& file) {
 
 Scene load_scene(const std::string& json_path) {
   const auto file = FileBytes::read(json_path, kMaxJsonFileBytes);
-  return parse_scene_json(std::string(file->text()), json_path);
+  return parse_scene_json(file->text(), json_path);
 }
 
 std::string scene_to_json(const Scene& s, const std::string& tensors_file) {

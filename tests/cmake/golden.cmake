@@ -97,3 +97,5 @@ add_test(NAME snapshot_is_deterministic
                  ${CMAKE_CURRENT_BINARY_DIR}/determinism ${BUILTIN}/pedestrian_crossing.gwscene.json
                  --model ${GW_GOLDEN_MODEL} --frame 12 --select 37)
 gw_gl_test(snapshot_is_deterministic)
+gw_snapshot_cli_test(snapshot_unknown_panel 2 "--panels: no panel named 'bogus' \\(panels: timeline,scene,"
+                     ${BUILTIN}/highway_cut_in.gwscene.json --panels scene,bogus --snapshot ${BAD_PNG})

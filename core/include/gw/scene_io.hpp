@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "gw/safetensors.hpp"
 #include "gw/scene.hpp"
@@ -12,7 +13,7 @@ namespace gw {
 Scene load_scene(const std::string& json_path);
 
 // Parses scene JSON text; `file` is used in error messages and to resolve the tensor part.
-Scene parse_scene_json(const std::string& text, const std::string& file);
+Scene parse_scene_json(std::string_view text, const std::string& file);
 
 // The JSON text of a scene, deterministic for identical scenes: keys in a fixed order, numbers in
 // their shortest round-trip form, small arrays on one line. `tensors_file` may be empty.
