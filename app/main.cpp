@@ -78,6 +78,10 @@ int main(int argc, char** argv) {
   } catch (const gw::app::UsageError& e) {
     std::cerr << "error: " << gw::printable(e.what(), 1600) << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: ran out of memory after the inputs were read (try fewer frames, a "
+                 "smaller --k or a smaller scene)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "error: " << gw::printable(e.what(), 1600) << "\n";
     return 1;

@@ -88,6 +88,10 @@ void SnapshotOptions::add_to(CLI::App& app) {
       ->check(CLI::Range(0, 255));
   app.add_option("--warmup", warmup, "UI frames rendered before the picture is taken")
       ->check(CLI::Range(1, 60));
+  app.add_option("--series-budget", series_budget,
+                 "Seconds the per-frame series (metrics curve, failure finder) may take before "
+                 "the picture is taken; 0: no limit (default 20)")
+      ->check(CLI::Range(0.0, 86400.0));
 }
 
 int run_snapshot(const ViewOptions& view, const SnapshotOptions& o) {
@@ -98,6 +102,7 @@ int run_snapshot(const ViewOptions& view, const SnapshotOptions& o) {
 
   debug::Session session;
   session.set_series_in_background(false);  // the whole series is in every picture
+  session.set_series_time_budget(o.series_budget);
   viewer::ViewState v;
   v.deterministic = true;
   view.open(session, v);
@@ -139,6 +144,12 @@ int run_snapshot(const ViewOptions& view, const SnapshotOptions& o) {
                 << context->description() << ", " << static_cast<int>(ms) << " ms)\n";
     }
     if (o.compare) status = compare_with_golden(img, path, o);
+  }
+  if (const auto& series = session.series(); series.stopped_by_budget()) {
+    std::cout << "note: the per-frame series stopped at its " << o.series_budget
+              << " s budget after " << series.frames_done() << " of " << series.frame_total()
+              << " frames; the metrics curve and the failure finder show those "
+                 "(--series-budget 0 waits for all)\n";
   }
   if (o.frames) {
     const double secs =

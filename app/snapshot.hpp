@@ -20,6 +20,7 @@ struct SnapshotOptions {
   double threshold = 0.002;            // largest fraction of differing pixels
   int channel_tolerance = 24;
   int warmup = 3;
+  double series_budget = 20;  // seconds for the per-frame series; 0: no limit
 
   void add_to(CLI::App& app);
   bool requested() const { return !output.empty() || frames.has_value(); }

@@ -211,7 +211,7 @@ void check_no_overlap(const std::string& path, std::vector<ByteRange> ranges,
 }  // namespace
 
 SafeTensorsFile SafeTensorsFile::open(const std::string& path) {
-  return parse(FileBytes::read(path, kMaxBinaryFileBytes));
+  return reading_file(path, [&] { return parse(FileBytes::read(path, kMaxBinaryFileBytes)); });
 }
 
 SafeTensorsFile SafeTensorsFile::parse(std::shared_ptr<const FileBytes> bytes) {

@@ -239,8 +239,10 @@ Scene parse_scene_json(std::string_view text, const std::string& file) {
 }
 
 Scene load_scene(const std::string& json_path) {
-  const auto file = FileBytes::read(json_path, kMaxJsonFileBytes);
-  return parse_scene_json(file->text(), json_path);
+  return reading_file(json_path, [&] {
+    const auto file = FileBytes::read(json_path, kMaxJsonFileBytes);
+    return parse_scene_json(file->text(), json_path);
+  });
 }
 
 std::string scene_to_json(const Scene& s, const std::string& tensors_file) {

@@ -19,6 +19,20 @@ set_tests_properties(cli_snapshot_huge_divider cli_info_map_point_past_the_bound
 # 1.1 GB for 10,000 km of divider alone).
 set_property(TEST cli_snapshot_huge_divider APPEND PROPERTY ENVIRONMENT GW_EXPECT_TIMEOUT=15)
 
+# A crowd of 10,000 agents used to take 9-19 s and 0.9 GB (a mesh for every car, quadratic
+# lookups by id); the nearest 300 now get meshes and the rest flat boxes.
+gw_snapshot_cli_test(snapshot_crowd 0 "wrote .*crowd.png"
+                     ${GW_HOSTILE_DIR}/crowd.gwscene.json --snapshot ${GW_HOSTILE_DIR}/crowd.png)
+# 2,000 frames at K=256 fully connected: the per-frame series stops at its budget and says so.
+gw_snapshot_cli_test(snapshot_series_budget 0
+                     "note: the per-frame series stopped at its 1 s budget after [0-9]+ of 2000 frames"
+                     ${GW_HOSTILE_DIR}/long.gwscene.json --strategy nearest --graph full --k 256
+                     --series-budget 1 --snapshot ${GW_HOSTILE_DIR}/long.png)
+set_tests_properties(cli_snapshot_crowd cli_snapshot_series_budget PROPERTIES
+                     FIXTURES_REQUIRED hostile_scenes)
+set_property(TEST cli_snapshot_crowd cli_snapshot_series_budget APPEND PROPERTY ENVIRONMENT
+             GW_EXPECT_TIMEOUT=30)
+
 # Non-regular files are refused before they are opened: a FIFO would block the open for ever.
 add_test(NAME cli_fifo_inputs_are_refused
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fifo_inputs.sh $<TARGET_FILE:gwdebug>
@@ -47,3 +61,10 @@ gw_snapshot_cli_test(snapshot_non_finite_plan SMOKE 1
                      --snapshot ${GW_HOSTILE_DIR}/never.png)
 set_tests_properties(cli_eval_non_finite_plan cli_snapshot_non_finite_plan PROPERTIES
                      FIXTURES_REQUIRED overflowing_weights)
+
+# Running out of memory while reading an input names the input.
+if(NOT GW_SANITIZE)
+  add_test(NAME cli_out_of_memory_names_the_file
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/out_of_memory.sh $<TARGET_FILE:gwdebug>
+                   ${CMAKE_CURRENT_BINARY_DIR}/oom ${BUILTIN}/highway_merge.gwscene.json)
+endif()

@@ -136,6 +136,25 @@ class _Evil:
         return (os.system, ("echo pwned",))
 
 
+class _ArrayState:
+    """Pickles as numpy does, with the shape, dtype and data given (which numpy would not write)."""
+
+    def __init__(self, shape, dtype, data, declared=(0,)):
+        self.args = (shape, dtype, data, declared)
+
+    def __reduce__(self):
+        shape, dtype, data, declared = self.args
+        return (np.core.multiarray._reconstruct, (np.ndarray, declared, b"b"),
+                (1, shape, np.dtype(dtype), False, data))
+
+
+def _nested_references(depth):
+    x = [0.0, 0.0, 0.0]
+    for _ in range(depth):
+        x = [x, x]  # each level names the one below twice: a tiny file, 2**depth values
+    return x
+
+
 class RestrictedUnpickler(unittest.TestCase):
     def write(self, data):
         fd, path = tempfile.mkstemp(suffix=".pkl")
@@ -221,6 +240,38 @@ class RestrictedUnpickler(unittest.TestCase):
         self.assertEqual(len(lines), 1, r.stderr)
         self.assertTrue(lines[0].startswith("error: " + path), lines[0])
         self.assertNotIn("\x1b", lines[0])  # escaped, not sent to the terminal
+
+    def refusal(self, obj):
+        path = self.write(pickle.dumps(obj, protocol=4))
+        with self.assertRaises(safe_pickle.RefusedPickle) as cm:
+            safe_pickle.load(path)
+        self.assertTrue(str(cm.exception).startswith(path + ": "), str(cm.exception))
+        return str(cm.exception)
+
+    def test_arrays_that_declare_more_than_their_data_are_refused(self):
+        self.assertIn("element type '|V0' (itemsize 0)",
+                      self.refusal({"p": _ArrayState((3,), "V0", b"")}))
+        self.assertIn("declares shape (100000000,), more than 33554432 elements",
+                      self.refusal({"p": _ArrayState((10**8,), "V0", b"")}))
+        self.assertIn("declares shape (1000000000,)",
+                      self.refusal(_ArrayState((0,), "f8", b"", declared=(10**9,))))
+        self.assertIn("comes with 8 bytes of data", self.refusal(_ArrayState((4,), "f8", b"\0" * 8)))
+        self.assertIn("a scenario holds booleans, numbers and strings",
+                      self.refusal(_ArrayState((1,), "V8", b"\0" * 8)))
+
+    def test_the_same_data_named_over_and_over_is_refused(self):
+        self.assertIn("following its references gives more than 8388608 values",
+                      self.refusal({"map_features": {"1": {"polyline": _nested_references(40)}}}))
+        shared = b"\0" * (8 << 20)
+        self.assertIn("its arrays add up to more than 2147483648 bytes",
+                      self.refusal([_ArrayState((1 << 20,), "f8", shared) for _ in range(300)]))
+        loop = []
+        loop.append(loop)
+        self.assertIn("a container holds itself", self.refusal({"tracks": loop}))
+
+    def test_shared_references_within_the_limits_load(self):
+        out = safe_pickle.load(self.write(pickle.dumps({"a": _nested_references(10)})))
+        self.assertEqual(np.asarray(out["a"]).shape, (2,) * 10 + (3,))
 
 
 if __name__ == "__main__":

@@ -33,6 +33,11 @@ void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
                "collapse\0");
   const auto& series = s.series();
   if (series.running()) ImGui::ProgressBar(series.progress(), ImVec2(-1, 0));
+  if (series.stopped_by_budget()) {
+    ImGui::TextColored(to_imvec4(palette::kExcluded),
+                       "ranks the first %d of %d frames (time budget)", series.frames_done(),
+                       series.frame_total());
+  }
   const std::vector<debug::FrameStats> stats = series.results();
   const std::vector<char> done = series.done_mask();
   // L2 over the longest whole-second horizon the plan covers, at most 6 s.

@@ -51,6 +51,8 @@ void draw_importance_panel(debug::Session& s, ViewState& v) {
   ImGui::TableSetupColumn("max");
   ImGui::TableHeadersRow();
 
+  const std::vector<AgentRole> roles = agent_roles(s);
+  auto role_of = [&](std::size_t i) { return i < roles.size() ? roles[i] : AgentRole::Other; };
   std::vector<int> order(static_cast<std::size_t>(N));
   std::iota(order.begin(), order.end(), 0);
   auto key = [&](int i, int col) -> double {
@@ -58,7 +60,7 @@ void draw_importance_panel(debug::Session& s, ViewState& v) {
     if (col == 0) return static_cast<double>(in.agent_ids[ui]);
     if (col == 1) return in.agent_class[ui];
     if (col == 2) return sel.distance[ui];
-    if (col == 3) return -static_cast<double>(agent_role(s, in.agent_ids[ui]));
+    if (col == 3) return -static_cast<double>(role_of(ui));
     if (col < 4 + M) return d.alpha(i, col - 4);
     return d.alpha.row(i).maxCoeff();
   };
@@ -77,7 +79,7 @@ void draw_importance_panel(debug::Session& s, ViewState& v) {
     for (int r = clipper.DisplayStart; r < clipper.DisplayEnd; ++r) {
       const int i = order[static_cast<std::size_t>(r)];
       const std::int64_t id = in.agent_ids[static_cast<std::size_t>(i)];
-      const AgentRole role = agent_role(s, id);
+      const AgentRole role = role_of(static_cast<std::size_t>(i));
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
       const bool is_selected = v.selected_agent && *v.selected_agent == id;

@@ -72,6 +72,10 @@ void curve(debug::Session& s, ViewState& v) {
   ImGui::SameLine();
   if (series.running()) {
     ImGui::ProgressBar(series.progress(), ImVec2(-1, 0), "replanning every frame");
+  } else if (series.stopped_by_budget()) {
+    ImGui::TextColored(to_imvec4(palette::kExcluded),
+                       "L2@%ds: first %d of %d frames (series stopped at its %.0f s budget)",
+                       horizon, series.frames_done(), series.frame_total(), series.time_budget());
   } else {
     ImGui::TextDisabled("L2@%ds per frame (red: collision); max %.2f m", horizon, top);
   }

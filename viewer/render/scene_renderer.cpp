@@ -54,6 +54,25 @@ AgentRole agent_role(const debug::Session& s, std::int64_t id) {
   return AgentRole::Other;
 }
 
+std::vector<AgentRole> agent_roles(const debug::Session& s) {
+  const Frame& f = s.current_frame();
+  const int n = static_cast<int>(f.agents.size());
+  std::vector<AgentRole> roles(f.agents.size(), AgentRole::Other);
+  if (s.has_model() && s.planner().inputs().agents() == n) {
+    const auto& sel = s.trace().selection;
+    for (int row : sel.candidates) {
+      if (row >= 0 && row < n) roles[static_cast<std::size_t>(row)] = AgentRole::Candidate;
+    }
+    for (int row : sel.index) {
+      if (row >= 0 && row < n) roles[static_cast<std::size_t>(row)] = AgentRole::Neighbour;
+    }
+  }
+  for (std::size_t i = 0; i < f.agents.size(); ++i) {
+    if (s.settings().excluded.count(f.agents[i].id)) roles[i] = AgentRole::Excluded;
+  }
+  return roles;
+}
+
 std::vector<float> edge_weights(const debug::Session& s, const ViewState& v) {
   const auto& tr = s.trace();
   const int heads = s.weights()->config.arch.heads;
@@ -175,9 +194,10 @@ void SceneRenderer::add_predictions(const debug::Session& s, const ViewState& v)
   const auto& in = s.planner().inputs();
   const int M = static_cast<int>(d.alpha.cols());
   if (v.show_agent_modes) {
-    for (int i = 0; i < in.agents(); ++i) {
+    const std::vector<AgentRole> roles = agent_roles(s);
+    for (int i = 0; i < in.agents() && i < static_cast<int>(roles.size()); ++i) {
       const std::int64_t id = in.agent_ids[static_cast<std::size_t>(i)];
-      const AgentRole role = agent_role(s, id);
+      const AgentRole role = roles[static_cast<std::size_t>(i)];
       const bool inspected = v.selected_agent && *v.selected_agent == id;
       if (!v.modes_of_all_agents && role != AgentRole::Neighbour && !inspected) continue;
       const AgentState& a = f.agents[static_cast<std::size_t>(i)];
@@ -222,14 +242,34 @@ void SceneRenderer::add_predictions(const debug::Session& s, const ViewState& v)
   }
 }
 
+std::vector<std::size_t> SceneRenderer::nearness_rank(const Frame& f, const V2& centre) {
+  std::vector<std::size_t> order(f.agents.size()), rank(f.agents.size());
+  std::vector<float> d2(f.agents.size());
+  for (std::size_t i = 0; i < f.agents.size(); ++i) {
+    order[i] = i;
+    d2[i] = (v2(f.agents[i].pose) - centre).squaredNorm();
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return d2[a] < d2[b]; });
+  for (std::size_t r = 0; r < order.size(); ++r) rank[order[r]] = r;
+  return rank;
+}
+
+bool SceneRenderer::in_view(const V2& p, float reach) const {
+  return p.x() + reach >= view_lo_.x() && p.x() - reach <= view_hi_.x() &&
+         p.y() + reach >= view_lo_.y() && p.y() - reach <= view_hi_.y();
+}
+
 void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
                                std::vector<SceneLabel>& labels) {
   const Frame& f = s.current_frame();
+  const std::vector<std::size_t> rank = nearness_rank(f, v.camera.centre);
+  const std::vector<AgentRole> roles = agent_roles(s);
   auto body = [&](const V2& c, float yaw, const BoxSize& size, AgentClass cls, const Rgba& col,
-                  bool small) {
+                  bool small, bool detailed) {
     const float L = static_cast<float>(size.length), W = static_cast<float>(size.width);
     const float H = static_cast<float>(size.height > 0.1 ? size.height : 1.5);
-    const AgentMesh* mesh = meshes_ ? &meshes_->for_class(cls) : nullptr;
+    const AgentMesh* mesh = meshes_ && detailed ? &meshes_->for_class(cls) : nullptr;
     if (mesh && !mesh->empty()) {
       solids_.mesh(*mesh, c, yaw, L, W, H, col);
     } else if (chase_) {
@@ -244,15 +284,18 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
                   Rgba{col.r * 0.45f, col.g * 0.45f, col.b * 0.45f, 1}, kOverlayZ - 0.015f);
     }
   };
-  for (const AgentState& a : f.agents) {
-    const AgentRole role = agent_role(s, a.id);
+  for (std::size_t i = 0; i < f.agents.size(); ++i) {
+    const AgentState& a = f.agents[i];
+    const V2 c = v2(a.pose);
+    if (!in_view(c, static_cast<float>(std::max(a.size.length, a.size.width)))) continue;
+    const AgentRole role = roles[i];
     const bool inspected = v.selected_agent && *v.selected_agent == a.id;
+    const bool detailed = rank[i] < kDetailedAgents || role == AgentRole::Neighbour || inspected;
     Rgba col = class_colour(a.cls);
     if (role == AgentRole::Other && s.has_model())
       col = {col.r * 0.6f, col.g * 0.6f, col.b * 0.6f, 1};
-    const V2 c = v2(a.pose);
     const float yaw = static_cast<float>(a.pose.yaw);
-    body(c, yaw, a.size, a.cls, col, is_small_agent(a.cls));
+    body(c, yaw, a.size, a.cls, col, is_small_agent(a.cls), detailed);
     const float L = static_cast<float>(a.size.length) + 0.5f;
     const float W = static_cast<float>(a.size.width) + 0.5f;
     auto outline = [&](const Rgba& oc, float width) {
@@ -271,7 +314,7 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
       overlay_.segment(c - d2, c + d2, 0.2f, palette::kExcluded, kOverlayZ);
     }
     if (inspected) outline(palette::kInspected, 0.3f);
-    if (v.show_labels) {
+    if (v.show_labels && (rank[i] < kLabelledAgents || role == AgentRole::Neighbour || inspected)) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "#%lld", static_cast<long long>(a.id));
       labels.push_back(
@@ -280,7 +323,8 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
     }
   }
   const Pose& e = f.ego.pose;
-  body(v2(e), static_cast<float>(e.yaw), s.scene().ego_size, AgentClass::Car, palette::kEgo, false);
+  body(v2(e), static_cast<float>(e.yaw), s.scene().ego_size, AgentClass::Car, palette::kEgo, false,
+       true);
   if (v.show_labels) {
     labels.push_back({Eigen::Vector3f(static_cast<float>(e.x), static_cast<float>(e.y), 2.0f),
                       "ego", palette::kEgo});
@@ -306,7 +350,9 @@ void SceneRenderer::render(const debug::Session& s, const ViewState& v, int widt
              : 2.0f * std::hypot(static_cast<float>(width), static_cast<float>(height)) /
                    std::max(v.camera.pixels_per_metre, 0.1f);
   const Eigen::Vector2f margin(half_view, half_view);
-  ground_.set_dash_clip(v.camera.centre - margin, v.camera.centre + margin);
+  view_lo_ = v.camera.centre - margin;
+  view_hi_ = v.camera.centre + margin;
+  ground_.set_dash_clip(view_lo_, view_hi_);
   add_map(s.scene());
   if (v.show_history) add_history(s);
   if (v.show_gt_future) add_ground_truth(s);

@@ -21,6 +21,8 @@ struct SceneLabel {
 // Per-agent role in the current replan, for colours and the inspector.
 enum class AgentRole { Other, Candidate, Neighbour, Excluded };
 AgentRole agent_role(const debug::Session& s, std::int64_t id);
+// The role of every agent of the current frame, by index, in one pass.
+std::vector<AgentRole> agent_roles(const debug::Session& s);
 
 // Attention weight each slot's neighbour receives under the view's head/query choice: [K].
 std::vector<float> edge_weights(const debug::Session& s, const ViewState& v);
@@ -42,7 +44,16 @@ class SceneRenderer {
   void add_predictions(const debug::Session& s, const ViewState& v);
   void add_agents(const debug::Session& s, const ViewState& v, std::vector<SceneLabel>& labels);
 
+  // A crowd costs what its nearest few do: the kDetailedAgents nearest the camera's centre are
+  // drawn with their meshes, the rest as flat boxes, and only the kLabelledAgents nearest get a
+  // label (the neighbours and the inspected agent always do). Agents out of view are skipped.
+  static constexpr std::size_t kDetailedAgents = 300;
+  static constexpr std::size_t kLabelledAgents = 120;
+  static std::vector<std::size_t> nearness_rank(const Frame& f, const Eigen::Vector2f& centre);
+  bool in_view(const Eigen::Vector2f& p, float reach) const;
+
   GeometryBatch ground_, solids_, overlay_;
+  Eigen::Vector2f view_lo_{0, 0}, view_hi_{0, 0};
   bool chase_ = false;
   const MeshLibrary* meshes_ = nullptr;
 };

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -38,5 +39,16 @@ class LoadError : public std::runtime_error {
   std::string field_;
   std::string message_;
 };
+
+// Runs read(), which reads `file`; running out of memory there becomes a LoadError naming the
+// file (a bare "std::bad_alloc" says nothing about which input was too big).
+template <class Read>
+auto reading_file(const std::string& file, Read&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const std::bad_alloc&) {
+    throw LoadError(file, "", "not enough memory to read it");
+  }
+}
 
 }  // namespace gw

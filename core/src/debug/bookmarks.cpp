@@ -25,7 +25,7 @@ std::string bookmarks_path_for(const std::string& scene_path) {
   return base + ".bookmarks.json";
 }
 
-std::vector<Bookmark> load_bookmarks(const std::string& path) {
+static std::vector<Bookmark> read_bookmarks(const std::string& path) {
   std::vector<Bookmark> marks;
   std::error_code ec;
   if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return marks;
@@ -93,6 +93,10 @@ std::string save_bookmarks_keeping_unreadable(const std::string& path,
       std::filesystem::exists(std::filesystem::symlink_status(path, ec)) ? move_aside(path) : "";
   save_bookmarks(path, marks);
   return kept;
+}
+
+std::vector<Bookmark> load_bookmarks(const std::string& path) {
+  return reading_file(path, [&] { return read_bookmarks(path); });
 }
 
 }  // namespace gw::debug

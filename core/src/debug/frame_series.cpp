@@ -1,10 +1,12 @@
 #include "gw/debug/frame_series.hpp"
 
+#include <chrono>
+
 namespace gw::debug {
 
 void FrameSeries::start(std::shared_ptr<const Scene> scene,
                         std::shared_ptr<const model::ModelWeights> w,
-                        const model::InferenceSettings& s, bool background) {
+                        const model::InferenceSettings& s, bool background, double time_budget_s) {
   cancel();
   {
     std::lock_guard lock(mutex_);
@@ -15,19 +17,28 @@ void FrameSeries::start(std::shared_ptr<const Scene> scene,
     finished_ = 0;
   }
   stop_ = false;
+  stopped_by_budget_ = false;
+  time_budget_s_ = time_budget_s;
   running_ = true;
   if (background) {
-    worker_ = std::thread([this, scene, w, s] { run(scene, w, s); });
+    worker_ = std::thread([this, scene, w, s, time_budget_s] { run(scene, w, s, time_budget_s); });
   } else {
-    run(std::move(scene), std::move(w), s);
+    run(std::move(scene), std::move(w), s, time_budget_s);
   }
 }
 
 void FrameSeries::run(std::shared_ptr<const Scene> scene,
-                      std::shared_ptr<const model::ModelWeights> w, model::InferenceSettings s) {
+                      std::shared_ptr<const model::ModelWeights> w, model::InferenceSettings s,
+                      double time_budget_s) {
+  const auto start = std::chrono::steady_clock::now();
   FramePlanner planner(w);
   const int heads = w->config.arch.heads;
   for (std::size_t k = 0; k < scene->frames.size() && !stop_; ++k) {
+    const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - start;
+    if (time_budget_s > 0 && spent.count() > time_budget_s) {
+      stopped_by_budget_ = true;
+      break;
+    }
     planner.plan(*scene, k, s);
     FrameStats st = frame_stats(*scene, k, planner.trace(), heads);
     std::lock_guard lock(mutex_);

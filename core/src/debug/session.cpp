@@ -89,7 +89,7 @@ void Session::update() {
     probe_dirty_ = false;
   }
   if (series_dirty_) {
-    series_.start(scene_, weights_, settings_, series_background_);
+    series_.start(scene_, weights_, settings_, series_background_, series_budget_s_);
     series_dirty_ = false;
   }
 }

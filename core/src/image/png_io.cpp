@@ -25,7 +25,7 @@ void write_png(const std::string& path, const RgbaImage& img) {
   write_file_atomically(path, bytes);
 }
 
-RgbaImage read_png(const std::string& path) {
+static RgbaImage decode_png_file(const std::string& path) {
   int w = 0, h = 0, channels = 0;
   const auto file = FileBytes::read(path, kMaxBinaryFileBytes);
   if (file->size() > static_cast<std::size_t>(INT32_MAX)) {
@@ -40,6 +40,10 @@ RgbaImage read_png(const std::string& path) {
   std::copy(data, data + img.pixels.size(), img.pixels.begin());
   stbi_image_free(data);
   return img;
+}
+
+RgbaImage read_png(const std::string& path) {
+  return reading_file(path, [&] { return decode_png_file(path); });
 }
 
 }  // namespace gw::image

@@ -412,7 +412,8 @@ int add_map(const Reader& rd, const XMLElement* root, Scene& scene,
 
 }  // namespace
 
-Scene import_commonroad(const std::string& path, const CommonRoadOptions& o, ImportReport& report) {
+static Scene convert_commonroad(const std::string& path, const CommonRoadOptions& o,
+                                ImportReport& report) {
   const auto bytes = FileBytes::read(path, kMaxJsonFileBytes);
   tinyxml2::XMLDocument doc;
   if (doc.Parse(reinterpret_cast<const char*>(bytes->data()), bytes->size()) !=
@@ -487,6 +488,10 @@ Scene CommonRoadImporter::import_file(const std::string& path, const ImportOptio
   co.future_steps = o.future_steps;
   co.ego_obstacle = o.ego_agent;
   return import_commonroad(path, co, report);
+}
+
+Scene import_commonroad(const std::string& path, const CommonRoadOptions& o, ImportReport& report) {
+  return reading_file(path, [&] { return convert_commonroad(path, o, report); });
 }
 
 }  // namespace gw::import

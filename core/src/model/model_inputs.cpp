@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <tuple>
+#include <unordered_map>
 
 namespace gw::model {
 
@@ -61,9 +62,14 @@ ModelInputs build_model_inputs(const Scene& scene, std::size_t k, const Architec
     const auto e = to_ego(ego, past.ego.pose, past.ego.vx, past.ego.vy);
     for (int c = 0; c < kStateDim; ++c)
       in.ego_hist(l, c) = static_cast<float>(e[static_cast<std::size_t>(c)]);
+    // By id through a hash map: a linear find per agent made a 10,000-agent frame quadratic.
+    std::unordered_map<std::int64_t, const AgentState*> past_by_id;
+    past_by_id.reserve(past.agents.size());
+    for (const AgentState& a : past.agents) past_by_id.emplace(a.id, &a);
     for (int i = 0; i < N; ++i) {
-      const AgentState* p = past.find_agent(frame.agents[static_cast<std::size_t>(i)].id);
-      if (!p) continue;
+      const auto found = past_by_id.find(frame.agents[static_cast<std::size_t>(i)].id);
+      if (found == past_by_id.end()) continue;
+      const AgentState* p = found->second;
       const auto s = to_ego(ego, p->pose, p->vx, p->vy);
       for (int c = 0; c < kStateDim; ++c) {
         in.agent_hist(i, l * kStateDim + c) = static_cast<float>(s[static_cast<std::size_t>(c)]);

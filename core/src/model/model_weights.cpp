@@ -96,6 +96,10 @@ class ParameterReader {
 }  // namespace
 
 std::shared_ptr<const ModelWeights> ModelWeights::load(const std::string& path) {
+  return reading_file(path, [&] { return load_checked(path); });
+}
+
+std::shared_ptr<const ModelWeights> ModelWeights::load_checked(const std::string& path) {
   const SafeTensorsFile file = SafeTensorsFile::open(path);
   auto w = std::make_shared<ModelWeights>();
   w->path = path;

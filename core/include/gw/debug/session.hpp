@@ -64,6 +64,8 @@ class Session {
   FrameSeries& series() { return series_; }
   const FrameSeries& series() const { return series_; }
   void set_series_in_background(bool b) { series_background_ = b; }
+  // Seconds the per-frame series may take (0: no limit); see FrameSeries.
+  void set_series_time_budget(double seconds) { series_budget_s_ = seconds; }
 
  private:
   std::shared_ptr<const Scene> scene_;
@@ -74,6 +76,7 @@ class Session {
   float flow_t_ = 1.0f;
   bool plan_dirty_ = true, default_dirty_ = true, probe_dirty_ = true, series_dirty_ = true;
   bool series_background_ = true;
+  double series_budget_s_ = 0;
   int replans_ = 0;
   std::string plan_problem_;
   nn::Mat w_t_;

@@ -45,6 +45,9 @@ struct ModelWeights {
   // Loads and checks a weight file: format tag, configuration, then every tensor's name, shape
   // and dtype, and no tensor left over. Throws LoadError naming the first mismatch.
   static std::shared_ptr<const ModelWeights> load(const std::string& path);
+
+ private:
+  static std::shared_ptr<const ModelWeights> load_checked(const std::string& path);
 };
 
 }  // namespace gw::model
