@@ -115,7 +115,7 @@ int run_bench(const BenchOptions& o) {
     j["flops"] = flops;
     j["gflops"] = gflops;
     j["peak_gflops"] = peak;
-    std::cout << j.dump() << "\n";
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::printf(

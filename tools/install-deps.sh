@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev libstb-dev libcli11-dev
   xvfb xauth xdotool
   python3-torch python3-numpy libopenblas0-pthread
+  clang-14 libclang-rt-14-dev libomp-14-dev
 )
 
 missing=()

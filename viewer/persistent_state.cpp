@@ -41,7 +41,7 @@ std::string to_json(const ViewState& v, const std::string& model_path,
                        {"strategy", std::string(model::to_string(s->strategy))},
                        {"graph", std::string(model::to_string(s->graph))}};
   }
-  return j.dump(2);
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 PersistentState from_json(const std::string& text) {

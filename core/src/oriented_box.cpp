@@ -1,6 +1,8 @@
 #include "gw/oriented_box.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace gw {
 
@@ -19,15 +21,20 @@ double half_extent(const OrientedBox& b, double ax, double ay) {
 }  // namespace
 
 bool boxes_overlap(const OrientedBox& a, const OrientedBox& b) {
+  return overlap_depth(a, b) >= 0;
+}
+
+double overlap_depth(const OrientedBox& a, const OrientedBox& b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
+  double depth = std::numeric_limits<double>::infinity();
   for (const OrientedBox* box : {&a, &b}) {
     const double c = std::cos(box->yaw), s = std::sin(box->yaw);
     for (const auto& [ax, ay] : {std::pair{c, s}, std::pair{-s, c}}) {
       const double distance = std::fabs(dx * ax + dy * ay);
-      if (distance > half_extent(a, ax, ay) + half_extent(b, ax, ay)) return false;
+      depth = std::min(depth, half_extent(a, ax, ay) + half_extent(b, ax, ay) - distance);
     }
   }
-  return true;
+  return depth;
 }
 
 }  // namespace gw

@@ -282,7 +282,7 @@ std::string SafeTensorsWriter::bytes() const {
                       {"data_offsets", {offset, offset + e.bytes.size()}}};
     offset += e.bytes.size();
   }
-  std::string text = header.dump();
+  std::string text = header.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   while (text.size() % 8 != 0) text.push_back(' ');
   std::string out(8, '\0');
   const std::uint64_t n = text.size();

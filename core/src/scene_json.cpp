@@ -155,7 +155,7 @@ void print(std::ostringstream& out, const ojson& v, int indent) {
     for (auto it = v.begin(); it != v.end(); ++it) {
       if (!first) out << ",\n";
       first = false;
-      out << pad << ojson(it.key()).dump() << ": ";
+      out << pad << ojson(it.key()).dump(-1, ' ', false, ojson::error_handler_t::replace) << ": ";
       print(out, it.value(), indent + 2);
     }
     out << "\n" << close << "}";

@@ -67,6 +67,11 @@ void check_future(const std::vector<Pose>& future, int steps, const std::string&
 
 void validate_scene(const Scene& s, const std::string& file) {
   if (s.name.empty()) throw LoadError(file, "name", "must not be empty");
+  if (s.name.size() > kMaxSceneNameBytes) {
+    throw LoadError(file, "name",
+                    "expected at most " + std::to_string(kMaxSceneNameBytes) + " bytes, found " +
+                        std::to_string(s.name.size()));
+  }
   if (!(s.period > 0 && s.period <= 10)) {
     throw LoadError(file, "period", "expected seconds between frames in (0, 10]");
   }

@@ -14,12 +14,16 @@ import collections
 import io
 import os
 import pickle
+import pickletools
 
 import numpy as np
 
 ALLOWED = {
     ("numpy.core.multiarray", "_reconstruct"),
     ("numpy._core.multiarray", "_reconstruct"),
+    ("numpy.core.numeric", "_frombuffer"),   # arrays, pickle protocol 5
+    ("numpy._core.numeric", "_frombuffer"),
+    ("_codecs", "encode"),                     # bytes, pickle protocol 2
     ("numpy.core.multiarray", "scalar"),
     ("numpy._core.multiarray", "scalar"),
     ("numpy", "ndarray"),
@@ -35,6 +39,9 @@ ALLOWED = {
     ("builtins", "tuple"),
     ("builtins", "bool"),
 }
+# Protocols 0-2 name the builtins module by its Python 2 name.
+ALLOWED |= {("__builtin__", name) for module, name in set(ALLOWED) if module == "builtins"}
+ALLOWED.add(("__builtin__", "long"))
 
 # What a scenario may hold. A real ScenarioNet scenario is a few MB with well under a million
 # values; these bounds are two orders of magnitude above that.
@@ -107,6 +114,10 @@ class _CheckedArray(np.ndarray):
             raise RefusedPickle(f"an array of shape {shape!r:.80} and type {dtype.str!r} comes "
                                 f"with {len(data) if hasattr(data, '__len__') else '?'} bytes of data")
         _charge(count, dtype)
+        if isinstance(data, bytearray):
+            # numpy views a bytearray without holding it; freed first (a later opcode failing),
+            # CPython reports it on stderr, past our one-line error. bytes are held.
+            state = state[:-1] + (bytes(data),)
         super().__setstate__(state)
 
 
@@ -124,6 +135,28 @@ def _reconstruct(subtype, shape, dtype):
     return np.ndarray.__new__(_CheckedArray, shape, dtype)
 
 
+def _frombuffer(buffer, dtype, shape, order):
+    if not isinstance(buffer, (bytes, bytearray)):
+        raise RefusedPickle("an array's data is not in the file (out-of-band buffers are not read)")
+    _check_dtype(dtype)
+    if dtype.kind == "O":
+        raise RefusedPickle("an object array given as raw bytes")
+    count = _count_elements(tuple(shape) if isinstance(shape, list) else shape)
+    if len(buffer) != count * dtype.itemsize or order not in ("C", "F"):
+        raise RefusedPickle(f"an array of shape {shape!r:.80} and type {dtype.str!r} comes with "
+                            f"{len(buffer)} bytes of data")
+    _charge(count, dtype)
+    # A copy: an array viewing the unpickler's own bytearray keeps it exported, and CPython
+    # reports (on stderr, past our one-line error) freeing it when a later opcode fails.
+    return np.frombuffer(bytes(buffer), dtype=dtype).reshape(shape, order=order).copy()
+
+
+def _latin1_bytes(text, encoding):
+    if not isinstance(text, str) or encoding not in ("latin1", "latin-1"):
+        raise RefusedPickle("_codecs.encode is allowed only to make bytes from latin-1 text")
+    return text.encode("latin1")
+
+
 def _scalar(dtype, data=None):
     _check_dtype(dtype)
     return np.core.multiarray.scalar(dtype, data) if data is not None else \
@@ -132,13 +165,15 @@ def _scalar(dtype, data=None):
 
 _RESOLVED = {
     "_reconstruct": _reconstruct,
+    "_frombuffer": _frombuffer,
+    "encode": _latin1_bytes,
     "scalar": _scalar,
     "ndarray": np.ndarray,
     "dtype": np.dtype,
     "defaultdict": collections.defaultdict,
     "OrderedDict": collections.OrderedDict,
     "int": int, "float": float, "str": str, "list": list, "dict": dict, "set": set,
-    "tuple": tuple, "bool": bool,
+    "tuple": tuple, "bool": bool, "long": int,
 }
 
 
@@ -223,6 +258,10 @@ def _checked_tree(root):
     return replaced.get(id(root), root)
 
 
+def _short(e):
+    return f"{type(e).__name__}: {str(e)[:200]}"
+
+
 def load(path):
     """The object in the pickle file at path; RefusedPickle (with the path) on anything else."""
     size = os.stat(path).st_size
@@ -231,6 +270,19 @@ def load(path):
                             "scenario pickle may have")
     with open(path, "rb") as f:
         data = f.read(LIMITS["file_bytes"] + 1)
+    return loads(data, path)
+
+
+def loads(data, path):
+    """The object pickled in data (read from the file at path, which names it in errors)."""
+    try:
+        # Every opcode's argument must be in the file before anything is built: CPython's
+        # unpickler, given a bytearray longer than the data, fails and then prints a SystemError
+        # of its own on stderr. The scan is quick (a 4 MB scenario in about 40 ms).
+        for _ in pickletools.genops(data):
+            pass
+    except (ValueError, EOFError, UnicodeDecodeError, OverflowError) as e:
+        raise RefusedPickle(f"{path}: not a complete pickle ({_short(e)})") from None
     global _budget
     _budget = _Budget()
     try:
@@ -238,5 +290,6 @@ def load(path):
     except RefusedPickle as e:
         raise RefusedPickle(f"{path}: {e}") from None
     except (EOFError, pickle.UnpicklingError, ValueError, TypeError, AttributeError,
-            IndexError, KeyError, MemoryError, OverflowError) as e:
+            IndexError, KeyError, MemoryError, OverflowError, SystemError) as e:
+        # SystemError: numpy's dtype.__setstate__ answers some malformed states with it.
         raise RefusedPickle(f"{path}: not a complete pickle ({type(e).__name__}: {e})") from None

@@ -16,6 +16,7 @@ import os
 import pathlib
 import re
 import sys
+import warnings
 from collections import Counter
 
 import numpy as np
@@ -35,6 +36,7 @@ CATEGORY_PREFIXES = (("vehicle.car", "car"), ("vehicle.truck", "truck"), ("vehic
                      ("movable_object.trafficcone", "traffic_cone"))
 COORDINATE_BOUND = 1e7  # m, as gw::kMaxSceneCoordinate
 SPEED_BOUND = 1000.0    # m/s, as gw::kMaxSceneSpeed
+MAX_SCENE_NAME_BYTES = 200  # as gw::kMaxSceneNameBytes
 MAP_PIECE_METRES = 30.0   # long polylines are split so that every element is local
 MAP_CROP_METRES = 100.0   # map features farther than this from every ego position are left out
 # rad: declared once for both sides (the C++ one is gw::kTurnCommandThreshold)
@@ -389,6 +391,10 @@ def main(argv=None):
     ap.add_argument("--future-steps", type=int, default=12)
     ap.add_argument("--force", action="store_true", help="replace scenes already in the folder")
     a = ap.parse_args(argv)
+    # Values are checked for finiteness and range where they are read; numpy's own warnings
+    # about NaN in a cast would only add lines before the one-line error.
+    np.seterr(all="ignore")
+    warnings.filterwarnings("ignore", category=RuntimeWarning)
     try:
         if not (0 < a.period <= 10):
             raise ImportError_(f"--period: expected a number in (0, 10], found {a.period}")
@@ -403,6 +409,10 @@ def main(argv=None):
             w, summary, _ = convert(f, a.period, a.future_steps)
             if not w.name:
                 raise ImportError_(f"{f}: metadata.scenario_id: gives an empty scene name")
+            if len(w.name.encode()) > MAX_SCENE_NAME_BYTES:
+                raise ImportError_(f"{f}: metadata.scenario_id: gives a scene name of "
+                                   f"{len(w.name.encode())} bytes, more than the "
+                                   f"{MAX_SCENE_NAME_BYTES} a scene name may have")
             out = os.path.join(a.out, w.name + ".gwscene.json")
             if out in written:
                 raise ImportError_(f"{f}: scene name {w.name!r} is also the name of {written[out]}'s "

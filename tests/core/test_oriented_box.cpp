@@ -30,4 +30,14 @@ TEST(OrientedBox, FromPoseAndSize) {
   EXPECT_EQ(b.width, 1.8);
 }
 
+TEST(OrientedBox, OverlapDepthIsThePenetrationAlongTheShallowestAxis) {
+  const OrientedBox a{0, 0, 0, 4, 2};
+  EXPECT_NEAR(overlap_depth(a, {3.5, 0, 0, 4, 2}), 0.5, 1e-12);  // 0.5 m into it along x
+  EXPECT_NEAR(overlap_depth(a, {0, 1.5, 0, 4, 2}), 0.5, 1e-12);  // and along y
+  EXPECT_NEAR(overlap_depth(a, {1, 0.2, 0, 4, 2}), 1.8, 1e-12);  // y is the shallower axis
+  EXPECT_NEAR(overlap_depth(a, {4, 0, 0, 4, 2}), 0.0, 1e-12);    // touching
+  EXPECT_NEAR(overlap_depth(a, {5, 0, 0, 4, 2}), -1.0, 1e-12);   // a 1 m gap
+  EXPECT_TRUE(boxes_overlap(a, {4, 0, 0, 4, 2}));
+}
+
 }  // namespace gw

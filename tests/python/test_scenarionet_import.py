@@ -174,10 +174,16 @@ class RestrictedUnpickler(unittest.TestCase):
     def test_numpy_arrays_and_defaultdicts_load(self):
         from collections import defaultdict
         d = defaultdict(int, {"a": np.arange(3.0)})
-        path = self.write(pickle.dumps({"d": d, "s": np.float64(2.5)}))
-        out = safe_pickle.load(path)
-        np.testing.assert_array_equal(out["d"]["a"], np.arange(3.0))
-        self.assertEqual(out["s"], 2.5)
+        for protocol in (2, 3, 4, 5):  # 5 pickles arrays as buffers, 2 names builtins and bytes oddly
+            path = self.write(pickle.dumps({"d": d, "s": np.float64(2.5), "b": b"\x00\xff",
+                                            "set": {1}, "m": np.ones((2, 3), np.float32).T},
+                                           protocol=protocol))
+            out = safe_pickle.load(path)
+            np.testing.assert_array_equal(out["d"]["a"], np.arange(3.0))
+            np.testing.assert_array_equal(out["m"], np.ones((3, 2)))
+            self.assertEqual(out["s"], 2.5)
+            self.assertEqual(out["b"], b"\x00\xff")
+            self.assertEqual(out["set"], {1})
 
     def test_truncated_pickle_is_an_error_naming_the_file(self):
         path = self.write(pickle.dumps({"a": np.zeros(100)})[:50])
@@ -223,6 +229,19 @@ class RestrictedUnpickler(unittest.TestCase):
         with self.assertRaises(ImportError_) as cm:
             convert(self.write(pickle.dumps(sc)))
         self.assertIn("map_features: expected a dict of features by id, found list", str(cm.exception))
+
+    def test_a_scene_name_too_long_for_a_file_name_is_an_error(self):
+        # Found by tests/fuzz/fuzz_scenarionet.py: it was "[Errno 36] File name too long".
+        import subprocess
+        sc = safe_pickle.load(self.scenario(np.zeros((3, 2))))
+        sc["metadata"]["scenario_id"] = "x" * 5000
+        path = self.write(pickle.dumps(sc))
+        r = subprocess.run([sys.executable, "-m", "gwimport.scenarionet", path, "-o", tempfile.mkdtemp()],
+                           capture_output=True, text=True,
+                           env=dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python")))
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn(path + ": metadata.scenario_id: gives a scene name of 5012 bytes, more than the "
+                      "200", r.stderr)
 
     def test_unforeseen_input_is_one_line_not_a_traceback(self):
         import subprocess

@@ -73,14 +73,28 @@ std::optional<std::string> FileDialog::draw() {
   if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error_.c_str());
   ImGui::BeginChild("entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing()), true);
   std::string go_into;
-  for (const std::string& f : folders_) {
-    if (ImGui::Selectable((f + "/").c_str(), false, ImGuiSelectableFlags_AllowDoubleClick)) {
-      go_into = f;
-    }
-  }
-  for (const std::string& f : files_) {
-    if (ImGui::Selectable(f.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick)) {
-      chosen = (fs::path(dir_) / f).string();
+  // Only the visible rows are drawn (a folder may hold a million files), and a name is shown as
+  // text after an empty-label row: ImGui would read "##" inside a file name as an ID marker.
+  const int rows = static_cast<int>(folders_.size() + files_.size());
+  ImGuiListClipper clipper;
+  clipper.Begin(rows);
+  while (clipper.Step()) {
+    for (int r = clipper.DisplayStart; r < clipper.DisplayEnd; ++r) {
+      const auto i = static_cast<std::size_t>(r);
+      const bool folder = i < folders_.size();
+      const std::string& name = folder ? folders_[i] : files_[i - folders_.size()];
+      ImGui::PushID(r);
+      const bool clicked =
+          ImGui::Selectable("##entry", false, ImGuiSelectableFlags_AllowDoubleClick);
+      ImGui::SameLine(0, 0);
+      ImGui::TextUnformatted(name.c_str());
+      if (folder) {
+        ImGui::SameLine(0, 0);
+        ImGui::TextUnformatted("/");
+      }
+      ImGui::PopID();
+      if (clicked && folder) go_into = name;
+      if (clicked && !folder) chosen = (fs::path(dir_) / name).string();
     }
   }
   ImGui::EndChild();

@@ -13,6 +13,8 @@ inline constexpr double kMaxSceneCoordinate = 1e7;     // |x|, |y| in metres
 inline constexpr double kMaxSceneSpeed = 1000;         // |vx|, |vy| in m/s
 inline constexpr double kMaxSceneAcceleration = 1000;  // |ax|, |ay| in m/s²
 inline constexpr double kMaxSceneTimestamp = 1e10;     // |timestamp| in seconds
+// Importers name the scene's file after the scene, and file names stop at 255 bytes.
+inline constexpr std::size_t kMaxSceneNameBytes = 200;
 
 // Semantic checks on a parsed scene: increasing timestamps, unique track ids, sizes, futures,
 // map geometry. Throws LoadError("file", "frames[3].agents[2].id", ...) on the first problem.

@@ -25,12 +25,9 @@ std::string bookmarks_path_for(const std::string& scene_path) {
   return base + ".bookmarks.json";
 }
 
-static std::vector<Bookmark> read_bookmarks(const std::string& path) {
+std::vector<Bookmark> parse_bookmarks(std::string_view text, const std::string& path) {
   std::vector<Bookmark> marks;
-  std::error_code ec;
-  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return marks;
-  const auto file = FileBytes::read(path, kMaxJsonFileBytes);
-  const json j = parse_json_input(file->text(), path);
+  const json j = parse_json_input(text, path);
   if (!j.is_object() || !j.contains("bookmarks") || !j["bookmarks"].is_array()) {
     throw LoadError(path, "bookmarks", "expected an array");
   }
@@ -83,7 +80,9 @@ void save_bookmarks(const std::string& path, const std::vector<Bookmark>& marks)
                       {"graph", std::string(model::to_string(m.settings.graph))},
                       {"excluded", m.settings.excluded}}}});
   }
-  write_file_atomically(path, json{{"version", 1}, {"bookmarks", list}}.dump(2) + "\n");
+  write_file_atomically(path, json{{"version", 1}, {"bookmarks", list}}.dump(
+                                  2, ' ', false, json::error_handler_t::replace) +
+                                  "\n");
 }
 
 std::string save_bookmarks_keeping_unreadable(const std::string& path,
@@ -96,7 +95,11 @@ std::string save_bookmarks_keeping_unreadable(const std::string& path,
 }
 
 std::vector<Bookmark> load_bookmarks(const std::string& path) {
-  return reading_file(path, [&] { return read_bookmarks(path); });
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return {};
+  return reading_file(path, [&] {
+    return parse_bookmarks(FileBytes::read(path, kMaxJsonFileBytes)->text(), path);
+  });
 }
 
 }  // namespace gw::debug

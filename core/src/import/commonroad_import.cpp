@@ -412,12 +412,10 @@ int add_map(const Reader& rd, const XMLElement* root, Scene& scene,
 
 }  // namespace
 
-static Scene convert_commonroad(const std::string& path, const CommonRoadOptions& o,
-                                ImportReport& report) {
-  const auto bytes = FileBytes::read(path, kMaxJsonFileBytes);
+Scene import_commonroad_xml(std::string_view xml, const std::string& path,
+                            const CommonRoadOptions& o, ImportReport& report) {
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(reinterpret_cast<const char*>(bytes->data()), bytes->size()) !=
-      tinyxml2::XML_SUCCESS)
+  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS)
     throw LoadError(path, "", std::string("not well-formed XML: ") + doc.ErrorStr());
   const Reader rd(path);
   const XMLElement* root = doc.RootElement();
@@ -459,7 +457,7 @@ static Scene convert_commonroad(const std::string& path, const CommonRoadOptions
   prov["time_step_seconds"] = dt;
   prov["stride"] = stride;
   prov["ego"] = ego.source;
-  scene.provenance = prov.dump();
+  scene.provenance = prov.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
   validate_scene(scene, path);
 
   report.lines.push_back(std::filesystem::path(path).filename().string() + " -> " + scene.name +
@@ -491,7 +489,9 @@ Scene CommonRoadImporter::import_file(const std::string& path, const ImportOptio
 }
 
 Scene import_commonroad(const std::string& path, const CommonRoadOptions& o, ImportReport& report) {
-  return reading_file(path, [&] { return convert_commonroad(path, o, report); });
+  return reading_file(path, [&] {
+    return import_commonroad_xml(FileBytes::read(path, kMaxJsonFileBytes)->text(), path, o, report);
+  });
 }
 
 }  // namespace gw::import

@@ -69,6 +69,14 @@ std::optional<FramePlanMetrics> evaluate_plan(const Scene& scene, std::size_t fr
   return m;
 }
 
+std::vector<OrientedBox> planned_ego_boxes(const Scene& scene, std::size_t frame,
+                                           const std::vector<Point2>& plan) {
+  const Frame& f = scene.frames.at(frame);
+  std::vector<Point2> planned;
+  for (const Point2& p : plan) planned.push_back(to_scene(f.ego.pose, p));
+  return ego_boxes(f.ego.pose, planned);
+}
+
 std::vector<Point2> constant_velocity_plan(const Scene& scene, std::size_t frame) {
   const EgoState& e = scene.frames.at(frame).ego;
   const double c = std::cos(e.pose.yaw), s = std::sin(e.pose.yaw);

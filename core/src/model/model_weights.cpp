@@ -96,11 +96,11 @@ class ParameterReader {
 }  // namespace
 
 std::shared_ptr<const ModelWeights> ModelWeights::load(const std::string& path) {
-  return reading_file(path, [&] { return load_checked(path); });
+  return reading_file(path, [&] { return from_file(SafeTensorsFile::open(path)); });
 }
 
-std::shared_ptr<const ModelWeights> ModelWeights::load_checked(const std::string& path) {
-  const SafeTensorsFile file = SafeTensorsFile::open(path);
+std::shared_ptr<const ModelWeights> ModelWeights::from_file(const SafeTensorsFile& file) {
+  const std::string& path = file.path();
   auto w = std::make_shared<ModelWeights>();
   w->path = path;
   w->metadata = file.metadata();

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gw/model/model_config.hpp"
@@ -21,6 +22,8 @@ struct Bookmark {
 std::string bookmarks_path_for(const std::string& scene_path);
 // A missing file is an empty list; a malformed one throws LoadError(path, field, ...).
 std::vector<Bookmark> load_bookmarks(const std::string& path);
+// The bookmarks in a file's text; `path` names it in errors.
+std::vector<Bookmark> parse_bookmarks(std::string_view text, const std::string& path);
 // Atomic (temporary file renamed into place); throws std::runtime_error naming the file.
 void save_bookmarks(const std::string& path, const std::vector<Bookmark>& marks);
 // The same over a file that did not load: the user's file is first kept as PATH.corrupt-N, whose

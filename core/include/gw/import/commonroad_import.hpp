@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gw/import/importer.hpp"
@@ -24,6 +25,9 @@ struct CommonRoadOptions {
 // LoadError(file, field, ...) on malformed input.
 Scene import_commonroad(const std::string& path, const CommonRoadOptions& options,
                         ImportReport& report);
+// The same for a file's text; `path` names it in errors.
+Scene import_commonroad_xml(std::string_view xml, const std::string& path,
+                            const CommonRoadOptions& options, ImportReport& report);
 
 // CommonRoad .xml files for `gwdebug import` (--ego picks the obstacle).
 class CommonRoadImporter : public SceneImporter {

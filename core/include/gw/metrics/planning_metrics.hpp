@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "gw/oriented_box.hpp"
 #include "gw/scene.hpp"
 
 namespace gw::metrics {
@@ -25,6 +26,11 @@ struct FramePlanMetrics {
 // step. Empty when the frame's ground-truth ego future is shorter than the plan.
 std::optional<FramePlanMetrics> evaluate_plan(const Scene& scene, std::size_t frame,
                                               const std::vector<Point2>& plan_ego_frame);
+
+// The planned ego box at every step of a plan in the frame's ego coordinates, in the scene frame
+// (the boxes evaluate_plan tests for collisions).
+std::vector<OrientedBox> planned_ego_boxes(const Scene& scene, std::size_t frame,
+                                           const std::vector<Point2>& plan_ego_frame);
 
 // The constant-velocity baseline: the ego keeps its current velocity, in ego coordinates.
 std::vector<Point2> constant_velocity_plan(const Scene& scene, std::size_t frame);

@@ -10,6 +10,7 @@
 #include "gw/nn/linear.hpp"
 #include "gw/nn/mlp.hpp"
 #include "gw/nn/multihead_attention.hpp"
+#include "gw/safetensors.hpp"
 
 namespace gw::model {
 
@@ -45,9 +46,8 @@ struct ModelWeights {
   // Loads and checks a weight file: format tag, configuration, then every tensor's name, shape
   // and dtype, and no tensor left over. Throws LoadError naming the first mismatch.
   static std::shared_ptr<const ModelWeights> load(const std::string& path);
-
- private:
-  static std::shared_ptr<const ModelWeights> load_checked(const std::string& path);
+  // The same checks on a file already parsed (the fuzzer's entry point).
+  static std::shared_ptr<const ModelWeights> from_file(const SafeTensorsFile& file);
 };
 
 }  // namespace gw::model
