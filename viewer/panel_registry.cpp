@@ -4,6 +4,7 @@
 
 #include "panels/attention_panel.hpp"
 #include "panels/bookmarks_panel.hpp"
+#include "panels/collisions_panel.hpp"
 #include "panels/compare_panel.hpp"
 #include "panels/failure_finder_panel.hpp"
 #include "panels/importance_panel.hpp"
@@ -29,6 +30,8 @@ std::vector<PanelSpec> make_panels(const MeshLibrary* meshes) {
        ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse, 4},
       {"parameters", "Parameters", Tile::Right, 0.52f, N::Model,
        [](PanelContext& c) { draw_parameters_panel(c.session, c.view, c.host); }},
+      {"collisions", "Collisions of the plan", Tile::Right, 0.4f, N::Model,
+       [](PanelContext& c) { draw_collisions_panel(c.session, c.view); }},
       {"inspector", "Inspector", Tile::Right, 0.48f, N::Nothing,
        [](PanelContext& c) { draw_inspector_panel(c.session, c.view, c.host); }},
       {"attention", "Attention", Tile::FarRight, 0.46f, N::Model,

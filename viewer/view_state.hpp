@@ -21,6 +21,8 @@ struct ViewState {
   bool show_tau_circle = true, show_edges = true, show_history = true, show_gt_future = true;
   bool show_agent_modes = true, show_plans = true, show_labels = true, show_default_plan = false;
   bool modes_of_all_agents = false;  // false: neighbours and the inspected agent only
+  bool show_collisions = true;       // the planned ego box and its partner at a collision step
+  int collision_row = -1;            // the Collisions panel's row drawn; -1: the first counted
   int attention_head = -1;           // -1: mean over heads
   int attention_query = -1;          // -1: mean over ego queries
 

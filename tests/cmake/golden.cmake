@@ -61,6 +61,13 @@ gw_add_golden_test(exclude_53 ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --exclude 
 gw_add_golden_test(nearest_full ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --strategy nearest --graph full)
 gw_add_golden_test(chase SMOKE ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --view chase)
 gw_add_golden_test(scene_only ${BASE} ARGS --model ${GW_GOLDEN_MODEL} --panels scene --size 800x600)
+# Why the plan fails: the small model's plan hits parked car #56 at frame 31, listed in the
+# Collisions panel, drawn in the scene and explained in the failure finder; excluding #56 moves it.
+set(COLLISION SCENE urban_stop_and_go FRAME 31)
+gw_add_golden_test(collision_explained ${COLLISION} ARGS --model ${GW_GOLDEN_MODEL}
+                   --panels scene,collisions,failures)
+gw_add_golden_test(collision_exclude_56 ${COLLISION} DIFFERS_FROM collision_explained
+                   ARGS --model ${GW_GOLDEN_MODEL} --panels scene,collisions,failures --exclude 56)
 gw_add_golden_test(no_model SCENE urban_stop_and_go FRAME 20 DIFFERS_FROM urban_stop_and_go ARGS --no-model)
 
 set(BAD_PNG ${CMAKE_CURRENT_BINARY_DIR}/bad.png)

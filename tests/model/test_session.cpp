@@ -102,4 +102,40 @@ TEST(Session, ExcludedAgentIsNeverANeighbour) {
   }
 }
 
+// The collision explanation follows the plan the metrics score: listed exactly where the metric
+// counts a step, and the failure finder's line names the first partner and whether the model saw
+// it. Frame 31 of this scene collides with the small model (parked car #56, a neighbour).
+TEST(Session, CollisionsAreExplainedWhereTheMetricCountsThem) {
+  Session s;
+  open_session(s);
+  int explained = 0;
+  for (std::size_t k = 0; k < s.frame_count(); ++k) {
+    s.set_frame(k);
+    s.update();
+    const auto& m = s.plan_metrics();
+    const std::string line = explain_frame(s.scene(), k, s.trace());
+    bool any = false;
+    if (m) {
+      for (std::size_t step = 0; step < m->collision.size(); ++step) {
+        bool listed = false;
+        for (const auto& c : s.plan_collisions())
+          listed |= c.counted && c.step == static_cast<int>(step);
+        EXPECT_EQ(listed, m->collision[step] != 0) << "frame " << k << " step " << step;
+        any |= m->collision[step] != 0;
+      }
+    }
+    EXPECT_EQ(any, !line.empty()) << "frame " << k << ": " << line;
+    explained += !line.empty();
+  }
+  EXPECT_GT(explained, 0);
+  s.set_frame(31);
+  s.update();
+  EXPECT_EQ(explain_frame(s.scene(), 31, s.trace()).substr(0, 61),
+            "collides with car #56 at 0.5 s (1.2 m deep); #56 was a neighb");
+  EXPECT_NE(explain_frame(s.scene(), 31, s.trace())
+                .find("predicted to move 4.1 m by then, moved "
+                      "0.0 m"),
+            std::string::npos);
+}
+
 }  // namespace gw::debug

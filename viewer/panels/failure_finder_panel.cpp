@@ -40,6 +40,11 @@ void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
   }
   const std::vector<debug::FrameStats> stats = series.results();
   const std::vector<char> done = series.done_mask();
+  if (s.frame() < stats.size() && done[s.frame()] && !stats[s.frame()].explanation.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, to_imvec4(palette::kCollision));
+    ImGui::TextWrapped("frame %zu: %s", s.frame(), stats[s.frame()].explanation.c_str());
+    ImGui::PopStyleColor();
+  }
   // L2 over the longest whole-second horizon the plan covers, at most 6 s.
   const int seconds =
       std::clamp(static_cast<int>(s.weights()->config.arch.T * s.scene().period + 1e-9), 1, 6);
@@ -70,6 +75,9 @@ void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
       if (ImGui::Selectable(label, static_cast<std::size_t>(f) == s.frame(),
                             ImGuiSelectableFlags_SpanAllColumns)) {
         s.set_frame(static_cast<std::size_t>(f));
+      }
+      if (!st.explanation.empty() && ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("%s", st.explanation.c_str());
       }
       ImGui::TableSetColumnIndex(1);
       const double sc = score(st, v.failure_metric, steps);

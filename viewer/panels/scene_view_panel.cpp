@@ -31,6 +31,7 @@ void SceneViewPanel::toolbar(ViewState& v) {
     ImGui::Checkbox("  ... of every agent (not only neighbours)", &v.modes_of_all_agents);
     ImGui::Checkbox("ego plans", &v.show_plans);
     ImGui::Checkbox("default-parameter plan", &v.show_default_plan);
+    ImGui::Checkbox("collision (ego box and partner)", &v.show_collisions);
     ImGui::Checkbox("labels", &v.show_labels);
     ImGui::EndPopup();
   }
@@ -121,7 +122,8 @@ void SceneViewPanel::overlay_text(const debug::Session& s, const ViewState& v, c
                            {"excluded", palette::kExcluded},
                            {"inspected", palette::kInspected},
                            {"chosen plan (others by confidence)", sequential(1.0f)},
-                           {"ground truth", palette::kGroundTruth}};
+                           {"ground truth", palette::kGroundTruth},
+                           {"collision: planned ego box, partner", palette::kCollision}};
   float y = origin.y + size.y - 8 - 15.0f * static_cast<float>(std::size(entries));
   dl->AddRectFilled(ImVec2(origin.x + 6, y - 4), ImVec2(origin.x + 236, origin.y + size.y - 6),
                     IM_COL32(15, 16, 18, 190), 3);
@@ -155,9 +157,10 @@ SceneViewPanel::Key SceneViewPanel::key_of(const debug::Session& s, const ViewSt
               c.chase_heading,
               c.chase_distance,
               c.chase_height};
-  k.flags = {v.show_tau_circle,     v.show_edges, v.show_history, v.show_gt_future,
-             v.show_agent_modes,    v.show_plans, v.show_labels,  v.show_default_plan,
-             v.modes_of_all_agents, v.follow_ego};
+  k.flags = {v.show_tau_circle,     v.show_edges, v.show_history,   v.show_gt_future,
+             v.show_agent_modes,    v.show_plans, v.show_labels,    v.show_default_plan,
+             v.modes_of_all_agents, v.follow_ego, v.show_collisions};
+  k.collision_row = v.collision_row;
   k.head = v.attention_head;
   k.query = v.attention_query;
   k.selected = v.selected_agent.value_or(-1);

@@ -40,7 +40,8 @@ class SceneViewPanel {
     int replans = 0;
     float flow_t = 0;
     std::array<float, 8> camera{};
-    std::array<bool, 10> flags{};
+    std::array<bool, 11> flags{};
+    int collision_row = -1;
     int head = 0, query = 0;
     std::int64_t selected = -1;
     int width = 0, height = 0;

@@ -33,6 +33,7 @@ inline constexpr Rgba kExcluded{0.95f, 0.25f, 0.25f, 1};
 inline constexpr Rgba kInspected{1.0f, 0.95f, 0.3f, 1};
 inline constexpr Rgba kGroundTruth{1.0f, 1.0f, 1.0f, 0.85f};
 inline constexpr Rgba kDefaultPlan{0.75f, 0.55f, 1.0f, 0.9f};
+inline constexpr Rgba kCollision{1.0f, 0.2f, 0.8f, 1};  // magenta: no other role is near it
 inline constexpr Rgba kTauCircle{0.25f, 0.85f, 1.0f, 0.6f};
 }  // namespace palette
 

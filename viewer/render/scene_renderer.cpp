@@ -73,6 +73,18 @@ std::vector<AgentRole> agent_roles(const debug::Session& s) {
   return roles;
 }
 
+const metrics::PlanCollision* shown_collision(const debug::Session& s, const ViewState& v) {
+  if (!s.has_model()) return nullptr;
+  const auto& all = s.plan_collisions();
+  if (v.collision_row >= 0 && v.collision_row < static_cast<int>(all.size())) {
+    return &all[static_cast<std::size_t>(v.collision_row)];
+  }
+  for (const auto& c : all) {
+    if (c.counted) return &c;
+  }
+  return nullptr;
+}
+
 std::vector<float> edge_weights(const debug::Session& s, const ViewState& v) {
   const auto& tr = s.trace();
   const int heads = s.weights()->config.arch.heads;
@@ -331,6 +343,27 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
   }
 }
 
+void SceneRenderer::add_collision(const debug::Session& s, const ViewState& v,
+                                  std::vector<SceneLabel>& labels) {
+  const metrics::PlanCollision* c = shown_collision(s, v);
+  if (!c) return;
+  auto outline = [&](const OrientedBox& b, float width) {
+    overlay_.box_outline(V2(static_cast<float>(b.x), static_cast<float>(b.y)),
+                         static_cast<float>(b.yaw), static_cast<float>(b.length),
+                         static_cast<float>(b.width), width, palette::kCollision,
+                         kOverlayZ + 0.01f);
+  };
+  outline(c->ego_box, 0.3f);
+  outline(c->agent_box, 0.3f);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "collision %.1f s: %s #%lld", c->time_s,
+                std::string(to_string(c->agent_class)).c_str(),
+                static_cast<long long>(c->agent_id));
+  labels.push_back({Eigen::Vector3f(static_cast<float>(c->agent_box.x),
+                                    static_cast<float>(c->agent_box.y), 2.5f),
+                    buf, palette::kCollision});
+}
+
 void SceneRenderer::render(const debug::Session& s, const ViewState& v, int width, int height,
                            std::vector<SceneLabel>& labels) {
   labels.clear();
@@ -361,6 +394,7 @@ void SceneRenderer::render(const debug::Session& s, const ViewState& v, int widt
     add_predictions(s, v);
   }
   add_agents(s, v, labels);
+  if (v.show_collisions) add_collision(s, v, labels);
 
   const Eigen::Matrix4f vp = v.camera.view_projection(width, height);
   glEnable(GL_BLEND);

@@ -24,6 +24,10 @@ AgentRole agent_role(const debug::Session& s, std::int64_t id);
 // The role of every agent of the current frame, by index, in one pass.
 std::vector<AgentRole> agent_roles(const debug::Session& s);
 
+// The collision the scene draws: the Collisions panel's chosen row, else the first counted one;
+// nullptr when the plan collides with nothing.
+const metrics::PlanCollision* shown_collision(const debug::Session& s, const ViewState& v);
+
 // Attention weight each slot's neighbour receives under the view's head/query choice: [K].
 std::vector<float> edge_weights(const debug::Session& s, const ViewState& v);
 
@@ -43,6 +47,7 @@ class SceneRenderer {
                         std::vector<SceneLabel>& labels);
   void add_predictions(const debug::Session& s, const ViewState& v);
   void add_agents(const debug::Session& s, const ViewState& v, std::vector<SceneLabel>& labels);
+  void add_collision(const debug::Session& s, const ViewState& v, std::vector<SceneLabel>& labels);
 
   // A crowd costs what its nearest few do: the kDetailedAgents nearest the camera's centre are
   // drawn with their meshes, the rest as flat boxes, and only the kLabelledAgents nearest get a

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "gw/metrics/collision_explanation.hpp"
 #include "gw/model/recorded_features.hpp"
 
 namespace gw::debug {
@@ -73,8 +74,60 @@ std::vector<Point2> plan_points(const model::Decoded& d, int mode) {
   return pts;
 }
 
+std::string explain_frame(const Scene& scene, std::size_t frame, const model::Trace& tr) {
+  const auto hits =
+      metrics::explain_collisions(scene, frame, plan_points(tr.decoded, tr.decoded.chosen_mode));
+  std::string line = metrics::describe_first_collision(hits);
+  if (line.empty()) return line;
+  const metrics::PlanCollision* c = nullptr;
+  for (const auto& h : hits) {
+    if (h.counted) {
+      c = &h;
+      break;
+    }
+  }
+  const Frame& f = scene.frames.at(frame);
+  int row = -1;
+  for (std::size_t i = 0; i < f.agents.size(); ++i) {
+    if (f.agents[i].id == c->agent_id) row = static_cast<int>(i);
+  }
+  if (row < 0) return line;
+  const auto& sel = tr.selection;
+  const auto in = [&](const std::vector<int>& v) {
+    return std::find(v.begin(), v.end(), row) != v.end();
+  };
+  const std::string who = "#" + std::to_string(c->agent_id);
+  line += "; " + who +
+          (in(sel.index)        ? " was a neighbour"
+           : in(sel.candidates) ? " was within tau but trimmed by K"
+                                : " was outside tau (the model never saw it)");
+  const nn::Mat& traj = tr.decoded.motion_traj;
+  const int M = static_cast<int>(tr.decoded.motion_prob.cols());
+  const Eigen::Index col = 2 * static_cast<Eigen::Index>(c->step);
+  const AgentState& a = f.agents[static_cast<std::size_t>(row)];
+  if (M > 0 && col + 1 < traj.cols() && static_cast<std::size_t>(c->step) < a.future.size() &&
+      (row + 1) * M <= traj.rows()) {
+    Eigen::Index best = 0;
+    tr.decoded.motion_prob.row(row).maxCoeff(&best);
+    const auto r = traj.row(row * M + best);
+    // Both in ego coordinates: the agent's current position is its last history entry.
+    const double c0 = std::cos(f.ego.pose.yaw), s0 = std::sin(f.ego.pose.yaw);
+    const double dx = a.pose.x - f.ego.pose.x, dy = a.pose.y - f.ego.pose.y;
+    const double ax = c0 * dx + s0 * dy, ay = -s0 * dx + c0 * dy;
+    const double predicted = std::hypot(r(col) - ax, r(col + 1) - ay);
+    const Pose& truth = a.future[static_cast<std::size_t>(c->step)];
+    const double moved = std::hypot(truth.x - a.pose.x, truth.y - a.pose.y);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "; predicted to move %.1f m by then, moved %.1f m", predicted,
+                  moved);
+    line += buf;
+  }
+  return line;
+}
+
 FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& tr, int heads) {
   FrameStats st;
+  st.explanation = explain_frame(scene, frame, tr);
   st.plan = metrics::evaluate_plan(scene, frame, plan_points(tr.decoded, tr.decoded.chosen_mode));
   const auto& sel = tr.selection;
   st.selected = sel.selected();

@@ -62,8 +62,9 @@ void Session::update() {
   if (!scene_ || !weights_ || scene_->frames.empty()) return;
   if (plan_dirty_) {
     planner_->plan(*scene_, frame_, settings_);
-    metrics_ = metrics::evaluate_plan(*scene_, frame_,
-                                      plan_points(trace().decoded, trace().decoded.chosen_mode));
+    const std::vector<Point2> plan = plan_points(trace().decoded, trace().decoded.chosen_mode);
+    metrics_ = metrics::evaluate_plan(*scene_, frame_, plan);
+    collisions_ = metrics::explain_collisions(*scene_, frame_, plan);
     ++replans_;
     plan_problem_ = non_finite_output(trace().decoded);
     if (!plan_problem_.empty()) {

@@ -51,7 +51,14 @@ struct FrameStats {
                                  // divided by log(keys): 0 = one neighbour, 1 = uniform
   double alpha_collapse = 0;     // 1 - mean over selected neighbours of (max - min) alpha
   int selected = 0;
+  // One line on why the plan failed, when it collides: the partner, when, whether the model saw it
+  // and where it predicted the partner against where it went, e.g. "collides with car #3 at
+  // 2.0 s (0.9 m deep); #3 was outside tau; predicted to move 12.0 m by then, moved 3.1 m".
+  std::string explanation;
 };
+
+// The explanation line above for one frame's trace ("" when the plan collides with nothing).
+std::string explain_frame(const Scene& scene, std::size_t frame, const model::Trace& trace);
 
 FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& trace, int heads);
 

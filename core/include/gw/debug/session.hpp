@@ -7,6 +7,7 @@
 
 #include "gw/debug/frame_planner.hpp"
 #include "gw/debug/frame_series.hpp"
+#include "gw/metrics/collision_explanation.hpp"
 
 namespace gw::debug {
 
@@ -59,6 +60,9 @@ class Session {
   const std::optional<metrics::FramePlanMetrics>& default_plan_metrics() const {
     return default_metrics_;
   }
+  // Every overlap of the chosen plan's ego box with an agent, in step order (see
+  // metrics::explain_collisions): the plan the metrics score.
+  const std::vector<metrics::PlanCollision>& plan_collisions() const { return collisions_; }
 
   // Every frame with the current parameters; restarted by update() when they change.
   FrameSeries& series() { return series_; }
@@ -82,6 +86,7 @@ class Session {
   nn::Mat w_t_;
   model::Decoded decoded_t_;
   std::optional<metrics::FramePlanMetrics> metrics_, default_metrics_;
+  std::vector<metrics::PlanCollision> collisions_;
   FrameSeries series_;
 };
 

@@ -1,0 +1,67 @@
+#include "panels/collisions_panel.hpp"
+
+#include <cstdio>
+#include <string>
+
+#include "panels/panel_common.hpp"
+#include "render/scene_renderer.hpp"
+
+namespace gw::viewer {
+
+void draw_collisions_panel(debug::Session& s, ViewState& v) {
+  const auto& all = s.plan_collisions();
+  if (v.collision_row >= static_cast<int>(all.size())) v.collision_row = -1;
+  const metrics::PlanCollision* shown = shown_collision(s, v);
+  const std::string first = debug::explain_frame(s.scene(), s.frame(), s.trace());
+  if (!s.plan_metrics()) {
+    ImGui::TextDisabled("ground-truth future incomplete at this frame: nothing to collide with");
+    return;
+  }
+  if (first.empty()) {
+    ImGui::TextColored(to_imvec4(palette::kEgo), "no collision within %.1f s",
+                       static_cast<double>(s.plan_metrics()->collision.size()) * s.scene().period);
+  } else {
+    ImGui::PushStyleColor(ImGuiCol_Text, to_imvec4(palette::kCollision));
+    ImGui::TextWrapped("%s", first.c_str());
+    ImGui::PopStyleColor();
+  }
+  if (all.empty()) return;
+  const ImGuiTableFlags flags =
+      ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp;
+  if (!ImGui::BeginTable("collisions", 4, flags)) return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("t (s)");
+  ImGui::TableSetupColumn("agent");
+  ImGui::TableSetupColumn("depth (m)");
+  ImGui::TableSetupColumn("metric");
+  ImGui::TableHeadersRow();
+  ImGuiListClipper clipper;
+  clipper.Begin(static_cast<int>(all.size()));
+  while (clipper.Step()) {
+    for (int r = clipper.DisplayStart; r < clipper.DisplayEnd; ++r) {
+      const metrics::PlanCollision& c = all[static_cast<std::size_t>(r)];
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      char t[32];
+      std::snprintf(t, sizeof t, "%.1f##row%d", c.time_s, r);
+      if (ImGui::Selectable(t, shown == &c, ImGuiSelectableFlags_SpanAllColumns)) {
+        v.collision_row = r;
+        v.selected_agent = c.agent_id;
+      }
+      ImGui::TableSetColumnIndex(1);
+      ImGui::Text("%s %s", std::string(to_string(c.agent_class)).c_str(),
+                  agent_label(c.agent_id).c_str());
+      ImGui::TableSetColumnIndex(2);
+      ImGui::Text("%.2f", c.depth_m);
+      ImGui::TableSetColumnIndex(3);
+      if (c.counted) {
+        ImGui::TextUnformatted("counted");
+      } else {
+        ImGui::TextDisabled("not: recording collides too");
+      }
+    }
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace gw::viewer
