@@ -16,6 +16,8 @@ void InferenceOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--graph", graph, "star | full")->check(CLI::IsMember({"star", "full"}));
   cmd.add_option("--exclude", exclude, "Track ids to treat as absent (counterfactual)")
       ->delimiter(',');
+  cmd.add_flag("--ignore-static", ignore_static,
+               "Keep barriers, traffic cones and 'other' agents out of the K neighbours");
 }
 
 model::InferenceSettings InferenceOptions::resolve(const model::InferenceSettings& defaults) const {
@@ -27,6 +29,7 @@ model::InferenceSettings InferenceOptions::resolve(const model::InferenceSetting
   if (strategy) s.strategy = *model::parse_strategy(*strategy);
   if (graph) s.graph = *model::parse_graph(*graph);
   s.excluded.insert(exclude.begin(), exclude.end());
+  if (ignore_static) s.ignore_static = true;
   if (auto p = s.problem(); !p.empty()) throw UsageError(p);
   return s;
 }

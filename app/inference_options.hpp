@@ -20,6 +20,7 @@ struct InferenceOptions {
   std::optional<float> tau;
   std::optional<std::string> solver, strategy, graph;
   std::vector<std::int64_t> exclude;
+  bool ignore_static = false;
 
   void add_to(CLI::App& cmd);
   // Applies the options over `defaults`; throws UsageError on a bad combination.

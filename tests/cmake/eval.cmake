@@ -3,6 +3,10 @@ gw_cli_test(eval_model_and_baseline 0 "GraphWorld \\| 40 \\|" eval --quiet --mod
             ${BUILTIN}/highway_merge.gwscene.json)
 gw_cli_test(eval_sweep 0 "tau=10 K=8 \\| 40 \\|" eval --quiet --model ${SMALL_WEIGHTS}
             --grid "tau=5,10 K=4,8" --horizons 1,2 ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_sweep_static 0 "static=ignore \\| 40 \\|" eval --quiet --model ${SMALL_WEIGHTS}
+            --grid "static=keep,ignore" ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(eval_bad_static 2 "grid: static: expected keep or ignore, found 'drop'" eval
+            --model ${SMALL_WEIGHTS} --grid "static=drop" ${BUILTIN}/highway_merge.gwscene.json)
 gw_cli_test(eval_bad_grid 2 "--grid: grid: K: 'x' is not an integer" eval --model ${SMALL_WEIGHTS}
             --grid "K=4,x" ${BUILTIN}/highway_merge.gwscene.json)
 gw_cli_test(eval_missing_scene 2 "nowhere.gwscene.json: no such file or folder" eval nowhere.gwscene.json)

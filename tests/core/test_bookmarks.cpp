@@ -25,6 +25,7 @@ TEST(Bookmarks, RoundTripAndMissingFile) {
   a.settings.tau = 6.5f;
   a.settings.solver = model::Solver::Heun;
   a.settings.excluded = {7, 9};
+  a.settings.ignore_static = true;
   Bookmark b;
   b.frame = 3;
   save_bookmarks(path, {a, b});

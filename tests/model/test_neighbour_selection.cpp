@@ -96,6 +96,22 @@ TEST(NeighbourSelection, ExcludedAgentsAreSkippedByTrackId) {
   EXPECT_EQ(sel.mask, (std::vector<char>{1, 0}));
 }
 
+// On nuScenes 7 of the 8 slots went to cones and barriers; ignore_static keeps them out.
+TEST(NeighbourSelection, IgnoreStaticLeavesBarriersConesAndOtherOut) {
+  auto in = agents_at({{1, 0}, {2, 0}, {3, 0}, {4, 0}, {5, 0}});
+  in.agent_class = {static_cast<int>(AgentClass::TrafficCone), static_cast<int>(AgentClass::Car),
+                    static_cast<int>(AgentClass::Barrier), static_cast<int>(AgentClass::Other),
+                    static_cast<int>(AgentClass::Pedestrian)};
+  InferenceSettings s = with(2, 10);
+  NeighbourSelection sel;
+  select_neighbours(in, s, sel);
+  EXPECT_EQ(sel.index, (std::vector<int>{0, 1}));
+  s.ignore_static = true;
+  select_neighbours(in, s, sel);
+  EXPECT_EQ(sel.index, (std::vector<int>{1, 4}));
+  EXPECT_EQ(sel.candidates, (std::vector<int>{1, 4}));
+}
+
 TEST(NeighbourSelection, NoAgentsAtAllMeansTheEgoAttendsToItself) {
   const auto in = agents_at({});
   NeighbourSelection sel;

@@ -16,6 +16,10 @@ std::string selection_reason(const debug::Session& s, std::int64_t id) {
   if (set.excluded.count(id)) return "excluded by you: the model plans as if it were absent";
   const int row = input_row(s, id);
   if (row < 0) return "not in the model's inputs";
+  if (set.ignore_static &&
+      model::is_static_class(s.planner().inputs().agent_class[static_cast<std::size_t>(row)])) {
+    return "ignored: a static class (ignore static is on in Parameters)";
+  }
   const auto& sel = s.trace().selection;
   const float d = sel.distance[static_cast<std::size_t>(row)];
   const auto slot = std::find(sel.index.begin(), sel.index.end(), row);

@@ -29,6 +29,7 @@ void ecig_section(debug::Session& s, HostLink& h) {
   if (ImGui::Combo("graph", &graph, "star (ego <- neighbours)\0fully connected\0")) {
     next.graph = graph == 0 ? model::GraphStructure::Star : model::GraphStructure::Full;
   }
+  ImGui::Checkbox("ignore static (barrier, cone, other)", &next.ignore_static);
   apply_settings(s, h, next);
 }
 

@@ -62,7 +62,7 @@ std::string describe_settings(const model::InferenceSettings& s) {
                 s.S, std::string(model::to_string(s.solver)).c_str(),
                 std::string(model::to_string(s.strategy)).c_str(),
                 std::string(model::to_string(s.graph)).c_str());
-  return buf;
+  return s.ignore_static ? std::string(buf) + " ignore_static" : std::string(buf);
 }
 
 std::vector<Point2> plan_points(const model::Decoded& d, int mode) {

@@ -70,8 +70,15 @@ Setter setter_for(const std::string& key) {
       s.graph = *p;
     };
   }
+  if (key == "static") {
+    return [](auto& s, const std::string& v) {
+      if (v != "keep" && v != "ignore")
+        throw std::invalid_argument("grid: static: expected keep or ignore, found '" + v + "'");
+      s.ignore_static = v == "ignore";
+    };
+  }
   throw std::invalid_argument("grid: unknown key '" + key +
-                              "' (expected tau, K, S, solver, strategy, graph)");
+                              "' (expected tau, K, S, solver, strategy, graph, static)");
 }
 
 }  // namespace

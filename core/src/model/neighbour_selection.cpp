@@ -19,6 +19,9 @@ void select_neighbours(const ModelInputs& in, const InferenceSettings& s, Neighb
     const float d = std::sqrt(x * x + y * y);
     out.distance[static_cast<std::size_t>(i)] = d;
     if (s.excluded.count(in.agent_ids[static_cast<std::size_t>(i)])) continue;
+    if (s.ignore_static && static_cast<std::size_t>(i) < in.agent_class.size() &&
+        is_static_class(in.agent_class[static_cast<std::size_t>(i)]))
+      continue;
     if (nearest_usable < 0 || d < out.distance[static_cast<std::size_t>(nearest_usable)])
       nearest_usable = i;
     if (s.strategy == NeighbourStrategy::Nearest || d < s.tau) out.candidates.push_back(i);

@@ -72,6 +72,9 @@ struct InferenceSettings {
   NeighbourStrategy strategy = parse_strategy(schema::defaults::strategy).value();
   GraphStructure graph = parse_graph(schema::defaults::graph).value();
   std::set<std::int64_t> excluded;  // track ids treated as absent (counterfactual)
+  // Static clutter (barrier, traffic_cone, other) never takes a neighbour slot: on real scenes it
+  // can fill most of K. Not a weight-file default: models are trained with every class.
+  bool ignore_static = false;
 
   bool operator==(const InferenceSettings&) const = default;
   // Empty when valid, else what is wrong ("K must be in [1, 256]").
