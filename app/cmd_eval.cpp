@@ -1,5 +1,6 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "gw/debug/recorded_plan.hpp"
 #include "gw/eval/evaluation.hpp"
 #include "gw/eval/report.hpp"
 #include "gw/eval/sweep_grid.hpp"
@@ -28,7 +30,7 @@ struct EvalOptions {
   std::string model, csv, markdown, grid, title;
   std::vector<std::string> compare;  // NAME=WEIGHTS
   std::vector<int> horizons{1, 2, 3, 4, 5, 6};
-  bool no_baseline = false, quiet = false;
+  bool no_baseline = false, quiet = false, recorded = false;
   int jobs = 1;
   InferenceOptions inference;
 };
@@ -87,10 +89,15 @@ int run_eval(const EvalOptions& o) {
   std::vector<eval::EvalRow> rows;
   struct Job {
     std::string label;
-    int model = -1;  // -1: constant velocity
+    int model = -1;  // -1: constant velocity, -2: the recorded plans
     model::InferenceSettings settings;
   };
   std::vector<Job> jobs;
+  if (o.recorded) {
+    if (std::none_of(scenes.begin(), scenes.end(), debug::has_recorded_plans))
+      throw UsageError("--recorded", "none of these scenes has recorded.plan tensors");
+    jobs.push_back({"recorded", -2, {}});
+  }
   if (!o.grid.empty()) {
     const auto base = o.inference.resolve(weights[0]->config.defaults);
     std::vector<eval::SweepPoint> points;
@@ -118,10 +125,14 @@ int run_eval(const EvalOptions& o) {
           static_cast<double>(j) / jobs.size() + static_cast<double>(done) / total / jobs.size(),
           "row " + std::to_string(j + 1) + "/" + std::to_string(jobs.size()) + " " + job.label);
     };
-    rows.push_back(job.model < 0
-                       ? eval::evaluate_constant_velocity(scenes, progress)
-                       : eval::evaluate_model(scenes, weights[static_cast<std::size_t>(job.model)],
-                                              job.settings, job.label, o.jobs, progress));
+    if (job.model == -2) {
+      rows.push_back(eval::evaluate_recorded(scenes, progress));
+    } else if (job.model < 0) {
+      rows.push_back(eval::evaluate_constant_velocity(scenes, progress));
+    } else {
+      rows.push_back(eval::evaluate_model(scenes, weights[static_cast<std::size_t>(job.model)],
+                                          job.settings, job.label, o.jobs, progress));
+    }
   }
   bar.finish();
   const bool all = o.horizons.size() == 6;
@@ -146,6 +157,8 @@ Action add_eval_command(CLI::App& app) {
   cmd->add_option("--model", o->model, "Weights (default: the demo model)");
   cmd->add_option("--compare", o->compare, "More models as rows: NAME=WEIGHTS (repeatable)");
   cmd->add_flag("--no-baseline", o->no_baseline, "Leave out the constant-velocity row");
+  cmd->add_flag("--recorded", o->recorded,
+                "A row for the plans recorded in the scenes (recorded.plan, most confident mode)");
   cmd->add_option("--grid", o->grid,
                   "Sweep: \"tau=5,10 K=4,8 S=1,2 solver=euler,heun strategy=radius,nearest\"");
   cmd->add_option("--horizons", o->horizons, "Seconds shown in the Markdown table (1..6)")

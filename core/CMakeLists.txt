@@ -36,6 +36,7 @@ add_library(gwcore STATIC
   src/debug/bookmarks.cpp
   src/debug/frame_planner.cpp
   src/debug/frame_series.cpp
+  src/debug/recorded_plan.cpp
   src/debug/session.cpp
   src/eval/evaluation.cpp
   src/eval/report.cpp

@@ -7,6 +7,17 @@ gw_cli_test(eval_sweep_static 0 "static=ignore \\| 40 \\|" eval --quiet --model 
             --grid "static=keep,ignore" ${BUILTIN}/highway_merge.gwscene.json)
 gw_cli_test(eval_bad_static 2 "grid: static: expected keep or ignore, found 'drop'" eval
             --model ${SMALL_WEIGHTS} --grid "static=drop" ${BUILTIN}/highway_merge.gwscene.json)
+# A user's planner's recorded plans, scored as their own row (issue 16).
+set(GW_RECORDED_DIR ${CMAKE_CURRENT_BINARY_DIR}/recorded)
+add_test(NAME python_writes_recorded_scene
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_recorded_scene.py ${GW_RECORDED_DIR})
+set_tests_properties(python_writes_recorded_scene PROPERTIES FIXTURES_SETUP recorded_scene)
+gw_cli_test(eval_recorded 0 "recorded \\| 8 \\| 0.50 \\| 0.50 \\| 0.50 \\| 0.00" eval --quiet
+            --recorded --horizons 1,2,3 ${GW_RECORDED_DIR})
+set_tests_properties(cli_eval_recorded PROPERTIES FIXTURES_REQUIRED recorded_scene)
+gw_cli_test(eval_recorded_without_recordings 2
+            "--recorded: none of these scenes has recorded.plan tensors" eval --recorded
+            ${BUILTIN}/highway_merge.gwscene.json)
 gw_cli_test(eval_bad_grid 2 "--grid: grid: K: 'x' is not an integer" eval --model ${SMALL_WEIGHTS}
             --grid "K=4,x" ${BUILTIN}/highway_merge.gwscene.json)
 gw_cli_test(eval_missing_scene 2 "nowhere.gwscene.json: no such file or folder" eval nowhere.gwscene.json)

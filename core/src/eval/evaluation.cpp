@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "gw/debug/frame_planner.hpp"
+#include "gw/debug/recorded_plan.hpp"
 #include "gw/metrics/planning_metrics.hpp"
 
 namespace gw::eval {
@@ -85,6 +86,19 @@ EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const Progr
     if (progress) progress(static_cast<int>(i + 1), static_cast<int>(refs.size()));
   }
   return summarise(scenes, "constant velocity", per_frame);
+}
+
+EvalRow evaluate_recorded(const std::vector<Scene>& scenes, const Progress& progress) {
+  const auto refs = all_frames(scenes);
+  std::vector<std::optional<metrics::FramePlanMetrics>> per_frame(refs.size());
+  for (std::size_t i = 0; i < refs.size(); ++i) {
+    const Scene& s = scenes[refs[i].scene];
+    if (const auto plan = debug::recorded_plan(s, refs[i].frame)) {
+      per_frame[i] = metrics::evaluate_plan(s, refs[i].frame, plan->chosen_plan());
+    }
+    if (progress) progress(static_cast<int>(i + 1), static_cast<int>(refs.size()));
+  }
+  return summarise(scenes, "recorded", per_frame);
 }
 
 EvalRow evaluate_model(const std::vector<Scene>& scenes,

@@ -31,6 +31,10 @@ int evaluable_frames(const std::vector<Scene>& scenes, int steps);
 
 EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const Progress& progress = {});
 
+// The plans recorded in the scenes (recorded.plan, the most confident mode), scored like any
+// planner's; frames without a recorded plan are left out (EvalRow::frames says how many counted).
+EvalRow evaluate_recorded(const std::vector<Scene>& scenes, const Progress& progress = {});
+
 // Replans every frame with `settings`; `jobs` threads, each with its own head (replan times are
 // only comparable between rows run with the same number of jobs).
 EvalRow evaluate_model(const std::vector<Scene>& scenes,
