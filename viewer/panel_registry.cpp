@@ -30,7 +30,7 @@ std::vector<PanelSpec> make_panels(const MeshLibrary* meshes) {
        ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse, 4},
       {"parameters", "Parameters", Tile::Right, 0.52f, N::Model,
        [](PanelContext& c) { draw_parameters_panel(c.session, c.view, c.host); }},
-      {"collisions", "Collisions of the plan", Tile::Right, 0.4f, N::Model,
+      {"collisions", "Collisions of the plan", Tile::Right, 0.4f, N::Scene,
        [](PanelContext& c) { draw_collisions_panel(c.session, c.view); }},
       {"inspector", "Inspector", Tile::Right, 0.48f, N::Nothing,
        [](PanelContext& c) { draw_inspector_panel(c.session, c.view, c.host); }},

@@ -31,3 +31,4 @@ gw_cli_test(eval_bad_horizon 2 "--horizons" eval --quiet --model ${SMALL_WEIGHTS
             ${BUILTIN}/highway_merge.gwscene.json)
 gw_cli_test(eval_truncated_scene 1 "truncated.gwscene.json" eval --model ${SMALL_WEIGHTS}
             ${BAD}/truncated.gwscene.json)
+

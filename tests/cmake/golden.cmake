@@ -106,3 +106,10 @@ add_test(NAME snapshot_is_deterministic
 gw_gl_test(snapshot_is_deterministic)
 gw_snapshot_cli_test(snapshot_unknown_panel 2 "--panels: no panel named 'bogus' \\(panels: timeline,scene,"
                      ${BUILTIN}/highway_cut_in.gwscene.json --panels scene,bogus --snapshot ${BAD_PNG})
+
+# The recorded scene of eval.cmake in the window's drawing code without a model: the recorded
+# plan is the plan source (Scene and Collisions panels).
+gw_snapshot_cli_test(snapshot_recorded_only SMOKE 0 "wrote .*recorded_only.png"
+                     ${GW_RECORDED_DIR}/recorded_cv.gwscene.json --no-model --frame 3
+                     --snapshot ${GW_RECORDED_DIR}/recorded_only.png)
+set_tests_properties(cli_snapshot_recorded_only PROPERTIES FIXTURES_REQUIRED recorded_scene)

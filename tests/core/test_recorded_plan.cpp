@@ -5,7 +5,9 @@
 
 #include "../support/source_dir.hpp"
 #include "gw/debug/recorded_plan.hpp"
+#include "gw/debug/session.hpp"
 #include "gw/eval/evaluation.hpp"
+#include "gw/metrics/collision_explanation.hpp"
 #include "gw/metrics/planning_metrics.hpp"
 #include "gw/safetensors.hpp"
 #include "gw/scene_io.hpp"
@@ -74,6 +76,25 @@ TEST(RecordedPlan, EvaluatedLikeAnyPlanner) {
     EXPECT_NEAR(rec.l2[h], cv.l2[h], 1e-3) << h;
     EXPECT_NEAR(rec.collision[h], cv.collision[h], 1e-9) << h;
   }
+}
+
+// Without a model the session shows the recording: its plan, and the collisions of that plan.
+TEST(RecordedPlan, IsTheSessionsPlanSourceWithoutAModel) {
+  Session session;
+  session.set_scene(std::make_shared<Scene>(scene_with_recorded_cv_plans()));
+  session.set_frame(20);
+  session.update();
+  EXPECT_EQ(session.plan_source(), PlanSource::Recorded);
+  ASSERT_TRUE(session.recorded());
+  const auto expected =
+      metrics::explain_collisions(session.scene(), 20, session.recorded()->chosen_plan());
+  ASSERT_EQ(session.plan_collisions().size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(session.plan_collisions()[i].agent_id, expected[i].agent_id);
+    EXPECT_EQ(session.plan_collisions()[i].step, expected[i].step);
+  }
+  session.set_plan_source(PlanSource::Model);  // not available: the recording stays
+  EXPECT_EQ(session.plan_source(), PlanSource::Recorded);
 }
 
 }  // namespace gw::debug

@@ -1,5 +1,6 @@
 #include "panels/collisions_panel.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -12,14 +13,32 @@ void draw_collisions_panel(debug::Session& s, ViewState& v) {
   const auto& all = s.plan_collisions();
   if (v.collision_row >= static_cast<int>(all.size())) v.collision_row = -1;
   const metrics::PlanCollision* shown = shown_collision(s, v);
-  const std::string first = debug::explain_frame(s.scene(), s.frame(), s.trace());
-  if (!s.plan_metrics()) {
+  const bool recorded = s.plan_source() == debug::PlanSource::Recorded;
+  std::size_t steps = 0;
+  if (recorded) {
+    if (!s.recorded()) {
+      ImGui::TextDisabled("plan source: recorded; this frame has no recorded plan");
+      return;
+    }
+    steps = s.recorded()->chosen_plan().size();
+  } else {
+    if (!s.has_model()) {
+      ImGui::TextDisabled("No model loaded (File > Open model), and no recorded plans");
+      return;
+    }
+    if (s.plan_metrics()) steps = s.plan_metrics()->collision.size();
+  }
+  if (s.current_frame().ego.future.size() < std::max<std::size_t>(steps, 1)) {
     ImGui::TextDisabled("ground-truth future incomplete at this frame: nothing to collide with");
     return;
   }
+  // The model's trace says whether it saw the partner; a recording has only the plan.
+  const std::string first = recorded ? metrics::describe_first_collision(all)
+                                     : debug::explain_frame(s.scene(), s.frame(), s.trace());
+  if (recorded) ImGui::TextDisabled("plan source: recorded (the scene's recorded.plan)");
   if (first.empty()) {
     ImGui::TextColored(to_imvec4(palette::kEgo), "no collision within %.1f s",
-                       static_cast<double>(s.plan_metrics()->collision.size()) * s.scene().period);
+                       static_cast<double>(steps) * s.scene().period);
   } else {
     ImGui::PushStyleColor(ImGuiCol_Text, to_imvec4(palette::kCollision));
     ImGui::TextWrapped("%s", first.c_str());

@@ -10,7 +10,7 @@
 
 namespace gw::viewer {
 
-void SceneViewPanel::toolbar(ViewState& v) {
+void SceneViewPanel::toolbar(debug::Session& s, ViewState& v) {
   int mode = v.camera.mode == Camera::Mode::Bev ? 0 : 1;
   ImGui::SetNextItemWidth(110);
   if (ImGui::Combo("##view", &mode, "bird's eye\0chase 3-D\0")) {
@@ -21,6 +21,14 @@ void SceneViewPanel::toolbar(ViewState& v) {
   ImGui::SameLine();
   ImGui::Checkbox("ego up", &v.ego_up);
   ImGui::SameLine();
+  if (s.has_model() && s.has_recorded_plans()) {
+    int source = s.plan_source() == debug::PlanSource::Recorded ? 1 : 0;
+    ImGui::SetNextItemWidth(110);
+    if (ImGui::Combo("##source", &source, "model replan\0recorded\0")) {
+      s.set_plan_source(source == 1 ? debug::PlanSource::Recorded : debug::PlanSource::Model);
+    }
+    ImGui::SameLine();
+  }
   if (ImGui::Button("Overlays")) ImGui::OpenPopup("overlays");
   if (ImGui::BeginPopup("overlays")) {
     ImGui::Checkbox("tau circle", &v.show_tau_circle);
@@ -133,7 +141,11 @@ void SceneViewPanel::overlay_text(const debug::Session& s, const ViewState& v, c
     dl->AddText(ImVec2(origin.x + 30, y), IM_COL32(220, 220, 220, 255), e.text);
     y += 15;
   }
-  if (s.has_scene() && !s.has_model()) {
+  if (s.has_scene() && s.plan_source() == debug::PlanSource::Recorded) {
+    dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(255, 200, 90, 255),
+                s.recorded() ? "Plan source: recorded (the scene's recorded.plan)."
+                             : "Plan source: recorded; no recorded plan at this frame.");
+  } else if (s.has_scene() && !s.has_model()) {
     dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(255, 200, 90, 255),
                 "No model loaded: the recorded scene only (File > Open model).");
   }
@@ -161,6 +173,7 @@ SceneViewPanel::Key SceneViewPanel::key_of(const debug::Session& s, const ViewSt
              v.show_agent_modes,    v.show_plans, v.show_labels,    v.show_default_plan,
              v.modes_of_all_agents, v.follow_ego, v.show_collisions};
   k.collision_row = v.collision_row;
+  k.source = static_cast<int>(s.plan_source());
   k.head = v.attention_head;
   k.query = v.attention_query;
   k.selected = v.selected_agent.value_or(-1);
@@ -191,7 +204,7 @@ void SceneViewPanel::render(const debug::Session& s, const ViewState& v, int w, 
 }
 
 void SceneViewPanel::draw(debug::Session& s, ViewState& v, HostLink& host) {
-  toolbar(v);
+  toolbar(s, v);
   if (s.has_scene()) {
     ImGui::SameLine();
     ImGui::TextDisabled("%s  frame %zu  %.1f px/m", s.scene().name.c_str(), s.frame(),

@@ -25,7 +25,7 @@ class SceneViewPanel {
   void set_meshes(const MeshLibrary* m) { renderer_.set_meshes(m); }
 
  private:
-  void toolbar(ViewState& v);
+  void toolbar(debug::Session& s, ViewState& v);
   void follow(const debug::Session& s, ViewState& v, float height);
   void interact(const debug::Session& s, ViewState& v, const ImVec2& origin, const ImVec2& size);
   void overlay_text(const debug::Session& s, const ViewState& v, const ImVec2& origin,
@@ -42,6 +42,7 @@ class SceneViewPanel {
     std::array<float, 8> camera{};
     std::array<bool, 11> flags{};
     int collision_row = -1;
+    int source = 0;
     int head = 0, query = 0;
     std::int64_t selected = -1;
     int width = 0, height = 0;

@@ -74,7 +74,6 @@ std::vector<AgentRole> agent_roles(const debug::Session& s) {
 }
 
 const metrics::PlanCollision* shown_collision(const debug::Session& s, const ViewState& v) {
-  if (!s.has_model()) return nullptr;
   const auto& all = s.plan_collisions();
   if (v.collision_row >= 0 && v.collision_row < static_cast<int>(all.size())) {
     return &all[static_cast<std::size_t>(v.collision_row)];
@@ -343,6 +342,31 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
   }
 }
 
+void SceneRenderer::add_recorded_plans(const debug::Session& s) {
+  const auto& rec = s.recorded();
+  if (!rec) return;
+  const Pose& e = s.current_frame().ego.pose;
+  const auto world = [&](const std::vector<Point2>& plan) {
+    std::vector<V2> pts{v2(e)};
+    for (const Point2& p : plan)
+      pts.push_back(ego_to_world(e, static_cast<float>(p.x), static_cast<float>(p.y)));
+    return pts;
+  };
+  float top = 1e-6f;
+  for (float c : rec->confidence) top = std::max(top, c);
+  for (std::size_t m = 0; m < rec->modes.size(); ++m) {
+    if (static_cast<int>(m) == rec->chosen) continue;
+    const float u = m < rec->confidence.size() ? rec->confidence[m] / top : 0.5f;
+    ground_.polyline(world(rec->modes[m]), 0.18f, sequential(u).with_alpha(0.85f), kPlanZ);
+  }
+  const auto chosen = world(rec->chosen_plan());
+  ground_.polyline(chosen, 0.6f, Rgba{0.05f, 0.05f, 0.05f, 1}, kPlanZ + 0.005f);
+  ground_.polyline(chosen, 0.36f, sequential(1.0f), kPlanZ + 0.01f);
+  for (std::size_t k = 1; k < chosen.size(); ++k) {
+    ground_.disc(chosen[k], 0.22f, Rgba{0.05f, 0.05f, 0.05f, 1}, kPlanZ + 0.015f, 10);
+  }
+}
+
 void SceneRenderer::add_collision(const debug::Session& s, const ViewState& v,
                                   std::vector<SceneLabel>& labels) {
   const metrics::PlanCollision* c = shown_collision(s, v);
@@ -389,7 +413,9 @@ void SceneRenderer::render(const debug::Session& s, const ViewState& v, int widt
   add_map(s.scene());
   if (v.show_history) add_history(s);
   if (v.show_gt_future) add_ground_truth(s);
-  if (s.has_model()) {
+  if (s.plan_source() == debug::PlanSource::Recorded) {
+    if (v.show_plans) add_recorded_plans(s);
+  } else if (s.has_model()) {
     add_ecig_overlay(s, v, labels);
     add_predictions(s, v);
   }

@@ -47,6 +47,7 @@ class SceneRenderer {
                         std::vector<SceneLabel>& labels);
   void add_predictions(const debug::Session& s, const ViewState& v);
   void add_agents(const debug::Session& s, const ViewState& v, std::vector<SceneLabel>& labels);
+  void add_recorded_plans(const debug::Session& s);
   void add_collision(const debug::Session& s, const ViewState& v, std::vector<SceneLabel>& labels);
 
   // A crowd costs what its nearest few do: the kDetailedAgents nearest the camera's centre are

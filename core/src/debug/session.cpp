@@ -13,7 +13,8 @@ void Session::set_scene(std::shared_ptr<const Scene> scene) {
   scene_ = std::move(scene);
   frame_ = std::min(frame_, scene_->frames.empty() ? 0 : scene_->frames.size() - 1);
   settings_.excluded.clear();
-  plan_dirty_ = default_dirty_ = probe_dirty_ = series_dirty_ = true;
+  recorded_available_ = debug::has_recorded_plans(*scene_);
+  plan_dirty_ = default_dirty_ = probe_dirty_ = series_dirty_ = recorded_dirty_ = true;
 }
 
 void Session::set_model(std::shared_ptr<const model::ModelWeights> weights) {
@@ -22,7 +23,7 @@ void Session::set_model(std::shared_ptr<const model::ModelWeights> weights) {
   planner_ = std::make_unique<FramePlanner>(weights_);
   default_planner_ = std::make_unique<FramePlanner>(weights_);
   defaults_ = settings_ = weights_->config.defaults;
-  plan_dirty_ = default_dirty_ = probe_dirty_ = series_dirty_ = true;
+  plan_dirty_ = default_dirty_ = probe_dirty_ = series_dirty_ = recorded_dirty_ = true;
 }
 
 void Session::open_scene(const std::string& path) {
@@ -41,7 +42,19 @@ void Session::set_frame(std::size_t k) {
   k = std::min(k, scene_->frames.size() - 1);
   if (k == frame_) return;
   frame_ = k;
-  plan_dirty_ = default_dirty_ = probe_dirty_ = true;
+  plan_dirty_ = default_dirty_ = probe_dirty_ = recorded_dirty_ = true;
+}
+
+PlanSource Session::plan_source() const {
+  if (chosen_source_ == PlanSource::Recorded && has_recorded_plans()) return PlanSource::Recorded;
+  if (has_model()) return PlanSource::Model;
+  return has_recorded_plans() ? PlanSource::Recorded : PlanSource::Model;
+}
+
+void Session::set_plan_source(PlanSource s) {
+  if (s == chosen_source_) return;
+  chosen_source_ = s;
+  recorded_dirty_ = true;
 }
 
 void Session::set_settings(const model::InferenceSettings& s) {
@@ -59,12 +72,26 @@ void Session::set_flow_t(float t) {
 }
 
 void Session::update() {
-  if (!scene_ || !weights_ || scene_->frames.empty()) return;
+  if (!scene_ || scene_->frames.empty()) return;
+  if (recorded_dirty_) {
+    recorded_ = recorded_available_ ? recorded_plan(*scene_, frame_) : std::nullopt;
+    if (plan_source() == PlanSource::Recorded) {
+      collisions_ = recorded_
+                        ? metrics::explain_collisions(*scene_, frame_, recorded_->chosen_plan())
+                        : std::vector<metrics::PlanCollision>{};
+    } else {
+      plan_dirty_ = true;  // the model's collisions take their place again
+    }
+    recorded_dirty_ = false;
+  }
+  if (!weights_) return;
   if (plan_dirty_) {
     planner_->plan(*scene_, frame_, settings_);
     const std::vector<Point2> plan = plan_points(trace().decoded, trace().decoded.chosen_mode);
     metrics_ = metrics::evaluate_plan(*scene_, frame_, plan);
-    collisions_ = metrics::explain_collisions(*scene_, frame_, plan);
+    if (plan_source() == PlanSource::Model) {
+      collisions_ = metrics::explain_collisions(*scene_, frame_, plan);
+    }
     ++replans_;
     plan_problem_ = non_finite_output(trace().decoded);
     if (!plan_problem_.empty()) {

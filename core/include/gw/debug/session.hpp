@@ -7,14 +7,25 @@
 
 #include "gw/debug/frame_planner.hpp"
 #include "gw/debug/frame_series.hpp"
+#include "gw/debug/recorded_plan.hpp"
 #include "gw/metrics/collision_explanation.hpp"
 
 namespace gw::debug {
+
+// Where the plan the views show comes from: the C++ head's replan, or the plan a user's own
+// planner recorded into the scene (recorded.* tensors; no model needed).
+enum class PlanSource { Model, Recorded };
 
 // What the debugger is looking at: a scene, a model, the current frame, parameters and flow
 // time, and the replans they give. Knows nothing of drawing; the window and the snapshot share it.
 class Session {
  public:
+  // The source in use: the one chosen if it is available, else the model, else the recording.
+  PlanSource plan_source() const;
+  void set_plan_source(PlanSource s);
+  bool has_recorded_plans() const { return scene_ && recorded_available_; }
+  // The current frame's recorded plan, after update() (empty when the frame has none).
+  const std::optional<RecordedPlan>& recorded() const { return recorded_; }
   void set_scene(std::shared_ptr<const Scene> scene);
   void set_model(std::shared_ptr<const model::ModelWeights> weights);  // resets the parameters
   // Loads a scene file and shows its middle frame; throws LoadError (the session unchanged) for a
@@ -61,7 +72,7 @@ class Session {
     return default_metrics_;
   }
   // Every overlap of the chosen plan's ego box with an agent, in step order (see
-  // metrics::explain_collisions): the plan the metrics score.
+  // metrics::explain_collisions): the model's plan the metrics score, or the recorded one.
   const std::vector<metrics::PlanCollision>& plan_collisions() const { return collisions_; }
 
   // Every frame with the current parameters; restarted by update() when they change.
@@ -87,6 +98,9 @@ class Session {
   model::Decoded decoded_t_;
   std::optional<metrics::FramePlanMetrics> metrics_, default_metrics_;
   std::vector<metrics::PlanCollision> collisions_;
+  PlanSource chosen_source_ = PlanSource::Model;
+  bool recorded_available_ = false, recorded_dirty_ = true;
+  std::optional<RecordedPlan> recorded_;
   FrameSeries series_;
 };
 
