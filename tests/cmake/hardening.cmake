@@ -28,10 +28,12 @@ gw_snapshot_cli_test(snapshot_series_budget 0
                      "note: the per-frame series stopped at its 1 s budget after [0-9]+ of 2000 frames"
                      ${GW_HOSTILE_DIR}/long.gwscene.json --strategy nearest --graph full --k 256
                      --series-budget 1 --snapshot ${GW_HOSTILE_DIR}/long.png)
-set_tests_properties(cli_snapshot_crowd cli_snapshot_series_budget PROPERTIES
-                     FIXTURES_REQUIRED hostile_scenes)
-set_property(TEST cli_snapshot_crowd cli_snapshot_series_budget APPEND PROPERTY ENVIRONMENT
-             GW_EXPECT_TIMEOUT=30)
+if(NOT GW_SANITIZE)  # not SMOKE tests: the Release build's only
+  set_tests_properties(cli_snapshot_crowd cli_snapshot_series_budget PROPERTIES
+                       FIXTURES_REQUIRED hostile_scenes)
+  set_property(TEST cli_snapshot_crowd cli_snapshot_series_budget APPEND PROPERTY ENVIRONMENT
+               GW_EXPECT_TIMEOUT=30)
+endif()
 
 # Non-regular files are refused before they are opened: a FIFO would block the open for ever.
 add_test(NAME cli_fifo_inputs_are_refused
