@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "panels/panel_common.hpp"
 #include "render/scene_renderer.hpp"
@@ -90,17 +91,44 @@ void attention_received(const debug::Session& s, int slot) {
   ImGui::EndTable();
 }
 
+// What the plan assumed about this agent: each predicted mode against where the agent went, at the
+// last step both cover (the ground truth in the frame's ego coordinates).
 void modes(const debug::Session& s, int row) {
   const auto& d = s.decoded_at_flow_t();
   const int M = static_cast<int>(d.alpha.cols());
-  if (!ImGui::BeginTable("modes", 4,
+  const Frame& f = s.current_frame();
+  const AgentState& agent = f.agents[static_cast<std::size_t>(row)];
+  const int T = static_cast<int>(d.motion_traj.cols() / 2);
+  const int step = std::min(T, static_cast<int>(agent.future.size())) - 1;
+  double gx = 0, gy = 0;
+  if (step >= 0) {
+    const Pose& e = f.ego.pose;
+    const Pose& g = agent.future[static_cast<std::size_t>(step)];
+    const double c = std::cos(e.yaw), sn = std::sin(e.yaw);
+    gx = c * (g.x - e.x) + sn * (g.y - e.y);
+    gy = -sn * (g.x - e.x) + c * (g.y - e.y);
+  }
+  int closest = -1;
+  std::vector<double> error(static_cast<std::size_t>(M), 0.0);
+  for (int m = 0; step >= 0 && m < M; ++m) {
+    const auto r = d.motion_traj.row(row * M + m);
+    error[static_cast<std::size_t>(m)] = std::hypot(r(2 * step) - gx, r(2 * step + 1) - gy);
+    if (closest < 0 ||
+        error[static_cast<std::size_t>(m)] < error[static_cast<std::size_t>(closest)])
+      closest = m;
+  }
+  if (!ImGui::BeginTable("modes", 5,
                          ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit)) {
     return;
   }
   ImGui::TableSetupColumn("mode");
   ImGui::TableSetupColumn("prob");
   ImGui::TableSetupColumn("alpha");
-  ImGui::TableSetupColumn("endpoint (ego frame)");
+  ImGui::TableSetupColumn("endpoint (ego)");
+  char truth[48];
+  std::snprintf(truth, sizeof truth, step >= 0 ? "err@%.1fs" : "err",
+                (step + 1) * s.scene().period);
+  ImGui::TableSetupColumn(truth);
   ImGui::TableHeadersRow();
   for (int m = 0; m < M; ++m) {
     ImGui::TableNextRow();
@@ -115,6 +143,15 @@ void modes(const debug::Session& s, int row) {
     ImGui::TableSetColumnIndex(3);
     const auto r = d.motion_traj.row(row * M + m);
     ImGui::Text("(%.1f, %.1f) m", r(r.size() - 2), r(r.size() - 1));
+    ImGui::TableSetColumnIndex(4);
+    if (step < 0) {
+      ImGui::TextDisabled("no truth");
+    } else if (m == closest) {
+      ImGui::TextColored(to_imvec4(palette::kEgo), "%.1f m",
+                         error[static_cast<std::size_t>(m)]);  // the closest mode
+    } else {
+      ImGui::Text("%.1f m", error[static_cast<std::size_t>(m)]);
+    }
   }
   ImGui::EndTable();
 }
