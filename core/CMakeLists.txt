@@ -31,6 +31,7 @@ add_library(gwcore STATIC
   src/model/recorded_features.cpp
   src/metrics/planning_metrics.cpp
   src/metrics/collision_explanation.cpp
+  src/metrics/kinematics.cpp
   src/image/png_io.cpp
   src/image/image_compare.cpp
   src/debug/bookmarks.cpp

@@ -9,6 +9,7 @@
 #include "panels/failure_finder_panel.hpp"
 #include "panels/importance_panel.hpp"
 #include "panels/inspector_panel.hpp"
+#include "panels/kinematics_panel.hpp"
 #include "panels/metrics_panel.hpp"
 #include "panels/parameters_panel.hpp"
 #include "panels/scene_view_panel.hpp"
@@ -44,6 +45,8 @@ std::vector<PanelSpec> make_panels(const MeshLibrary* meshes) {
        [](PanelContext& c) { draw_metrics_panel(c.session, c.view); }},
       {"compare", "Compare", Tile::Bottom3, 1, N::Model,
        [](PanelContext& c) { draw_compare_panel(c.session, c.view); }},
+      {"kinematics", "Ego kinematics", Tile::Bottom3, 1.2f, N::Scene,
+       [](PanelContext& c) { draw_kinematics_panel(c.session, c.view); }},
       {"failures", "Failure finder", Tile::Bottom4, 0.6f, N::Model,
        [](PanelContext& c) { draw_failure_finder_panel(c.session, c.view); }},
       {"bookmarks", "Bookmarks", Tile::Bottom4, 0.4f, N::Model,

@@ -68,6 +68,10 @@ gw_add_golden_test(collision_explained ${COLLISION} ARGS --model ${GW_GOLDEN_MOD
                    --panels scene,collisions,failures)
 gw_add_golden_test(collision_exclude_56 ${COLLISION} DIFFERS_FROM collision_explained
                    ARGS --model ${GW_GOLDEN_MODEL} --panels scene,collisions,failures --exclude 56)
+# The ego's speed and acceleration over the horizon: the chosen plan, the other modes, the truth.
+gw_add_golden_test(kinematics ${COLLISION} ARGS --model ${GW_GOLDEN_MODEL} --panels scene,kinematics)
+gw_add_golden_test(kinematics_frame_10 SCENE urban_stop_and_go FRAME 10 DIFFERS_FROM kinematics
+                   ARGS --model ${GW_GOLDEN_MODEL} --panels scene,kinematics)
 gw_add_golden_test(no_model SCENE urban_stop_and_go FRAME 20 DIFFERS_FROM urban_stop_and_go ARGS --no-model)
 
 set(BAD_PNG ${CMAKE_CURRENT_BINARY_DIR}/bad.png)

@@ -96,7 +96,9 @@ std::string explain_frame(const Scene& scene, std::size_t frame, const model::Tr
   const auto in = [&](const std::vector<int>& v) {
     return std::find(v.begin(), v.end(), row) != v.end();
   };
-  const std::string who = "#" + std::to_string(c->agent_id);
+  // Not "#" + std::to_string(...): GCC 12 warns falsely on that (-Wstringop-overflow).
+  std::string who = std::to_string(c->agent_id);
+  who.insert(who.begin(), '#');
   line += "; " + who +
           (in(sel.index)        ? " was a neighbour"
            : in(sel.candidates) ? " was within tau but trimmed by K"
