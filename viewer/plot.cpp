@@ -46,7 +46,7 @@ void draw_plot(const char* id, const ImVec2& size, const PlotAxes& axes,
   ImGui::InvisibleButton(id, size);
   const bool hovered = ImGui::IsItemHovered();
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const float left = 44, bottom = 30, right = 8, top = 6;
+  const float left = 44, bottom = 30, right = 8, top = 16;  // the y label sits above the frame
   const ImVec2 lo(a.x + left, a.y + top), hi(a.x + size.x - right, a.y + size.y - bottom);
   if (hi.x - lo.x < 20 || hi.y - lo.y < 20) return;
   const auto px = [&](double x, double y) {
@@ -70,7 +70,7 @@ void draw_plot(const char* id, const ImVec2& size, const PlotAxes& axes,
   }
   dl->AddRect(lo, hi, grid);
   dl->AddText(ImVec2(0.5f * (lo.x + hi.x) - 20, hi.y + 15), text, axes.x_label.c_str());
-  dl->AddText(ImVec2(lo.x + 4, lo.y + 1), text, axes.y_label.c_str());
+  dl->AddText(ImVec2(lo.x, a.y), text, axes.y_label.c_str());
 
   dl->PushClipRect(lo, hi, true);
   for (const PlotSeries& s : series) {

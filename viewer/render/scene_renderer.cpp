@@ -239,13 +239,26 @@ void SceneRenderer::add_predictions(const debug::Session& s, const ViewState& v)
     ground_.dashed(plan_line(dd, dd.chosen_mode), 0.3f, 0.8f, 0.5f, palette::kDefaultPlan, kPlanZ);
   }
   if (!v.show_plans) return;
-  const float top = std::max(1e-6f, d.plan_prob.maxCoeff());
+  std::vector<std::vector<V2>> modes;
+  std::vector<float> confidence;
   for (int m = 0; m < static_cast<int>(d.plan_traj.rows()); ++m) {
-    if (m == d.chosen_mode) continue;
-    ground_.polyline(plan_line(d, m), 0.18f, sequential(d.plan_prob(m) / top).with_alpha(0.85f),
-                     kPlanZ);
+    modes.push_back(plan_line(d, m));
+    confidence.push_back(d.plan_prob(m));
   }
-  const auto chosen = plan_line(d, d.chosen_mode);
+  add_plan_modes(modes, confidence, d.chosen_mode);
+}
+
+void SceneRenderer::add_plan_modes(const std::vector<std::vector<V2>>& modes,
+                                   const std::vector<float>& confidence, int chosen_mode) {
+  if (chosen_mode < 0 || chosen_mode >= static_cast<int>(modes.size())) return;
+  float top = 1e-6f;
+  for (float c : confidence) top = std::max(top, c);
+  for (std::size_t m = 0; m < modes.size(); ++m) {
+    if (static_cast<int>(m) == chosen_mode) continue;
+    const float u = m < confidence.size() ? confidence[m] / top : 0.5f;
+    ground_.polyline(modes[m], 0.18f, sequential(u).with_alpha(0.85f), kPlanZ);
+  }
+  const auto& chosen = modes[static_cast<std::size_t>(chosen_mode)];
   ground_.polyline(chosen, 0.6f, Rgba{0.05f, 0.05f, 0.05f, 1}, kPlanZ + 0.005f);
   ground_.polyline(chosen, 0.36f, sequential(1.0f), kPlanZ + 0.01f);
   for (std::size_t k = 1; k < chosen.size(); ++k) {
@@ -346,25 +359,15 @@ void SceneRenderer::add_recorded_plans(const debug::Session& s) {
   const auto& rec = s.recorded();
   if (!rec) return;
   const Pose& e = s.current_frame().ego.pose;
-  const auto world = [&](const std::vector<Point2>& plan) {
+  std::vector<std::vector<V2>> modes;
+  for (const auto& plan : rec->modes) {
     std::vector<V2> pts{v2(e)};
-    for (const Point2& p : plan)
+    for (const Point2& p : plan) {
       pts.push_back(ego_to_world(e, static_cast<float>(p.x), static_cast<float>(p.y)));
-    return pts;
-  };
-  float top = 1e-6f;
-  for (float c : rec->confidence) top = std::max(top, c);
-  for (std::size_t m = 0; m < rec->modes.size(); ++m) {
-    if (static_cast<int>(m) == rec->chosen) continue;
-    const float u = m < rec->confidence.size() ? rec->confidence[m] / top : 0.5f;
-    ground_.polyline(world(rec->modes[m]), 0.18f, sequential(u).with_alpha(0.85f), kPlanZ);
+    }
+    modes.push_back(std::move(pts));
   }
-  const auto chosen = world(rec->chosen_plan());
-  ground_.polyline(chosen, 0.6f, Rgba{0.05f, 0.05f, 0.05f, 1}, kPlanZ + 0.005f);
-  ground_.polyline(chosen, 0.36f, sequential(1.0f), kPlanZ + 0.01f);
-  for (std::size_t k = 1; k < chosen.size(); ++k) {
-    ground_.disc(chosen[k], 0.22f, Rgba{0.05f, 0.05f, 0.05f, 1}, kPlanZ + 0.015f, 10);
-  }
+  add_plan_modes(modes, rec->confidence, rec->chosen);
 }
 
 void SceneRenderer::add_collision(const debug::Session& s, const ViewState& v,
