@@ -1,7 +1,7 @@
 """A seeded mutation fuzzer for the ScenarioNet importer (atheris is not packaged for Debian).
 
-First replays every file of the corpus folder (the seeds and every crash input kept as a
-regression case), then mutates them for --seconds: byte-level (bit flips, random bytes, cut,
+First replays every file of the corpus folder (the seeds) and the inputs it once failed on,
+rebuilt in code from the first seed (regression_cases), then mutates them for --seconds: byte-level (bit flips, random bytes, cut,
 duplicated and spliced chunks, interesting integers) and structural (a random field of the
 unpickled scenario replaced by NaN, huge numbers, wrong types, deep nesting, shared references).
 Each input runs through the importer's command line in this process and must end in exit code 0,
@@ -41,6 +41,35 @@ class CaseTimeout(Exception):
 
 def _alarm(signum, frame):
     raise CaseTimeout()
+
+
+class _DtypeState:
+    """A dtype whose pickled state numpy's dtype.__setstate__ answers with a SystemError."""
+
+    def __reduce__(self):
+        return (np.dtype, ("V8", False, True), (1, "<", None, None, ("a", "b"), -1, -1, 0))
+
+
+def regression_cases(seed):
+    """Inputs the fuzzer once failed on, rebuilt from the seed scenario (bytes of a pickle)."""
+    cases = {}
+    sc = safe_pickle.loads(seed, "seed")
+    # Protocol 5 with the first bytearray declaring 2^60 bytes: CPython's unpickler failed, then
+    # printed "SystemError: deallocated bytearray object has exported buffers" past our line.
+    data = bytearray(pickle.dumps(sc, protocol=5))
+    at = data.index(b"\x96")  # BYTEARRAY8, then its 8-byte length
+    data[at + 1:at + 9] = (1 << 60).to_bytes(8, "little")
+    cases["truncated-protocol-5-bytearray"] = bytes(data)
+    # numpy's own SystemError for a malformed dtype state escaped as a traceback.
+    bad = safe_pickle.loads(seed, "seed")
+    bad["metadata"]["dtype_field"] = _DtypeState()
+    cases["dtype-state-system-error"] = pickle.dumps(bad, protocol=4)
+    # A NaN length: numpy's "invalid value encountered in cast" warning came before the error.
+    nan = safe_pickle.loads(seed, "seed")
+    nan["tracks"]["ego"]["state"]["length"] = nan["tracks"]["ego"]["state"]["length"].copy()
+    nan["tracks"]["ego"]["state"]["length"][2] = np.nan
+    cases["nan-length-cast-warning"] = pickle.dumps(nan, protocol=4)
+    return cases
 
 
 def mutate_bytes(rng, data, others):
@@ -197,7 +226,8 @@ def main(argv=None):
         print(f"FAIL ({origin}): {problem}\n  input kept as {os.path.join(a.crashes, name)}")
 
     try:
-        for name, data in corpus:
+        regressions = regression_cases(corpus[0][1])
+        for name, data in corpus + sorted(regressions.items()):
             problem = run_case(data, work, a.case_seconds)
             if problem:
                 record(data, problem, f"corpus {name}")

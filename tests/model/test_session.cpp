@@ -113,7 +113,8 @@ TEST(Session, CollisionsAreExplainedWhereTheMetricCountsThem) {
     s.set_frame(k);
     s.update();
     const auto& m = s.plan_metrics();
-    const std::string line = explain_frame(s.scene(), k, s.trace());
+    const std::string line = explain_frame(s.scene(), k, s.trace(), s.plan_collisions());
+    EXPECT_EQ(s.plan_explanation(), line);
     bool any = false;
     if (m) {
       for (std::size_t step = 0; step < m->collision.size(); ++step) {
@@ -130,9 +131,9 @@ TEST(Session, CollisionsAreExplainedWhereTheMetricCountsThem) {
   EXPECT_GT(explained, 0);
   s.set_frame(31);
   s.update();
-  EXPECT_EQ(explain_frame(s.scene(), 31, s.trace()).substr(0, 61),
+  EXPECT_EQ(explain_frame(s.scene(), 31, s.trace(), s.plan_collisions()).substr(0, 61),
             "collides with car #56 at 0.5 s (1.2 m deep); #56 was a neighb");
-  EXPECT_NE(explain_frame(s.scene(), 31, s.trace())
+  EXPECT_NE(explain_frame(s.scene(), 31, s.trace(), s.plan_collisions())
                 .find("predicted to move 4.1 m by then, moved "
                       "0.0 m"),
             std::string::npos);

@@ -32,9 +32,7 @@ void draw_collisions_panel(debug::Session& s, ViewState& v) {
     ImGui::TextDisabled("ground-truth future incomplete at this frame: nothing to collide with");
     return;
   }
-  // The model's trace says whether it saw the partner; a recording has only the plan.
-  const std::string first = recorded ? metrics::describe_first_collision(all)
-                                     : debug::explain_frame(s.scene(), s.frame(), s.trace());
+  const std::string& first = s.plan_explanation();
   if (recorded) ImGui::TextDisabled("plan source: recorded (the scene's recorded.plan)");
   if (first.empty()) {
     ImGui::TextColored(to_imvec4(palette::kEgo), "no collision within %.1f s",

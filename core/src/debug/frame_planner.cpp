@@ -74,9 +74,8 @@ std::vector<Point2> plan_points(const model::Decoded& d, int mode) {
   return pts;
 }
 
-std::string explain_frame(const Scene& scene, std::size_t frame, const model::Trace& tr) {
-  const auto hits =
-      metrics::explain_collisions(scene, frame, plan_points(tr.decoded, tr.decoded.chosen_mode));
+std::string explain_frame(const Scene& scene, std::size_t frame, const model::Trace& tr,
+                          const std::vector<metrics::PlanCollision>& hits) {
   std::string line = metrics::describe_first_collision(hits);
   if (line.empty()) return line;
   const metrics::PlanCollision* c = nullptr;
@@ -129,7 +128,9 @@ std::string explain_frame(const Scene& scene, std::size_t frame, const model::Tr
 
 FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& tr, int heads) {
   FrameStats st;
-  st.explanation = explain_frame(scene, frame, tr);
+  st.explanation = explain_frame(
+      scene, frame, tr,
+      metrics::explain_collisions(scene, frame, plan_points(tr.decoded, tr.decoded.chosen_mode)));
   st.plan = metrics::evaluate_plan(scene, frame, plan_points(tr.decoded, tr.decoded.chosen_mode));
   const auto& sel = tr.selection;
   st.selected = sel.selected();

@@ -79,6 +79,7 @@ void Session::update() {
       collisions_ = recorded_
                         ? metrics::explain_collisions(*scene_, frame_, recorded_->chosen_plan())
                         : std::vector<metrics::PlanCollision>{};
+      explanation_ = metrics::describe_first_collision(collisions_);
     } else {
       plan_dirty_ = true;  // the model's collisions take their place again
     }
@@ -91,6 +92,7 @@ void Session::update() {
     metrics_ = metrics::evaluate_plan(*scene_, frame_, plan);
     if (plan_source() == PlanSource::Model) {
       collisions_ = metrics::explain_collisions(*scene_, frame_, plan);
+      explanation_ = explain_frame(*scene_, frame_, trace(), collisions_);
     }
     ++replans_;
     plan_problem_ = non_finite_output(trace().decoded);

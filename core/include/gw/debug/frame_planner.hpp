@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gw/metrics/collision_explanation.hpp"
 #include "gw/metrics/planning_metrics.hpp"
 #include "gw/model/encoders.hpp"
 #include "gw/model/graphworld_head.hpp"
@@ -57,8 +58,10 @@ struct FrameStats {
   std::string explanation;
 };
 
-// The explanation line above for one frame's trace ("" when the plan collides with nothing).
-std::string explain_frame(const Scene& scene, std::size_t frame, const model::Trace& trace);
+// The explanation line above for one frame's trace and the collisions of its chosen plan
+// (metrics::explain_collisions); "" when none counts.
+std::string explain_frame(const Scene& scene, std::size_t frame, const model::Trace& trace,
+                          const std::vector<metrics::PlanCollision>& hits);
 
 FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& trace, int heads);
 

@@ -74,6 +74,9 @@ class Session {
   // Every overlap of the chosen plan's ego box with an agent, in step order (see
   // metrics::explain_collisions): the model's plan the metrics score, or the recorded one.
   const std::vector<metrics::PlanCollision>& plan_collisions() const { return collisions_; }
+  // One line on the first counted collision ("" when none): explain_frame for the model's plan,
+  // describe_first_collision for a recording (it has no trace to say what the model saw).
+  const std::string& plan_explanation() const { return explanation_; }
 
   // Every frame with the current parameters; restarted by update() when they change.
   FrameSeries& series() { return series_; }
@@ -98,6 +101,7 @@ class Session {
   model::Decoded decoded_t_;
   std::optional<metrics::FramePlanMetrics> metrics_, default_metrics_;
   std::vector<metrics::PlanCollision> collisions_;
+  std::string explanation_;
   PlanSource chosen_source_ = PlanSource::Model;
   bool recorded_available_ = false, recorded_dirty_ = true;
   std::optional<RecordedPlan> recorded_;
