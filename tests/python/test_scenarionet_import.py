@@ -278,6 +278,22 @@ class RestrictedUnpickler(unittest.TestCase):
         self.assertIn("a scenario holds booleans, numbers and strings",
                       self.refusal(_ArrayState((1,), "V8", b"\0" * 8)))
 
+    def test_allowed_names_used_otherwise_are_refused(self):
+        import codecs
+
+        class Encode:
+            def __reduce__(self):
+                return (codecs.encode, ("abc", "utf-8"))
+
+        class BadState:
+            def __reduce__(self):
+                return (np.core.multiarray._reconstruct, (np.ndarray, (0,), b"b"), "garbage")
+
+        self.assertIn("_codecs.encode is allowed only to make bytes from latin-1 text",
+                      self.refusal({"x": Encode()}))
+        self.assertIn("an array's state is not numpy's (shape, dtype, order, data)",
+                      self.refusal({"x": BadState()}))
+
     def test_the_same_data_named_over_and_over_is_refused(self):
         self.assertIn("following its references gives more than 8388608 values",
                       self.refusal({"map_features": {"1": {"polyline": _nested_references(40)}}}))

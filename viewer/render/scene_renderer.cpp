@@ -31,25 +31,13 @@ bool is_small_agent(AgentClass c) {
   return c == AgentClass::Pedestrian || c == AgentClass::TrafficCone;
 }
 
-int row_of(const model::ModelInputs& in, std::int64_t id) {
-  const auto it = std::find(in.agent_ids.begin(), in.agent_ids.end(), id);
-  return it == in.agent_ids.end() ? -1 : static_cast<int>(it - in.agent_ids.begin());
-}
-
 }  // namespace
 
 AgentRole agent_role(const debug::Session& s, std::int64_t id) {
   if (s.settings().excluded.count(id)) return AgentRole::Excluded;
-  if (!s.has_model()) return AgentRole::Other;
-  const auto& in = s.planner().inputs();
-  const int row = row_of(in, id);
-  if (row < 0) return AgentRole::Other;
-  const auto& sel = s.trace().selection;
-  if (std::find(sel.index.begin(), sel.index.end(), row) != sel.index.end()) {
-    return AgentRole::Neighbour;
-  }
-  if (std::find(sel.candidates.begin(), sel.candidates.end(), row) != sel.candidates.end()) {
-    return AgentRole::Candidate;
+  const Frame& f = s.current_frame();
+  for (std::size_t i = 0; i < f.agents.size(); ++i) {
+    if (f.agents[i].id == id) return agent_roles(s)[i];
   }
   return AgentRole::Other;
 }
