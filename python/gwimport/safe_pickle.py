@@ -142,7 +142,8 @@ def _frombuffer(buffer, dtype, shape, order):
     if dtype.kind == "O":
         raise RefusedPickle("an object array given as raw bytes")
     count = _count_elements(tuple(shape) if isinstance(shape, list) else shape)
-    if len(buffer) != count * dtype.itemsize or order not in ("C", "F"):
+    if len(buffer) != count * dtype.itemsize or not isinstance(order, str) or order not in "CF" \
+            or len(order) != 1:
         raise RefusedPickle(f"an array of shape {shape!r:.80} and type {dtype.str!r} comes with "
                             f"{len(buffer)} bytes of data")
     _charge(count, dtype)
@@ -279,8 +280,15 @@ def loads(data, path):
         # Every opcode's argument must be in the file before anything is built: CPython's
         # unpickler, given a bytearray longer than the data, fails and then prints a SystemError
         # of its own on stderr. The scan is quick (a 4 MB scenario in about 40 ms).
-        for _ in pickletools.genops(data):
-            pass
+        # Memo slots are numbered as objects are stored; CPython sizes its memo by the largest
+        # number it is given, so one LONG_BINPUT 175726962 in a 4 kB file costs 1.4 GB and
+        # seconds. Picklers number from 0 up, never past the opcodes before.
+        for count, (op, arg, _) in enumerate(pickletools.genops(data)):
+            if op.name in ("PUT", "BINPUT", "LONG_BINPUT") and int(arg) > count:
+                raise RefusedPickle(f"{path}: memo slot {arg} at opcode {count}: not written by a "
+                                    "pickler (refused: it would allocate a memo that large)")
+    except RefusedPickle:
+        raise
     except (ValueError, EOFError, UnicodeDecodeError, OverflowError) as e:
         raise RefusedPickle(f"{path}: not a complete pickle ({_short(e)})") from None
     global _budget

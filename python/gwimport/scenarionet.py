@@ -392,9 +392,9 @@ def main(argv=None):
     ap.add_argument("--force", action="store_true", help="replace scenes already in the folder")
     a = ap.parse_args(argv)
     # Values are checked for finiteness and range where they are read; numpy's own warnings
-    # about NaN in a cast would only add lines before the one-line error.
+    # (NaN in a cast, a comparison with an array) would only add lines before the one-line error.
     np.seterr(all="ignore")
-    warnings.filterwarnings("ignore", category=RuntimeWarning)
+    warnings.simplefilter("ignore")
     try:
         if not (0 < a.period <= 10):
             raise ImportError_(f"--period: expected a number in (0, 10], found {a.period}")

@@ -7,6 +7,9 @@
 #                     source tree), with dict/NAME.dict (the format's keywords) for mutations; a
 #                     crash is written to crashes/NAME-* and fails the test.
 set(GW_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz target runs in the test suite")
+# A fixed seed: the test run is a regression and smoke check that must not turn red by chance
+# (a clock seed once found a new input mid-CI); exploring is for longer runs (docs/fuzzing.md).
+set(GW_FUZZ_SEED 1 CACHE STRING "Seed of the test run's fuzzing")
 set(GW_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter with numpy")
 set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set(work ${CMAKE_CURRENT_BINARY_DIR})
@@ -22,7 +25,8 @@ foreach(name scene_json safetensors weights commonroad bookmarks)
   add_test(NAME fuzz_${name}_corpus COMMAND fuzz_${name} -runs=0 ${corpus}/${name}
            WORKING_DIRECTORY ${work}/cwd)
   add_test(NAME fuzz_${name}
-           COMMAND fuzz_${name} -max_total_time=${GW_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+           COMMAND fuzz_${name} -max_total_time=${GW_FUZZ_SECONDS} -seed=${GW_FUZZ_SEED} -timeout=10
+                   -rss_limit_mb=2048
                    -dict=${CMAKE_CURRENT_SOURCE_DIR}/dict/${name}.dict
                    -print_final_stats=1 -artifact_prefix=${work}/crashes/${name}-
                    ${work}/generated/${name} ${corpus}/${name}
@@ -32,5 +36,5 @@ endforeach()
 
 add_test(NAME fuzz_scenarionet
          COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_scenarionet.py
-                 --seconds ${GW_FUZZ_SECONDS} --corpus ${corpus}/scenarionet
+                 --seconds ${GW_FUZZ_SECONDS} --seed ${GW_FUZZ_SEED} --corpus ${corpus}/scenarionet
                  --crashes ${work}/crashes)

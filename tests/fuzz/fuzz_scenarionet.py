@@ -69,6 +69,20 @@ def regression_cases(seed):
     nan["tracks"]["ego"]["state"]["length"] = nan["tracks"]["ego"]["state"]["length"].copy()
     nan["tracks"]["ego"]["state"]["length"][2] = np.nan
     cases["nan-length-cast-warning"] = pickle.dumps(nan, protocol=4)
+    # A memo slot numbered 175,726,962: CPython allocated a 1.4 GB memo, 7 s (the case limit is 5).
+    data = bytearray(pickle.dumps(sc, protocol=4))
+    at = data.index(pickle.MEMOIZE)
+    data[at:at + 1] = pickle.LONG_BINPUT + (175726962).to_bytes(4, "little")
+    cases["sparse-memo-slot"] = bytes(data)
+    # An array order given as an array: numpy's FutureWarning about the comparison came first.
+    class OddOrder:
+        def __reduce__(self):
+            return (np.core.numeric._frombuffer,
+                    (bytearray(48), np.dtype("<f4"), (12,), np.array([1, 2])))
+
+    odd = safe_pickle.loads(seed, "seed")
+    odd["tracks"]["ego"]["state"]["length"] = OddOrder()
+    cases["array-order-future-warning"] = pickle.dumps(odd, protocol=5)
     return cases
 
 

@@ -294,6 +294,16 @@ class RestrictedUnpickler(unittest.TestCase):
         self.assertIn("an array's state is not numpy's (shape, dtype, order, data)",
                       self.refusal({"x": BadState()}))
 
+    def test_a_memo_slot_no_pickler_writes_is_refused(self):
+        data = bytearray(pickle.dumps({"tracks": {}, "metadata": {}}, protocol=4))
+        at = data.index(pickle.MEMOIZE)
+        data[at:at + 1] = pickle.LONG_BINPUT + (175726962).to_bytes(4, "little")
+        path = self.write(bytes(data))
+        with self.assertRaises(safe_pickle.RefusedPickle) as cm:
+            safe_pickle.load(path)
+        self.assertRegex(str(cm.exception), path + ": memo slot 175726962 at opcode [0-9]+: not "
+                         "written by a pickler")
+
     def test_the_same_data_named_over_and_over_is_refused(self):
         self.assertIn("following its references gives more than 8388608 values",
                       self.refusal({"map_features": {"1": {"polyline": _nested_references(40)}}}))
