@@ -9,8 +9,10 @@ target_link_libraries(gwheadless PUBLIC gwviewer OpenGL::EGL)
 add_executable(gwdebug
   main.cpp
   cmd_generate.cpp
+  bench_planner.cpp
   cmd_bench.cpp
   cmd_eval.cpp
+  planner_options.cpp
   cmd_import.cpp
   importers.cpp
   scenarionet_importer.cpp

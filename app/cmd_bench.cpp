@@ -9,31 +9,30 @@
 #include <string>
 #include <vector>
 
+#include "bench_planner.hpp"
 #include "commands.hpp"
+#include "gw/median.hpp"
 #include "gw/model/encoders.hpp"
 #include "gw/model/flop_count.hpp"
 #include "gw/model/graphworld_head.hpp"
 #include "gw/model/recorded_features.hpp"
 #include "gw/scene_io.hpp"
 #include "inference_options.hpp"
+#include "planner_options.hpp"
+#include "usage_error.hpp"
 
 namespace gw::app {
 
 namespace {
 
 struct BenchOptions {
-  std::string model, scene;
+  std::string model, scene, planner;
+  double planner_timeout_s = 10;
   int frame = -1;  // -1: the middle frame
   int repeat = 50, warmup = 5, threads = 1;
-  bool json = false;
+  bool json = false, plan_only = false;
   InferenceOptions inference;
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // The machine's float GEMM rate for a shape like the head's largest product.
 double measured_peak_gflops(int C, int rows) {
@@ -50,7 +49,8 @@ double measured_peak_gflops(int C, int rows) {
 }
 
 int run_bench(const BenchOptions& o) {
-  const auto weights = model::ModelWeights::load(o.model);
+  if (o.model.empty() == o.planner.empty())
+    throw UsageError("bench", "give either --model W or --planner CMD");
   const Scene scene = load_scene(o.scene);
   const std::size_t k = o.frame < 0 ? scene.frames.size() / 2 : static_cast<std::size_t>(o.frame);
   if (k >= scene.frames.size()) {
@@ -58,6 +58,11 @@ int run_bench(const BenchOptions& o) {
               << scene.frames.size() - 1 << ")\n";
     return 2;
   }
+  if (!o.planner.empty()) {
+    return run_planner_bench(scene, k, o.planner, app_planner_options(o.planner_timeout_s),
+                             o.inference.resolve({}), o.repeat, o.warmup, o.json, o.plan_only);
+  }
+  const auto weights = model::ModelWeights::load(o.model);
   const model::InferenceSettings s = o.inference.resolve(weights->config.defaults);
   Eigen::setNbThreads(o.threads);
   const auto& arch = weights->config.arch;
@@ -145,9 +150,13 @@ int run_bench(const BenchOptions& o) {
 Action add_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "Replan latency per stage on your weights and scene");
-  cmd->add_option("--model", o->model, "Weight file (.safetensors)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--model", o->model, "Weight file (.safetensors)")->check(CLI::ExistingFile);
+  cmd->add_option("--planner", o->planner,
+                  "Instead of --model: your planner's command; prints the protocol's overhead "
+                  "on top of its compute");
+  add_planner_timeout_option(*cmd, o->planner_timeout_s);
+  cmd->add_flag("--plan-only", o->plan_only,
+                "With --planner: ask for the plans only, as eval does (default: every output)");
   cmd->add_option("scene", o->scene, "NAME.gwscene.json")->required()->check(CLI::ExistingFile);
   cmd->add_option("--frame", o->frame, "Frame to replan (default: the middle one)")
       ->check(CLI::NonNegativeNumber);

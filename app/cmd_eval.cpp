@@ -15,8 +15,10 @@
 #include "gw/eval/report.hpp"
 #include "gw/eval/sweep_grid.hpp"
 #include "gw/output_file.hpp"
+#include "gw/planner/external_planner.hpp"
 #include "gw/scene_io.hpp"
 #include "inference_options.hpp"
+#include "planner_options.hpp"
 #include "progress_bar.hpp"
 #include "usage_error.hpp"
 #include "view_options.hpp"
@@ -27,7 +29,8 @@ namespace {
 
 struct EvalOptions {
   std::vector<std::string> inputs;
-  std::string model, csv, markdown, grid, title;
+  std::string model, csv, markdown, grid, title, planner;
+  double planner_timeout_s = 10;
   std::vector<std::string> compare;  // NAME=WEIGHTS
   std::vector<int> horizons{1, 2, 3, 4, 5, 6};
   bool no_baseline = false, quiet = false, recorded = false;
@@ -89,7 +92,7 @@ int run_eval(const EvalOptions& o) {
   std::vector<eval::EvalRow> rows;
   struct Job {
     std::string label;
-    int model = -1;  // -1: constant velocity, -2: the recorded plans
+    int model = -1;  // -1: constant velocity, -2: the recorded plans, -3: the external planner
     model::InferenceSettings settings;
   };
   std::vector<Job> jobs;
@@ -114,6 +117,12 @@ int run_eval(const EvalOptions& o) {
           {models[i].first, static_cast<int>(i), o.inference.resolve(weights[i]->config.defaults)});
     }
   }
+  const auto planner_options = app_planner_options(o.planner_timeout_s);
+  if (!o.planner.empty()) {
+    const model::InferenceSettings defaults =
+        weights.empty() ? model::InferenceSettings{} : weights[0]->config.defaults;
+    jobs.push_back({"planner", -3, o.inference.resolve(defaults)});
+  }
   if (jobs.empty()) throw UsageError("eval", "nothing to evaluate (no model, --no-baseline)");
 
   const int frames = eval::evaluable_frames(scenes, 1);
@@ -127,6 +136,13 @@ int run_eval(const EvalOptions& o) {
     };
     if (job.model == -2) {
       rows.push_back(eval::evaluate_recorded(scenes, progress));
+    } else if (job.model == -3) {
+      auto make = [&]() -> std::unique_ptr<debug::PlanBackend> {
+        auto p = std::make_unique<planner::ExternalPlanner>(o.planner, planner_options);
+        p->set_wanted_outputs({"plan_traj", "plan_prob"});
+        return p;
+      };
+      rows.push_back(eval::evaluate_backend(scenes, make, job.settings, "", o.jobs, progress));
     } else if (job.model < 0) {
       rows.push_back(eval::evaluate_constant_velocity(scenes, progress));
     } else {
@@ -169,6 +185,10 @@ Action add_eval_command(CLI::App& app) {
   cmd->add_option("--jobs", o->jobs, "Threads, one head each (replan times compare within a run)")
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
+  cmd->add_option("--planner", o->planner,
+                  "A row for your planner: a command speaking docs/planner-protocol.md, e.g. "
+                  "\"python3 -m graphworld.serve --weights W\"");
+  add_planner_timeout_option(*cmd, o->planner_timeout_s);
   o->inference.add_to(*cmd);
   return [o]() { return run_eval(*o); };
 }

@@ -126,6 +126,11 @@ int run_snapshot(const ViewOptions& view, const SnapshotOptions& o) {
   for (std::size_t k = first; k <= last; ++k) {
     session.set_frame(k);
     session.update();
+    // The picture shows the planner's answer for this frame, or its fault (never a half state):
+    // the handshake and the request each have the timeout.
+    const auto timeout =
+        std::chrono::milliseconds(static_cast<long long>(view.planner_timeout_s * 2000) + 1000);
+    session.wait_for_planner(timeout);
     if (!session.plan_problem().empty()) {
       throw std::runtime_error(view.scene + ": " + session.plan_problem());
     }

@@ -10,6 +10,7 @@
 #include "build_paths.hpp"
 #include "gw/load_error.hpp"
 #include "gw/scene_io.hpp"
+#include "planner_options.hpp"
 #include "usage_error.hpp"
 
 namespace gw::app {
@@ -50,6 +51,10 @@ void ViewOptions::add_to(CLI::App& app) {
                                        : "must be WIDTHxHEIGHT, each in [64, 8192]: " + s;
           },
           "WxH"));
+  app.add_option("--planner", planner,
+                 "Replan with your planner: a command speaking docs/planner-protocol.md, e.g. "
+                 "\"python3 -m graphworld.serve --weights W\"");
+  add_planner_timeout_option(app, planner_timeout_s);
   inference.add_to(app);
 }
 
@@ -89,9 +94,12 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
     s.open_model(model_path);
     v.model_path = model_path;
     s.set_settings(inference.resolve(s.default_settings()));
+  } else if (!planner.empty()) {
+    s.set_settings(inference.resolve(s.default_settings()));
   } else if (sets_parameters()) {
-    throw UsageError("model parameters given but no model: pass --model FILE");
+    throw UsageError("model parameters given but no model: pass --model FILE or --planner CMD");
   }
+  if (!planner.empty()) s.set_external_planner(planner, app_planner_options(planner_timeout_s));
   if (flow_t) s.set_flow_t(*flow_t);
   if (select) {
     if (!s.current_frame().find_agent(*select)) {

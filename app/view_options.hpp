@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "gw/planner/external_planner.hpp"
+
 #include "gw/debug/session.hpp"
 #include "inference_options.hpp"
 #include "view_state.hpp"
@@ -27,6 +29,8 @@ struct ViewOptions {
   std::optional<float> zoom;
   std::string panels = "all";
   std::string size = "1600x900";
+  std::string planner;  // the user's planner command (docs/planner-protocol.md), or ""
+  double planner_timeout_s = 10;
   InferenceOptions inference;
 
   void add_to(CLI::App& app);

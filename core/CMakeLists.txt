@@ -38,7 +38,12 @@ add_library(gwcore STATIC
   src/debug/frame_planner.cpp
   src/debug/frame_series.cpp
   src/debug/recorded_plan.cpp
+  src/debug/recorded_trace.cpp
+  src/debug/plan_queue.cpp
   src/debug/session.cpp
+  src/planner/child_process.cpp
+  src/planner/external_planner.cpp
+  src/planner/planner_protocol.cpp
   src/eval/evaluation.cpp
   src/eval/report.cpp
   src/eval/sweep_grid.cpp

@@ -38,9 +38,10 @@ target_compile_definitions(gw_test_paths PRIVATE GW_SOURCE_DIR_PATH="${PROJECT_S
                            GW_SHARED_DATA_PATH="${GW_SHARED_DATA}")
 
 # A GoogleTest executable whose tests ctest lists one by one (GTEST_SKIP shows as skipped);
-# GW_SOURCE_DIR names the source tree.
+# GW_SOURCE_DIR names the source tree. gw_add_gtest(NAME SOURCES... [ENVIRONMENT VAR=VALUE]).
 function(gw_add_gtest name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "ENVIRONMENT")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE gwscenegen gw_test_paths GTest::gtest_main)
   gw_precompile_test_headers(${name})
   # One translation unit per suite: GoogleTest's and nlohmann's templates are then instantiated
@@ -49,7 +50,11 @@ function(gw_add_gtest name)
   # Test files keep their fixtures in anonymous namespaces; included into a unity file they are no
   # longer the main file, and GCC would warn about every TEST_F/TEST_P base.
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+  if(arg_ENVIRONMENT)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "${arg_ENVIRONMENT}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+  endif()
 endfunction()
 
 # GoogleTest headers are the heaviest part of every test file: parse them once per build.
@@ -93,6 +98,6 @@ function(gw_reference_fixture name dir)
   set_tests_properties(reference_writes_${name}_fixture PROPERTIES FIXTURES_SETUP head_${name})
 endfunction()
 
-foreach(feature unit interop cli model bench eval import training golden window hardening)
+foreach(feature unit interop cli model bench eval import training planner golden window hardening)
   include(cmake/${feature}.cmake)
 endforeach()

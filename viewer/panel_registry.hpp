@@ -19,7 +19,9 @@ class MeshLibrary;
 enum class Tile { Scene, Right, FarRight, Timeline, Bottom1, Bottom2, Bottom3, Bottom4 };
 
 // What a panel's content needs before it can draw; without it the window shows why instead.
-enum class PanelNeeds { Nothing, Scene, Model };
+// What a panel needs before it can draw: a scene, a loaded C++ model, or a plan for the current
+// frame from whichever source is in use (model, recording, external planner).
+enum class PanelNeeds { Nothing, Scene, Model, Plan };
 
 struct PanelContext {
   debug::Session& session;

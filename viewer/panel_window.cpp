@@ -20,6 +20,12 @@ bool explain_missing(const debug::Session& s, PanelNeeds needs) {
     ImGui::PopTextWrapPos();
     return true;
   }
+  if (needs == PanelNeeds::Plan && !s.has_plan()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("%s", no_plan_message(s).c_str());
+    ImGui::PopTextWrapPos();
+    return true;
+  }
   return false;
 }
 

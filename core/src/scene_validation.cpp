@@ -187,13 +187,40 @@ struct ShapeRule {
 const std::vector<ShapeRule>& shape_rules() {
   using namespace tensor_names;
   static const std::vector<ShapeRule> rules = {
-      {kInstanceFeatures, {"N", "C"}},      {kMotionQueries, {"N", "M", "C"}},
-      {kPlanningQueries, {"M_ego", "C"}},   {kEgoFeature, {"C"}},
-      {kMapEmbedding, {"P", "C"}},          {kRecordedPlan, {"M_ego", "T", "2"}},
-      {kRecordedPlanConfidence, {"M_ego"}}, {kRecordedAttention, {"M_ego", "N"}},
+      {kInstanceFeatures, {"N", "C"}},
+      {kMotionQueries, {"N", "M", "C"}},
+      {kPlanningQueries, {"M_ego", "C"}},
+      {kEgoFeature, {"C"}},
+      {kMapEmbedding, {"P", "C"}},
+      {kRecordedPlan, {"M_ego", "T", "2"}},
+      {kRecordedPlanConfidence, {"M_ego"}},
+      {kRecordedAttention, {"M_ego", "N"}},
       {kRecordedAlpha, {"N", "M"}},
+      {kRecordedNeighbours, {"K"}},
+      {kRecordedAttentionHeads, {"H", "M_ego", "K"}},
+      {kRecordedWorldState, {"S_w", "N+1", "C_w"}},
+      {kRecordedMotions, {"N", "M", "T_m", "2"}},
+      {kRecordedMotionConfidence, {"N", "M"}},
   };
   return rules;
+}
+
+// recorded.neighbours holds agent rows of the frame, each at most once, or -1 for a padded slot.
+void check_neighbour_rows(const TensorView& t, std::int64_t n_agents, const std::string& file) {
+  std::set<std::int64_t> seen;
+  for (std::size_t k = 0; k < t.numel(); ++k) {
+    const float v = t.at(k);
+    const bool whole = v == std::floor(v);
+    if (!whole || v < -1 || v >= static_cast<float>(n_agents) ||
+        (v >= 0 && !seen.insert(static_cast<std::int64_t>(v)).second)) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", static_cast<double>(v));
+      throw LoadError(file, "tensor '" + t.name + "'",
+                      "slot " + std::to_string(k) + " is " + value +
+                          ": expected a distinct agent row in [0, " + std::to_string(n_agents) +
+                          ") or -1 for padding");
+    }
+  }
 }
 
 std::string expected_shape(const ShapeRule& rule) {
@@ -239,8 +266,8 @@ void validate_scene_tensors(const Scene& s, const SafeTensorsFile& tensors) {
     const auto n_agents = static_cast<std::int64_t>(s.frames[parsed->frame].agents.size());
     for (std::size_t d = 0; d < rule->dims.size(); ++d) {
       const std::string_view dim = rule->dims[d];
-      if (dim == "N") {
-        if (t.shape[d] != n_agents) {
+      if (dim == "N" || dim == "N+1") {
+        if (t.shape[d] != n_agents + (dim == "N+1")) {
           throw LoadError(file, field,
                           "expected shape " + expected_shape(*rule) +
                               " with N = " + std::to_string(n_agents) + " agents of frame " +
@@ -264,6 +291,12 @@ void validate_scene_tensors(const Scene& s, const SafeTensorsFile& tensors) {
       throw LoadError(file, field,
                       "element " + std::to_string(*bad) + " is " +
                           (std::isnan(t.at(*bad)) ? "NaN" : "infinite"));
+    }
+    if (parsed->kind == tensor_names::kRecordedNeighbours) check_neighbour_rows(t, n_agents, file);
+    if (parsed->kind == tensor_names::kRecordedWorldState && t.shape[0] < 2) {
+      throw LoadError(file, field,
+                      "expected S + 1 >= 2 solver states (W_cur and at least one step), found " +
+                          t.shape_string());
     }
   }
 }

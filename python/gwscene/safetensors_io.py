@@ -34,8 +34,9 @@ def bfloat16_bits_to_float32(bits):
     return (bits.astype("<u4") << 16).view("<f4")
 
 
-def write_safetensors(path, tensors, metadata=None, dtypes=None):
-    """Write {name: array} to `path`. dtypes maps a name to "F32" (default), "F16" or "BF16"."""
+def encode_safetensors(tensors, metadata=None, dtypes=None, where="safetensors"):
+    """The safetensors bytes of {name: array}. dtypes maps a name to "F32" (default), "F16" or
+    "BF16"."""
     dtypes = dtypes or {}
     header = {}
     if metadata:
@@ -50,18 +51,21 @@ def write_safetensors(path, tensors, metadata=None, dtypes=None):
         elif dtype in _NUMPY_DTYPES:
             raw = np.ascontiguousarray(array, dtype=_NUMPY_DTYPES[dtype]).tobytes()
         else:
-            raise ValueError(f"{path}: tensor '{name}': dtype must be F32, F16 or BF16, not {dtype}")
+            raise ValueError(f"{where}: tensor '{name}': dtype must be F32, F16 or BF16, not {dtype}")
         header[name] = {"dtype": dtype, "shape": list(array.shape),
                         "data_offsets": [offset, offset + len(raw)]}
         blobs.append(raw)
         offset += len(raw)
     text = json.dumps(header, separators=(",", ":")).encode("utf-8")
     text += b" " * ((8 - len(text) % 8) % 8)
+    return b"".join([struct.pack("<Q", len(text)), text] + blobs)
+
+
+def write_safetensors(path, tensors, metadata=None, dtypes=None):
+    """Write {name: array} to `path` (atomically). dtypes as for encode_safetensors."""
+    data = encode_safetensors(tensors, metadata, dtypes, where=path)
     with atomic_output(path, "wb") as f:
-        f.write(struct.pack("<Q", len(text)))
-        f.write(text)
-        for raw in blobs:
-            f.write(raw)
+        f.write(data)
 
 
 @contextlib.contextmanager
@@ -87,12 +91,16 @@ def atomic_output(path, mode):
 def read_safetensors(path):
     """Return ({name: float32 array}, metadata dict). Raises ValueError naming the problem."""
     with open(path, "rb") as f:
-        data = f.read()
+        return decode_safetensors(f.read(), path)
+
+
+def decode_safetensors(data, where="safetensors"):
+    """({name: float32 array}, metadata dict) of safetensors bytes; ValueError naming `where`."""
     if len(data) < 8:
-        raise ValueError(f"{path}: header: file too short")
+        raise ValueError(f"{where}: header: file too short")
     (n,) = struct.unpack("<Q", data[:8])
     if n > len(data) - 8:
-        raise ValueError(f"{path}: header: length {n} exceeds the file size")
+        raise ValueError(f"{where}: header: length {n} exceeds the file size")
     header = json.loads(data[8:8 + n])
     base = 8 + n
     metadata = header.pop("__metadata__", {})
@@ -100,13 +108,13 @@ def read_safetensors(path):
     for name, entry in header.items():
         begin, end = entry["data_offsets"]
         if end > len(data) - base or begin > end:
-            raise ValueError(f"{path}: tensor '{name}': data_offsets out of range")
+            raise ValueError(f"{where}: tensor '{name}': data_offsets out of range")
         raw = data[base + begin:base + end]
         if entry["dtype"] == "BF16":
             array = bfloat16_bits_to_float32(np.frombuffer(raw, dtype="<u2"))
         elif entry["dtype"] in _NUMPY_DTYPES:
             array = np.frombuffer(raw, dtype=_NUMPY_DTYPES[entry["dtype"]]).astype(np.float32)
         else:
-            raise ValueError(f"{path}: tensor '{name}': unsupported dtype {entry['dtype']}")
+            raise ValueError(f"{where}: tensor '{name}': unsupported dtype {entry['dtype']}")
         out[name] = array.reshape(entry["shape"])
     return out, metadata

@@ -15,7 +15,9 @@ COMMANDS = ("left", "straight", "right")
 MAP_TYPES = ("lane_centerline", "lane_divider", "road_boundary", "crosswalk", "stop_line")
 FRAME_TENSORS = ("instance_features", "motion_queries", "planning_queries", "ego_feature",
                  "map_embedding", "recorded.plan", "recorded.plan_confidence",
-                 "recorded.attention", "recorded.alpha")
+                 "recorded.attention", "recorded.alpha", "recorded.neighbours",
+                 "recorded.attention_heads", "recorded.world_state", "recorded.motions",
+                 "recorded.motion_confidence")
 
 
 def _floats(values, n, what):
@@ -96,20 +98,26 @@ class SceneWriter:
             self.tensor_dtypes[full] = dtype
 
     def write(self, json_path):
-        if not json_path.endswith(".gwscene.json"):
-            raise ValueError(f"{json_path}: scene files are named NAME.gwscene.json")
-        tensors_file = None
-        if self.tensors:
-            tensor_path = json_path[: -len(".json")] + ".safetensors"
-            write_safetensors(tensor_path, self.tensors, dtypes=self.tensor_dtypes)
-            tensors_file = os.path.basename(tensor_path)
         doc = {"format": "gwscene", "version": FORMAT_VERSION, "name": self.name,
                "description": self.description, "source": self.source}
         if self.provenance is not None:
             doc["provenance"] = self.provenance
         doc.update({"period": self.period, "future_steps": self.future_steps,
-                    "ego_size": self.ego_size, "tensors": tensors_file, "map": self.map,
-                    "frames": self.frames})
-        with atomic_output(json_path, "w") as f:
-            json.dump(doc, f, separators=(",", ":"), allow_nan=False)
-            f.write("\n")
+                    "ego_size": self.ego_size, "map": self.map, "frames": self.frames})
+        write_scene_document(json_path, doc, self.tensors, self.tensor_dtypes)
+
+
+def write_scene_document(json_path, doc, tensors, dtypes=None):
+    """Writes a scene document (a dict as in NAME.gwscene.json) and its tensors: the tensor part
+    beside it as NAME.gwscene.safetensors, or none when there are no tensors."""
+    if not json_path.endswith(".gwscene.json"):
+        raise ValueError(f"{json_path}: scene files are named NAME.gwscene.json")
+    doc = dict(doc)
+    doc["tensors"] = None
+    if tensors:
+        tensor_path = json_path[: -len(".json")] + ".safetensors"
+        write_safetensors(tensor_path, tensors, dtypes=dtypes)
+        doc["tensors"] = os.path.basename(tensor_path)
+    with atomic_output(json_path, "w") as f:
+        json.dump(doc, f, separators=(",", ":"), allow_nan=False)
+        f.write("\n")

@@ -11,26 +11,38 @@ set(GW_GOLDEN_MODEL ${SMALL_WEIGHTS})
 set(GW_GOLDEN_PANELS timeline,scene,parameters,inspector,attention,importance,world_state,metrics,compare,failures,bookmarks)
 
 # gw_add_golden_test(NAME SCENE scene FRAME k [SMOKE] [DIFFERS_FROM other] [ARGS gwdebug options...])
+# SCENE names a built-in scene; SCENE_FILE any other, with FIXTURE the test that writes it.
 function(gw_add_golden_test name)
-  cmake_parse_arguments(G "SMOKE" "SCENE;FRAME;DIFFERS_FROM" "ARGS" ${ARGN})
+  cmake_parse_arguments(G "SMOKE" "SCENE;SCENE_FILE;FIXTURE;FRAME;DIFFERS_FROM" "ARGS" ${ARGN})
   if(GW_SANITIZE AND NOT G_SMOKE)
     return()
+  endif()
+  set(scene_file ${BUILTIN}/${G_SCENE}.gwscene.json)
+  if(G_SCENE_FILE)
+    set(scene_file ${G_SCENE_FILE})
   endif()
   if(NOT "--panels" IN_LIST G_ARGS)
     list(PREPEND G_ARGS --panels ${GW_GOLDEN_PANELS})
   endif()
   add_test(NAME golden_${name}
            COMMAND ${GW_GOLDEN_DIR}/check_golden.sh $<TARGET_FILE:gwdebug> ${GW_GOLDEN_DIR}
-                   ${GW_GOLDEN_OUT} ${name} ${BUILTIN}/${G_SCENE}.gwscene.json --frame ${G_FRAME}
+                   ${GW_GOLDEN_OUT} ${name} ${scene_file} --frame ${G_FRAME}
                    ${G_ARGS})
   set_tests_properties(golden_${name} PROPERTIES LABELS golden)
+  if(G_FIXTURE)
+    set_tests_properties(golden_${name} PROPERTIES FIXTURES_REQUIRED ${G_FIXTURE})
+  endif()
   gw_gl_test(golden_${name})
   if(G_DIFFERS_FROM)
     add_test(NAME golden_${name}_differs_from_${G_DIFFERS_FROM}
              COMMAND ${GW_GOLDEN_DIR}/check_differs.sh $<TARGET_FILE:gwdebug> ${GW_GOLDEN_DIR}
-                     ${GW_GOLDEN_OUT} ${name} ${G_DIFFERS_FROM} ${BUILTIN}/${G_SCENE}.gwscene.json
+                     ${GW_GOLDEN_OUT} ${name} ${G_DIFFERS_FROM} ${scene_file}
                      --frame ${G_FRAME} ${G_ARGS})
     set_tests_properties(golden_${name}_differs_from_${G_DIFFERS_FROM} PROPERTIES LABELS golden)
+    if(G_FIXTURE)
+      set_tests_properties(golden_${name}_differs_from_${G_DIFFERS_FROM} PROPERTIES
+                           FIXTURES_REQUIRED ${G_FIXTURE})
+    endif()
     gw_gl_test(golden_${name}_differs_from_${G_DIFFERS_FROM})
   endif()
 endfunction()
@@ -117,3 +129,29 @@ gw_snapshot_cli_test(snapshot_recorded_only SMOKE 0 "wrote .*recorded_only.png"
                      ${GW_RECORDED_DIR}/recorded_cv.gwscene.json --no-model --frame 3
                      --snapshot ${GW_RECORDED_DIR}/recorded_only.png)
 set_tests_properties(cli_snapshot_recorded_only PROPERTIES FIXTURES_REQUIRED recorded_scene)
+
+# Your own planner in the debugger (tests/cmake/planner.cmake has its protocol tests). Live: the
+# PyTorch reference with the small model, served as an external planner and nothing loaded in C++;
+# K through the planner changes its plan. Its faults: each shows in the scene and the Parameters
+# panel with a restart button, never as a crash. Recorded: the reference's outputs written into
+# the scene by graphworld.record, shown with no model and no planner.
+if(NOT GW_SANITIZE)
+  set(SERVE_SMALL "PYTHONPATH=${PROJECT_SOURCE_DIR}/python ${GW_PYTHON} -m graphworld.serve --weights ${GW_GOLDEN_MODEL}")
+  set(FAKE_PLANNER "${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/fake_planner.py --mode")
+  set(PLANNER_VIEW --panels ${GW_GOLDEN_PANELS},collisions,kinematics)
+  gw_add_golden_test(planner_reference SCENE urban_stop_and_go FRAME 31
+                     ARGS --no-model --planner ${SERVE_SMALL} ${PLANNER_VIEW})
+  gw_add_golden_test(planner_reference_k_1 SCENE urban_stop_and_go FRAME 31
+                     DIFFERS_FROM planner_reference
+                     ARGS --no-model --planner ${SERVE_SMALL} --k 1 ${PLANNER_VIEW})
+  gw_add_golden_test(planner_fault_crash SCENE urban_stop_and_go FRAME 31
+                     ARGS --no-model --planner "${FAKE_PLANNER} crash" ${PLANNER_VIEW})
+  gw_add_golden_test(planner_fault_hang SCENE urban_stop_and_go FRAME 31
+                     ARGS --no-model --planner "${FAKE_PLANNER} hang" --planner-timeout 0.5
+                          ${PLANNER_VIEW})
+  gw_add_golden_test(planner_fault_nan SCENE urban_stop_and_go FRAME 31
+                     ARGS --no-model --planner "${FAKE_PLANNER} nan" ${PLANNER_VIEW})
+  gw_add_golden_test(recorded_reference SCENE_FILE ${REC_DIR}/highway_cut_in.gwscene.json
+                     FIXTURE recorded_reference FRAME 20
+                     ARGS --no-model ${PLANNER_VIEW})
+endif()

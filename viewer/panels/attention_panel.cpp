@@ -16,7 +16,7 @@ std::string slot_label(const debug::Session& s, int slot) {
   const int row = sel.index[static_cast<std::size_t>(slot)];
   if (!sel.mask[static_cast<std::size_t>(slot)]) return "pad";
   if (row < 0) return "ego";
-  return agent_label(s.planner().inputs().agent_ids[static_cast<std::size_t>(row)]);
+  return agent_label(s.inputs().agent_ids[static_cast<std::size_t>(row)]);
 }
 
 // One heatmap: rows x cols values in [0, 1] (scaled by `top`), with labels; returns the hovered
@@ -81,7 +81,18 @@ int heatmap(const char* id, const std::vector<std::vector<float>>& values,
 
 void draw_attention_panel(debug::Session& s, ViewState& v) {
   const auto& tr = s.trace();
-  const int heads = s.weights()->config.arch.heads;
+  const int heads = s.heads();
+  if (heads == 0 || tr.ecig_attn.cols() == 0) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("The %s gave no attention (%s).",
+                        std::string(debug::to_string(s.plan_source())).c_str(),
+                        s.plan_source() == debug::PlanSource::Recorded
+                            ? "record recorded.attention [M_ego, N] or recorded.neighbours with "
+                              "recorded.attention_heads"
+                            : "its reply has no neighbours and ecig_attn");
+    ImGui::PopTextWrapPos();
+    return;
+  }
   const int q_count = static_cast<int>(tr.ecig_attn.rows()) / heads;
   const int K = static_cast<int>(tr.ecig_attn.cols());
 

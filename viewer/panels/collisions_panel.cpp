@@ -13,27 +13,20 @@ void draw_collisions_panel(debug::Session& s, ViewState& v) {
   const auto& all = s.plan_collisions();
   if (v.collision_row >= static_cast<int>(all.size())) v.collision_row = -1;
   const metrics::PlanCollision* shown = shown_collision(s, v);
-  const bool recorded = s.plan_source() == debug::PlanSource::Recorded;
-  std::size_t steps = 0;
-  if (recorded) {
-    if (!s.recorded()) {
-      ImGui::TextDisabled("plan source: recorded; this frame has no recorded plan");
-      return;
-    }
-    steps = s.recorded()->chosen_plan().size();
-  } else {
-    if (!s.has_model()) {
-      ImGui::TextDisabled("No model loaded (File > Open model), and no recorded plans");
-      return;
-    }
-    if (s.plan_metrics()) steps = s.plan_metrics()->collision.size();
+  if (!s.has_plan()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("%s", no_plan_message(s).c_str());
+    ImGui::PopTextWrapPos();
+    return;
   }
+  const std::size_t steps = static_cast<std::size_t>(s.horizon_steps());
   if (s.current_frame().ego.future.size() < std::max<std::size_t>(steps, 1)) {
     ImGui::TextDisabled("ground-truth future incomplete at this frame: nothing to collide with");
     return;
   }
   const std::string& first = s.plan_explanation();
-  if (recorded) ImGui::TextDisabled("plan source: recorded (the scene's recorded.plan)");
+  if (s.plan_source() != debug::PlanSource::Model)
+    ImGui::TextDisabled("plan source: %s", std::string(debug::to_string(s.plan_source())).c_str());
   if (first.empty()) {
     ImGui::TextColored(to_imvec4(palette::kEgo), "no collision within %.1f s",
                        static_cast<double>(steps) * s.scene().period);

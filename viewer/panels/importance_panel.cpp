@@ -30,9 +30,19 @@ const char* role_name(AgentRole r) {
 
 void draw_importance_panel(debug::Session& s, ViewState& v) {
   const auto& d = s.decoded_at_flow_t();
-  const auto& in = s.planner().inputs();
+  const auto& in = s.inputs();
   const auto& sel = s.trace().selection;
   const int N = in.agents(), M = static_cast<int>(d.alpha.cols());
+  if (d.alpha.rows() != N || M == 0) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("The %s gave no importance alpha (%s).",
+                        std::string(debug::to_string(s.plan_source())).c_str(),
+                        s.plan_source() == debug::PlanSource::Recorded
+                            ? "record recorded.alpha [N, M]"
+                            : "its reply has no alpha");
+    ImGui::PopTextWrapPos();
+    return;
+  }
   ImGui::TextDisabled("alpha per agent and mode at flow t = %.2f; rows: nbr = selected neighbour",
                       s.flow_t());
   const int columns = 4 + M + 1;

@@ -18,13 +18,25 @@ std::string selection_reason(const debug::Session& s, std::int64_t id) {
   const int row = input_row(s, id);
   if (row < 0) return "not in the model's inputs";
   if (set.ignore_static &&
-      model::is_static_class(s.planner().inputs().agent_class[static_cast<std::size_t>(row)])) {
+      model::is_static_class(s.inputs().agent_class[static_cast<std::size_t>(row)])) {
     return "ignored: a static class (ignore static is on in Parameters)";
   }
   const auto& sel = s.trace().selection;
   const float d = sel.distance[static_cast<std::size_t>(row)];
   const auto slot = std::find(sel.index.begin(), sel.index.end(), row);
   const auto cand = std::find(sel.candidates.begin(), sel.candidates.end(), row);
+  if (s.plan_source() != debug::PlanSource::Model) {
+    // Another planner's selection: we know its slots, not its rules.
+    const std::string who(debug::to_string(s.plan_source()));
+    if (sel.index.empty()) return "the " + who + " does not say which agents it attended to";
+    if (slot == sel.index.end()) {
+      std::snprintf(buf, sizeof buf, "not a neighbour of the %s (%.1f m away)", who.c_str(), d);
+    } else {
+      std::snprintf(buf, sizeof buf, "a neighbour of the %s: slot %d of %zu, %.1f m away",
+                    who.c_str(), static_cast<int>(slot - sel.index.begin()), sel.index.size(), d);
+    }
+    return buf;
+  }
   const bool radius = set.strategy == model::NeighbourStrategy::Radius;
   if (slot != sel.index.end()) {
     const int j = static_cast<int>(slot - sel.index.begin());
@@ -59,7 +71,8 @@ namespace {
 
 void attention_received(const debug::Session& s, int slot) {
   const auto& tr = s.trace();
-  const int heads = s.weights()->config.arch.heads;
+  const int heads = s.heads();
+  if (heads == 0) return;
   const int q_count = static_cast<int>(tr.ecig_attn.rows()) / heads;
   if (!ImGui::BeginTable("recv", q_count + 1,
                          ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit)) {
@@ -95,7 +108,15 @@ void attention_received(const debug::Session& s, int slot) {
 // last step both cover (the ground truth in the frame's ego coordinates).
 void modes(const debug::Session& s, int row) {
   const auto& d = s.decoded_at_flow_t();
-  const int M = static_cast<int>(d.alpha.cols());
+  const int N = s.inputs().agents();
+  if (N == 0 || d.motion_traj.rows() < N) {
+    ImGui::TextDisabled("the %s gave no agent motions",
+                        std::string(debug::to_string(s.plan_source())).c_str());
+    return;
+  }
+  const int M = static_cast<int>(d.motion_traj.rows()) / N;
+  const bool has_prob = d.motion_prob.rows() == N && d.motion_prob.cols() == M;
+  const bool has_alpha = d.alpha.rows() == N && d.alpha.cols() == M;
   const Frame& f = s.current_frame();
   const AgentState& agent = f.agents[static_cast<std::size_t>(row)];
   const int T = static_cast<int>(d.motion_traj.cols() / 2);
@@ -135,11 +156,19 @@ void modes(const debug::Session& s, int row) {
     ImGui::TableSetColumnIndex(0);
     ImGui::Text("m%d", m);
     ImGui::TableSetColumnIndex(1);
-    ImGui::Text("%.2f", d.motion_prob(row, m));
+    if (has_prob) {
+      ImGui::Text("%.2f", d.motion_prob(row, m));
+    } else {
+      ImGui::TextDisabled("-");
+    }
     ImGui::TableSetColumnIndex(2);
-    ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg,
-                           to_imu32(sequential(d.alpha(row, m)).with_alpha(0.6f)));
-    ImGui::Text("%.2f", d.alpha(row, m));
+    if (has_alpha) {
+      ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg,
+                             to_imu32(sequential(d.alpha(row, m)).with_alpha(0.6f)));
+      ImGui::Text("%.2f", d.alpha(row, m));
+    } else {
+      ImGui::TextDisabled("-");
+    }
     ImGui::TableSetColumnIndex(3);
     const auto r = d.motion_traj.row(row * M + m);
     ImGui::Text("(%.1f, %.1f) m", r(r.size() - 2), r(r.size() - 1));
@@ -172,7 +201,7 @@ void draw_inspector_panel(debug::Session& s, ViewState& v, HostLink& h) {
               std::string(to_string(a->cls)).c_str(), a->size.length, a->size.width);
   ImGui::Text("speed %.1f m/s, %.1f m from the ego", std::hypot(a->vx, a->vy),
               std::hypot(a->pose.x - e.x, a->pose.y - e.y));
-  if (s.has_model()) {
+  if (s.has_plan()) {
     const AgentRole role = agent_role(s, a->id);
     const Rgba col = role == AgentRole::Neighbour   ? palette::kSelected
                      : role == AgentRole::Candidate ? palette::kCandidate

@@ -22,14 +22,7 @@ struct PlanModes {
 
 std::optional<PlanModes> current_modes(const debug::Session& s) {
   PlanModes p;
-  if (s.plan_source() == debug::PlanSource::Recorded) {
-    if (!s.recorded()) return std::nullopt;
-    p.modes = s.recorded()->modes;
-    p.confidence = s.recorded()->confidence;
-    p.chosen = s.recorded()->chosen;
-    return p;
-  }
-  if (!s.has_model()) return std::nullopt;
+  if (!s.has_plan()) return std::nullopt;
   const auto& d = s.decoded_at_flow_t();
   for (int m = 0; m < static_cast<int>(d.plan_traj.rows()); ++m) {
     p.modes.push_back(debug::plan_points(d, m));
@@ -44,7 +37,9 @@ std::optional<PlanModes> current_modes(const debug::Session& s) {
 void draw_kinematics_panel(debug::Session& s, ViewState&) {
   const auto modes = current_modes(s);
   if (!modes || modes->modes.empty()) {
-    ImGui::TextDisabled("No plan: load a model, or open a scene with recorded plans");
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("%s", no_plan_message(s).c_str());
+    ImGui::PopTextWrapPos();
     return;
   }
   const Frame& f = s.current_frame();

@@ -28,6 +28,10 @@ inline std::string agent_label(std::int64_t id) {
 // Row of the current frame's agent with track id `id` in the model inputs, or -1.
 int input_row(const debug::Session& s, std::int64_t id);
 
+// Why there is no plan to show for this frame, for a panel that needs one: no model, a frame
+// without a recording, the planner still working or failed.
+std::string no_plan_message(const debug::Session& s);
+
 // Changes the session's parameters through a copy; shows the reason in the status line when the
 // new set is invalid.
 void apply_settings(debug::Session& s, HostLink& h, const model::InferenceSettings& next);

@@ -21,11 +21,19 @@ void SceneViewPanel::toolbar(debug::Session& s, ViewState& v) {
   ImGui::SameLine();
   ImGui::Checkbox("ego up", &v.ego_up);
   ImGui::SameLine();
-  if (s.has_model() && s.has_recorded_plans()) {
-    int source = s.plan_source() == debug::PlanSource::Recorded ? 1 : 0;
-    ImGui::SetNextItemWidth(110);
-    if (ImGui::Combo("##source", &source, "model replan\0recorded\0")) {
-      s.set_plan_source(source == 1 ? debug::PlanSource::Recorded : debug::PlanSource::Model);
+  std::vector<debug::PlanSource> sources;
+  for (auto src :
+       {debug::PlanSource::Model, debug::PlanSource::Recorded, debug::PlanSource::Planner}) {
+    if (s.source_available(src)) sources.push_back(src);
+  }
+  if (sources.size() > 1) {
+    ImGui::SetNextItemWidth(130);
+    if (ImGui::BeginCombo("##source", std::string(debug::to_string(s.plan_source())).c_str())) {
+      for (auto src : sources) {
+        if (ImGui::Selectable(std::string(debug::to_string(src)).c_str(), src == s.plan_source()))
+          s.set_plan_source(src);
+      }
+      ImGui::EndCombo();
     }
     ImGui::SameLine();
   }
@@ -141,7 +149,22 @@ void SceneViewPanel::overlay_text(const debug::Session& s, const ViewState& v, c
     dl->AddText(ImVec2(origin.x + 30, y), IM_COL32(220, 220, 220, 255), e.text);
     y += 15;
   }
-  if (s.has_scene() && s.plan_source() == debug::PlanSource::Recorded) {
+  if (s.has_scene() && s.plan_source() == debug::PlanSource::Planner) {
+    const std::string status = s.plan_status();
+    const auto* q = s.external_planner();
+    std::string line = "Plan source: " + (q->name().empty() ? q->command() : q->name());
+    if (!q->fault().empty()) {
+      line += " - failed: the Parameters panel has why, and Restart";
+    } else if (!status.empty()) {
+      line += " - " + status;
+    }
+    if (!s.has_plan() && status.empty()) line += " - no answer for this frame yet";
+    const bool fault = !q->fault().empty();
+    ImGui::PushClipRect(origin, ImVec2(origin.x + size.x - 10, origin.y + size.y), true);
+    dl->AddText(ImVec2(origin.x + 10, origin.y + 8),
+                fault ? to_imu32(palette::kCollision) : IM_COL32(255, 200, 90, 255), line.c_str());
+    ImGui::PopClipRect();
+  } else if (s.has_scene() && s.plan_source() == debug::PlanSource::Recorded) {
     dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(255, 200, 90, 255),
                 s.recorded() ? "Plan source: recorded (the scene's recorded.plan)."
                              : "Plan source: recorded; no recorded plan at this frame.");
@@ -159,6 +182,7 @@ SceneViewPanel::Key SceneViewPanel::key_of(const debug::Session& s, const ViewSt
   k.model = s.weights();
   k.frame = s.frame();
   k.replans = s.replans();
+  k.shown_plan = s.shown_plan_serial();
   k.flow_t = s.flow_t();
   const Camera& c = v.camera;
   k.camera = {c.mode == Camera::Mode::Chase ? 1.0f : 0.0f,

@@ -38,6 +38,7 @@ class SceneViewPanel {
     const void* model = nullptr;
     std::size_t frame = 0;
     int replans = 0;
+    std::uint64_t shown_plan = 0;  // Session::shown_plan_serial
     float flow_t = 0;
     std::array<float, 8> camera{};
     std::array<bool, 11> flags{};

@@ -20,7 +20,7 @@ struct Node {
 
 std::vector<Node> active_nodes(const debug::Session& s) {
   const auto& tr = s.trace();
-  const auto& ids = s.planner().inputs().agent_ids;
+  const auto& ids = s.inputs().agent_ids;
   std::vector<Node> nodes;
   int n = 0;
   for (std::size_t i = 0; i < tr.row_mask.size(); ++i) {
@@ -102,6 +102,7 @@ void displacement_plot(debug::Session& s, const std::vector<Node>& nodes, ImVec2
 struct Projection {
   const debug::Session* session = nullptr;
   int replans = -1;
+  const void* data = nullptr;
   Eigen::VectorXf mean, e1, e2;
   Eigen::Vector2f lo, hi;
   float explained = 0;
@@ -109,13 +110,15 @@ struct Projection {
 
 const Projection& projection_for(const debug::Session& s, const std::vector<Node>& nodes) {
   static Projection p;
-  if (p.session == &s && p.replans == s.replans()) return p;
   const auto& tr = s.trace();
+  // A recording or a planner's answer changes without a replan of the model.
+  const void* data = tr.w_steps.front().data();
+  if (p.session == &s && p.replans == s.replans() && p.data == data) return p;
   const Eigen::Index C = tr.w_cur.cols();
   std::vector<Eigen::VectorXf> samples;
   for (const Node& n : nodes) {
     for (const auto& w : tr.w_steps) samples.push_back(w.row(n.row).transpose());
-    samples.push_back(tr.w_tgt.row(n.row).transpose());
+    if (tr.w_tgt.rows() > n.row) samples.push_back(tr.w_tgt.row(n.row).transpose());
   }
   p.mean = Eigen::VectorXf::Zero(C);
   for (const auto& x : samples) p.mean += x;
@@ -137,6 +140,7 @@ const Projection& projection_for(const debug::Session& s, const std::vector<Node
   }
   p.session = &s;
   p.replans = s.replans();
+  p.data = data;
   return p;
 }
 
@@ -166,15 +170,18 @@ void projection_plot(const debug::Session& s, const std::vector<Node>& nodes, Im
     for (const auto& w : tr.w_steps) pts.push_back(px(project(w.row(n.row).transpose())));
     dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col, 0, 1.5f);
     for (const ImVec2& p : pts) dl->AddCircle(p, 2.5f, col);
-    const ImVec2 t = px(project(tr.w_tgt.row(n.row).transpose()));
-    dl->AddLine(ImVec2(t.x - 3, t.y - 3), ImVec2(t.x + 3, t.y + 3), col);
-    dl->AddLine(ImVec2(t.x - 3, t.y + 3), ImVec2(t.x + 3, t.y - 3), col);
+    if (tr.w_tgt.rows() > n.row) {
+      const ImVec2 t = px(project(tr.w_tgt.row(n.row).transpose()));
+      dl->AddLine(ImVec2(t.x - 3, t.y - 3), ImVec2(t.x + 3, t.y + 3), col);
+      dl->AddLine(ImVec2(t.x - 3, t.y + 3), ImVec2(t.x + 3, t.y - 3), col);
+    }
     const ImVec2 now = px(project(w_row_at(tr, n.row, s.flow_t())));
     dl->AddCircleFilled(now, 4, col);
     dl->AddText(ImVec2(now.x + 5, now.y - 6), col, n.label.c_str());
   }
   char buf[96];
-  std::snprintf(buf, sizeof buf, "PCA of W: PC1+PC2 %.0f%% of variance; x = W_tgt", pr.explained);
+  std::snprintf(buf, sizeof buf, "PCA of W: PC1+PC2 %.0f%% of variance%s", pr.explained,
+                tr.w_tgt.rows() > 0 ? "; x = W_tgt" : "");
   dl->AddText(ImVec2(a.x + 4, a.y + 1), IM_COL32(200, 200, 200, 255), buf);
 }
 
@@ -182,6 +189,17 @@ void projection_plot(const debug::Session& s, const std::vector<Node>& nodes, Im
 
 void draw_world_state_panel(debug::Session& s, ViewState& v) {
   (void)v;
+  const auto& tr = s.trace();
+  if (tr.w_steps.size() < 2 || tr.w_steps.front().cols() < 2) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("The %s gave no world states W over flow time (%s).",
+                        std::string(debug::to_string(s.plan_source())).c_str(),
+                        s.plan_source() == debug::PlanSource::Recorded
+                            ? "record recorded.world_state [S + 1, N + 1, C]"
+                            : "its reply has no w_steps");
+    ImGui::PopTextWrapPos();
+    return;
+  }
   const std::vector<Node> nodes = active_nodes(s);
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const float w = 0.5f * (avail.x - ImGui::GetStyle().ItemSpacing.x);

@@ -46,7 +46,7 @@ std::vector<AgentRole> agent_roles(const debug::Session& s) {
   const Frame& f = s.current_frame();
   const int n = static_cast<int>(f.agents.size());
   std::vector<AgentRole> roles(f.agents.size(), AgentRole::Other);
-  if (s.has_model() && s.planner().inputs().agents() == n) {
+  if (s.has_plan() && s.inputs().agents() == n) {
     const auto& sel = s.trace().selection;
     for (int row : sel.candidates) {
       if (row >= 0 && row < n) roles[static_cast<std::size_t>(row)] = AgentRole::Candidate;
@@ -74,7 +74,9 @@ const metrics::PlanCollision* shown_collision(const debug::Session& s, const Vie
 
 std::vector<float> edge_weights(const debug::Session& s, const ViewState& v) {
   const auto& tr = s.trace();
-  const int heads = s.weights()->config.arch.heads;
+  const int heads = s.heads();
+  // A source without attention still has its neighbours: equal weights.
+  if (heads == 0) return std::vector<float>(tr.selection.index.size(), 1.0f);
   const int q_count = static_cast<int>(tr.ecig_attn.rows()) / heads;
   const int K = static_cast<int>(tr.ecig_attn.cols());
   std::vector<float> w(static_cast<std::size_t>(K), 0.0f);
@@ -162,8 +164,9 @@ void SceneRenderer::add_ecig_overlay(const debug::Session& s, const ViewState& v
   }
   if (!v.show_edges) return;
   const auto& sel = s.trace().selection;
-  const auto& in = s.planner().inputs();
+  const auto& in = s.inputs();
   const std::vector<float> w = edge_weights(s, v);
+  if (w.empty()) return;
   const float top = std::max(1e-6f, *std::max_element(w.begin(), w.end()));
   for (std::size_t j = 0; j < sel.index.size(); ++j) {
     const int row = sel.index[j];
@@ -190,9 +193,12 @@ void SceneRenderer::add_ecig_overlay(const debug::Session& s, const ViewState& v
 void SceneRenderer::add_predictions(const debug::Session& s, const ViewState& v) {
   const Frame& f = s.current_frame();
   const auto& d = s.decoded_at_flow_t();
-  const auto& in = s.planner().inputs();
-  const int M = static_cast<int>(d.alpha.cols());
-  if (v.show_agent_modes) {
+  const auto& in = s.inputs();
+  const int N = in.agents();
+  const int M = N > 0 ? static_cast<int>(d.motion_traj.rows()) / N : 0;
+  const bool has_prob = d.motion_prob.rows() == N && d.motion_prob.cols() == M;
+  const bool has_alpha = d.alpha.rows() == N && d.alpha.cols() == M;
+  if (v.show_agent_modes && M > 0) {
     const std::vector<AgentRole> roles = agent_roles(s);
     for (int i = 0; i < in.agents() && i < static_cast<int>(roles.size()); ++i) {
       const std::int64_t id = in.agent_ids[static_cast<std::size_t>(i)];
@@ -201,14 +207,14 @@ void SceneRenderer::add_predictions(const debug::Session& s, const ViewState& v)
       if (!v.modes_of_all_agents && role != AgentRole::Neighbour && !inspected) continue;
       const AgentState& a = f.agents[static_cast<std::size_t>(i)];
       Eigen::Index best = 0;
-      d.motion_prob.row(i).maxCoeff(&best);
+      if (has_prob) d.motion_prob.row(i).maxCoeff(&best);
       for (int m = 0; m < M; ++m) {
         std::vector<V2> pts{v2(a.pose)};
         const auto row = d.motion_traj.row(i * M + m);
         for (Eigen::Index k = 0; k + 1 < row.size(); k += 2) {
           pts.push_back(ego_to_world(f.ego.pose, row(k), row(k + 1)));
         }
-        const float alpha = std::clamp(d.alpha(i, m), 0.06f, 1.0f);
+        const float alpha = has_alpha ? std::clamp(d.alpha(i, m), 0.06f, 1.0f) : 0.7f;
         ground_.polyline(pts, m == best ? 0.2f : 0.12f, class_colour(a.cls).with_alpha(alpha),
                          kModeZ);
       }
@@ -222,7 +228,7 @@ void SceneRenderer::add_predictions(const debug::Session& s, const ViewState& v)
     }
     return pts;
   };
-  if (v.show_default_plan) {
+  if (v.show_default_plan && s.has_model()) {
     const auto& dd = s.default_trace().decoded;
     ground_.dashed(plan_line(dd, dd.chosen_mode), 0.3f, 0.8f, 0.5f, palette::kDefaultPlan, kPlanZ);
   }
@@ -304,7 +310,7 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
     const bool inspected = v.selected_agent && *v.selected_agent == a.id;
     const bool detailed = rank[i] < kDetailedAgents || role == AgentRole::Neighbour || inspected;
     Rgba col = class_colour(a.cls);
-    if (role == AgentRole::Other && s.has_model())
+    if (role == AgentRole::Other && s.has_plan())
       col = {col.r * 0.6f, col.g * 0.6f, col.b * 0.6f, 1};
     const float yaw = static_cast<float>(a.pose.yaw);
     body(c, yaw, a.size, a.cls, col, is_small_agent(a.cls), detailed);
@@ -341,21 +347,6 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
     labels.push_back({Eigen::Vector3f(static_cast<float>(e.x), static_cast<float>(e.y), 2.0f),
                       "ego", palette::kEgo});
   }
-}
-
-void SceneRenderer::add_recorded_plans(const debug::Session& s) {
-  const auto& rec = s.recorded();
-  if (!rec) return;
-  const Pose& e = s.current_frame().ego.pose;
-  std::vector<std::vector<V2>> modes;
-  for (const auto& plan : rec->modes) {
-    std::vector<V2> pts{v2(e)};
-    for (const Point2& p : plan) {
-      pts.push_back(ego_to_world(e, static_cast<float>(p.x), static_cast<float>(p.y)));
-    }
-    modes.push_back(std::move(pts));
-  }
-  add_plan_modes(modes, rec->confidence, rec->chosen);
 }
 
 void SceneRenderer::add_collision(const debug::Session& s, const ViewState& v,
@@ -404,9 +395,7 @@ void SceneRenderer::render(const debug::Session& s, const ViewState& v, int widt
   add_map(s.scene());
   if (v.show_history) add_history(s);
   if (v.show_gt_future) add_ground_truth(s);
-  if (s.plan_source() == debug::PlanSource::Recorded) {
-    if (v.show_plans) add_recorded_plans(s);
-  } else if (s.has_model()) {
+  if (s.has_plan()) {
     add_ecig_overlay(s, v, labels);
     add_predictions(s, v);
   }

@@ -47,7 +47,6 @@ class SceneRenderer {
                         std::vector<SceneLabel>& labels);
   void add_predictions(const debug::Session& s, const ViewState& v);
   void add_agents(const debug::Session& s, const ViewState& v, std::vector<SceneLabel>& labels);
-  void add_recorded_plans(const debug::Session& s);
   // Every mode by confidence, the chosen one thick with its step dots (world coordinates).
   void add_plan_modes(const std::vector<std::vector<Eigen::Vector2f>>& modes,
                       const std::vector<float>& confidence, int chosen_mode);

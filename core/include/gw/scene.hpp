@@ -102,8 +102,16 @@ inline constexpr std::string_view kEgoFeature = "ego_feature";              // [
 inline constexpr std::string_view kMapEmbedding = "map_embedding";          // [P, C]
 inline constexpr std::string_view kRecordedPlan = "recorded.plan";          // [M_ego, T, 2]
 inline constexpr std::string_view kRecordedPlanConfidence = "recorded.plan_confidence";  // [M_ego]
-inline constexpr std::string_view kRecordedAttention = "recorded.attention";  // [M_ego, N]
-inline constexpr std::string_view kRecordedAlpha = "recorded.alpha";          // [N, M]
+inline constexpr std::string_view kRecordedAttention = "recorded.attention";    // [M_ego, N]
+inline constexpr std::string_view kRecordedAlpha = "recorded.alpha";            // [N, M]
+inline constexpr std::string_view kRecordedNeighbours = "recorded.neighbours";  // [K] rows, -1 pad
+inline constexpr std::string_view kRecordedAttentionHeads =
+    "recorded.attention_heads";  // [H, M_ego, K]
+inline constexpr std::string_view kRecordedWorldState =
+    "recorded.world_state";                                               // [S + 1, N + 1, C_w]
+inline constexpr std::string_view kRecordedMotions = "recorded.motions";  // [N, M, T_m, 2]
+inline constexpr std::string_view kRecordedMotionConfidence =
+    "recorded.motion_confidence";  // [N, M]
 }  // namespace tensor_names
 
 // Full name of a per-frame tensor inside the safetensors part: "frames.<index>.<name>".

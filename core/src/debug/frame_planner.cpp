@@ -98,10 +98,15 @@ std::string explain_frame(const Scene& scene, std::size_t frame, const model::Tr
   // Not "#" + std::to_string(...): GCC 12 warns falsely on that (-Wstringop-overflow).
   std::string who = std::to_string(c->agent_id);
   who.insert(who.begin(), '#');
-  line += "; " + who +
-          (in(sel.index)        ? " was a neighbour"
-           : in(sel.candidates) ? " was within tau but trimmed by K"
-                                : " was outside tau (the model never saw it)");
+  // A recording or an external planner may not say which agents it attended to.
+  if (!sel.index.empty()) {
+    line += "; " + who +
+            (in(sel.index)        ? " was a neighbour"
+             : in(sel.candidates) ? " was within tau but trimmed by K"
+                                  : " was outside tau (the model never saw it)");
+  } else {
+    line += "; " + who;
+  }
   const nn::Mat& traj = tr.decoded.motion_traj;
   const int M = static_cast<int>(tr.decoded.motion_prob.cols());
   const Eigen::Index col = 2 * static_cast<Eigen::Index>(c->step);

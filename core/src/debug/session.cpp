@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "gw/debug/recorded_trace.hpp"
 #include "gw/load_error.hpp"
 #include "gw/scene_io.hpp"
 
@@ -15,6 +16,7 @@ void Session::set_scene(std::shared_ptr<const Scene> scene) {
   settings_.excluded.clear();
   recorded_available_ = debug::has_recorded_plans(*scene_);
   plan_dirty_ = default_dirty_ = probe_dirty_ = series_dirty_ = recorded_dirty_ = true;
+  shown_dirty_ = true;
 }
 
 void Session::set_model(std::shared_ptr<const model::ModelWeights> weights) {
@@ -42,26 +44,109 @@ void Session::set_frame(std::size_t k) {
   k = std::min(k, scene_->frames.size() - 1);
   if (k == frame_) return;
   frame_ = k;
-  plan_dirty_ = default_dirty_ = probe_dirty_ = recorded_dirty_ = true;
+  plan_dirty_ = default_dirty_ = probe_dirty_ = recorded_dirty_ = shown_dirty_ = true;
+}
+
+std::string_view to_string(PlanSource s) {
+  switch (s) {
+    case PlanSource::Model:
+      return "model replan";
+    case PlanSource::Recorded:
+      return "recorded";
+    case PlanSource::Planner:
+      return "external planner";
+  }
+  return "?";
+}
+
+bool Session::source_available(PlanSource s) const {
+  switch (s) {
+    case PlanSource::Model:
+      return has_model();
+    case PlanSource::Recorded:
+      return has_recorded_plans();
+    case PlanSource::Planner:
+      return queue_ != nullptr;
+  }
+  return false;
 }
 
 PlanSource Session::plan_source() const {
-  if (chosen_source_ == PlanSource::Recorded && has_recorded_plans()) return PlanSource::Recorded;
-  if (has_model()) return PlanSource::Model;
-  return has_recorded_plans() ? PlanSource::Recorded : PlanSource::Model;
+  if (source_available(chosen_source_)) return chosen_source_;
+  for (PlanSource s : {PlanSource::Planner, PlanSource::Model, PlanSource::Recorded}) {
+    if (source_available(s)) return s;
+  }
+  return PlanSource::Model;
 }
 
 void Session::set_plan_source(PlanSource s) {
   if (s == chosen_source_) return;
   chosen_source_ = s;
-  recorded_dirty_ = true;
+  shown_dirty_ = true;
+}
+
+void Session::set_external_planner(const std::string& command, planner::PlannerOptions options) {
+  queue_ = std::make_unique<PlanQueue>(command, options);
+  planner_result_.reset();
+  last_request_ = {};
+  chosen_source_ = PlanSource::Planner;
+  shown_dirty_ = true;
+}
+
+bool Session::source_accepts(const std::string& setting) const {
+  switch (plan_source()) {
+    case PlanSource::Model:
+      return has_model();
+    case PlanSource::Recorded:
+      return false;
+    case PlanSource::Planner: {
+      const auto info = queue_->info();
+      return info && info->accepts(setting);
+    }
+  }
+  return false;
+}
+
+std::string Session::plan_status() const {
+  if (!queue_) return "";
+  if (std::string f = queue_->fault(); !f.empty()) return f;
+  return queue_->activity();
+}
+
+void Session::wait_for_planner(std::chrono::milliseconds timeout) {
+  if (!queue_) return;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  update();
+  while (plan_source() == PlanSource::Planner && !has_plan() && queue_->fault().empty() &&
+         std::chrono::steady_clock::now() < deadline) {
+    queue_->wait_idle(std::chrono::milliseconds(50));
+    update();
+  }
+}
+
+int Session::heads() const {
+  if (!shown_trace_) return 0;
+  if (plan_source() == PlanSource::Model) return weights_->config.arch.heads;
+  const auto M_ego = shown_trace_->decoded.plan_traj.rows();
+  return M_ego > 0 ? static_cast<int>(shown_trace_->ecig_attn.rows() / M_ego) : 0;
+}
+
+double Session::shown_replan_ms() const {
+  if (plan_source() == PlanSource::Planner)
+    return planner_result_ ? planner_result_->round_trip_ms : 0.0;
+  return weights_ ? planner_->trace().times.total_ms() : 0.0;
+}
+
+int Session::horizon_steps() const {
+  if (shown_trace_) return static_cast<int>(shown_trace_->decoded.plan_traj.cols() / 2);
+  return weights_ ? weights_->config.arch.T : 0;
 }
 
 void Session::set_settings(const model::InferenceSettings& s) {
   if (const std::string p = s.problem(); !p.empty()) throw std::invalid_argument(p);
   if (s == settings_) return;
   settings_ = s;
-  plan_dirty_ = probe_dirty_ = series_dirty_ = true;
+  plan_dirty_ = probe_dirty_ = series_dirty_ = shown_dirty_ = true;
 }
 
 void Session::set_flow_t(float t) {
@@ -71,54 +156,112 @@ void Session::set_flow_t(float t) {
   probe_dirty_ = true;
 }
 
+void Session::submit_to_planner() {
+  PlanQueue::Request r;
+  r.scene = scene_;
+  r.frame = frame_;
+  r.settings = settings_;
+  r.flow_t = source_accepts("flow_t") ? flow_t_ : 1.0f;
+  if (submitted_ && r.scene == last_request_.scene && r.frame == last_request_.frame &&
+      r.settings == last_request_.settings && r.flow_t == last_request_.flow_t)
+    return;
+  last_request_ = r;
+  submitted_ = queue_->submit(std::move(r));
+}
+
+bool Session::take_planner_result() {
+  std::optional<PlanQueue::Result> r = queue_->take();
+  if (!r) return false;
+  planner_result_ = std::move(r);
+  return true;
+}
+
+void Session::show(const model::Trace* trace, const model::ModelInputs* inputs, const char* who) {
+  shown_trace_ = trace;
+  shown_inputs_ = trace ? inputs : nullptr;
+  ++shown_serial_;
+  collisions_.clear();
+  explanation_.clear();
+  plan_problem_.clear();
+  metrics_.reset();
+  if (!trace) return;
+  const std::vector<Point2> plan = plan_points(trace->decoded, trace->decoded.chosen_mode);
+  plan_problem_ = non_finite_output(trace->decoded);
+  if (!plan_problem_.empty()) {
+    plan_problem_ = "frame " + std::to_string(frame_) + ": " + who + " output is not finite (" +
+                    plan_problem_ + ") with " + describe_settings(settings_);
+    return;
+  }
+  metrics_ = metrics::evaluate_plan(*scene_, frame_, plan);
+  collisions_ = metrics::explain_collisions(*scene_, frame_, plan);
+  explanation_ = explain_frame(*scene_, frame_, *trace, collisions_);
+}
+
 void Session::update() {
   if (!scene_ || scene_->frames.empty()) return;
   if (recorded_dirty_) {
     recorded_ = recorded_available_ ? recorded_plan(*scene_, frame_) : std::nullopt;
-    if (plan_source() == PlanSource::Recorded) {
-      collisions_ = recorded_
-                        ? metrics::explain_collisions(*scene_, frame_, recorded_->chosen_plan())
-                        : std::vector<metrics::PlanCollision>{};
-      explanation_ = metrics::describe_first_collision(collisions_);
-    } else {
-      plan_dirty_ = true;  // the model's collisions take their place again
-    }
+    recorded_trace_ok_ =
+        recorded_available_ && recorded_trace(*scene_, frame_, recorded_inputs_, recorded_trace_);
     recorded_dirty_ = false;
+    shown_dirty_ = true;
   }
-  if (!weights_) return;
-  if (plan_dirty_) {
+  if (weights_ && plan_dirty_) {
     planner_->plan(*scene_, frame_, settings_);
-    const std::vector<Point2> plan = plan_points(trace().decoded, trace().decoded.chosen_mode);
-    metrics_ = metrics::evaluate_plan(*scene_, frame_, plan);
-    if (plan_source() == PlanSource::Model) {
-      collisions_ = metrics::explain_collisions(*scene_, frame_, plan);
-      explanation_ = explain_frame(*scene_, frame_, trace(), collisions_);
-    }
     ++replans_;
-    plan_problem_ = non_finite_output(trace().decoded);
-    if (!plan_problem_.empty()) {
-      plan_problem_ = "frame " + std::to_string(frame_) + ": the model's output is not finite (" +
-                      plan_problem_ + ") with " + describe_settings(settings_);
-    }
     plan_dirty_ = false;
-    probe_dirty_ = true;
+    shown_dirty_ = true;
   }
-  if (default_dirty_) {
+  if (weights_ && default_dirty_) {
     default_planner_->plan(*scene_, frame_, defaults_);
     const auto& d = default_planner_->trace().decoded;
     default_metrics_ = metrics::evaluate_plan(*scene_, frame_, plan_points(d, d.chosen_mode));
     default_dirty_ = false;
   }
-  if (probe_dirty_) {
-    if (flow_t_ >= 1.0f) {
-      w_t_ = trace().w_steps.back();
-      decoded_t_ = trace().decoded;
-    } else {
+  if (queue_) {
+    submit_to_planner();
+    if (take_planner_result()) shown_dirty_ = true;
+  }
+  if (shown_dirty_) {
+    switch (plan_source()) {
+      case PlanSource::Model:
+        show(weights_ ? &planner_->trace() : nullptr, weights_ ? &planner_->inputs() : nullptr,
+             "the model's");
+        break;
+      case PlanSource::Recorded:
+        show(recorded_trace_ok_ ? &recorded_trace_ : nullptr, &recorded_inputs_, "the recorded");
+        break;
+      case PlanSource::Planner: {
+        // An answer for another frame would put that frame's plan on this one: not shown.
+        const bool current = planner_result_ && planner_result_->request.scene == scene_ &&
+                             planner_result_->request.frame == frame_;
+        show(current ? &planner_result_->trace : nullptr,
+             current ? &planner_result_->inputs : nullptr, "the planner's");
+        break;
+      }
+    }
+    shown_dirty_ = false;
+    probe_dirty_ = true;
+  }
+  if (probe_dirty_ && shown_trace_) {
+    if (plan_source() == PlanSource::Model && flow_t_ < 1.0f) {
       planner_->probe(flow_t_, w_t_, decoded_t_);
+    } else {
+      decoded_t_ = shown_trace_->decoded;
+      const auto& w = shown_trace_->w_steps;
+      if (w.empty()) {
+        w_t_.resize(0, 0);
+      } else {
+        // Piecewise linear through the solver states at t_k = k / S, as the head's probe.
+        const int S = static_cast<int>(w.size()) - 1;
+        const int k = std::min(static_cast<int>(flow_t_ * S), S - 1);
+        const float u = flow_t_ * static_cast<float>(S) - static_cast<float>(k);
+        w_t_ = (1 - u) * w[static_cast<std::size_t>(k)] + u * w[static_cast<std::size_t>(k + 1)];
+      }
     }
     probe_dirty_ = false;
   }
-  if (series_dirty_) {
+  if (weights_ && series_dirty_) {
     series_.start(scene_, weights_, settings_, series_background_, series_budget_s_);
     series_dirty_ = false;
   }

@@ -9,6 +9,7 @@
 
 #include "gw/debug/frame_planner.hpp"
 #include "gw/debug/recorded_plan.hpp"
+#include "gw/median.hpp"
 #include "gw/metrics/planning_metrics.hpp"
 
 namespace gw::eval {
@@ -38,13 +39,6 @@ double common_period(const std::vector<Scene>& scenes) {
     }
   }
   return p;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 EvalRow summarise(const std::vector<Scene>& scenes, const std::string& method,
@@ -105,27 +99,37 @@ EvalRow evaluate_model(const std::vector<Scene>& scenes,
                        std::shared_ptr<const model::ModelWeights> weights,
                        const model::InferenceSettings& settings, const std::string& method,
                        int jobs, const Progress& progress) {
+  return evaluate_backend(
+      scenes, [&] { return std::make_unique<debug::FramePlanner>(weights); }, settings, method,
+      jobs, progress);
+}
+
+EvalRow evaluate_backend(const std::vector<Scene>& scenes, const BackendFactory& make,
+                         const model::InferenceSettings& settings, const std::string& method,
+                         int jobs, const Progress& progress) {
   if (auto p = settings.problem(); !p.empty()) throw std::invalid_argument(method + ": " + p);
   common_period(scenes);
   const auto refs = all_frames(scenes);
-  const int T = weights->config.arch.T;
   std::vector<std::optional<metrics::FramePlanMetrics>> per_frame(refs.size());
   std::vector<double> times(refs.size(), -1.0);
   std::atomic<std::size_t> next{0};
   std::atomic<int> done{0};
   std::exception_ptr error;
   std::atomic<bool> failed{false};
+  std::string name = method;
   auto worker = [&](bool reports) {
     try {
-      debug::FramePlanner planner(weights);
+      const std::unique_ptr<debug::PlanBackend> planner = make();
+      if (reports && name.empty()) name = planner->name();
+      const int T = planner->horizon();
       for (std::size_t i = next++; i < refs.size() && !failed; i = next++) {
         const Scene& s = scenes[refs[i].scene];
         const std::size_t k = refs[i].frame;
         ++done;
         if (static_cast<int>(s.frames[k].ego.future.size()) < T) continue;  // skipped by metrics
-        planner.plan(s, k, settings);
-        times[i] = planner.trace().times.total_ms();  // the head's replan, features excluded
-        const auto& d = planner.trace().decoded;
+        planner->plan(s, k, settings);
+        times[i] = planner->replan_ms();  // the head's replan (features excluded), or a round trip
+        const auto& d = planner->trace().decoded;
         if (const std::string bad = debug::non_finite_output(d); !bad.empty()) {
           throw std::runtime_error((s.json_path.empty() ? s.name : s.json_path) + ": frame " +
                                    std::to_string(k) + ": the model's output is not finite (" +
@@ -144,7 +148,7 @@ EvalRow evaluate_model(const std::vector<Scene>& scenes,
   for (auto& t : threads) t.join();
   if (error) std::rethrow_exception(error);
   if (progress) progress(static_cast<int>(refs.size()), static_cast<int>(refs.size()));
-  EvalRow row = summarise(scenes, method, per_frame);
+  EvalRow row = summarise(scenes, name, per_frame);
   std::vector<double> measured;
   for (double t : times) {
     if (t >= 0) measured.push_back(t);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gw/debug/plan_backend.hpp"
 #include "gw/metrics/collision_explanation.hpp"
 #include "gw/metrics/planning_metrics.hpp"
 #include "gw/model/encoders.hpp"
@@ -16,15 +17,18 @@ namespace gw::debug {
 
 // One replan of one scene frame with its inputs kept, so that the flow-time probe and the views
 // can use them. Recorded tensors are used when the frame has them, the state encoders otherwise.
-class FramePlanner {
+class FramePlanner : public PlanBackend {
  public:
   explicit FramePlanner(std::shared_ptr<const model::ModelWeights> weights);
-  void plan(const Scene& scene, std::size_t frame, const model::InferenceSettings& s);
+  void plan(const Scene& scene, std::size_t frame, const model::InferenceSettings& s) override;
   void probe(float t, nn::Mat& w_t, model::Decoded& out);
 
   const model::ModelInputs& inputs() const { return inputs_; }
   const model::EncodedFrame& encoded() const { return encoded_; }
-  const model::Trace& trace() const { return trace_; }
+  const model::Trace& trace() const override { return trace_; }
+  double replan_ms() const override { return trace_.times.total_ms(); }
+  int horizon() const override { return head_.weights().config.arch.T; }
+  std::string name() const override { return "GraphWorld (C++ head)"; }
   const model::ModelWeights& weights() const { return head_.weights(); }
 
  private:

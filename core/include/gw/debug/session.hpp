@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -7,23 +8,43 @@
 
 #include "gw/debug/frame_planner.hpp"
 #include "gw/debug/frame_series.hpp"
+#include "gw/debug/plan_queue.hpp"
 #include "gw/debug/recorded_plan.hpp"
 #include "gw/metrics/collision_explanation.hpp"
 
 namespace gw::debug {
 
-// Where the plan the views show comes from: the C++ head's replan, or the plan a user's own
-// planner recorded into the scene (recorded.* tensors; no model needed).
-enum class PlanSource { Model, Recorded };
+// Where the plan the views show comes from: the C++ head's replan, the outputs a user's own
+// planner recorded into the scene (recorded.* tensors; no model needed), or the user's planner
+// running live in another process (--planner; PlanQueue). Every source gives a model::Trace, so
+// every panel shows any of them; what a source does not provide stays empty and panels say so.
+enum class PlanSource { Model, Recorded, Planner };
+std::string_view to_string(PlanSource s);
 
 // What the debugger is looking at: a scene, a model, the current frame, parameters and flow
 // time, and the replans they give. Knows nothing of drawing; the window and the snapshot share it.
 class Session {
  public:
-  // The source in use: the one chosen if it is available, else the model, else the recording.
+  // The source in use: the one chosen if it is available, else the planner, the model, the
+  // recording, in that order.
   PlanSource plan_source() const;
   void set_plan_source(PlanSource s);
   bool has_recorded_plans() const { return scene_ && recorded_available_; }
+  bool source_available(PlanSource s) const;
+  // Starts the user's planner (`command` through /bin/sh) on a worker thread; it becomes the plan
+  // source. Its faults show in plan_status(), never as exceptions.
+  void set_external_planner(const std::string& command, planner::PlannerOptions options = {});
+  bool has_external_planner() const { return queue_ != nullptr; }
+  PlanQueue* external_planner() { return queue_.get(); }
+  const PlanQueue* external_planner() const { return queue_.get(); }
+  // Whether the source in use honours a setting ("tau", "K", "S", "solver", "strategy", "graph",
+  // "exclusions", "flow_t"): the model all, a recording none, the planner what its handshake said.
+  bool source_accepts(const std::string& setting) const;
+  // One line for the status bar about the planner: "starting the planner…", "replanning… 23 ms",
+  // its last fault, or "" (no planner, or idle and fine).
+  std::string plan_status() const;
+  // Snapshot mode: waits until the planner has answered the current frame (or faulted).
+  void wait_for_planner(std::chrono::milliseconds timeout);
   // The current frame's recorded plan, after update() (empty when the frame has none).
   const std::optional<RecordedPlan>& recorded() const { return recorded_; }
   void set_scene(std::shared_ptr<const Scene> scene);
@@ -60,22 +81,36 @@ class Session {
   // (plan_traj[0, 3] is NaN) with K=8 tau=10.0 ..." (every view of it would be meaningless).
   const std::string& plan_problem() const { return plan_problem_; }
 
-  // Valid after update() with a model.
+  // After update(): whether the source in use has a plan for the current frame (the model: always;
+  // a recording: where the frame has recorded.plan; the planner: once it answered this frame).
+  bool has_plan() const { return shown_trace_ != nullptr; }
+  // The shown source's trace and the agent rows it refers to; valid when has_plan().
+  const model::Trace& trace() const { return *shown_trace_; }
+  const model::ModelInputs& inputs() const { return *shown_inputs_; }
+  // Attention heads of the shown trace (0 when it has no attention), and its plan length.
+  int heads() const;
+  int horizon_steps() const;
+  // Changes whenever the shown plan does (a replan, a planner's answer, another source).
+  std::uint64_t shown_plan_serial() const { return shown_serial_; }
+  // The shown plan's time: the head's replan, or the planner's round trip.
+  double shown_replan_ms() const;
+  // The C++ head's planner; valid after update() with a model.
   const FramePlanner& planner() const { return *planner_; }
-  const model::Trace& trace() const { return planner_->trace(); }
+  const model::Trace& model_trace() const { return planner_->trace(); }
+  // W(t) and the plan decoded from it for the shown source: the model probes any t; for other
+  // sources W(t) is interpolated between their solver states and the plan is their final one.
   const nn::Mat& w_at_flow_t() const { return w_t_; }
   const model::Decoded& decoded_at_flow_t() const { return decoded_t_; }
-  // The same frame with the model's default parameters, for comparison.
+  // The same frame with the model's default parameters, for comparison (with a model).
   const model::Trace& default_trace() const { return default_planner_->trace(); }
   const std::optional<metrics::FramePlanMetrics>& plan_metrics() const { return metrics_; }
   const std::optional<metrics::FramePlanMetrics>& default_plan_metrics() const {
     return default_metrics_;
   }
   // Every overlap of the chosen plan's ego box with an agent, in step order (see
-  // metrics::explain_collisions): the model's plan the metrics score, or the recorded one.
+  // metrics::explain_collisions), for the shown source's plan.
   const std::vector<metrics::PlanCollision>& plan_collisions() const { return collisions_; }
-  // One line on the first counted collision ("" when none): explain_frame for the model's plan,
-  // describe_first_collision for a recording (it has no trace to say what the model saw).
+  // One line on the first counted collision ("" when none): explain_frame of the shown trace.
   const std::string& plan_explanation() const { return explanation_; }
 
   // Every frame with the current parameters; restarted by update() when they change.
@@ -93,6 +128,7 @@ class Session {
   model::InferenceSettings settings_, defaults_;
   float flow_t_ = 1.0f;
   bool plan_dirty_ = true, default_dirty_ = true, probe_dirty_ = true, series_dirty_ = true;
+  bool shown_dirty_ = true;
   bool series_background_ = true;
   double series_budget_s_ = 0;
   int replans_ = 0;
@@ -105,7 +141,21 @@ class Session {
   PlanSource chosen_source_ = PlanSource::Model;
   bool recorded_available_ = false, recorded_dirty_ = true;
   std::optional<RecordedPlan> recorded_;
+  model::Trace recorded_trace_;
+  model::ModelInputs recorded_inputs_;
+  bool recorded_trace_ok_ = false;
+  std::unique_ptr<PlanQueue> queue_;
+  std::optional<PlanQueue::Result> planner_result_;  // the newest answer, for whichever frame
+  std::uint64_t submitted_ = 0;
+  PlanQueue::Request last_request_;
+  const model::Trace* shown_trace_ = nullptr;
+  std::uint64_t shown_serial_ = 0;
+  const model::ModelInputs* shown_inputs_ = nullptr;
   FrameSeries series_;
+
+  void submit_to_planner();
+  bool take_planner_result();
+  void show(const model::Trace* trace, const model::ModelInputs* inputs, const char* who);
 };
 
 }  // namespace gw::debug

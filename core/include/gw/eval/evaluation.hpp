@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gw/debug/plan_backend.hpp"
 #include "gw/model/model_config.hpp"
 #include "gw/model/model_weights.hpp"
 #include "gw/scene.hpp"
@@ -41,5 +42,14 @@ EvalRow evaluate_model(const std::vector<Scene>& scenes,
                        std::shared_ptr<const model::ModelWeights> weights,
                        const model::InferenceSettings& settings, const std::string& method,
                        int jobs, const Progress& progress = {});
+
+// Makes one backend per worker thread (an external planner: one process each).
+using BackendFactory = std::function<std::unique_ptr<debug::PlanBackend>()>;
+
+// The same with any backend; replan_ms is the median of its replan_ms(). An empty `method` names
+// the row after the backend (its name()).
+EvalRow evaluate_backend(const std::vector<Scene>& scenes, const BackendFactory& make,
+                         const model::InferenceSettings& settings, const std::string& method,
+                         int jobs, const Progress& progress = {});
 
 }  // namespace gw::eval

@@ -1,0 +1,19 @@
+#include "planner_options.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace gw::app {
+
+void add_planner_timeout_option(CLI::App& cmd, double& seconds) {
+  cmd.add_option("--planner-timeout", seconds,
+                 "Seconds the planner may take per request before it counts as hung (default 10)")
+      ->check(CLI::Range(0.01, 3600.0));
+}
+
+planner::PlannerOptions app_planner_options(double timeout_seconds) {
+  planner::PlannerOptions o;
+  o.timeout = std::chrono::milliseconds(static_cast<long long>(timeout_seconds * 1000));
+  return o;
+}
+
+}  // namespace gw::app

@@ -1,0 +1,66 @@
+# The external planner: faults with scripted fake planners, and the PyTorch reference served as a
+# planner against the C++ head.
+gw_add_gtest(gwplanner_tests planner/test_external_planner.cpp planner/test_plan_queue.cpp
+             planner/test_reference_planner.cpp
+             ENVIRONMENT GW_PYTHON=${GW_PYTHON})
+add_test(NAME planner_reference_eval_row_equals_the_head
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/eval_rows_match.py
+                 $<TARGET_FILE:gwdebug> ${GW_PYTHON} ${BUILTIN})
+
+# Faults through the CLI: one error line, exit 1, the planner named.
+set(FAKE "${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/fake_planner.py --mode")
+gw_cli_test(eval_planner_crash 1 "exited with status 139 while planning. its stderr: fake planner: segmentation fault"
+            eval ${BUILTIN}/highway_cut_in.gwscene.json --quiet --planner "${FAKE} crash")
+gw_cli_test(eval_planner_hang 1 "no reply within 500 ms while planning"
+            eval ${BUILTIN}/highway_cut_in.gwscene.json --quiet --planner "${FAKE} hang" --planner-timeout 0.5)
+gw_cli_test(eval_planner_not_found 1 "exited with status 127 during the handshake"
+            eval ${BUILTIN}/highway_cut_in.gwscene.json --quiet --planner "/nonexistent/planner")
+gw_cli_test(bench_planner_overhead 0 "protocol overhead +[0-9.]+ ms"
+            bench ${BUILTIN}/highway_cut_in.gwscene.json --planner "${FAKE} ok" --repeat 20)
+gw_cli_test(bench_needs_model_or_planner 2 "give either --model W or --planner CMD"
+            bench ${BUILTIN}/highway_cut_in.gwscene.json)
+
+# The recorded source's picture equals the replanned one (same weights; test_recorded_picture.cpp).
+if(NOT GW_SANITIZE)
+  set(REC_DIR ${CMAKE_CURRENT_BINARY_DIR}/recorded_reference)
+  set(REC_VIEW --frame 20 --panels scene,importance,kinematics --size 1200x700 --select 2)
+  add_test(NAME planner_records_the_reference
+           COMMAND ${GW_PYTHON_ENV} ${GW_PYTHON} -m graphworld.record
+                   ${BUILTIN}/highway_cut_in.gwscene.json
+                   --weights ${PROJECT_SOURCE_DIR}/assets/models/graphworld-demo.safetensors
+                   -o ${REC_DIR}/highway_cut_in.gwscene.json)
+  add_test(NAME planner_snapshot_recorded
+           COMMAND gwdebug ${REC_DIR}/highway_cut_in.gwscene.json --no-model ${REC_VIEW}
+                   --snapshot ${REC_DIR}/recorded.png)
+  add_test(NAME planner_snapshot_replanned
+           COMMAND gwdebug ${BUILTIN}/highway_cut_in.gwscene.json ${REC_VIEW}
+                   --snapshot ${REC_DIR}/replanned.png)
+  set_tests_properties(planner_records_the_reference PROPERTIES FIXTURES_SETUP recorded_reference)
+  set_tests_properties(planner_snapshot_recorded planner_snapshot_replanned PROPERTIES
+                       FIXTURES_REQUIRED recorded_reference FIXTURES_SETUP recorded_pictures)
+  add_executable(gwrecorded_picture_test planner/test_recorded_picture.cpp)
+  target_link_libraries(gwrecorded_picture_test PRIVATE gwcore GTest::gtest_main)
+  gw_add_gtest_binary_test(planner_recorded_picture_equals_replanned gwrecorded_picture_test)
+  set_tests_properties(planner_recorded_picture_equals_replanned PROPERTIES
+                       FIXTURES_REQUIRED recorded_pictures
+                       ENVIRONMENT "GW_RECORDED_PNG=${REC_DIR}/recorded.png;GW_REPLANNED_PNG=${REC_DIR}/replanned.png")
+  gw_gl_test(planner_snapshot_recorded)
+  gw_gl_test(planner_snapshot_replanned)
+endif()
+if(NOT GW_SANITIZE)
+  # The comparison can fail: the same recording against a replan with other settings.
+  add_test(NAME planner_snapshot_replanned_tau30
+           COMMAND gwdebug ${BUILTIN}/highway_cut_in.gwscene.json ${REC_VIEW} --radius 30 --k 16
+                   --snapshot ${REC_DIR}/replanned_tau30.png)
+  set_tests_properties(planner_snapshot_replanned_tau30 PROPERTIES FIXTURES_SETUP recorded_pictures)
+  gw_gl_test(planner_snapshot_replanned_tau30)
+  gw_add_gtest_binary_test(planner_recorded_picture_differs_from_other_settings gwrecorded_picture_test)
+  set_tests_properties(planner_recorded_picture_differs_from_other_settings PROPERTIES
+                       FIXTURES_REQUIRED recorded_pictures WILL_FAIL TRUE
+                       ENVIRONMENT "GW_RECORDED_PNG=${REC_DIR}/recorded.png;GW_REPLANNED_PNG=${REC_DIR}/replanned_tau30.png")
+endif()
+
+# docs/own-planner.md's examples, run as written (each under 30 lines).
+add_test(NAME planner_own_planner_doc_examples
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/run_doc_examples.py
+                 $<TARGET_FILE:gwdebug> ${GW_PYTHON})
