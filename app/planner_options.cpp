@@ -6,7 +6,8 @@ namespace gw::app {
 
 void add_planner_timeout_option(CLI::App& cmd, double& seconds) {
   cmd.add_option("--planner-timeout", seconds,
-                 "Seconds the planner may take per request before it counts as hung (default 10)")
+                 "Seconds the planner may take per request before it counts as hung (default "
+                 "10; starting it, up to its handshake, may take 60)")
       ->check(CLI::Range(0.01, 3600.0));
 }
 

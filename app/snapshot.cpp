@@ -129,7 +129,8 @@ int run_snapshot(const ViewOptions& view, const SnapshotOptions& o) {
     // The picture shows the planner's answer for this frame, or its fault (never a half state):
     // the handshake and the request each have the timeout.
     const auto timeout =
-        std::chrono::milliseconds(static_cast<long long>(view.planner_timeout_s * 2000) + 1000);
+        planner::PlannerOptions{}.start_timeout +
+        std::chrono::milliseconds(static_cast<long long>(view.planner_timeout_s * 1000) + 1000);
     session.wait_for_planner(timeout);
     if (!session.plan_problem().empty()) {
       throw std::runtime_error(view.scene + ": " + session.plan_problem());

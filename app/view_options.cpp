@@ -55,6 +55,14 @@ void ViewOptions::add_to(CLI::App& app) {
                  "Replan with your planner: a command speaking docs/planner-protocol.md, e.g. "
                  "\"python3 -m graphworld.serve --weights W\"");
   add_planner_timeout_option(app, planner_timeout_s);
+  app.add_option("--plan-source", plan_source,
+                 "What the panels show: model (replan), recorded (the scene's recorded.*) or "
+                 "planner (--planner)")
+      ->check(CLI::IsMember({"model", "recorded", "planner"}));
+  app.add_option("--compare-with", compare,
+                 "What the Compare panel sets the shown plan against: defaults (the model's), "
+                 "model, recorded or planner")
+      ->check(CLI::IsMember({"defaults", "model", "recorded", "planner"}));
   inference.add_to(app);
 }
 
@@ -100,6 +108,24 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
     throw UsageError("model parameters given but no model: pass --model FILE or --planner CMD");
   }
   if (!planner.empty()) s.set_external_planner(planner, app_planner_options(planner_timeout_s));
+  auto source_named = [](const std::string& n) {
+    return n == "model"      ? debug::PlanSource::Model
+           : n == "recorded" ? debug::PlanSource::Recorded
+                             : debug::PlanSource::Planner;
+  };
+  if (plan_source) {
+    const debug::PlanSource src = source_named(*plan_source);
+    if (!s.source_available(src)) {
+      throw UsageError("--plan-source", *plan_source == "recorded"
+                                            ? "this scene has no recorded.plan tensors"
+                                        : *plan_source == "model" ? "no model loaded"
+                                                                  : "needs --planner CMD");
+    }
+    s.set_plan_source(src);
+  }
+  if (compare) {
+    v.compare_against = *compare == "defaults" ? -1 : static_cast<int>(source_named(*compare));
+  }
   if (flow_t) s.set_flow_t(*flow_t);
   if (select) {
     if (!s.current_frame().find_agent(*select)) {

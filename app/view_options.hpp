@@ -30,6 +30,8 @@ struct ViewOptions {
   std::string panels = "all";
   std::string size = "1600x900";
   std::string planner;  // the user's planner command (docs/planner-protocol.md), or ""
+  std::optional<std::string> plan_source;  // model | recorded | planner; default: see Session
+  std::optional<std::string> compare;      // what Compare sets the shown plan against
   double planner_timeout_s = 10;
   InferenceOptions inference;
 

@@ -186,7 +186,10 @@ void frame_loop(GLFWwindow* window, debug::Session& session, viewer::ViewState& 
   int frames_to_draw = 3;  // ImGui needs a few frames after an input to settle
   while (!glfwWindowShouldClose(window)) {
     const int events_before = g_events;
-    const bool animating = v.playing || session.series().running() || host.redraw_requested;
+    // A planner at work: keep drawing, so its "replanning… 23 ms" ticks and its answer shows.
+    const bool planner_busy = session.has_external_planner() && session.external_planner()->busy();
+    const bool animating =
+        v.playing || session.series().running() || host.redraw_requested || planner_busy;
     host.redraw_requested = false;
     if (animating || frames_to_draw > 0) {
       glfwPollEvents();
@@ -209,7 +212,8 @@ void frame_loop(GLFWwindow* window, debug::Session& session, viewer::ViewState& 
     ui.draw(session, v, host, static_cast<float>(ww), static_cast<float>(wh), dt);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     ui_context.end_frame(fw, fh);
-    if (scripted && ++scripted_frames == kScriptedFrames) {
+    // A scripted picture waits for the planner's answer (or its fault), as a snapshot does.
+    if (scripted && !planner_busy && ++scripted_frames == kScriptedFrames) {
       save_screenshot(fw, fh, screenshot_and_exit);
       std::cout << "wrote " << screenshot_and_exit << " (" << fw << "x" << fh << ")" << std::endl;
       glfwSetWindowShouldClose(window, GLFW_TRUE);

@@ -41,6 +41,7 @@ add_library(gwcore STATIC
   src/debug/recorded_trace.cpp
   src/debug/plan_queue.cpp
   src/debug/session.cpp
+  src/debug/settings_history.cpp
   src/planner/child_process.cpp
   src/planner/external_planner.cpp
   src/planner/planner_protocol.cpp

@@ -7,6 +7,7 @@
 #include "file_actions.hpp"
 #include "layout.hpp"
 #include "panel_window.hpp"
+#include "panels/panel_common.hpp"
 
 namespace gw::viewer {
 
@@ -38,6 +39,7 @@ void DebuggerUi::draw(debug::Session& s, ViewState& v, HostLink& host, float wid
   reported_meshes_ = true;
   for (const std::string& path : host.dropped_files) open_any_file(s, v, host, path);
   host.dropped_files.clear();
+  note_ui_frame();
 
   std::vector<const PanelSpec*> shown;
   for (const PanelSpec& p : panels_) {

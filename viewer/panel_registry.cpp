@@ -43,7 +43,7 @@ std::vector<PanelSpec> make_panels(const MeshLibrary* meshes) {
        [](PanelContext& c) { draw_world_state_panel(c.session, c.view); }},
       {"metrics", "Metrics", Tile::Bottom2, 1, N::Model,
        [](PanelContext& c) { draw_metrics_panel(c.session, c.view); }},
-      {"compare", "Compare", Tile::Bottom3, 1, N::Model,
+      {"compare", "Compare", Tile::Bottom3, 1, N::Plan,
        [](PanelContext& c) { draw_compare_panel(c.session, c.view); }},
       {"kinematics", "Ego kinematics", Tile::Bottom3, 1.2f, N::Scene,
        [](PanelContext& c) { draw_kinematics_panel(c.session, c.view); }},

@@ -20,6 +20,9 @@ struct ViewState {
 
   bool show_tau_circle = true, show_edges = true, show_history = true, show_gt_future = true;
   bool show_agent_modes = true, show_plans = true, show_labels = true, show_default_plan = false;
+  // What the Compare panel sets the shown plan against: -1 the model with its default settings,
+  // else a debug::PlanSource (another source's plan of the same frame).
+  int compare_against = -1;
   bool modes_of_all_agents = false;  // false: neighbours and the inspected agent only
   bool show_collisions = true;       // the planned ego box and its partner at a collision step
   int collision_row = -1;            // the Collisions panel's row drawn; -1: the first counted

@@ -24,9 +24,15 @@ def main(argv=None):
     ap.add_argument("scene")
     ap.add_argument("--weights", required=True)
     ap.add_argument("-o", "--out", required=True, help="the recorded scene, NAME.gwscene.json")
+    ap.add_argument("--k", type=int, help="K (default: the weights')")
+    ap.add_argument("--tau", type=float, help="tau, metres (default: the weights')")
+    ap.add_argument("--strategy", choices=["radius", "nearest"], help="neighbour strategy")
     args = ap.parse_args(argv)
     torch.set_num_threads(1)
     model, _ = load_weights(args.weights)
+    for key, value in (("K", args.k), ("tau", args.tau), ("strategy", args.strategy)):
+        if value is not None:
+            setattr(model.cfg, key, value)
     rec = SceneRecorder(args.scene)
     with torch.no_grad():
         for k in range(rec.frame_count):

@@ -3,7 +3,9 @@
 // (replan + redraw) and while playing (a new frame each time).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <memory>
+#include <string>
 
 #include "../support/source_dir.hpp"
 #include "debugger_ui.hpp"
@@ -73,6 +75,26 @@ void BM_UiFramePlaying(benchmark::State& state) {
   }
 }
 
+// A planner that takes 200 ms per request, while the user drags the K slider every frame: each
+// frame submits a new request (the pending one is dropped) and draws; the UI never waits. Runs
+// last: from here on the planner is the fixture's plan source (one ImGui context per process).
+void BM_UiFrameWhilePlannerIsSlow(benchmark::State& state) {
+  Fixture& f = fixture();
+  if (!f.session.has_external_planner()) {
+    f.session.set_external_planner("/usr/bin/python3 " + GW_SOURCE_DIR +
+                                   "/tests/planner/fake_planner.py --mode slow --delay-ms 200");
+    f.session.wait_for_planner(std::chrono::seconds(20));
+  }
+  int K = 4;
+  for (auto _ : state) {
+    gw::model::InferenceSettings s = f.session.settings();
+    s.K = (K = K % 16 + 1);
+    f.session.set_settings(s);
+    f.frame();
+  }
+  state.counters["dropped"] = f.session.external_planner()->dropped();
+}
+
 }  // namespace
 
 BENCHMARK(BM_UiFrameIdle)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
@@ -81,4 +103,8 @@ BENCHMARK(BM_UiFrameParameterChange)
     ->Repetitions(5)
     ->ReportAggregatesOnly();
 BENCHMARK(BM_UiFramePlaying)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
+BENCHMARK(BM_UiFrameWhilePlannerIsSlow)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly();
 BENCHMARK_MAIN();

@@ -154,4 +154,14 @@ if(NOT GW_SANITIZE)
   gw_add_golden_test(recorded_reference SCENE_FILE ${REC_DIR}/highway_cut_in.gwscene.json
                      FIXTURE recorded_reference FRAME 20
                      ARGS --no-model ${PLANNER_VIEW})
+  # Compare: the recording (nearest K = 8) against the model's replan of the same frame with the
+  # same weights and settings (the plans coincide), and against the model's defaults (they part).
+  set(COMPARE_VIEW --model ${GW_GOLDEN_MODEL} --plan-source recorded --strategy nearest --k 8
+                   --panels scene,compare --size 1200x800)
+  gw_add_golden_test(compare_recorded_with_model SCENE_FILE ${REC_DIR}/highway_cut_in.gwscene.json
+                     FIXTURE recorded_reference FRAME 20 ARGS ${COMPARE_VIEW} --compare-with model)
+  gw_add_golden_test(compare_recorded_with_defaults
+                     SCENE_FILE ${REC_DIR}/highway_cut_in.gwscene.json FIXTURE recorded_reference
+                     FRAME 20 DIFFERS_FROM compare_recorded_with_model
+                     ARGS ${COMPARE_VIEW} --compare-with defaults)
 endif()

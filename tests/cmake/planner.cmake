@@ -20,21 +20,22 @@ gw_cli_test(bench_planner_overhead 0 "protocol overhead +[0-9.]+ ms"
 gw_cli_test(bench_needs_model_or_planner 2 "give either --model W or --planner CMD"
             bench ${BUILTIN}/highway_cut_in.gwscene.json)
 
-# The recorded source's picture equals the replanned one (same weights; test_recorded_picture.cpp).
+# The recorded source's picture equals the replanned one (same weights, the committed small model;
+# test_recorded_picture.cpp). The recording is also golden.cmake's.
 if(NOT GW_SANITIZE)
   set(REC_DIR ${CMAKE_CURRENT_BINARY_DIR}/recorded_reference)
   set(REC_VIEW --frame 20 --panels scene,importance,kinematics --size 1200x700 --select 2)
   add_test(NAME planner_records_the_reference
            COMMAND ${GW_PYTHON_ENV} ${GW_PYTHON} -m graphworld.record
                    ${BUILTIN}/highway_cut_in.gwscene.json
-                   --weights ${PROJECT_SOURCE_DIR}/assets/models/graphworld-demo.safetensors
+                   --weights ${SMALL_WEIGHTS} --strategy nearest --k 8
                    -o ${REC_DIR}/highway_cut_in.gwscene.json)
   add_test(NAME planner_snapshot_recorded
            COMMAND gwdebug ${REC_DIR}/highway_cut_in.gwscene.json --no-model ${REC_VIEW}
                    --snapshot ${REC_DIR}/recorded.png)
   add_test(NAME planner_snapshot_replanned
-           COMMAND gwdebug ${BUILTIN}/highway_cut_in.gwscene.json ${REC_VIEW}
-                   --snapshot ${REC_DIR}/replanned.png)
+           COMMAND gwdebug ${BUILTIN}/highway_cut_in.gwscene.json --model ${SMALL_WEIGHTS}
+                   --strategy nearest --k 8 ${REC_VIEW} --snapshot ${REC_DIR}/replanned.png)
   set_tests_properties(planner_records_the_reference PROPERTIES FIXTURES_SETUP recorded_reference)
   set_tests_properties(planner_snapshot_recorded planner_snapshot_replanned PROPERTIES
                        FIXTURES_REQUIRED recorded_reference FIXTURES_SETUP recorded_pictures)
@@ -49,15 +50,16 @@ if(NOT GW_SANITIZE)
 endif()
 if(NOT GW_SANITIZE)
   # The comparison can fail: the same recording against a replan with other settings.
-  add_test(NAME planner_snapshot_replanned_tau30
-           COMMAND gwdebug ${BUILTIN}/highway_cut_in.gwscene.json ${REC_VIEW} --radius 30 --k 16
-                   --snapshot ${REC_DIR}/replanned_tau30.png)
-  set_tests_properties(planner_snapshot_replanned_tau30 PROPERTIES FIXTURES_SETUP recorded_pictures)
-  gw_gl_test(planner_snapshot_replanned_tau30)
+  add_test(NAME planner_snapshot_replanned_k_1
+           COMMAND gwdebug ${BUILTIN}/highway_cut_in.gwscene.json --model ${SMALL_WEIGHTS}
+                   ${REC_VIEW} --strategy nearest --k 1
+                   --snapshot ${REC_DIR}/replanned_k_1.png)
+  set_tests_properties(planner_snapshot_replanned_k_1 PROPERTIES FIXTURES_SETUP recorded_pictures)
+  gw_gl_test(planner_snapshot_replanned_k_1)
   gw_add_gtest_binary_test(planner_recorded_picture_differs_from_other_settings gwrecorded_picture_test)
   set_tests_properties(planner_recorded_picture_differs_from_other_settings PROPERTIES
                        FIXTURES_REQUIRED recorded_pictures WILL_FAIL TRUE
-                       ENVIRONMENT "GW_RECORDED_PNG=${REC_DIR}/recorded.png;GW_REPLANNED_PNG=${REC_DIR}/replanned_tau30.png")
+                       ENVIRONMENT "GW_RECORDED_PNG=${REC_DIR}/recorded.png;GW_REPLANNED_PNG=${REC_DIR}/replanned_k_1.png")
 endif()
 
 # docs/own-planner.md's examples, run as written (each under 30 lines).

@@ -12,6 +12,7 @@ gw_add_gtest(gwcore_tests
   core/test_collision_explanation.cpp
   core/test_recorded_plan.cpp
   core/test_recorded_trace.cpp
+  core/test_settings_history.cpp
   core/test_kinematics.cpp
   core/test_safetensors.cpp
   core/test_scene_fuzz.cpp

@@ -16,3 +16,16 @@ add_test(NAME window_click_through
                  ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window/click_through.py
                  $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS} ${BUILTIN}/urban_stop_and_go.gwscene.json
                  ${CMAKE_CURRENT_BINARY_DIR}/click_through)
+# The user's planner in the real window: type K = 1, see the external planner's new plan.
+add_test(NAME window_planner_changes_k
+         COMMAND timeout 300 xvfb-run -a -s "-screen 0 1600x900x24"
+                 ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window/planner_k.py
+                 $<TARGET_FILE:gwdebug> ${GW_PYTHON} ${SMALL_WEIGHTS}
+                 ${BUILTIN}/urban_stop_and_go.gwscene.json ${CMAKE_CURRENT_BINARY_DIR}/planner_k)
+# Why the plan collides, in the real window: click the collision row (the partner is inspected),
+# exclude it, Ctrl+Z.
+add_test(NAME window_collision_row_exclude_undo
+         COMMAND timeout 300 xvfb-run -a -s "-screen 0 1600x900x24"
+                 ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window/collision_undo.py
+                 $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS} ${BUILTIN}/urban_stop_and_go.gwscene.json
+                 ${CMAKE_CURRENT_BINARY_DIR}/collision_undo)

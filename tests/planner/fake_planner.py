@@ -13,7 +13,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "python")
 from gwscene.planner_server import serve  # noqa: E402
 from gwscene.safetensors_io import encode_safetensors  # noqa: E402
 
-MODES = ("ok", "slow", "crash", "exit-in-handshake", "wrong-shape", "nan", "truncated", "hang",
+MODES = ("ok", "slow", "crash", "exit-in-handshake", "hang-in-handshake", "wrong-shape", "nan", "truncated", "hang",
          "stdout-noise", "refuse", "bad-protocol", "crash-on-third")
 
 
@@ -35,6 +35,8 @@ def main():
     if args.mode == "exit-in-handshake":
         print("fake planner: cannot load my weights", file=sys.stderr)
         sys.exit(3)
+    if args.mode == "hang-in-handshake":  # loading weights forever
+        time.sleep(3600)
     if args.mode == "bad-protocol":
         sys.stdout.buffer.write(encode_safetensors({}, {"gw.type": "hello", "gw.protocol": "99"}))
         sys.stdout.flush()

@@ -129,6 +129,16 @@ TEST_F(ExternalPlannerTest, AHangEndsAtTheTimeoutAndStopsThePlanner) {
   EXPECT_LT(s_taken, 5.0);  // bounded, not the planner's hour-long sleep
 }
 
+TEST_F(ExternalPlannerTest, AStartThatNeverAnswersEndsAtTheStartTimeout) {
+  planner::PlannerOptions o;
+  o.start_timeout = std::chrono::milliseconds(700);
+  const PlannerFault f = fault_of("hang-in-handshake", o);
+  EXPECT_EQ(f.kind(), FaultKind::Start);
+  EXPECT_NE(std::string(f.what()).find("no reply within 700 ms during the handshake"),
+            std::string::npos)
+      << f.what();
+}
+
 TEST_F(ExternalPlannerTest, ARefusalKeepsThePlannerRunning) {
   ExternalPlanner p(test::fake_planner("refuse"));
   try {

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "file_actions.hpp"
+#include "panels/panel_common.hpp"
 
 namespace gw::viewer {
 
@@ -33,6 +34,15 @@ float MenuBar::draw(debug::Session& s, ViewState& v, HostLink& h,
       }
       ImGui::Separator();
       if (ImGui::MenuItem("Quit", "Ctrl+Q")) h.quit_requested = true;
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Edit")) {
+      const std::string undo = s.history().undo_label(s.settings());
+      const std::string redo = s.history().redo_label(s.settings());
+      if (ImGui::MenuItem(("Undo " + undo).c_str(), "Ctrl+Z", false, !undo.empty()))
+        undo_settings(s, h, false);
+      if (ImGui::MenuItem(("Redo " + redo).c_str(), "Ctrl+Shift+Z", false, !redo.empty()))
+        undo_settings(s, h, true);
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
@@ -87,6 +97,10 @@ float MenuBar::draw(debug::Session& s, ViewState& v, HostLink& h,
     pending_ = Pending::Scene;
   }
   if (io.KeyCtrl && ImGui::IsKeyPressed('Q', false)) h.quit_requested = true;
+  // Not while typing into a field: there Ctrl+Z is the text's own undo.
+  if (io.KeyCtrl && !io.WantTextInput && ImGui::IsKeyPressed('Z', false))
+    undo_settings(s, h, io.KeyShift);
+  if (io.KeyCtrl && !io.WantTextInput && ImGui::IsKeyPressed('Y', false)) undo_settings(s, h, true);
   if (const auto chosen = dialog_.draw()) {
     if (pending_ == Pending::Scene) open_scene_file(s, v, h, *chosen);
     if (pending_ == Pending::Model) open_model_file(s, v, h, *chosen);

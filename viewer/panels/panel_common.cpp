@@ -36,11 +36,36 @@ int input_row(const debug::Session& s, std::int64_t id) {
   return it == ids.end() ? -1 : static_cast<int>(it - ids.begin());
 }
 
+namespace {
+
+// Frames in which no widget was active; a change joins the one before it when a widget has been
+// active throughout (one drag of a slider is one undo step).
+long long idle_frames = 0, idle_frames_at_last_change = -1;
+
+}  // namespace
+
+void note_ui_frame() {
+  if (!ImGui::IsAnyItemActive()) ++idle_frames;
+}
+
 void apply_settings(debug::Session& s, HostLink& h, const model::InferenceSettings& next) {
+  if (next == s.settings()) return;
+  const bool merge = ImGui::IsAnyItemActive() && idle_frames == idle_frames_at_last_change;
   try {
-    s.set_settings(next);
+    s.change_settings(next, merge);
+    idle_frames_at_last_change = idle_frames;
   } catch (const std::exception& e) {
     h.status = std::string("parameters not applied: ") + e.what();
+  }
+}
+
+void undo_settings(debug::Session& s, HostLink& h, bool redo) {
+  const std::string what =
+      redo ? s.history().redo_label(s.settings()) : s.history().undo_label(s.settings());
+  if (redo ? s.redo() : s.undo()) {
+    h.status = std::string(redo ? "redo: " : "undo: ") + what;
+  } else {
+    h.status = redo ? "nothing to redo" : "nothing to undo";
   }
 }
 

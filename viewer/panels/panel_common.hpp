@@ -32,8 +32,12 @@ int input_row(const debug::Session& s, std::int64_t id);
 // without a recording, the planner still working or failed.
 std::string no_plan_message(const debug::Session& s);
 
-// Changes the session's parameters through a copy; shows the reason in the status line when the
-// new set is invalid.
+// Changes the session's parameters through a copy, as one undo step (a slider drag merges into
+// one); shows the reason in the status line when the new set is invalid.
 void apply_settings(debug::Session& s, HostLink& h, const model::InferenceSettings& next);
+// Ctrl+Z / Ctrl+Shift+Z: takes the last settings change back (or redoes it), saying which.
+void undo_settings(debug::Session& s, HostLink& h, bool redo);
+// Called once per UI frame, before the panels (for apply_settings's merging).
+void note_ui_frame();
 
 }  // namespace gw::viewer

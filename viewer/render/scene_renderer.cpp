@@ -158,7 +158,9 @@ void SceneRenderer::add_ecig_overlay(const debug::Session& s, const ViewState& v
                                      std::vector<SceneLabel>& labels) {
   const Frame& f = s.current_frame();
   const V2 ego = v2(f.ego.pose);
-  if (v.show_tau_circle && s.settings().strategy == model::NeighbourStrategy::Radius) {
+  // The circle is a setting of the source; a recording's radius is not known.
+  if (v.show_tau_circle && s.settings().strategy == model::NeighbourStrategy::Radius &&
+      s.source_accepts("tau")) {
     ground_.ring(ego, s.settings().tau, 0.12f, palette::kTauCircle, kOverlayZ);
     ground_.disc(ego, s.settings().tau, palette::kTauCircle.with_alpha(0.05f), kMapZ, 96);
   }

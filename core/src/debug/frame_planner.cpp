@@ -99,13 +99,16 @@ std::string explain_frame(const Scene& scene, std::size_t frame, const model::Tr
   std::string who = std::to_string(c->agent_id);
   who.insert(who.begin(), '#');
   // A recording or an external planner may not say which agents it attended to.
-  if (!sel.index.empty()) {
-    line += "; " + who +
-            (in(sel.index)        ? " was a neighbour"
-             : in(sel.candidates) ? " was within tau but trimmed by K"
-                                  : " was outside tau (the model never saw it)");
-  } else {
+  if (sel.index.empty()) {
     line += "; " + who;
+  } else if (in(sel.index)) {
+    line += "; " + who + " was a neighbour";
+  } else if (!sel.from_rules) {
+    line += "; " + who + " was not among its neighbours (it never saw it)";
+  } else {
+    line += "; " + who +
+            (in(sel.candidates) ? " was within tau but trimmed by K"
+                                : " was outside tau (the model never saw it)");
   }
   const nn::Mat& traj = tr.decoded.motion_traj;
   const int M = static_cast<int>(tr.decoded.motion_prob.cols());

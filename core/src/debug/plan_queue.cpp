@@ -19,6 +19,8 @@ PlanQueue::~PlanQueue() {
 std::uint64_t PlanQueue::submit(Request r) {
   std::lock_guard lock(mutex_);
   if (pending_) ++dropped_;
+  // "replanning… 23 ms" counts from the first request the user is still waiting for.
+  if (!working_ && !pending_) asked_at_ = std::chrono::steady_clock::now();
   r.serial = next_serial_++;
   pending_ = std::move(r);
   wake_.notify_all();
@@ -41,9 +43,9 @@ bool PlanQueue::wait_idle(std::chrono::milliseconds timeout) {
 std::string PlanQueue::activity() const {
   std::lock_guard lock(mutex_);
   if (starting_) return "starting the planner…";
-  if (!working_) return "";
+  if (!working_ && !(pending_ && !stopped_)) return "";
   const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - work_started_)
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - asked_at_)
           .count();
   char buf[64];
   std::snprintf(buf, sizeof buf, "replanning… %.0f ms", ms);
@@ -117,7 +119,6 @@ void PlanQueue::run() {
     Request r = std::move(*pending_);
     pending_.reset();
     working_ = true;
-    work_started_ = std::chrono::steady_clock::now();
     lock.unlock();
     std::optional<Result> result;
     std::string fault;
@@ -129,6 +130,7 @@ void PlanQueue::run() {
     }
     lock.lock();
     working_ = false;
+    if (pending_) asked_at_ = std::chrono::steady_clock::now();  // the next one starts now
     if (result) {
       finished_ = std::move(result);
       fault_.clear();

@@ -19,6 +19,7 @@ nn::Mat as_mat(const TensorView& t, Eigen::Index rows, Eigen::Index cols) {
 void neighbour_slots(const Scene& scene, std::size_t frame, const model::ModelInputs& in,
                      model::NeighbourSelection& sel) {
   const int N = in.agents();
+  sel.from_rules = false;
   sel.distance.resize(static_cast<std::size_t>(N));
   for (int i = 0; i < N; ++i)
     sel.distance[static_cast<std::size_t>(i)] = std::hypot(in.x(i), in.y(i));

@@ -14,6 +14,7 @@ void Session::set_scene(std::shared_ptr<const Scene> scene) {
   scene_ = std::move(scene);
   frame_ = std::min(frame_, scene_->frames.empty() ? 0 : scene_->frames.size() - 1);
   settings_.excluded.clear();
+  history_.clear();  // exclusions name this scene's agents
   recorded_available_ = debug::has_recorded_plans(*scene_);
   plan_dirty_ = default_dirty_ = probe_dirty_ = series_dirty_ = recorded_dirty_ = true;
   shown_dirty_ = true;
@@ -25,6 +26,7 @@ void Session::set_model(std::shared_ptr<const model::ModelWeights> weights) {
   planner_ = std::make_unique<FramePlanner>(weights_);
   default_planner_ = std::make_unique<FramePlanner>(weights_);
   defaults_ = settings_ = weights_->config.defaults;
+  history_.clear();
   plan_dirty_ = default_dirty_ = probe_dirty_ = series_dirty_ = recorded_dirty_ = true;
 }
 
@@ -131,6 +133,21 @@ int Session::heads() const {
   return M_ego > 0 ? static_cast<int>(shown_trace_->ecig_attn.rows() / M_ego) : 0;
 }
 
+const model::Trace* Session::trace_of(PlanSource s) const {
+  switch (s) {
+    case PlanSource::Model:
+      return weights_ ? &planner_->trace() : nullptr;
+    case PlanSource::Recorded:
+      return recorded_trace_ok_ ? &recorded_trace_ : nullptr;
+    case PlanSource::Planner:
+      return planner_result_ && planner_result_->request.scene == scene_ &&
+                     planner_result_->request.frame == frame_
+                 ? &planner_result_->trace
+                 : nullptr;
+  }
+  return nullptr;
+}
+
 double Session::shown_replan_ms() const {
   if (plan_source() == PlanSource::Planner)
     return planner_result_ ? planner_result_->round_trip_ms : 0.0;
@@ -147,6 +164,24 @@ void Session::set_settings(const model::InferenceSettings& s) {
   if (s == settings_) return;
   settings_ = s;
   plan_dirty_ = probe_dirty_ = series_dirty_ = shown_dirty_ = true;
+}
+
+void Session::change_settings(const model::InferenceSettings& s, bool merge) {
+  const model::InferenceSettings before = settings_;
+  set_settings(s);
+  history_.record(before, settings_, merge);
+}
+
+bool Session::undo() {
+  const auto back = history_.undo(settings_);
+  if (back) set_settings(*back);
+  return back.has_value();
+}
+
+bool Session::redo() {
+  const auto next = history_.redo(settings_);
+  if (next) set_settings(*next);
+  return next.has_value();
 }
 
 void Session::set_flow_t(float t) {

@@ -111,10 +111,13 @@ void ExternalPlanner::fail(FaultKind kind, const std::string& what) {
 std::string ExternalPlanner::exchange(const std::string& request, const char* during) {
   if (!child_) fail(FaultKind::Exited, "is not running (restart it)");
   const bool handshake = std::strcmp(during, "during the handshake") == 0;
+  // Anything that goes wrong before the handshake is done is a failure to start.
   const FaultKind exited = handshake ? FaultKind::Start : FaultKind::Exited;
-  const auto deadline = Clock::now() + options_.timeout;
+  const FaultKind late = handshake ? FaultKind::Start : FaultKind::Timeout;
+  const auto limit = handshake ? options_.start_timeout : options_.timeout;
+  const auto deadline = Clock::now() + limit;
   const std::string timeout_text =
-      "no reply within " + std::to_string(options_.timeout.count()) + " ms " + during;
+      "no reply within " + std::to_string(limit.count()) + " ms " + during;
   auto gone = [&]() -> std::string {
     // Give a crashing child a moment to be reaped, so the message says how it ended.
     for (int i = 0; i < 50 && child_->running(); ++i) ::usleep(2000);
@@ -122,11 +125,11 @@ std::string ExternalPlanner::exchange(const std::string& request, const char* du
   };
   bool timed_out = false;
   if (!child_->write_all(request, deadline, timed_out))
-    fail(timed_out ? FaultKind::Timeout : exited, timed_out ? timeout_text : gone());
+    fail(timed_out ? late : exited, timed_out ? timeout_text : gone());
 
   std::string prefix, header, data;
   if (!child_->read_exact(8, prefix, deadline, timed_out))
-    fail(timed_out ? FaultKind::Timeout : exited, timed_out ? timeout_text : gone());
+    fail(timed_out ? late : exited, timed_out ? timeout_text : gone());
   const std::uint64_t n = little_endian_u64(prefix);
   if (n < 2 || n > kMaxHeaderBytes) {
     fail(handshake ? FaultKind::Start : FaultKind::Protocol,
@@ -135,7 +138,7 @@ std::string ExternalPlanner::exchange(const std::string& request, const char* du
              "\"; a planner must print its logs on stderr)");
   }
   if (!child_->read_exact(n, header, deadline, timed_out))
-    fail(timed_out ? FaultKind::Timeout : FaultKind::Protocol,
+    fail(timed_out ? late : FaultKind::Protocol,
          timed_out ? timeout_text
                    : "a truncated message " + std::string(during) + " (" + gone() + ")");
   std::uint64_t body = 0;
@@ -148,7 +151,7 @@ std::string ExternalPlanner::exchange(const std::string& request, const char* du
     fail(FaultKind::Protocol,
          "announced a message of " + std::to_string(body) + " bytes, more than the limit");
   if (!child_->read_exact(body, data, deadline, timed_out))
-    fail(timed_out ? FaultKind::Timeout : FaultKind::Protocol,
+    fail(timed_out ? late : FaultKind::Protocol,
          timed_out ? timeout_text
                    : "a truncated message " + std::string(during) + " (" + gone() + ")");
   return prefix + header + data;

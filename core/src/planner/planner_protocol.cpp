@@ -253,6 +253,7 @@ ReplyInfo parse_plan_reply(const SafeTensorsFile& reply, std::uint64_t id,
   }
 
   model::NeighbourSelection& sel = trace.selection;
+  sel.from_rules = false;
   sel.distance.resize(static_cast<std::size_t>(N));
   for (int i = 0; i < N; ++i)
     sel.distance[static_cast<std::size_t>(i)] = std::hypot(in.x(i), in.y(i));

@@ -69,7 +69,7 @@ class PlanQueue {
   std::optional<Result> finished_;
   bool stop_ = false, restart_ = false, starting_ = true, working_ = false;
   bool stopped_ = false;  // the planner is down after a fault, until restart()
-  std::chrono::steady_clock::time_point work_started_;
+  std::chrono::steady_clock::time_point asked_at_;
   std::string fault_;
   std::optional<planner::PlannerInfo> info_;
   std::string name_;

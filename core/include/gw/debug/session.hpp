@@ -10,6 +10,7 @@
 #include "gw/debug/frame_series.hpp"
 #include "gw/debug/plan_queue.hpp"
 #include "gw/debug/recorded_plan.hpp"
+#include "gw/debug/settings_history.hpp"
 #include "gw/metrics/collision_explanation.hpp"
 
 namespace gw::debug {
@@ -70,6 +71,12 @@ class Session {
   const model::InferenceSettings& settings() const { return settings_; }
   const model::InferenceSettings& default_settings() const { return defaults_; }
   void set_settings(const model::InferenceSettings& s);  // throws on invalid settings
+  // The same as a user's change, which undo() takes back: `merge` joins it to the change before
+  // (one slider drag). Throws on invalid settings, the history unchanged.
+  void change_settings(const model::InferenceSettings& s, bool merge = false);
+  bool undo();  // false when there is nothing to undo
+  bool redo();
+  const SettingsHistory& history() const { return history_; }
   float flow_t() const { return flow_t_; }
   void set_flow_t(float t);
 
@@ -103,6 +110,9 @@ class Session {
   const model::Decoded& decoded_at_flow_t() const { return decoded_t_; }
   // The same frame with the model's default parameters, for comparison (with a model).
   const model::Trace& default_trace() const { return default_planner_->trace(); }
+  // Any source's trace of the current frame (not only the shown one), for Compare: null when that
+  // source has none for this frame.
+  const model::Trace* trace_of(PlanSource s) const;
   const std::optional<metrics::FramePlanMetrics>& plan_metrics() const { return metrics_; }
   const std::optional<metrics::FramePlanMetrics>& default_plan_metrics() const {
     return default_metrics_;
@@ -152,6 +162,7 @@ class Session {
   std::uint64_t shown_serial_ = 0;
   const model::ModelInputs* shown_inputs_ = nullptr;
   FrameSeries series_;
+  SettingsHistory history_;
 
   void submit_to_planner();
   bool take_planner_result();

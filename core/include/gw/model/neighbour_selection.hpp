@@ -20,6 +20,9 @@ struct NeighbourSelection {
   std::vector<char> mask;            // [K] 1 where the slot is a key
   std::vector<float> slot_distance;  // [K] 0 for padding
   Fallback fallback = Fallback::None;
+  // False for slots a recording or an external planner gave: their candidates and tau are not
+  // known, so "trimmed by K" or "outside tau" cannot be said of an agent that is not a neighbour.
+  bool from_rules = true;
   int selected() const;  // slots holding an agent
 };
 

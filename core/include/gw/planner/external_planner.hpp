@@ -36,7 +36,10 @@ class PlannerFault : public std::runtime_error {
 };
 
 struct PlannerOptions {
-  std::chrono::milliseconds timeout{10000};  // per request, and for the handshake
+  std::chrono::milliseconds timeout{10000};  // per request
+  // For the handshake: a planner that loads a large network (or initialises a GPU) takes long to
+  // start, and that says nothing about how long a request may take.
+  std::chrono::milliseconds start_timeout{60000};
   std::size_t max_message_bytes = std::size_t{1} << 30;
 };
 

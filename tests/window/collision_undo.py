@@ -1,0 +1,94 @@
+"""Explaining a collision in the real window, under Xvfb, driven by xdotool.
+
+  xvfb-run -a -s "-screen 0 1600x900x24" /usr/bin/python3 collision_undo.py GWDEBUG MODEL SCENE OUT_DIR
+
+Opens SCENE (urban_stop_and_go) at frame 31, where the small model's plan hits car #56. Clicks the
+first row of the Collisions panel (the partner becomes the inspected agent), clicks "Exclude and
+replan" in the Inspector, saves a screenshot (F12), undoes the exclusion with Ctrl+Z, saves
+another and quits. Checks, each failure a line naming what went wrong, that the first picture
+matches a headless snapshot with #56 inspected and excluded, and the second one with #56 inspected
+and nothing excluded. Coordinates are the layout's at 1600x900.
+"""
+
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+from click_through import NEUTRAL, fail, press, xdotool
+
+COLLISION_ROW = (989, 314)  # "0.5 car #56" in Collisions of the plan
+EXCLUDE_BUTTON = (1033, 479)  # "Exclude and replan" in the Inspector, #56 inspected
+
+
+def click(at):
+    xdotool("mousemove", *at)
+    time.sleep(0.3)
+    xdotool("click", "1")
+    time.sleep(0.3)
+    xdotool("mousemove", *NEUTRAL)
+    time.sleep(1.0)
+
+
+def screenshot(out, name):
+    press("F12")
+    time.sleep(1.0)
+    saved = os.path.join(out, "gwdebug-urban_stop_and_go-frame031.png")
+    if not os.path.exists(saved):
+        fail(f"F12 did not save {saved}")
+    os.replace(saved, os.path.join(out, name))
+
+
+def matches(gwdebug, scene, model, shot, extra):
+    check = subprocess.run([gwdebug, scene, "--model", model, "--frame", "31", "--size", "1600x900",
+                            *extra, "--snapshot", shot + ".expected.png", "--compare", shot,
+                            "--threshold", "0.01"], capture_output=True, text=True, timeout=120)
+    print(check.stdout + check.stderr, end="")
+    return check.returncode == 0
+
+
+def main():
+    gwdebug, model, scene, out = (os.path.abspath(a) for a in sys.argv[1:5])
+    os.makedirs(out, exist_ok=True)
+    env = dict(os.environ, HOME=out)
+    shutil.rmtree(os.path.join(out, ".config"), ignore_errors=True)
+    proc = subprocess.Popen([gwdebug, scene, "--model", model, "--frame", "31", "--size", "1600x900"],
+                            cwd=out, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True)
+    try:
+        found = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "gwdebug"],
+                               capture_output=True, text=True, timeout=60)
+        if found.returncode != 0:
+            fail("no gwdebug window appeared within 60 s")
+        time.sleep(3.0)
+        click(COLLISION_ROW)
+        click(EXCLUDE_BUTTON)
+        time.sleep(2.0)  # replan, series, the settled picture
+        screenshot(out, "excluded.png")
+        press("ctrl", "z")
+        time.sleep(3.0)
+        screenshot(out, "undone.png")
+        press("ctrl", "q")
+        output, _ = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        print(proc.communicate()[0], end="")
+        fail("the window did not quit within 60 s of Ctrl+Q")
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    print(output, end="")
+    if proc.returncode != 0:
+        fail(f"gwdebug exited {proc.returncode}")
+    if not matches(gwdebug, scene, model, os.path.join(out, "excluded.png"),
+                   ["--select", "56", "--exclude", "56"]):
+        fail("after clicking the collision row and Exclude, the window does not show #56 "
+             "inspected and excluded")
+    if not matches(gwdebug, scene, model, os.path.join(out, "undone.png"), ["--select", "56"]):
+        fail("after Ctrl+Z the window does not show #56 inspected with nothing excluded")
+    print("collision row -> #56 inspected -> excluded -> Ctrl+Z -> included again")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,84 @@
+"""The user's planner live in the real window, under Xvfb, driven by xdotool.
+
+  xvfb-run -a -s "-screen 0 1600x900x24" /usr/bin/python3 planner_k.py GWDEBUG PYTHON WEIGHTS SCENE OUT_DIR
+
+Opens SCENE at frame 31 with no C++ model and the PyTorch reference served as an external planner
+(python -m graphworld.serve --weights WEIGHTS), waits for its plan, types K = 1 into the K slider
+(ctrl+click), waits for the planner's new plan, saves a screenshot with F12 and quits with Ctrl+Q.
+Then checks that the window exited 0 and that its picture matches a headless snapshot of the same
+planner with K = 1 (golden_planner_reference_k_1_differs_from_planner_reference shows that K = 1
+and K = 8 are different pictures). Coordinates are the layout's at 1600x900.
+"""
+
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+from click_through import NEUTRAL, fail, press, xdotool
+
+K_SLIDER = (1060, 119)  # one line lower than with a model: "planner: NAME" heads the panel
+
+
+def main():
+    gwdebug, python, weights, scene, out = sys.argv[1:6]
+    out = os.path.abspath(out)
+    os.makedirs(out, exist_ok=True)
+    root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+    serve = f"PYTHONPATH={root}/python {python} -m graphworld.serve --weights {weights}"
+    env = dict(os.environ, HOME=out)
+    shutil.rmtree(os.path.join(out, ".config"), ignore_errors=True)
+    args = [scene, "--no-model", "--planner", serve, "--frame", "31", "--size", "1600x900"]
+    proc = subprocess.Popen([gwdebug, *args], cwd=out, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    try:
+        found = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "gwdebug"],
+                               capture_output=True, text=True, timeout=60)
+        if found.returncode != 0:
+            fail("no gwdebug window appeared within 60 s")
+        time.sleep(4.0)  # the planner starts (python, torch) and answers frame 31
+        xdotool("mousemove", *K_SLIDER)
+        time.sleep(0.25)
+        xdotool("keydown", "ctrl")
+        time.sleep(0.25)
+        xdotool("click", "1")
+        time.sleep(0.25)
+        xdotool("keyup", "ctrl")
+        time.sleep(0.25)
+        press("ctrl", "a")
+        xdotool("type", "1")
+        time.sleep(0.25)
+        press("Return")
+        xdotool("mousemove", *NEUTRAL)
+        time.sleep(3.0)  # the planner's answer for K = 1, the settled picture
+        press("F12")
+        time.sleep(1.0)
+        press("ctrl", "q")
+        output, _ = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        print(proc.communicate()[0], end="")
+        fail("the window did not quit within 60 s of Ctrl+Q")
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    print(output, end="")
+    if proc.returncode != 0:
+        fail(f"gwdebug exited {proc.returncode}")
+    shot = os.path.join(out, "gwdebug-urban_stop_and_go-frame031.png")
+    if not os.path.exists(shot):
+        fail(f"F12 did not save {shot}")
+    expected = os.path.join(out, "snapshot_k1.png")
+    check = subprocess.run([gwdebug, scene, "--no-model", "--planner", serve, "--frame", "31",
+                            "--k", "1", "--size", "1600x900", "--snapshot", expected,
+                            "--compare", shot, "--threshold", "0.01"],
+                           capture_output=True, text=True, timeout=120)
+    print(check.stdout + check.stderr, end="")
+    if check.returncode != 0:
+        fail("after typing K = 1 the window does not show the planner's K = 1 plan")
+    print("planner in the window: K = 1 typed, the planner's new plan shown")
+
+
+if __name__ == "__main__":
+    main()
