@@ -59,6 +59,7 @@ void ViewOptions::add_to(CLI::App& app) {
                  "What the panels show: model (replan), recorded (the scene's recorded.*) or "
                  "planner (--planner)")
       ->check(CLI::IsMember({"model", "recorded", "planner"}));
+  app.add_flag("--show-help", show_help, "Open with the keys-and-mouse overlay (F1) shown");
   app.add_option("--compare-with", compare,
                  "What the Compare panel sets the shown plan against: defaults (the model's), "
                  "model, recorded or planner")
@@ -123,6 +124,7 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
     }
     s.set_plan_source(src);
   }
+  v.show_help = show_help;
   if (compare) {
     v.compare_against = *compare == "defaults" ? -1 : static_cast<int>(source_named(*compare));
   }

@@ -32,6 +32,7 @@ struct ViewOptions {
   std::string planner;  // the user's planner command (docs/planner-protocol.md), or ""
   std::optional<std::string> plan_source;  // model | recorded | planner; default: see Session
   std::optional<std::string> compare;      // what Compare sets the shown plan against
+  bool show_help = false;
   double planner_timeout_s = 10;
   InferenceOptions inference;
 

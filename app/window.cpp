@@ -146,6 +146,19 @@ std::string open_session(const ViewOptions& view, bool scripted, const std::stri
   return message;
 }
 
+// F1 toggles the help overlay (on the press).
+class HelpKey {
+ public:
+  void poll(GLFWwindow* window, viewer::HostLink& host) {
+    const bool down = glfwGetKey(window, GLFW_KEY_F1) == GLFW_PRESS;
+    if (down && !was_down_) host.help_key = true;
+    was_down_ = down;
+  }
+
+ private:
+  bool was_down_ = false;
+};
+
 // F12 saves the window's picture (on the press, not while held).
 class ScreenshotKey {
  public:
@@ -181,6 +194,7 @@ void frame_loop(GLFWwindow* window, debug::Session& session, viewer::ViewState& 
   viewer::HostLink host;
   host.status = first_status;
   ScreenshotKey f12;
+  HelpKey f1;
   int scripted_frames = 0;
   auto last = std::chrono::steady_clock::now();
   int frames_to_draw = 3;  // ImGui needs a few frames after an input to settle
@@ -219,6 +233,7 @@ void frame_loop(GLFWwindow* window, debug::Session& session, viewer::ViewState& 
       glfwSetWindowShouldClose(window, GLFW_TRUE);
     }
     f12.poll(window, session, fw, fh, host);
+    f1.poll(window, host);
     if (host.quit_requested) glfwSetWindowShouldClose(window, GLFW_TRUE);
     glfwSwapBuffers(window);
     host.frame_ms =

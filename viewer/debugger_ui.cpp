@@ -7,6 +7,7 @@
 #include "file_actions.hpp"
 #include "layout.hpp"
 #include "panel_window.hpp"
+#include "panels/help_overlay.hpp"
 #include "panels/panel_common.hpp"
 
 namespace gw::viewer {
@@ -66,6 +67,9 @@ void DebuggerUi::draw(debug::Session& s, ViewState& v, HostLink& host, float wid
   for (const PanelSpec* p : shown) {
     if (!p->before_update) draw(p);
   }
+  if (host.help_key) v.show_help = !v.show_help;
+  host.help_key = false;
+  draw_help_overlay(v, width, height);
 }
 
 }  // namespace gw::viewer

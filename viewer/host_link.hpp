@@ -14,6 +14,8 @@ struct HostLink {
   std::vector<std::string> dropped_files;
   // Host -> UI: the window's last frame, from building the UI to the buffer swap.
   double frame_ms = 0;
+  // Host -> UI: F1 was pressed (the window reads function keys; the UI has no key codes for them).
+  bool help_key = false;
   // UI -> host: close the window.
   bool quit_requested = false;
   // UI -> host: a panel wants another frame soon (the window would otherwise sleep).

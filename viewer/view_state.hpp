@@ -35,6 +35,7 @@ struct ViewState {
   // `hidden_panels` those the user closed from the View menu.
   std::vector<std::string> panels;
   std::set<std::string> hidden_panels;
+  bool show_help = false;      // the F1 overlay of keys and mouse actions
   bool deterministic = false;  // snapshots: no clocks, timings or frame rates in the picture
 
   bool playing = false;

@@ -165,3 +165,7 @@ if(NOT GW_SANITIZE)
                      FRAME 20 DIFFERS_FROM compare_recorded_with_model
                      ARGS ${COMPARE_VIEW} --compare-with defaults)
 endif()
+
+# F1: every key and mouse action, over the panels.
+gw_add_golden_test(help_overlay SCENE urban_stop_and_go FRAME 20 DIFFERS_FROM urban_stop_and_go
+                   ARGS --model ${GW_GOLDEN_MODEL} --show-help)
