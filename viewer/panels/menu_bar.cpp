@@ -83,8 +83,9 @@ float MenuBar::draw(debug::Session& s, ViewState& v, HostLink& h,
       ImGui::EndMenu();
     }
     if (!v.deterministic) {
-      ImGui::TextDisabled("  drop a .gwscene.json or .safetensors file on the window to open it; "
-                          "F1: keys and mouse");
+      ImGui::TextDisabled(
+          "  drop a .gwscene.json or .safetensors file on the window to open it; "
+          "F1: keys and mouse");
       // The last frame's drawing time (not the time between frames, which includes sleeping while
       // nothing changes), so a slow panel or scene is noticed.
       ImGui::SameLine(ImGui::GetWindowWidth() - 150);
