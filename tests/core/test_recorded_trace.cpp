@@ -162,6 +162,7 @@ TEST(RecordedTrace, TheSessionShowsItWithoutAModel) {
           std::vector<float>(static_cast<std::size_t>(N * 2), 0.25f));
   }));
   Session session;
+  session.set_series_in_background(false);
   session.set_scene(scene);
   session.set_frame(kFrame);
   session.update();
@@ -172,6 +173,12 @@ TEST(RecordedTrace, TheSessionShowsItWithoutAModel) {
   EXPECT_FLOAT_EQ(session.decoded_at_flow_t().alpha(2, 1), 0.25f);
   EXPECT_FALSE(session.source_accepts("K"));
   ASSERT_TRUE(session.plan_metrics());
+  // The per-frame series (metrics curve, failure finder) runs over the recording too.
+  const auto ranked = session.series().results();
+  ASSERT_EQ(ranked.size(), scene->frames.size());
+  EXPECT_TRUE(ranked[kFrame].plan);       // the recorded frame is scored
+  EXPECT_FALSE(ranked[kFrame + 1].plan);  // the others have nothing to score
+  EXPECT_TRUE(session.series().complete());
   session.set_frame(kFrame + 1);  // no recording there
   session.update();
   EXPECT_FALSE(session.has_plan());

@@ -91,6 +91,46 @@ TEST(PlanQueue, TheSessionShowsThePlannerOnlyForTheFrameItAnswered) {
   EXPECT_EQ(s.plan_status(), "");
 }
 
+// The failure finder and the metrics curve for the user's planner: the per-frame series runs it in
+// a process of its own; restarting (a setting moved) does not wait for the old run's request.
+TEST(PlanQueue, TheSeriesRunsThePlannerOverEveryFrameAndRestartsWithoutWaiting) {
+  Session s;
+  const auto scene = builtin();
+  s.set_scene(scene);
+  s.set_external_planner(test::fake_planner("slow", "--delay-ms 40"));
+  s.update();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int K = 2; K <= 5; ++K) {  // four restarts while the planner works
+    model::InferenceSettings next = s.settings();
+    next.K = K;
+    s.set_settings(next);
+    s.update();
+  }
+  const double restart_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(restart_ms, 200.0) << "restarting the series waited for the planner";
+  for (int i = 0; i < 200 && !s.series().complete(); ++i) std::this_thread::sleep_for(50ms);
+  ASSERT_TRUE(s.series().complete()) << s.series().error();
+  EXPECT_EQ(s.series().settings().K, 5);
+  const auto stats = s.series().results();
+  ASSERT_EQ(stats.size(), scene->frames.size());
+  int planned = 0;
+  for (const auto& st : stats) planned += st.plan.has_value();
+  EXPECT_GT(planned, 20);  // every frame with a complete ground truth
+}
+
+TEST(PlanQueue, APlannerFaultStopsTheSeriesWithItsMessage) {
+  FrameSeries series;
+  series.start(
+      builtin(),
+      [] {
+        return std::make_unique<planner::ExternalPlanner>(test::fake_planner("crash-on-third"));
+      },
+      {}, false);
+  EXPECT_EQ(series.frames_done(), 2);
+  EXPECT_NE(series.error().find("exited with status 139"), std::string::npos) << series.error();
+}
+
 }  // namespace
 
 }  // namespace gw::debug

@@ -32,6 +32,11 @@ void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
                "collision (fraction of steps)\0L2 (longest horizon)\0attention entropy\0alpha "
                "collapse\0");
   const auto& series = s.series();
+  if (const std::string e = series.error(); !e.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, to_imvec4(palette::kCollision));
+    ImGui::TextWrapped("the per-frame run stopped: %s", e.c_str());
+    ImGui::PopStyleColor();
+  }
   if (series.running()) ImGui::ProgressBar(series.progress(), ImVec2(-1, 0));
   if (series.stopped_by_budget()) {
     ImGui::TextColored(to_imvec4(palette::kExcluded),
@@ -47,7 +52,7 @@ void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
   }
   // L2 over the longest whole-second horizon the plan covers, at most 6 s.
   const int seconds =
-      std::clamp(static_cast<int>(s.weights()->config.arch.T * s.scene().period + 1e-9), 1, 6);
+      std::clamp(static_cast<int>(s.horizon_steps() * s.scene().period + 1e-9), 1, 6);
   const int steps = static_cast<int>(std::lround(seconds / s.scene().period));
   std::vector<int> order;
   for (std::size_t f = 0; f < stats.size(); ++f) {

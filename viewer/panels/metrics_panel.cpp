@@ -15,7 +15,7 @@ constexpr int kHorizons = 6;
 
 // Whole-second horizons the plan covers (a model with a short T has fewer).
 int available_horizons(const debug::Session& s) {
-  const double seconds = s.weights()->config.arch.T * s.scene().period;
+  const double seconds = s.horizon_steps() * s.scene().period;
   return std::clamp(static_cast<int>(seconds + 1e-9), 1, kHorizons);
 }
 

@@ -142,7 +142,8 @@ FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace
   st.plan = metrics::evaluate_plan(scene, frame, plan_points(tr.decoded, tr.decoded.chosen_mode));
   const auto& sel = tr.selection;
   st.selected = sel.selected();
-  const nn::Mat attn = tr.ecig_attn_mean(heads);
+  // A recording or a planner may leave out attention or alpha: those figures stay 0.
+  const nn::Mat attn = heads > 0 ? tr.ecig_attn_mean(heads) : nn::Mat();
   int keys = 0;
   for (char m : sel.mask) keys += m != 0;
   double entropy = 0;
@@ -158,7 +159,7 @@ FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace
   double spread = 0;
   int agents = 0;
   for (int idx : sel.index) {
-    if (idx < 0) continue;
+    if (idx < 0 || idx >= tr.decoded.alpha.rows()) continue;
     const auto row = tr.decoded.alpha.row(idx);
     spread += row.maxCoeff() - row.minCoeff();
     ++agents;

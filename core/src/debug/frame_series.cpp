@@ -4,10 +4,26 @@
 
 namespace gw::debug {
 
+FrameSeries::~FrameSeries() {
+  cancel();
+  for (auto& r : runs_) {
+    if (r->thread.joinable()) r->thread.join();
+  }
+}
+
 void FrameSeries::start(std::shared_ptr<const Scene> scene,
                         std::shared_ptr<const model::ModelWeights> w,
                         const model::InferenceSettings& s, bool background, double time_budget_s) {
+  start(
+      std::move(scene), [w] { return std::make_unique<FramePlanner>(w); }, s, background,
+      time_budget_s);
+}
+
+void FrameSeries::start(std::shared_ptr<const Scene> scene, Backend make,
+                        const model::InferenceSettings& s, bool background, double time_budget_s) {
   cancel();
+  join_finished_runs();
+  std::uint64_t generation = 0;
   {
     std::lock_guard lock(mutex_);
     stats_.assign(scene->frames.size(), FrameStats{});
@@ -15,44 +31,75 @@ void FrameSeries::start(std::shared_ptr<const Scene> scene,
     settings_ = s;
     total_ = static_cast<int>(scene->frames.size());
     finished_ = 0;
+    error_.clear();
+    generation = ++generation_;
   }
-  stop_ = false;
   stopped_by_budget_ = false;
   time_budget_s_ = time_budget_s;
   running_ = true;
+  runs_.push_back(std::make_unique<Run>());
+  Run* r = runs_.back().get();
   if (background) {
-    worker_ = std::thread([this, scene, w, s, time_budget_s] { run(scene, w, s, time_budget_s); });
+    r->thread = std::thread([this, scene, make = std::move(make), s, time_budget_s, generation, r] {
+      run(scene, make, s, time_budget_s, generation, r);
+    });
   } else {
-    run(std::move(scene), std::move(w), s, time_budget_s);
+    run(std::move(scene), std::move(make), s, time_budget_s, generation, r);
   }
 }
 
-void FrameSeries::run(std::shared_ptr<const Scene> scene,
-                      std::shared_ptr<const model::ModelWeights> w, model::InferenceSettings s,
-                      double time_budget_s) {
+void FrameSeries::run(std::shared_ptr<const Scene> scene, Backend make, model::InferenceSettings s,
+                      double time_budget_s, std::uint64_t generation, Run* r) {
   const auto start = std::chrono::steady_clock::now();
-  FramePlanner planner(w);
-  const int heads = w->config.arch.heads;
-  for (std::size_t k = 0; k < scene->frames.size() && !stop_; ++k) {
-    const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - start;
-    if (time_budget_s > 0 && spent.count() > time_budget_s) {
-      stopped_by_budget_ = true;
-      break;
+  // Only the current run may touch the results.
+  auto current = [&] { return generation == generation_; };
+  try {
+    const std::unique_ptr<PlanBackend> planner = make();
+    for (std::size_t k = 0; k < scene->frames.size() && !r->stop; ++k) {
+      const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - start;
+      if (time_budget_s > 0 && spent.count() > time_budget_s) {
+        std::lock_guard lock(mutex_);
+        if (current()) stopped_by_budget_ = true;
+        break;
+      }
+      FrameStats st;
+      planner->plan(*scene, k, s);
+      const model::Trace& tr = planner->trace();
+      if (const auto M_ego = tr.decoded.plan_traj.rows(); M_ego > 0)
+        st = frame_stats(*scene, k, tr, static_cast<int>(tr.ecig_attn.rows() / M_ego));
+      std::lock_guard lock(mutex_);
+      if (!current()) break;
+      stats_[k] = std::move(st);
+      done_[k] = 1;
+      ++finished_;
     }
-    planner.plan(*scene, k, s);
-    FrameStats st = frame_stats(*scene, k, planner.trace(), heads);
+  } catch (const std::exception& e) {
     std::lock_guard lock(mutex_);
-    stats_[k] = std::move(st);
-    done_[k] = 1;
-    ++finished_;
+    if (current()) error_ = e.what();
   }
-  running_ = false;
+  {
+    std::lock_guard lock(mutex_);
+    if (current()) running_ = false;
+  }
+  r->finished = true;
 }
 
 void FrameSeries::cancel() {
-  stop_ = true;
-  if (worker_.joinable()) worker_.join();
+  std::lock_guard lock(mutex_);
+  if (!runs_.empty()) runs_.back()->stop = true;
+  ++generation_;  // whatever the stopped run still computes is dropped
   running_ = false;
+}
+
+void FrameSeries::join_finished_runs() {
+  for (auto it = runs_.begin(); it != runs_.end();) {
+    if ((*it)->finished && (*it)->thread.joinable()) (*it)->thread.join();
+    if ((*it)->finished) {
+      it = runs_.erase(it);
+    } else {
+      ++it;
+    }
+  }
 }
 
 bool FrameSeries::complete() const {
@@ -76,6 +123,11 @@ std::vector<FrameStats> FrameSeries::results() const {
 std::vector<char> FrameSeries::done_mask() const {
   std::lock_guard lock(mutex_);
   return done_;
+}
+
+std::string FrameSeries::error() const {
+  std::lock_guard lock(mutex_);
+  return error_;
 }
 
 }  // namespace gw::debug

@@ -84,11 +84,13 @@ PlanSource Session::plan_source() const {
 void Session::set_plan_source(PlanSource s) {
   if (s == chosen_source_) return;
   chosen_source_ = s;
-  shown_dirty_ = true;
+  shown_dirty_ = series_dirty_ = true;
 }
 
 void Session::set_external_planner(const std::string& command, planner::PlannerOptions options) {
   queue_ = std::make_unique<PlanQueue>(command, options);
+  planner_options_ = options;
+  series_dirty_ = true;
   planner_result_.reset();
   last_request_ = {};
   chosen_source_ = PlanSource::Planner;
@@ -296,8 +298,29 @@ void Session::update() {
     }
     probe_dirty_ = false;
   }
-  if (weights_ && series_dirty_) {
-    series_.start(scene_, weights_, settings_, series_background_, series_budget_s_);
+  if (series_dirty_) {
+    switch (plan_source()) {
+      case PlanSource::Model:
+        if (weights_)
+          series_.start(scene_, weights_, settings_, series_background_, series_budget_s_);
+        break;
+      case PlanSource::Recorded:
+        series_.start(
+            scene_, [] { return std::make_unique<RecordedBackend>(); }, settings_,
+            series_background_, series_budget_s_);
+        break;
+      case PlanSource::Planner: {
+        const std::string command = queue_->command();
+        const planner::PlannerOptions options = planner_options_;
+        series_.start(
+            scene_,
+            [command, options] {
+              return std::make_unique<planner::ExternalPlanner>(command, options);
+            },
+            settings_, series_background_, series_budget_s_);
+        break;
+      }
+    }
     series_dirty_ = false;
   }
 }

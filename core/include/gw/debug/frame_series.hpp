@@ -1,12 +1,15 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
 #include "gw/debug/frame_planner.hpp"
+#include "gw/debug/plan_backend.hpp"
 
 namespace gw::debug {
 
@@ -14,16 +17,28 @@ namespace gw::debug {
 // either on a worker thread (the UI polls progress) or on the caller's. With a time budget the
 // run stops once it is spent (a snapshot of one frame must not wait minutes for 2,000 others);
 // stopped_by_budget() then says so and the frames not done stay empty.
+//
+// Restarting never waits for the previous run: it is told to stop and left to finish its frame on
+// its own thread (an external planner's request can take its timeout), and what it still
+// computes is dropped. The destructor joins every run.
 class FrameSeries {
  public:
   FrameSeries() = default;
   FrameSeries(const FrameSeries&) = delete;
   FrameSeries& operator=(const FrameSeries&) = delete;
-  ~FrameSeries() { cancel(); }
+  ~FrameSeries();
 
+  using Backend = std::function<std::unique_ptr<PlanBackend>()>;
   void start(std::shared_ptr<const Scene> scene, std::shared_ptr<const model::ModelWeights> w,
              const model::InferenceSettings& s, bool background, double time_budget_s = 0);
-  void cancel();  // stops and joins a running worker; results so far are kept
+  // The same with any plan source: `make` runs on the worker and gives the backend that plans
+  // every frame (an external planner: its own process, so the live view's planner stays free).
+  // A frame the backend has no plan for (a recording without one) stays an empty plan.
+  void start(std::shared_ptr<const Scene> scene, Backend make, const model::InferenceSettings& s,
+             bool background, double time_budget_s = 0);
+  // Why the run stopped early ("" when it did not): the backend failed (a planner fault).
+  std::string error() const;
+  void cancel();  // stops the run; results so far are kept, nothing later is added
 
   bool running() const { return running_.load(); }
   bool complete() const;   // every frame done for the settings below
@@ -37,18 +52,25 @@ class FrameSeries {
   double time_budget() const { return time_budget_s_; }
 
  private:
-  void run(std::shared_ptr<const Scene> scene, std::shared_ptr<const model::ModelWeights> w,
-           model::InferenceSettings s, double time_budget_s);
+  struct Run {
+    std::thread thread;
+    std::atomic<bool> stop{false}, finished{false};
+  };
+  void run(std::shared_ptr<const Scene> scene, Backend make, model::InferenceSettings s,
+           double time_budget_s, std::uint64_t generation, Run* r);
+  void join_finished_runs();
 
   mutable std::mutex mutex_;
   std::vector<FrameStats> stats_;
   std::vector<char> done_;
   model::InferenceSettings settings_;
-  std::atomic<bool> running_{false}, stop_{false}, stopped_by_budget_{false};
+  std::atomic<bool> running_{false}, stopped_by_budget_{false};
   double time_budget_s_ = 0;
   std::atomic<int> finished_{0};
   int total_ = 0;
-  std::thread worker_;
+  std::string error_;
+  std::uint64_t generation_ = 0;            // the current run's; older runs' results are dropped
+  std::vector<std::unique_ptr<Run>> runs_;  // the current one last
 };
 
 }  // namespace gw::debug

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 
+#include "gw/debug/plan_backend.hpp"
 #include "gw/model/model_inputs.hpp"
 #include "gw/model/trace.hpp"
 #include "gw/scene.hpp"
@@ -20,5 +21,22 @@ namespace gw::debug {
 // agent rows (ids, classes, positions) in the demo architecture's layout.
 bool recorded_trace(const Scene& scene, std::size_t frame, model::ModelInputs& inputs,
                     model::Trace& trace);
+
+// The recording as a plan backend (the per-frame series over a recorded scene): a frame without
+// recorded.plan gives an empty trace (no plan rows). The settings are ignored.
+class RecordedBackend : public PlanBackend {
+ public:
+  void plan(const Scene& scene, std::size_t frame, const model::InferenceSettings&) override {
+    if (!recorded_trace(scene, frame, inputs_, trace_)) trace_ = model::Trace{};
+  }
+  const model::Trace& trace() const override { return trace_; }
+  double replan_ms() const override { return 0; }
+  int horizon() const override { return static_cast<int>(trace_.decoded.plan_traj.cols() / 2); }
+  std::string name() const override { return "recorded"; }
+
+ private:
+  model::ModelInputs inputs_;
+  model::Trace trace_;
+};
 
 }  // namespace gw::debug

@@ -123,7 +123,8 @@ class Session {
   // One line on the first counted collision ("" when none): explain_frame of the shown trace.
   const std::string& plan_explanation() const { return explanation_; }
 
-  // Every frame with the current parameters; restarted by update() when they change.
+  // Every frame with the current parameters, from the plan source in use (the external planner
+  // through a second process of it); restarted by update() when they or the source change.
   FrameSeries& series() { return series_; }
   const FrameSeries& series() const { return series_; }
   void set_series_in_background(bool b) { series_background_ = b; }
@@ -155,6 +156,7 @@ class Session {
   model::ModelInputs recorded_inputs_;
   bool recorded_trace_ok_ = false;
   std::unique_ptr<PlanQueue> queue_;
+  planner::PlannerOptions planner_options_;
   std::optional<PlanQueue::Result> planner_result_;  // the newest answer, for whichever frame
   std::uint64_t submitted_ = 0;
   PlanQueue::Request last_request_;
