@@ -20,34 +20,11 @@ import subprocess
 import sys
 import time
 
-KEY_DELAY = 0.25
-KEY_HOLD = 0.2
+from xdriver import KEY_DELAY, NEUTRAL, drive, fail, press, xdotool
+
 STEP_FRAMES = 3
 IMPORTANCE_ROW_53 = (1300, 518)  # the agent column of #53's row at frame 23, sorted by id
 K_SLIDER = (1060, 97)
-NEUTRAL = (800, 8)  # the empty end of the menu bar: hovering it highlights nothing
-
-
-def xdotool(*args):
-    subprocess.run(["xdotool", *[str(a) for a in args]], check=True, timeout=30)
-
-
-def press(*keys):
-    """Holds the keys for a few frames, as a hand does: ImGui 1.86 reads the keyboard once per frame
-    and misses a press and release that fall between two frames (xdotool's `key` does that)."""
-    for k in keys:
-        xdotool("keydown", k)
-        time.sleep(0.05)
-    time.sleep(KEY_HOLD)
-    for k in reversed(keys):
-        xdotool("keyup", k)
-        time.sleep(0.05)
-    time.sleep(KEY_DELAY)
-
-
-def fail(message):
-    print(f"error: {message}")
-    sys.exit(1)
 
 
 def main():
@@ -57,15 +34,8 @@ def main():
     config = os.path.join(out, ".config", "gwdebug")
     state = os.path.join(config, "state.json")
     shutil.rmtree(config, ignore_errors=True)  # a first run: no remembered state or layout
-    proc = subprocess.Popen([gwdebug, scene, "--model", model, "--frame", "20", "--size", "1600x900"],
-                            cwd=out, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True)
-    try:
-        found = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "gwdebug"],
-                               capture_output=True, text=True, timeout=60)
-        if found.returncode != 0:
-            fail("no gwdebug window appeared within 60 s")
-        time.sleep(3.0)  # first frames, the all-frames series (slower under sanitizers)
+
+    def actions():
         xdotool("mousemove", *NEUTRAL)
         time.sleep(KEY_DELAY)
         for _ in range(STEP_FRAMES):
@@ -76,7 +46,7 @@ def main():
         time.sleep(KEY_DELAY)
         xdotool("mousemove", *K_SLIDER)
         time.sleep(KEY_DELAY)
-        # Ctrl held across frames around the click (see press).
+        # Ctrl held across frames around the click (see xdriver.press).
         xdotool("keydown", "ctrl")
         time.sleep(KEY_DELAY)
         xdotool("click", "1")
@@ -91,18 +61,10 @@ def main():
         time.sleep(3.0)  # replan, series, the multisampled picture once it holds still
         press("F12")
         time.sleep(1.0)
-        press("ctrl", "q")
-        output, _ = proc.communicate(timeout=60)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        print(proc.communicate()[0], end="")
-        fail("the window did not quit within 60 s of Ctrl+Q")
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-    print(output, end="")
-    if proc.returncode != 0:
-        fail(f"gwdebug exited {proc.returncode}")
+
+    # First frames, the all-frames series (slower under sanitizers) before the first key.
+    output = drive([gwdebug, scene, "--model", model, "--frame", "20", "--size", "1600x900"], out,
+                   env, actions)
     shot = os.path.join(out, "gwdebug-urban_stop_and_go-frame023.png")
     if f"saved {os.path.basename(shot)}" not in output or not os.path.exists(shot):
         fail(f"F12 did not save {shot} (at frame 23 after three right-arrow steps)")

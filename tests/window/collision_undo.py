@@ -16,7 +16,7 @@ import subprocess
 import sys
 import time
 
-from click_through import NEUTRAL, fail, press, xdotool
+from xdriver import NEUTRAL, drive, fail, press, xdotool
 
 COLLISION_ROW = (989, 314)  # "0.5 car #56" in Collisions of the plan
 EXCLUDE_BUTTON = (1033, 479)  # "Exclude and replan" in the Inspector, #56 inspected
@@ -53,15 +53,7 @@ def main():
     os.makedirs(out, exist_ok=True)
     env = dict(os.environ, HOME=out)
     shutil.rmtree(os.path.join(out, ".config"), ignore_errors=True)
-    proc = subprocess.Popen([gwdebug, scene, "--model", model, "--frame", "31", "--size", "1600x900"],
-                            cwd=out, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True)
-    try:
-        found = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "gwdebug"],
-                               capture_output=True, text=True, timeout=60)
-        if found.returncode != 0:
-            fail("no gwdebug window appeared within 60 s")
-        time.sleep(3.0)
+    def actions():
         click(COLLISION_ROW)
         click(EXCLUDE_BUTTON)
         time.sleep(2.0)  # replan, series, the settled picture
@@ -69,18 +61,9 @@ def main():
         press("ctrl", "z")
         time.sleep(3.0)
         screenshot(out, "undone.png")
-        press("ctrl", "q")
-        output, _ = proc.communicate(timeout=60)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        print(proc.communicate()[0], end="")
-        fail("the window did not quit within 60 s of Ctrl+Q")
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-    print(output, end="")
-    if proc.returncode != 0:
-        fail(f"gwdebug exited {proc.returncode}")
+
+    drive([gwdebug, scene, "--model", model, "--frame", "31", "--size", "1600x900"], out, env,
+          actions)
     if not matches(gwdebug, scene, model, os.path.join(out, "excluded.png"),
                    ["--select", "56", "--exclude", "56"]):
         fail("after clicking the collision row and Exclude, the window does not show #56 "

@@ -16,7 +16,7 @@ import subprocess
 import sys
 import time
 
-from click_through import NEUTRAL, fail, press, xdotool
+from xdriver import NEUTRAL, drive, fail, press, xdotool
 
 K_SLIDER = (1060, 119)  # one line lower than with a model: "planner: NAME" heads the panel
 
@@ -30,14 +30,7 @@ def main():
     env = dict(os.environ, HOME=out)
     shutil.rmtree(os.path.join(out, ".config"), ignore_errors=True)
     args = [scene, "--no-model", "--planner", serve, "--frame", "31", "--size", "1600x900"]
-    proc = subprocess.Popen([gwdebug, *args], cwd=out, env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
-    try:
-        found = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "gwdebug"],
-                               capture_output=True, text=True, timeout=60)
-        if found.returncode != 0:
-            fail("no gwdebug window appeared within 60 s")
-        time.sleep(4.0)  # the planner starts (python, torch) and answers frame 31
+    def actions():
         xdotool("mousemove", *K_SLIDER)
         time.sleep(0.25)
         xdotool("keydown", "ctrl")
@@ -54,18 +47,9 @@ def main():
         time.sleep(3.0)  # the planner's answer for K = 1, the settled picture
         press("F12")
         time.sleep(1.0)
-        press("ctrl", "q")
-        output, _ = proc.communicate(timeout=60)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        print(proc.communicate()[0], end="")
-        fail("the window did not quit within 60 s of Ctrl+Q")
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-    print(output, end="")
-    if proc.returncode != 0:
-        fail(f"gwdebug exited {proc.returncode}")
+
+    # The planner starts (python, torch) and answers frame 31 before the first key.
+    drive([gwdebug, *args], out, env, actions, settle=4.0)
     shot = os.path.join(out, "gwdebug-urban_stop_and_go-frame031.png")
     if not os.path.exists(shot):
         fail(f"F12 did not save {shot}")

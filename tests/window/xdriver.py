@@ -1,0 +1,58 @@
+"""Driving the real gwdebug window under Xvfb with xdotool, shared by the window tests."""
+
+import subprocess
+import sys
+import time
+
+KEY_DELAY = 0.25
+KEY_HOLD = 0.2
+NEUTRAL = (800, 8)  # the empty end of the menu bar: hovering it highlights nothing
+
+
+def xdotool(*args):
+    subprocess.run(["xdotool", *[str(a) for a in args]], check=True, timeout=30)
+
+
+def press(*keys):
+    """Holds the keys for a few frames, as a hand does: ImGui 1.86 reads the keyboard once per frame
+    and misses a press and release that fall between two frames (xdotool's `key` does that)."""
+    for k in keys:
+        xdotool("keydown", k)
+        time.sleep(0.05)
+    time.sleep(KEY_HOLD)
+    for k in reversed(keys):
+        xdotool("keyup", k)
+        time.sleep(0.05)
+    time.sleep(KEY_DELAY)
+
+
+def fail(message):
+    print(f"error: {message}")
+    sys.exit(1)
+
+
+def drive(command, cwd, env, actions, settle=3.0):
+    """Starts the window (`command`), waits for it and `settle` seconds, runs actions(), quits
+    with Ctrl+Q and returns what it printed; fails when it does not appear, quit or exit 0."""
+    proc = subprocess.Popen(command, cwd=cwd, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    try:
+        found = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "gwdebug"],
+                               capture_output=True, text=True, timeout=60)
+        if found.returncode != 0:
+            fail("no gwdebug window appeared within 60 s")
+        time.sleep(settle)
+        actions()
+        press("ctrl", "q")
+        output, _ = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        print(proc.communicate()[0], end="")
+        fail("the window did not quit within 60 s of Ctrl+Q")
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    print(output, end="")
+    if proc.returncode != 0:
+        fail(f"gwdebug exited {proc.returncode}")
+    return output
