@@ -102,8 +102,10 @@ class SceneRecorder:
             self._put(k, "motion_confidence", motion_confidence, (N, None))
 
     def write(self, json_path):
-        """Writes NAME.gwscene.json and NAME.gwscene.safetensors (atomically, each)."""
+        """Writes NAME.gwscene.json and NAME.gwscene.safetensors (atomically, each), creating
+        the folder."""
         if os.path.abspath(json_path) == os.path.abspath(self.source):
             raise ValueError(f"{json_path}: would overwrite the scene being recorded from; "
                              "write the recording under another name")
+        os.makedirs(os.path.dirname(os.path.abspath(json_path)), exist_ok=True)
         write_scene_document(json_path, self.scene, self.tensors)

@@ -54,7 +54,8 @@ if(NOT GW_SANITIZE)
            COMMAND gwdebug ${BUILTIN}/highway_cut_in.gwscene.json --model ${SMALL_WEIGHTS}
                    ${REC_VIEW} --strategy nearest --k 1
                    --snapshot ${REC_DIR}/replanned_k_1.png)
-  set_tests_properties(planner_snapshot_replanned_k_1 PROPERTIES FIXTURES_SETUP recorded_pictures)
+  set_tests_properties(planner_snapshot_replanned_k_1 PROPERTIES FIXTURES_SETUP recorded_pictures
+                       FIXTURES_REQUIRED recorded_reference)
   gw_gl_test(planner_snapshot_replanned_k_1)
   gw_add_gtest_binary_test(planner_recorded_picture_differs_from_other_settings gwrecorded_picture_test)
   set_tests_properties(planner_recorded_picture_differs_from_other_settings PROPERTIES
