@@ -60,6 +60,12 @@ void ViewOptions::add_to(CLI::App& app) {
                  "planner (--planner)")
       ->check(CLI::IsMember({"model", "recorded", "planner"}));
   app.add_flag("--show-help", show_help, "Open with the keys-and-mouse overlay (F1) shown");
+  app.add_option("--rank-by", rank_by,
+                 "The failure finder's ranking: collision, l2, entropy, alpha, static-attention "
+                 "(largest attention on a barrier, cone or other) or unseen-collision (nearest "
+                 "collision partner that was not a neighbour)")
+      ->check(CLI::IsMember(
+          {"collision", "l2", "entropy", "alpha", "static-attention", "unseen-collision"}));
   app.add_option("--compare-with", compare,
                  "What the Compare panel sets the shown plan against: defaults (the model's), "
                  "model, recorded or planner")
@@ -125,6 +131,12 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
     s.set_plan_source(src);
   }
   v.show_help = show_help;
+  if (rank_by) {
+    const std::vector<std::string> names{
+        "collision", "l2", "entropy", "alpha", "static-attention", "unseen-collision"};
+    v.failure_metric =
+        static_cast<int>(std::find(names.begin(), names.end(), *rank_by) - names.begin());
+  }
   if (compare) {
     v.compare_against = *compare == "defaults" ? -1 : static_cast<int>(source_named(*compare));
   }

@@ -86,7 +86,7 @@ PersistentState from_json(const std::string& text) {
   v.show_default_plan = get(view, "default_plan", v.show_default_plan);
   v.show_labels = get(view, "labels", v.show_labels);
   const int fm = get(view, "failure_metric", 0);
-  if (fm >= 0 && fm <= 3) v.failure_metric = fm;
+  if (fm >= 0 && fm <= 5) v.failure_metric = fm;
   const int mh = get(view, "metrics_horizon", v.metrics_horizon);
   if (mh >= 0 && mh <= 5) v.metrics_horizon = mh;
   if (view.contains("hidden_panels") && view["hidden_panels"].is_array()) {

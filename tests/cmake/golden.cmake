@@ -169,3 +169,10 @@ endif()
 # F1: every key and mouse action, over the panels.
 gw_add_golden_test(help_overlay SCENE urban_stop_and_go FRAME 20 DIFFERS_FROM urban_stop_and_go
                    ARGS --model ${GW_GOLDEN_MODEL} --show-help)
+
+# The failure finder ranked by collisions with agents outside K: with K = 1 the plan still hits
+# #56, which was trimmed.
+gw_add_golden_test(rank_unseen_collision SCENE urban_stop_and_go FRAME 31
+                   DIFFERS_FROM collision_explained
+                   ARGS --model ${GW_GOLDEN_MODEL} --k 1 --rank-by unseen-collision
+                        --panels scene,collisions,failures)

@@ -39,6 +39,7 @@ gw_add_gtest(gwmodel_tests
   model/test_neighbour_selection.cpp
   model/test_recorded_features.cpp
   model/test_session.cpp
+  model/test_failure_rankings.cpp
 )
 
 gw_add_gtest(gwviewer_tests viewer/test_mesh_library.cpp viewer/test_persistent_state.cpp)

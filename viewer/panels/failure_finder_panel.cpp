@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include "panels/panel_common.hpp"
@@ -11,17 +12,40 @@ namespace gw::viewer {
 
 namespace {
 
+enum Criterion { kCollision, kL2, kEntropy, kAlphaCollapse, kStaticAttention, kUnseenCollision };
+
+// Larger is worse; -1: the frame has nothing to rank by this criterion.
 double score(const debug::FrameStats& st, int criterion, int steps) {
   switch (criterion) {
-    case 0:
+    case kCollision:
       return st.plan ? metrics::collision_up_to(*st.plan, steps) : -1;
-    case 1:
+    case kL2:
       return st.plan ? metrics::l2_up_to(*st.plan, steps) : -1;
-    case 2:
+    case kEntropy:
       return st.attention_entropy;
-    default:
+    case kAlphaCollapse:
       return st.alpha_collapse;
+    case kStaticAttention:
+      return st.static_attention_agent >= 0 ? st.static_attention : -1;
+    default:  // the nearer the unseen partner, the worse
+      return st.unseen_collision_m >= 0 ? 1.0 / (1.0 + st.unseen_collision_m) : -1;
   }
+}
+
+// The score as the user reads it: the attention on the static agent and who it is, or the unseen
+// partner's distance; plain numbers for the rest.
+std::string score_text(const debug::FrameStats& st, int criterion, double sc) {
+  char buf[64];
+  if (criterion == kStaticAttention) {
+    std::snprintf(buf, sizeof buf, "%.2f #%lld", sc,
+                  static_cast<long long>(st.static_attention_agent));
+  } else if (criterion == kUnseenCollision) {
+    std::snprintf(buf, sizeof buf, "#%lld %.1f m",
+                  static_cast<long long>(st.unseen_collision_agent), st.unseen_collision_m);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.3f", sc);
+  }
+  return buf;
 }
 
 }  // namespace
@@ -30,7 +54,7 @@ void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
   ImGui::SetNextItemWidth(-1);
   ImGui::Combo("##criterion", &v.failure_metric,
                "collision (fraction of steps)\0L2 (longest horizon)\0attention entropy\0alpha "
-               "collapse\0");
+               "collapse\0attention on a static object\0collision with an agent outside K\0");
   const auto& series = s.series();
   if (const std::string e = series.error(); !e.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, to_imvec4(palette::kCollision));
@@ -55,8 +79,10 @@ void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
       std::clamp(static_cast<int>(s.horizon_steps() * s.scene().period + 1e-9), 1, 6);
   const int steps = static_cast<int>(std::lround(seconds / s.scene().period));
   std::vector<int> order;
+  const bool only_scored = v.failure_metric >= kStaticAttention;  // most frames have none
   for (std::size_t f = 0; f < stats.size(); ++f) {
-    if (done[f]) order.push_back(static_cast<int>(f));
+    if (done[f] && (!only_scored || score(stats[f], v.failure_metric, steps) >= 0))
+      order.push_back(static_cast<int>(f));
   }
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     return score(stats[static_cast<std::size_t>(a)], v.failure_metric, steps) >
@@ -89,7 +115,7 @@ void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
       if (sc < 0) {
         ImGui::TextDisabled("n/a");
       } else {
-        ImGui::Text("%.3f", sc);
+        ImGui::TextUnformatted(score_text(st, v.failure_metric, sc).c_str());
       }
       ImGui::TableSetColumnIndex(2);
       if (st.plan) {

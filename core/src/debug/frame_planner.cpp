@@ -136,9 +136,26 @@ std::string explain_frame(const Scene& scene, std::size_t frame, const model::Tr
 
 FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& tr, int heads) {
   FrameStats st;
-  st.explanation = explain_frame(
-      scene, frame, tr,
-      metrics::explain_collisions(scene, frame, plan_points(tr.decoded, tr.decoded.chosen_mode)));
+  const auto hits =
+      metrics::explain_collisions(scene, frame, plan_points(tr.decoded, tr.decoded.chosen_mode));
+  st.explanation = explain_frame(scene, frame, tr, hits);
+  const Frame& f = scene.frames.at(frame);
+  if (!tr.selection.index.empty()) {
+    for (const auto& h : hits) {
+      if (!h.counted) continue;
+      for (std::size_t i = 0; i < f.agents.size(); ++i) {
+        if (f.agents[i].id != h.agent_id) continue;
+        const bool neighbour = std::find(tr.selection.index.begin(), tr.selection.index.end(),
+                                         static_cast<int>(i)) != tr.selection.index.end();
+        const double d =
+            std::hypot(f.agents[i].pose.x - f.ego.pose.x, f.agents[i].pose.y - f.ego.pose.y);
+        if (!neighbour && (st.unseen_collision_m < 0 || d < st.unseen_collision_m)) {
+          st.unseen_collision_m = d;
+          st.unseen_collision_agent = h.agent_id;
+        }
+      }
+    }
+  }
   st.plan = metrics::evaluate_plan(scene, frame, plan_points(tr.decoded, tr.decoded.chosen_mode));
   const auto& sel = tr.selection;
   st.selected = sel.selected();
@@ -156,6 +173,18 @@ FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace
     entropy += h;
   }
   if (attn.rows() > 0 && keys > 1) st.attention_entropy = entropy / attn.rows() / std::log(keys);
+  for (Eigen::Index j = 0; j < attn.cols() && j < static_cast<Eigen::Index>(sel.index.size());
+       ++j) {
+    const int row = sel.index[static_cast<std::size_t>(j)];
+    if (row < 0 || row >= static_cast<int>(f.agents.size())) continue;
+    const AgentState& a = f.agents[static_cast<std::size_t>(row)];
+    if (!model::is_static_class(static_cast<int>(a.cls))) continue;
+    const double received = attn.col(j).mean();
+    if (received > st.static_attention) {
+      st.static_attention = received;
+      st.static_attention_agent = a.id;
+    }
+  }
   double spread = 0;
   int agents = 0;
   for (int idx : sel.index) {

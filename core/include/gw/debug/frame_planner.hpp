@@ -56,6 +56,14 @@ struct FrameStats {
                                  // divided by log(keys): 0 = one neighbour, 1 = uniform
   double alpha_collapse = 0;     // 1 - mean over selected neighbours of (max - min) alpha
   int selected = 0;
+  // The largest attention (mean over heads and ego queries) any static agent (barrier, cone,
+  // other) received, and which one (-1: none was a neighbour): clutter taking the model's focus.
+  double static_attention = 0;
+  std::int64_t static_attention_agent = -1;
+  // The nearest agent the chosen plan collides with (counted) that was not a neighbour: its
+  // distance to the ego now (-1: none), and its id. The model planned into what it did not see.
+  double unseen_collision_m = -1;
+  std::int64_t unseen_collision_agent = -1;
   // One line on why the plan failed, when it collides: the partner, when, whether the model saw it
   // and where it predicted the partner against where it went, e.g. "collides with car #3 at
   // 2.0 s (0.9 m deep); #3 was outside tau; predicted to move 12.0 m by then, moved 3.1 m".
