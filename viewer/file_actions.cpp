@@ -10,7 +10,18 @@ bool open_scene_file(debug::Session& s, ViewState& v, HostLink& h, const std::st
     v.selected_agent.reset();
     v.playing = false;
     v.scene_path = path;
+    // A camera panned or turned for the last scene points at nothing here: follow the new ego
+    // again (the zoom is kept).
+    const float zoom = v.camera.pixels_per_metre;
+    v.camera = Camera{.mode = v.camera.mode};
+    v.camera.pixels_per_metre = zoom;
+    v.follow_ego = v.ego_up = true;
     h.status = "opened " + path;
+    if (s.has_model()) {
+      if (const std::string kept = debug::describe_changes(s.default_settings(), s.settings());
+          !kept.empty())
+        h.status += "; parameters kept from before (defaults -> now): " + kept;
+    }
     return true;
   } catch (const std::exception& e) {
     h.status = std::string("error: ") + e.what();

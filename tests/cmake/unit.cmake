@@ -42,7 +42,8 @@ gw_add_gtest(gwmodel_tests
   model/test_failure_rankings.cpp
 )
 
-gw_add_gtest(gwviewer_tests viewer/test_mesh_library.cpp viewer/test_persistent_state.cpp)
+gw_add_gtest(gwviewer_tests viewer/test_mesh_library.cpp viewer/test_persistent_state.cpp
+             viewer/test_file_actions.cpp)
 target_link_libraries(gwviewer_tests PRIVATE gwviewer)
 
 # Its own binary: it replaces malloc to count allocations.

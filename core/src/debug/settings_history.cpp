@@ -50,6 +50,32 @@ void SettingsHistory::clear() {
   last_mergeable_ = false;
 }
 
+std::string describe_changes(model::InferenceSettings from, const model::InferenceSettings& to) {
+  std::string out;
+  // describe_change names the first difference; take it over and look again.
+  for (int field = 0; field < 8 && !(from == to); ++field) {
+    out += (out.empty() ? "" : ", ") + describe_change(from, to);
+    if (from.K != to.K) {
+      from.K = to.K;
+    } else if (from.tau != to.tau) {
+      from.tau = to.tau;
+    } else if (from.S != to.S) {
+      from.S = to.S;
+    } else if (from.solver != to.solver) {
+      from.solver = to.solver;
+    } else if (from.strategy != to.strategy) {
+      from.strategy = to.strategy;
+    } else if (from.graph != to.graph) {
+      from.graph = to.graph;
+    } else if (from.ignore_static != to.ignore_static) {
+      from.ignore_static = to.ignore_static;
+    } else {
+      from.excluded = to.excluded;
+    }
+  }
+  return out;
+}
+
 std::string describe_change(const model::InferenceSettings& a, const model::InferenceSettings& b) {
   char buf[96];
   if (a.K != b.K) {

@@ -35,5 +35,7 @@ class SettingsHistory {
 // -> 12.5".
 std::string describe_change(const model::InferenceSettings& from,
                             const model::InferenceSettings& to);
+// Every difference, comma-separated ("K 3 -> 8, tau 12.0 -> 20.0"; "" when equal).
+std::string describe_changes(model::InferenceSettings from, const model::InferenceSettings& to);
 
 }  // namespace gw::debug
