@@ -34,7 +34,13 @@ foreach(name scene_json safetensors weights commonroad bookmarks)
   set_tests_properties(fuzz_${name} PROPERTIES DEPENDS fuzz_${name}_corpus)
 endforeach()
 
+# The ScenarioNet seed is a pickle, so it is written at test time from code (write_seeds.py)
+# rather than committed: no recorded-data format sits in the repository.
+add_test(NAME fuzz_scenarionet_seed
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/write_seeds.py ${work}/seeds --only scenarionet)
+set_tests_properties(fuzz_scenarionet_seed PROPERTIES FIXTURES_SETUP scenarionet_seed)
 add_test(NAME fuzz_scenarionet
          COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_scenarionet.py
-                 --seconds ${GW_FUZZ_SECONDS} --seed ${GW_FUZZ_SEED} --corpus ${corpus}/scenarionet
+                 --seconds ${GW_FUZZ_SECONDS} --seed ${GW_FUZZ_SEED} --corpus ${work}/seeds/scenarionet
                  --crashes ${work}/crashes)
+set_tests_properties(fuzz_scenarionet PROPERTIES FIXTURES_REQUIRED scenarionet_seed)

@@ -8,7 +8,8 @@ Each input runs through the importer's command line in this process and must end
 or 1 with one line "error: FILE...", within --case-seconds and the address-space cap; anything
 else (a traceback, a hang, a second line) is written to --crashes and fails the run.
 
-    /usr/bin/python3 tests/fuzz/fuzz_scenarionet.py --seconds 60 --corpus tests/fuzz/corpus/scenarionet
+    /usr/bin/python3 tests/fuzz/write_seeds.py /tmp/seeds --only scenarionet
+    /usr/bin/python3 tests/fuzz/fuzz_scenarionet.py --seconds 60 --corpus /tmp/seeds/scenarionet
 """
 
 import argparse

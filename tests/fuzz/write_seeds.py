@@ -1,7 +1,10 @@
 """Writes the seed inputs of tests/fuzz/corpus (run once; the outputs are committed beside the
-crash inputs the fuzzers have found). Small on purpose: libFuzzer mutates small inputs faster.
+crash inputs the fuzzers have found), except the ScenarioNet pickle, which the fuzz test writes
+into its build folder (`--only scenarionet`). Small on purpose: libFuzzer mutates small inputs
+faster.
 
     /usr/bin/python3 tests/fuzz/write_seeds.py tests/fuzz/corpus
+    /usr/bin/python3 tests/fuzz/write_seeds.py /tmp/seeds --only scenarionet
 """
 
 import json
@@ -127,13 +130,17 @@ def scenarionet_seeds(out):
         pickle.dump(sc, f, protocol=4)
 
 
-def main(root):
+def main(argv):
+    root = argv[0]
+    only = argv[2] if len(argv) == 3 and argv[1] == "--only" else None
     for name, write in (("scene_json", scene_seeds), ("safetensors", safetensors_seeds),
                         ("bookmarks", bookmark_seeds), ("commonroad", commonroad_seeds),
                         ("scenarionet", scenarionet_seeds)):
+        if only not in (None, name) or (only is None and name == "scenarionet"):
+            continue
         os.makedirs(os.path.join(root, name), exist_ok=True)
         write(os.path.join(root, name))
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    main(sys.argv[1:])
