@@ -20,7 +20,7 @@ import subprocess
 import sys
 import time
 
-from xdriver import KEY_DELAY, NEUTRAL, drive, fail, press, xdotool
+from xdriver import KEY_DELAY, NEUTRAL, drive, fail, press, type_into_slider, xdotool
 
 STEP_FRAMES = 3
 IMPORTANCE_ROW_53 = (1300, 518)  # the agent column of #53's row at frame 23, sorted by id
@@ -44,19 +44,7 @@ def main():
         time.sleep(KEY_DELAY)
         xdotool("click", "1")
         time.sleep(KEY_DELAY)
-        xdotool("mousemove", *K_SLIDER)
-        time.sleep(KEY_DELAY)
-        # Ctrl held across frames around the click (see xdriver.press).
-        xdotool("keydown", "ctrl")
-        time.sleep(KEY_DELAY)
-        xdotool("click", "1")
-        time.sleep(KEY_DELAY)
-        xdotool("keyup", "ctrl")
-        time.sleep(KEY_DELAY)
-        press("ctrl", "a")
-        xdotool("type", "5")
-        time.sleep(KEY_DELAY)
-        press("Return")
+        type_into_slider(K_SLIDER, "5")
         xdotool("mousemove", *NEUTRAL)
         time.sleep(3.0)  # replan, series, the multisampled picture once it holds still
         press("F12")

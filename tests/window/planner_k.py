@@ -16,7 +16,7 @@ import subprocess
 import sys
 import time
 
-from xdriver import NEUTRAL, drive, fail, press, xdotool
+from xdriver import NEUTRAL, drive, fail, press, type_into_slider, xdotool
 
 K_SLIDER = (1060, 119)  # one line lower than with a model: "planner: NAME" heads the panel
 
@@ -31,18 +31,7 @@ def main():
     shutil.rmtree(os.path.join(out, ".config"), ignore_errors=True)
     args = [scene, "--no-model", "--planner", serve, "--frame", "31", "--size", "1600x900"]
     def actions():
-        xdotool("mousemove", *K_SLIDER)
-        time.sleep(0.25)
-        xdotool("keydown", "ctrl")
-        time.sleep(0.25)
-        xdotool("click", "1")
-        time.sleep(0.25)
-        xdotool("keyup", "ctrl")
-        time.sleep(0.25)
-        press("ctrl", "a")
-        xdotool("type", "1")
-        time.sleep(0.25)
-        press("Return")
+        type_into_slider(K_SLIDER, "1")
         xdotool("mousemove", *NEUTRAL)
         time.sleep(3.0)  # the planner's answer for K = 1, the settled picture
         press("F12")

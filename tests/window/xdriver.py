@@ -26,6 +26,23 @@ def press(*keys):
     time.sleep(KEY_DELAY)
 
 
+def type_into_slider(at, text):
+    """Ctrl+click on a slider (ImGui turns it into a text field; Ctrl held across frames around
+    the click, see press), replace its text and press Return."""
+    xdotool("mousemove", *at)
+    time.sleep(KEY_DELAY)
+    xdotool("keydown", "ctrl")
+    time.sleep(KEY_DELAY)
+    xdotool("click", "1")
+    time.sleep(KEY_DELAY)
+    xdotool("keyup", "ctrl")
+    time.sleep(KEY_DELAY)
+    press("ctrl", "a")
+    xdotool("type", text)
+    time.sleep(KEY_DELAY)
+    press("Return")
+
+
 def fail(message):
     print(f"error: {message}")
     sys.exit(1)

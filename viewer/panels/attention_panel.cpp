@@ -83,14 +83,10 @@ void draw_attention_panel(debug::Session& s, ViewState& v) {
   const auto& tr = s.trace();
   const int heads = s.heads();
   if (heads == 0 || tr.ecig_attn.cols() == 0) {
-    ImGui::PushTextWrapPos(0);
-    ImGui::TextDisabled("The %s gave no attention (%s).",
-                        std::string(debug::to_string(s.plan_source())).c_str(),
-                        s.plan_source() == debug::PlanSource::Recorded
-                            ? "record recorded.attention [M_ego, N] or recorded.neighbours with "
-                              "recorded.attention_heads"
-                            : "its reply has no neighbours and ecig_attn");
-    ImGui::PopTextWrapPos();
+    explain_missing_output(s, "attention",
+                           "record recorded.attention [M_ego, N] or recorded.neighbours with "
+                           "recorded.attention_heads",
+                           "its reply has no neighbours and ecig_attn");
     return;
   }
   const int q_count = static_cast<int>(tr.ecig_attn.rows()) / heads;

@@ -34,13 +34,8 @@ void draw_importance_panel(debug::Session& s, ViewState& v) {
   const auto& sel = s.trace().selection;
   const int N = in.agents(), M = static_cast<int>(d.alpha.cols());
   if (d.alpha.rows() != N || M == 0) {
-    ImGui::PushTextWrapPos(0);
-    ImGui::TextDisabled("The %s gave no importance alpha (%s).",
-                        std::string(debug::to_string(s.plan_source())).c_str(),
-                        s.plan_source() == debug::PlanSource::Recorded
-                            ? "record recorded.alpha [N, M]"
-                            : "its reply has no alpha");
-    ImGui::PopTextWrapPos();
+    explain_missing_output(s, "importance alpha", "record recorded.alpha [N, M]",
+                           "its reply has no alpha");
     return;
   }
   ImGui::TextDisabled("alpha per agent and mode at flow t = %.2f; rows: nbr = selected neighbour",

@@ -36,6 +36,16 @@ int input_row(const debug::Session& s, std::int64_t id) {
   return it == ids.end() ? -1 : static_cast<int>(it - ids.begin());
 }
 
+void explain_missing_output(const debug::Session& s, const char* what, const char* record,
+                            const char* reply) {
+  const bool recorded = s.plan_source() == debug::PlanSource::Recorded;
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextDisabled("The %s gave no %s (%s).",
+                      std::string(debug::to_string(s.plan_source())).c_str(), what,
+                      recorded ? record : reply);
+  ImGui::PopTextWrapPos();
+}
+
 namespace {
 
 // Frames in which no widget was active; a change joins the one before it when a widget has been

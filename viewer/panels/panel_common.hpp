@@ -32,6 +32,12 @@ int input_row(const debug::Session& s, std::int64_t id);
 // without a recording, the planner still working or failed.
 std::string no_plan_message(const debug::Session& s);
 
+// The line a panel shows when the plan source in use did not provide what it draws: "The recorded
+// gave no importance alpha (record recorded.alpha [N, M])." `record` says what to record into a
+// scene, `reply` what a planner's reply lacks.
+void explain_missing_output(const debug::Session& s, const char* what, const char* record,
+                            const char* reply);
+
 // Changes the session's parameters through a copy, as one undo step (a slider drag merges into
 // one); shows the reason in the status line when the new set is invalid.
 void apply_settings(debug::Session& s, HostLink& h, const model::InferenceSettings& next);

@@ -191,13 +191,9 @@ void draw_world_state_panel(debug::Session& s, ViewState& v) {
   (void)v;
   const auto& tr = s.trace();
   if (tr.w_steps.size() < 2 || tr.w_steps.front().cols() < 2) {
-    ImGui::PushTextWrapPos(0);
-    ImGui::TextDisabled("The %s gave no world states W over flow time (%s).",
-                        std::string(debug::to_string(s.plan_source())).c_str(),
-                        s.plan_source() == debug::PlanSource::Recorded
-                            ? "record recorded.world_state [S + 1, N + 1, C]"
-                            : "its reply has no w_steps");
-    ImGui::PopTextWrapPos();
+    explain_missing_output(s, "world states W over flow time",
+                           "record recorded.world_state [S + 1, N + 1, C]",
+                           "its reply has no w_steps");
     return;
   }
   const std::vector<Node> nodes = active_nodes(s);

@@ -16,24 +16,31 @@ void SettingsHistory::record(const model::InferenceSettings& before,
   last_mergeable_ = true;
 }
 
+namespace {
+
+// Undo and redo are the same move between the two stacks.
+std::optional<model::InferenceSettings> step(std::vector<model::InferenceSettings>& from,
+                                             std::vector<model::InferenceSettings>& to,
+                                             const model::InferenceSettings& current) {
+  if (from.empty()) return std::nullopt;
+  model::InferenceSettings target = from.back();
+  from.pop_back();
+  to.push_back(current);
+  return target;
+}
+
+}  // namespace
+
 std::optional<model::InferenceSettings> SettingsHistory::undo(
     const model::InferenceSettings& current) {
-  if (undo_.empty()) return std::nullopt;
-  model::InferenceSettings back = undo_.back();
-  undo_.pop_back();
-  redo_.push_back(current);
   last_mergeable_ = false;
-  return back;
+  return step(undo_, redo_, current);
 }
 
 std::optional<model::InferenceSettings> SettingsHistory::redo(
     const model::InferenceSettings& current) {
-  if (redo_.empty()) return std::nullopt;
-  model::InferenceSettings next = redo_.back();
-  redo_.pop_back();
-  undo_.push_back(current);
   last_mergeable_ = false;
-  return next;
+  return step(redo_, undo_, current);
 }
 
 std::string SettingsHistory::undo_label(const model::InferenceSettings& current) const {
