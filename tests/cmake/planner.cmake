@@ -67,3 +67,10 @@ endif()
 add_test(NAME planner_own_planner_doc_examples
          COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/run_doc_examples.py
                  $<TARGET_FILE:gwdebug> ${GW_PYTHON})
+
+# Asking for a plan source the session does not have is a usage error naming the option.
+gw_cli_test(plan_source_recorded_without_recording 2
+            "--plan-source: this scene has no recorded.plan tensors"
+            ${BUILTIN}/highway_cut_in.gwscene.json --plan-source recorded --snapshot ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+gw_cli_test(plan_source_planner_without_planner 2 "--plan-source: needs --planner CMD"
+            ${BUILTIN}/highway_cut_in.gwscene.json --plan-source planner --snapshot ${CMAKE_CURRENT_BINARY_DIR}/never.png)
