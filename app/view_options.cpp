@@ -60,6 +60,8 @@ void ViewOptions::add_to(CLI::App& app) {
                  "planner (--planner)")
       ->check(CLI::IsMember({"model", "recorded", "planner"}));
   app.add_flag("--show-help", show_help, "Open with the keys-and-mouse overlay (F1) shown");
+  app.add_flag("--split", split,
+               "Split the scene view: the shown plan on the left, --compare-with's on the right");
   app.add_option("--rank-by", rank_by,
                  "The failure finder's ranking: collision, l2, entropy, alpha, static-attention "
                  "(largest attention on a barrier, cone or other) or unseen-collision (nearest "
@@ -131,6 +133,7 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
     s.set_plan_source(src);
   }
   v.show_help = show_help;
+  v.split = split;
   if (rank_by) {
     const std::vector<std::string> names{
         "collision", "l2", "entropy", "alpha", "static-attention", "unseen-collision"};

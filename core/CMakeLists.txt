@@ -35,6 +35,7 @@ add_library(gwcore STATIC
   src/image/png_io.cpp
   src/image/image_compare.cpp
   src/debug/bookmarks.cpp
+  src/debug/failure_ranking.cpp
   src/debug/frame_planner.cpp
   src/debug/frame_series.cpp
   src/debug/recorded_plan.cpp

@@ -10,10 +10,10 @@ std::map<Tile, PanelRect> tiles(float width, float height) {
   const float side = std::max(260.0f, 0.2f * width);
   const float scene_w = std::max(200.0f, width - 2 * side);
   const float timeline_h = 64;  // title, controls and a status line
-  const float top_h = std::max(200.0f, 0.64f * height);
+  const float top_h = std::max(200.0f, 0.6f * height);
   const float bottom_y = top_h + timeline_h;
   const float bottom_h = std::max(60.0f, height - bottom_y);
-  const float ws_w = 0.36f * width, m_w = 0.24f * width, c_w = 0.2f * width;
+  const float ws_w = 0.3f * width, m_w = 0.3f * width, c_w = 0.2f * width;
   const float f_x = ws_w + m_w + c_w;
   return {{Tile::Scene, {0, 0, scene_w, top_h}},
           {Tile::Right, {scene_w, 0, side, top_h}},

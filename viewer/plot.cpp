@@ -19,10 +19,27 @@ double tick_step(double span, int target) {
   return 10 * mag;
 }
 
+constexpr float kLeft = 44, kBottom = 30, kRight = 8, kTop = 16;  // y label above the frame
+
+std::optional<double> clicked_x(bool hovered, const ImVec2& lo, const ImVec2& hi, double x0,
+                                double x1) {
+  if (!hovered || !ImGui::IsMouseClicked(ImGuiMouseButton_Left)) return std::nullopt;
+  const float mx = ImGui::GetIO().MousePos.x;
+  if (mx < lo.x || mx > hi.x) return std::nullopt;
+  return x0 + (mx - lo.x) / (hi.x - lo.x) * (x1 - x0);
+}
+
+void draw_cursor(ImDrawList* dl, const ImVec2& lo, const ImVec2& hi, double x, double x0,
+                 double x1) {
+  if (!std::isfinite(x) || x < x0 || x > x1) return;
+  const float px = lo.x + static_cast<float>((x - x0) / (x1 - x0)) * (hi.x - lo.x);
+  dl->AddLine(ImVec2(px, lo.y), ImVec2(px, hi.y), IM_COL32(230, 230, 230, 170), 1.0f);
+}
+
 }  // namespace
 
-void draw_plot(const char* id, const ImVec2& size, const PlotAxes& axes,
-               const std::vector<PlotSeries>& series) {
+std::optional<double> draw_plot(const char* id, const ImVec2& size, const PlotAxes& axes,
+                                const std::vector<PlotSeries>& series) {
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = 0, y1 = 0;
   for (const PlotSeries& s : series) {
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -41,24 +58,34 @@ void draw_plot(const char* id, const ImVec2& size, const PlotAxes& axes,
   const double pad = 0.06 * (y1 - y0);
   y1 += pad;
   if (y0 < 0) y0 -= pad;
+  if (std::isfinite(axes.x_min) && std::isfinite(axes.x_max) && axes.x_max > axes.x_min) {
+    x0 = axes.x_min;
+    x1 = axes.x_max;
+  }
+  if (std::isfinite(axes.y_min) && std::isfinite(axes.y_max) && axes.y_max > axes.y_min) {
+    y0 = axes.y_min;
+    y1 = axes.y_max;
+  }
 
   const ImVec2 a = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton(id, size);
   const bool hovered = ImGui::IsItemHovered();
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const float left = 44, bottom = 30, right = 8, top = 16;  // the y label sits above the frame
-  const ImVec2 lo(a.x + left, a.y + top), hi(a.x + size.x - right, a.y + size.y - bottom);
-  if (hi.x - lo.x < 20 || hi.y - lo.y < 20) return;
+  const float bottom = axes.x_axis_labels ? kBottom : 3;
+  const ImVec2 lo(a.x + kLeft, a.y + kTop), hi(a.x + size.x - kRight, a.y + size.y - bottom);
+  if (hi.x - lo.x < 20 || hi.y - lo.y < 16) return std::nullopt;
   const auto px = [&](double x, double y) {
     return ImVec2(lo.x + static_cast<float>((x - x0) / (x1 - x0)) * (hi.x - lo.x),
                   hi.y - static_cast<float>((y - y0) / (y1 - y0)) * (hi.y - lo.y));
   };
   const ImU32 grid = IM_COL32(70, 74, 82, 255), text = IM_COL32(170, 170, 170, 255);
   char buf[64];
-  const double xs = tick_step(x1 - x0, 6), ys = tick_step(y1 - y0, 4);
+  const double xs = tick_step(x1 - x0, 6);
+  const double ys = tick_step(y1 - y0, std::clamp(static_cast<int>((hi.y - lo.y) / 22), 2, 4));
   for (double x = std::ceil(x0 / xs) * xs; x <= x1 + 1e-9; x += xs) {
     const ImVec2 p = px(x, y0);
     dl->AddLine(ImVec2(p.x, lo.y), ImVec2(p.x, hi.y), grid);
+    if (!axes.x_axis_labels) continue;
     std::snprintf(buf, sizeof buf, "%g", std::abs(x) < 1e-12 ? 0.0 : x);
     dl->AddText(ImVec2(p.x - 6, hi.y + 2), text, buf);
   }
@@ -69,7 +96,8 @@ void draw_plot(const char* id, const ImVec2& size, const PlotAxes& axes,
     dl->AddText(ImVec2(a.x + 2, p.y - 7), text, buf);
   }
   dl->AddRect(lo, hi, grid);
-  dl->AddText(ImVec2(0.5f * (lo.x + hi.x) - 20, hi.y + 15), text, axes.x_label.c_str());
+  if (axes.x_axis_labels)
+    dl->AddText(ImVec2(0.5f * (lo.x + hi.x) - 20, hi.y + 15), text, axes.x_label.c_str());
   dl->AddText(ImVec2(lo.x, a.y), text, axes.y_label.c_str());
 
   dl->PushClipRect(lo, hi, true);
@@ -83,9 +111,11 @@ void draw_plot(const char* id, const ImVec2& size, const PlotAxes& axes,
     }
     for (const ImVec2& p : pts) dl->AddCircleFilled(p, s.width + 0.5f, s.colour.packed());
   }
+  draw_cursor(dl, lo, hi, axes.cursor_x, x0, x1);
   dl->PopClipRect();
 
-  if (!hovered) return;
+  const auto click = clicked_x(hovered, lo, hi, x0, x1);
+  if (!hovered) return click;
   const ImVec2 m = ImGui::GetIO().MousePos;
   const PlotSeries* best = nullptr;
   std::size_t best_i = 0;
@@ -106,6 +136,36 @@ void draw_plot(const char* id, const ImVec2& size, const PlotAxes& axes,
     ImGui::SetTooltip("%s\n%s %.2f\n%s %.2f", best->name.c_str(), axes.x_label.c_str(),
                       best->x[best_i], axes.y_label.c_str(), best->y[best_i]);
   }
+  return click;
+}
+
+std::optional<double> draw_band(const char* id, const ImVec2& size, const std::string& label,
+                                double x0, double x1, double cursor_x,
+                                const std::vector<BandSpan>& spans) {
+  if (!(x1 > x0)) x1 = x0 + 1;
+  const ImVec2 a = ImGui::GetCursorScreenPos();
+  ImGui::InvisibleButton(id, size);
+  const bool hovered = ImGui::IsItemHovered();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 lo(a.x + kLeft, a.y + kTop), hi(a.x + size.x - kRight, a.y + size.y - 2);
+  if (hi.x - lo.x < 20 || hi.y - lo.y < 4) return std::nullopt;
+  const auto px = [&](double x) {
+    return lo.x + static_cast<float>((x - x0) / (x1 - x0)) * (hi.x - lo.x);
+  };
+  const ImU32 grid = IM_COL32(70, 74, 82, 255), text = IM_COL32(170, 170, 170, 255);
+  dl->AddText(ImVec2(lo.x, a.y), text, label.c_str());
+  const BandSpan* under = nullptr;
+  const float mx = ImGui::GetIO().MousePos.x;
+  for (const BandSpan& b : spans) {
+    const float l = px(std::max(b.x0, x0)), r = px(std::min(b.x1, x1));
+    if (r <= l) continue;
+    dl->AddRectFilled(ImVec2(l, lo.y), ImVec2(r, hi.y), b.colour.packed());
+    if (hovered && mx >= l && mx < r) under = &b;
+  }
+  dl->AddRect(lo, hi, grid);
+  draw_cursor(dl, lo, hi, cursor_x, x0, x1);
+  if (under) ImGui::SetTooltip("%s", under->name.c_str());
+  return clicked_x(hovered, lo, hi, x0, x1);
 }
 
 }  // namespace gw::viewer

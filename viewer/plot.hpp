@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,13 +20,32 @@ struct PlotSeries {
 };
 
 struct PlotAxes {
-  std::string x_label, y_label;  // with units: "t (s)", "speed (m/s)"
+  std::string x_label, y_label;                                // with units: "t (s)", "speed (m/s)"
+  double cursor_x = std::numeric_limits<double>::quiet_NaN();  // a vertical line: "now"
+  double y_min = std::numeric_limits<double>::quiet_NaN();     // fixed y range when both set
+  double y_max = std::numeric_limits<double>::quiet_NaN();
+  double x_min = std::numeric_limits<double>::quiet_NaN();  // fixed x range when both set (plots
+  double x_max = std::numeric_limits<double>::quiet_NaN();  // stacked over one time axis)
+  bool x_axis_labels = true;  // false: the x ticks' numbers and label are left to a plot below
+};
+
+// One span of a state band: [x0, x1) drawn in `colour`, named in the hover read-out.
+struct BandSpan {
+  double x0, x1;
+  Rgba colour;
+  std::string name;
 };
 
 // A line plot in the next `size` of the window: axes with ticks at round values and unit labels,
 // the series, and a hover read-out of the nearest point ("name: t 2.5 s, 7.1 m/s"). The ranges
-// fit the data (y always includes 0). The one plotting helper every panel draws with.
-void draw_plot(const char* id, const ImVec2& size, const PlotAxes& axes,
-               const std::vector<PlotSeries>& series);
+// fit the data (y always includes 0) unless the axes fix y. The one plotting helper every panel
+// draws with. Returns the x (data units) the user clicked at, if they did.
+std::optional<double> draw_plot(const char* id, const ImVec2& size, const PlotAxes& axes,
+                                const std::vector<PlotSeries>& series);
+// A band of states along x (what something was at each time), in the same frame as draw_plot
+// over [x0, x1] so that the two line up when stacked. Returns the clicked x.
+std::optional<double> draw_band(const char* id, const ImVec2& size, const std::string& label,
+                                double x0, double x1, double cursor_x,
+                                const std::vector<BandSpan>& spans);
 
 }  // namespace gw::viewer

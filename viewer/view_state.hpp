@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/camera.hpp"
@@ -23,6 +24,7 @@ struct ViewState {
   // What the Compare panel sets the shown plan against: -1 the model with its default settings,
   // else a debug::PlanSource (another source's plan of the same frame).
   int compare_against = -1;
+  bool split = false;                // the scene view shows that plan too, on the right
   bool modes_of_all_agents = false;  // false: neighbours and the inspected agent only
   bool show_collisions = true;       // the planned ego box and its partner at a collision step
   int collision_row = -1;            // the Collisions panel's row drawn; -1: the first counted
@@ -42,7 +44,9 @@ struct ViewState {
   float play_speed = 1.0f;  // scene seconds per wall second
   double play_clock = 0.0;  // accumulated time towards the next frame
 
-  int failure_metric = 0;   // FailureFinder ranking criterion
+  int failure_metric = 0;  // FailureFinder ranking criterion (debug::FailureCriterion)
+  // The open scene's bookmarks (frame, note), marked on the timeline; kept by the Bookmarks panel.
+  std::vector<std::pair<std::size_t, std::string>> timeline_bookmarks;
   int metrics_horizon = 5;  // index into 1..6 s for the curve
 
   std::string scene_path, model_path;  // what is open, for dialogs and bookmarks

@@ -84,6 +84,12 @@ gw_add_golden_test(collision_exclude_56 ${COLLISION} DIFFERS_FROM collision_expl
 gw_add_golden_test(kinematics ${COLLISION} ARGS --model ${GW_GOLDEN_MODEL} --panels scene,kinematics)
 gw_add_golden_test(kinematics_frame_10 SCENE urban_stop_and_go FRAME 10 DIFFERS_FROM kinematics
                    ARGS --model ${GW_GOLDEN_MODEL} --panels scene,kinematics)
+# Parked car #56 over the whole scene: distance, the attention it received, alpha per mode and when
+# it was a neighbour; the failure finder's worst frames marked on the timeline.
+set(AGENT_VIEW --panels scene,timeline,agent_timeline,failures)
+gw_add_golden_test(agent_timeline ${COLLISION} ARGS --model ${GW_GOLDEN_MODEL} --select 56 ${AGENT_VIEW})
+gw_add_golden_test(agent_timeline_select_4 ${COLLISION} DIFFERS_FROM agent_timeline
+                   ARGS --model ${GW_GOLDEN_MODEL} --select 4 ${AGENT_VIEW})
 gw_add_golden_test(no_model SCENE urban_stop_and_go FRAME 20 DIFFERS_FROM urban_stop_and_go ARGS --no-model)
 
 set(BAD_PNG ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
@@ -164,7 +170,18 @@ if(NOT GW_SANITIZE)
                      SCENE_FILE ${REC_DIR}/highway_cut_in.gwscene.json FIXTURE recorded_reference
                      FRAME 20 DIFFERS_FROM compare_recorded_with_model
                      ARGS ${COMPARE_VIEW} --compare-with defaults)
+  # The split view: the recording on the left, the model's replan with its default (radius)
+  # selection on the right; one camera and selection, each side's figures over its picture.
+  gw_add_golden_test(split_recorded_vs_model SCENE_FILE ${REC_DIR}/highway_cut_in.gwscene.json
+                     FIXTURE recorded_reference FRAME 20
+                     ARGS --model ${GW_GOLDEN_MODEL} --plan-source recorded --compare-with model
+                          --split --select 2 --panels scene,compare,timeline)
 endif()
+
+# Split: K = 1 (the plan hits trimmed #56) beside the defaults' K = 3 (#56 a neighbour).
+set(SPLIT_VIEW --model ${GW_GOLDEN_MODEL} --k 1 --select 56 --panels scene,compare,timeline,attention)
+gw_add_golden_test(split_k_1_vs_defaults ${COLLISION} ARGS ${SPLIT_VIEW} --split)
+gw_add_golden_test(split_k_1_unsplit ${COLLISION} DIFFERS_FROM split_k_1_vs_defaults ARGS ${SPLIT_VIEW})
 
 # F1: every key and mouse action, over the panels.
 gw_add_golden_test(help_overlay SCENE urban_stop_and_go FRAME 20 DIFFERS_FROM urban_stop_and_go

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/source_dir.hpp"
+#include "gw/debug/failure_ranking.hpp"
 #include "gw/debug/frame_planner.hpp"
 #include "gw/model/model_weights.hpp"
 #include "gw/scene_io.hpp"
@@ -61,5 +62,67 @@ TEST(FailureRankings, AttentionOnAStaticAgentIsFound) {
 }
 
 }  // namespace
+
+// The agent timeline's roles for #56 at frame 31: a neighbour with K = 3, trimmed with K = 1,
+// excluded when excluded, and outside tau when tau is smaller than its distance.
+TEST(AgentFrameRoles, FollowTheSelectionRules) {
+  const Scene scene = load_scene(GW_SOURCE_DIR + "/scenes/builtin/urban_stop_and_go.gwscene.json");
+  const Frame& f = scene.frames[31];
+  int row = -1;
+  for (std::size_t i = 0; i < f.agents.size(); ++i) {
+    if (f.agents[i].id == 56) row = static_cast<int>(i);
+  }
+  ASSERT_GE(row, 0);
+  const AgentState* a = &f.agents[static_cast<std::size_t>(row)];
+  FramePlanner planner(model::ModelWeights::load(GW_SOURCE_DIR + kSmall));
+  auto role_with = [&](const model::InferenceSettings& s) {
+    planner.plan(scene, 31, s);
+    return agent_frame_role(frame_stats(scene, 31, planner.trace(), 2), a, row, s);
+  };
+  model::InferenceSettings s = planner.weights().config.defaults;
+  s.K = 3;
+  EXPECT_EQ(role_with(s), AgentFrameRole::Neighbour);
+  s.K = 1;
+  EXPECT_EQ(role_with(s), AgentFrameRole::Trimmed);
+  s.excluded = {56};
+  EXPECT_EQ(role_with(s), AgentFrameRole::Excluded);
+  s.excluded.clear();
+  s.tau = 1.0f;
+  EXPECT_EQ(role_with(s), AgentFrameRole::OutsideTau);
+  s.strategy = model::NeighbourStrategy::Nearest;  // no tau: not kept is trimmed by K
+  EXPECT_EQ(role_with(s), AgentFrameRole::Trimmed);
+  EXPECT_EQ(agent_frame_role(FrameStats{}, nullptr, -1, s), AgentFrameRole::Absent);
+}
+
+// The timeline reads the attention each slot received and alpha per agent off the frame's stats.
+TEST(AgentFrameRoles, StatsKeepSlotAttentionAndAlpha) {
+  const FrameStats st = stats_with_k(3);
+  ASSERT_EQ(st.slot_rows.size(), 3u);
+  ASSERT_EQ(st.slot_attention.size(), 3u);
+  double sum = 0;
+  for (float w : st.slot_attention) sum += w;
+  EXPECT_NEAR(sum, 1.0, 1e-5);  // mean over heads and queries of rows that each sum to 1
+  EXPECT_GT(st.alpha.rows(), 0);
+  EXPECT_TRUE(st.roles_from_rules);
+}
+
+TEST(FailureRanking, WorstFirstAndOnlyScoredFramesForSparseCriteria) {
+  std::vector<FrameStats> stats(4);
+  stats[0].attention_entropy = 0.2;
+  stats[1].attention_entropy = 0.9;
+  stats[2].attention_entropy = 0.5;
+  stats[3].attention_entropy = 0.9;
+  stats[2].static_attention_agent = 7;
+  stats[2].static_attention = 0.4;
+  const std::vector<char> done{1, 1, 1, 0};
+  EXPECT_EQ(rank_failures(stats, done, FailureCriterion::AttentionEntropy, 6),
+            (std::vector<int>{1, 2, 0}));
+  EXPECT_EQ(rank_failures(stats, done, FailureCriterion::StaticAttention, 6),
+            (std::vector<int>{2}));
+  EXPECT_EQ(failure_score_text(stats[2], FailureCriterion::StaticAttention, 0.4), "0.40 #7");
+  EXPECT_EQ(failure_horizon_seconds(12, 0.5), 6);
+  EXPECT_EQ(failure_horizon_seconds(4, 0.5), 2);
+  EXPECT_EQ(failure_horizon_seconds(1, 0.5), 1);
+}
 
 }  // namespace gw::debug

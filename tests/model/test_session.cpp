@@ -139,4 +139,42 @@ TEST(Session, CollisionsAreExplainedWhereTheMetricCountsThem) {
             std::string::npos);
 }
 
+// The split view's right side: while shown, the other plan answers every shown-plan accessor and
+// the defaults' settings; afterwards the session is as it was, and nothing was replanned.
+TEST(Session, ShowOtherAnswersForTheOtherPlanAndRestores) {
+  Session s;
+  open_session(s);
+  model::InferenceSettings k1 = s.settings();
+  k1.K = 1;
+  s.set_settings(k1);
+  s.set_frame(31);
+  s.update();
+  const int replans = s.replans();
+  const model::Trace* mine = &s.trace();
+  const auto my_collisions = s.plan_collisions().size();
+  {
+    const auto other = s.show_other(std::nullopt);
+    EXPECT_EQ(&s.trace(), &s.default_trace());
+    EXPECT_EQ(s.settings(), s.default_settings());
+    EXPECT_EQ(s.trace().selection.index.size(), static_cast<std::size_t>(s.settings().K));
+    ASSERT_TRUE(s.plan_metrics());
+    const auto& d = s.default_trace().decoded;
+    EXPECT_EQ(s.plan_collisions().size(),
+              metrics::explain_collisions(s.scene(), 31, plan_points(d, d.chosen_mode)).size());
+    EXPECT_EQ(s.decoded_at_flow_t().plan_traj, d.plan_traj);
+    EXPECT_THROW((void)s.show_other(PlanSource::Model), std::logic_error);
+  }
+  EXPECT_EQ(&s.trace(), mine);
+  EXPECT_EQ(s.settings().K, 1);
+  EXPECT_EQ(s.plan_collisions().size(), my_collisions);
+  {
+    const auto other = s.show_other(PlanSource::Recorded);  // this scene has no recording
+    EXPECT_FALSE(s.has_plan());
+    EXPECT_EQ(s.plan_source(), PlanSource::Model);  // not available: falls back
+  }
+  EXPECT_TRUE(s.has_plan());
+  s.update();
+  EXPECT_EQ(s.replans(), replans);
+}
+
 }  // namespace gw::debug

@@ -23,7 +23,7 @@ import time
 from xdriver import KEY_DELAY, NEUTRAL, drive, fail, press, type_into_slider, xdotool
 
 STEP_FRAMES = 3
-IMPORTANCE_ROW_53 = (1300, 518)  # the agent column of #53's row at frame 23, sorted by id
+IMPORTANCE_ROW_53 = (1300, 503)  # the agent column of #53's row at frame 23, sorted by id
 K_SLIDER = (1060, 97)
 
 

@@ -36,7 +36,7 @@ void BookmarksPanel::save(HostLink& h) {
   }
 }
 
-void BookmarksPanel::draw(debug::Session& s, const ViewState& v, HostLink& h) {
+void BookmarksPanel::draw(debug::Session& s, ViewState& v, HostLink& h) {
   if (v.scene_path != scene_path_) reload(v, h);
   ImGui::SetNextItemWidth(-60);
   const bool enter = ImGui::InputTextWithHint("##note", "note for this frame and parameters", note_,
@@ -68,6 +68,8 @@ void BookmarksPanel::draw(debug::Session& s, const ViewState& v, HostLink& h) {
     marks_.erase(marks_.begin() + erase);
     save(h);
   }
+  v.timeline_bookmarks.clear();
+  for (const debug::Bookmark& m : marks_) v.timeline_bookmarks.push_back({m.frame, m.note});
   if (marks_.empty()) {
     ImGui::TextDisabled("No bookmarks yet; they are saved beside the scene file.");
   }

@@ -14,7 +14,7 @@ namespace gw::viewer {
 // file; click one to go back to it.
 class BookmarksPanel {
  public:
-  void draw(debug::Session& s, const ViewState& v, HostLink& h);
+  void draw(debug::Session& s, ViewState& v, HostLink& h);
 
  private:
   void reload(const ViewState& v, HostLink& h);

@@ -3,22 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "panels/panel_common.hpp"
+#include "panels/plan_column.hpp"
 
 namespace gw::viewer {
 
 namespace {
-
-std::string describe(const model::InferenceSettings& s) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "%s tau %.1f K %d S %d %s%s",
-                s.strategy == model::NeighbourStrategy::Radius ? "radius" : "nearest", s.tau, s.K,
-                s.S, std::string(model::to_string(s.solver)).c_str(),
-                s.excluded.empty() ? "" : (numbered(" -", s.excluded.size())).c_str());
-  return buf;
-}
 
 void plans_plot(const std::vector<Point2>& cur, const std::vector<Point2>& def,
                 const std::vector<Point2>& gt, ImVec2 size) {
@@ -43,93 +36,93 @@ void plans_plot(const std::vector<Point2>& cur, const std::vector<Point2>& def,
     for (const Point2& p : pts) q.push_back(px(p));
     dl->AddPolyline(q.data(), static_cast<int>(q.size()), col, 0, w);
   };
-  line(gt, IM_COL32(255, 255, 255, 160), 1.0f);
+  line(gt, to_imu32(palette::kGroundTruth), 1.0f);
   line(def, to_imu32(palette::kDefaultPlan), 2.0f);
-  line(cur, to_imu32(sequential(1.0f)), 2.0f);
+  line(cur, to_imu32(palette::kChosenPlan), 2.0f);
   dl->AddCircleFilled(px({0, 0}), 3, to_imu32(palette::kEgo));
 }
 
-// The plans Compare can set the shown one against, for this session: (label, compare_against).
-std::vector<std::pair<std::string, int>> references(const debug::Session& s) {
-  std::vector<std::pair<std::string, int>> out;
-  if (s.has_model()) out.emplace_back("the model, default settings", -1);
-  for (auto src :
-       {debug::PlanSource::Model, debug::PlanSource::Recorded, debug::PlanSource::Planner}) {
-    if (src != s.plan_source() && s.source_available(src))
-      out.emplace_back(std::string(debug::to_string(src)), static_cast<int>(src));
+void aligned_table(const PlanColumn& a, const PlanColumn& b, bool deterministic) {
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollX;
+  if (!ImGui::BeginTable("columns", 3, flags)) return;
+  ImGui::TableSetupScrollFreeze(1, 0);
+  ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed);
+  ImGui::TableSetupColumn("shown (left)");
+  ImGui::TableSetupColumn("against (right)");
+  ImGui::TableHeadersRow();
+  auto row = [&](const char* name, const std::string& x, const std::string& y) {
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    ImGui::TextDisabled("%s", name);
+    ImGui::TableSetColumnIndex(1);
+    ImGui::TextColored(to_imvec4(palette::kChosenPlan), "%s", x.c_str());
+    ImGui::TableSetColumnIndex(2);
+    ImGui::TextColored(to_imvec4(palette::kDefaultPlan), "%s", y.c_str());
+  };
+  row("plan", a.plan, b.plan);
+  if (a.has_plan || b.has_plan) {
+    row("chosen", a.chosen, b.chosen);
+    row("L2 @1,2,3 s (m)", a.l2, b.l2);
+    row("first collision", a.collisions, b.collisions);
+    row("neighbours", a.neighbours, b.neighbours);
+    row("top attention", a.attention, b.attention);
+    row("alpha per mode", a.alpha, b.alpha);
+    if (!deterministic) row("plan time", a.time, b.time);
   }
-  return out;
+  ImGui::EndTable();
 }
 
 }  // namespace
 
 void draw_compare_panel(debug::Session& s, ViewState& v) {
-  const auto refs = references(s);
-  if (refs.empty()) {
+  const auto targets = compare_targets(s);
+  if (targets.empty()) {
     ImGui::TextDisabled("Nothing to compare with: load a model, or open a scene with recordings.");
     return;
   }
-  if (std::none_of(refs.begin(), refs.end(),
-                   [&](const auto& r) { return r.second == v.compare_against; }))
-    v.compare_against = refs.front().second;
-  const bool defaults = v.compare_against < 0;
-  const model::Trace* other =
-      defaults ? &s.default_trace() : s.trace_of(static_cast<debug::PlanSource>(v.compare_against));
-  std::string label;
-  for (const auto& r : refs) {
-    if (r.second == v.compare_against) label = r.first;
+  auto target = compare_target(s, v);
+  if (!target) {
+    target = targets.front();
+    v.compare_against = target->source ? static_cast<int>(*target->source) : -1;
   }
-  // With only the model there is one thing to compare with: its defaults, as ever.
-  const bool only_defaults = refs.size() == 1 && defaults;
-  ImGui::SetNextItemWidth(220);
-  if (!only_defaults && ImGui::BeginCombo("against", label.c_str())) {
-    for (const auto& r : refs) {
-      if (ImGui::Selectable(r.first.c_str(), r.second == v.compare_against))
-        v.compare_against = r.second;
+  ImGui::SetNextItemWidth(200);
+  if (ImGui::BeginCombo("against", target->label.c_str())) {
+    for (const CompareTarget& t : targets) {
+      if (ImGui::Selectable(t.label.c_str(), t.label == target->label))
+        v.compare_against = t.source ? static_cast<int>(*t.source) : -1;
     }
     ImGui::EndCombo();
   }
-  if (!other) {
-    ImGui::TextDisabled("The %s has no plan for this frame.", label.c_str());
-    return;
+  ImGui::SameLine();
+  ImGui::Checkbox("split view", &v.split);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Both plans side by side in the scene view: one camera, frame and selection.");
+  target = compare_target(s, v);
+  if (!target) return;
+  const PlanColumn left = column_of(s, v, false);
+  PlanColumn right;
+  {
+    const auto shown = s.show_other(target->source);
+    right = column_of(s, v, !target->source);
   }
-  const auto& cur = s.trace().decoded;
-  const auto& def = other->decoded;
-  const auto cur_pts = debug::plan_points(cur, cur.chosen_mode);
-  const auto def_pts = debug::plan_points(def, def.chosen_mode);
-  const std::string shown(debug::to_string(s.plan_source()));
-  if (only_defaults) {
-    ImGui::TextColored(to_imvec4(sequential(1.0f)), "current: %s", describe(s.settings()).c_str());
-    ImGui::TextColored(to_imvec4(palette::kDefaultPlan), "default: %s",
-                       describe(s.default_settings()).c_str());
-  } else {
-    ImGui::TextColored(to_imvec4(sequential(1.0f)), "shown: %s%s", shown.c_str(),
-                       s.plan_source() == debug::PlanSource::Recorded
-                           ? ""
-                           : (", " + describe(s.settings())).c_str());
-    ImGui::TextColored(to_imvec4(palette::kDefaultPlan), "against: %s%s", label.c_str(),
-                       defaults ? (", " + describe(s.default_settings())).c_str() : "");
-  }
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float table_h = ImGui::GetTextLineHeightWithSpacing() * 9.5f;
+  ImGui::BeginChild("aligned", ImVec2(avail.x, std::min(table_h, avail.y)));
+  aligned_table(left, right, v.deterministic);
+  ImGui::EndChild();
+  if (!left.has_plan || !right.has_plan) return;
   double gap = 0, end_gap = 0;
-  for (std::size_t k = 0; k < std::min(cur_pts.size(), def_pts.size()); ++k) {
-    const double d = std::hypot(cur_pts[k].x - def_pts[k].x, cur_pts[k].y - def_pts[k].y);
-    gap += d / static_cast<double>(cur_pts.size());
+  for (std::size_t k = 0; k < std::min(left.points.size(), right.points.size()); ++k) {
+    const double d =
+        std::hypot(left.points[k].x - right.points[k].x, left.points[k].y - right.points[k].y);
+    gap += d / static_cast<double>(left.points.size());
     end_gap = d;
   }
-  ImGui::Text("mode %d (%.2f) vs %d (%.2f); plans differ %.2f m on average, %.2f m at the end",
-              cur.chosen_mode, cur.plan_prob(cur.chosen_mode), def.chosen_mode,
-              def.plan_prob(def.chosen_mode), gap, end_gap);
-  const auto& cm = s.plan_metrics();
-  const auto dm =
-      defaults ? s.default_plan_metrics() : metrics::evaluate_plan(s.scene(), s.frame(), def_pts);
-  if (cm && dm) {
-    const int k = static_cast<int>(std::min(cm->l2.size(), dm->l2.size()));
-    ImGui::Text("L2 avg %.2f vs %.2f m; collision steps %d vs %d", metrics::l2_up_to(*cm, k),
-                metrics::l2_up_to(*dm, k),
-                static_cast<int>(std::count(cm->collision.begin(), cm->collision.end(), 1)),
-                static_cast<int>(std::count(dm->collision.begin(), dm->collision.end(), 1)));
-  }
-  if (defaults) ImGui::Checkbox("overlay the default plan in the scene", &v.show_default_plan);
+  ImGui::Text("plans differ %.2f m on average, %.2f m at the end", gap, end_gap);
+  if (!target->source && !v.split)
+    ImGui::Checkbox("overlay the default plan in the scene", &v.show_default_plan);
   const Frame& f = s.current_frame();
   std::vector<Point2> gt;
   const double c = std::cos(f.ego.pose.yaw), sn = std::sin(f.ego.pose.yaw);
@@ -137,8 +130,8 @@ void draw_compare_panel(debug::Session& s, ViewState& v) {
     const double dx = p.x - f.ego.pose.x, dy = p.y - f.ego.pose.y;
     gt.push_back({c * dx + sn * dy, -sn * dx + c * dy});
   }
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
-  plans_plot(cur_pts, def_pts, gt, ImVec2(avail.x, std::max(avail.y, 40.0f)));
+  const ImVec2 rest = ImGui::GetContentRegionAvail();
+  if (rest.y > 30) plans_plot(left.points, right.points, gt, rest);
 }
 
 }  // namespace gw::viewer

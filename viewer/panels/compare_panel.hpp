@@ -5,8 +5,9 @@
 
 namespace gw::viewer {
 
-// The plan with the model's default parameters against the current one: numbers and a small
-// overlay in ego coordinates (the scene view can overlay it too).
+// The shown plan against another (the model's defaults, another plan source) in aligned columns:
+// plan, chosen mode, L2, first collision, neighbours, top attention, alpha of the inspected agent;
+// and both plans in ego coordinates. "split view" puts the other plan beside it in the scene.
 void draw_compare_panel(debug::Session& s, ViewState& v);
 
 }  // namespace gw::viewer

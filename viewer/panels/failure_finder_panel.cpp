@@ -6,49 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "gw/debug/failure_ranking.hpp"
 #include "panels/panel_common.hpp"
 
 namespace gw::viewer {
-
-namespace {
-
-enum Criterion { kCollision, kL2, kEntropy, kAlphaCollapse, kStaticAttention, kUnseenCollision };
-
-// Larger is worse; -1: the frame has nothing to rank by this criterion.
-double score(const debug::FrameStats& st, int criterion, int steps) {
-  switch (criterion) {
-    case kCollision:
-      return st.plan ? metrics::collision_up_to(*st.plan, steps) : -1;
-    case kL2:
-      return st.plan ? metrics::l2_up_to(*st.plan, steps) : -1;
-    case kEntropy:
-      return st.attention_entropy;
-    case kAlphaCollapse:
-      return st.alpha_collapse;
-    case kStaticAttention:
-      return st.static_attention_agent >= 0 ? st.static_attention : -1;
-    default:  // the nearer the unseen partner, the worse
-      return st.unseen_collision_m >= 0 ? 1.0 / (1.0 + st.unseen_collision_m) : -1;
-  }
-}
-
-// The score as the user reads it: the attention on the static agent and who it is, or the unseen
-// partner's distance; plain numbers for the rest.
-std::string score_text(const debug::FrameStats& st, int criterion, double sc) {
-  char buf[64];
-  if (criterion == kStaticAttention) {
-    std::snprintf(buf, sizeof buf, "%.2f #%lld", sc,
-                  static_cast<long long>(st.static_attention_agent));
-  } else if (criterion == kUnseenCollision) {
-    std::snprintf(buf, sizeof buf, "#%lld %.1f m",
-                  static_cast<long long>(st.unseen_collision_agent), st.unseen_collision_m);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.3f", sc);
-  }
-  return buf;
-}
-
-}  // namespace
 
 void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
   ImGui::SetNextItemWidth(-1);
@@ -74,20 +35,10 @@ void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
     ImGui::TextWrapped("frame %zu: %s", s.frame(), stats[s.frame()].explanation.c_str());
     ImGui::PopStyleColor();
   }
-  // L2 over the longest whole-second horizon the plan covers, at most 6 s.
-  const int seconds =
-      std::clamp(static_cast<int>(s.horizon_steps() * s.scene().period + 1e-9), 1, 6);
+  const int seconds = debug::failure_horizon_seconds(s.horizon_steps(), s.scene().period);
   const int steps = static_cast<int>(std::lround(seconds / s.scene().period));
-  std::vector<int> order;
-  const bool only_scored = v.failure_metric >= kStaticAttention;  // most frames have none
-  for (std::size_t f = 0; f < stats.size(); ++f) {
-    if (done[f] && (!only_scored || score(stats[f], v.failure_metric, steps) >= 0))
-      order.push_back(static_cast<int>(f));
-  }
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return score(stats[static_cast<std::size_t>(a)], v.failure_metric, steps) >
-           score(stats[static_cast<std::size_t>(b)], v.failure_metric, steps);
-  });
+  const auto criterion = static_cast<debug::FailureCriterion>(v.failure_metric);
+  const std::vector<int> order = debug::rank_failures(stats, done, criterion, steps);
   const ImGuiTableFlags flags =
       ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp;
   if (ImGui::BeginTable("failures", 4, flags)) {
@@ -111,11 +62,11 @@ void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
         ImGui::SetTooltip("%s", st.explanation.c_str());
       }
       ImGui::TableSetColumnIndex(1);
-      const double sc = score(st, v.failure_metric, steps);
+      const double sc = debug::failure_score(st, criterion, steps);
       if (sc < 0) {
         ImGui::TextDisabled("n/a");
       } else {
-        ImGui::TextUnformatted(score_text(st, v.failure_metric, sc).c_str());
+        ImGui::TextUnformatted(debug::failure_score_text(st, criterion, sc).c_str());
       }
       ImGui::TableSetColumnIndex(2);
       if (st.plan) {

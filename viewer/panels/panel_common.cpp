@@ -79,4 +79,45 @@ void undo_settings(debug::Session& s, HostLink& h, bool redo) {
   }
 }
 
+std::vector<CompareTarget> compare_targets(const debug::Session& s) {
+  std::vector<CompareTarget> out;
+  if (s.has_model()) out.emplace_back().label = "the model, default settings";
+  for (auto src :
+       {debug::PlanSource::Model, debug::PlanSource::Recorded, debug::PlanSource::Planner}) {
+    if (src == s.plan_source() || !s.source_available(src)) continue;
+    CompareTarget& t = out.emplace_back();
+    t.source = src;
+    t.label = debug::to_string(src);
+  }
+  return out;
+}
+
+std::optional<CompareTarget> compare_target(const debug::Session& s, const ViewState& v) {
+  for (const CompareTarget& t : compare_targets(s)) {
+    if ((t.source ? static_cast<int>(*t.source) : -1) == v.compare_against) return t;
+  }
+  return std::nullopt;
+}
+
+std::string describe_settings_short(const model::InferenceSettings& s) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s tau %.1f K %d S %d %s%s%s",
+                s.strategy == model::NeighbourStrategy::Radius ? "radius" : "nearest", s.tau, s.K,
+                s.S, std::string(model::to_string(s.solver)).c_str(),
+                s.excluded.empty() ? "" : (numbered(" -", s.excluded.size())).c_str(),
+                s.ignore_static ? " no-static" : "");
+  return buf;
+}
+
+std::string describe_shown_plan(const debug::Session& s, bool defaults) {
+  const auto src = s.plan_source();
+  std::string out = defaults ? "the model, default settings" : std::string(debug::to_string(src));
+  if (src == debug::PlanSource::Planner && s.external_planner() &&
+      !s.external_planner()->name().empty())
+    out += " (" + s.external_planner()->name() + ")";
+  if (src != debug::PlanSource::Recorded) out += ": " + describe_settings_short(s.settings());
+  if (!s.has_plan()) out += " - no plan for this frame";
+  return out;
+}
+
 }  // namespace gw::viewer

@@ -3,7 +3,9 @@
 #include <imgui.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "gw/debug/session.hpp"
 #include "host_link.hpp"
@@ -37,6 +39,22 @@ std::string no_plan_message(const debug::Session& s);
 // scene, `reply` what a planner's reply lacks.
 void explain_missing_output(const debug::Session& s, const char* what, const char* record,
                             const char* reply);
+
+// What the Compare panel (and the split view's right side) sets the shown plan against, from
+// ViewState::compare_against: `source` empty for the model with its default settings. Empty when
+// that choice is not available in this session (no model, no recording, no planner).
+struct CompareTarget {
+  std::optional<debug::PlanSource> source;
+  std::string label;  // "the model, default settings", "recorded", ...
+};
+std::optional<CompareTarget> compare_target(const debug::Session& s, const ViewState& v);
+// Every choice Compare offers in this session, in menu order.
+std::vector<CompareTarget> compare_targets(const debug::Session& s);
+// "model: radius tau 10.0 K 8 S 2 euler", "recorded", "model, default settings: ...": the shown
+// plan (after Session::show_other, the other one).
+std::string describe_shown_plan(const debug::Session& s, bool defaults);
+// "radius tau 10.0 K 8 S 2 euler -1 excluded"
+std::string describe_settings_short(const model::InferenceSettings& s);
 
 // Changes the session's parameters through a copy, as one undo step (a slider drag merges into
 // one); shows the reason in the status line when the new set is invalid.

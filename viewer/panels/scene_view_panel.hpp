@@ -1,68 +1,28 @@
 #pragma once
 
-#include <imgui.h>
-
-#include <array>
-#include <cstdint>
-#include <optional>
-#include <vector>
-
 #include "gw/debug/session.hpp"
 #include "host_link.hpp"
-#include "render/render_target.hpp"
-#include "render/scene_renderer.hpp"
+#include "panels/scene_picture.hpp"
 #include "view_state.hpp"
 
 namespace gw::viewer {
 
-// The bird's-eye or chase view of the current frame, rendered offscreen and shown as an image,
-// with labels and a legend on top. Wheel zooms, left-drag pans, right-drag rotates, a click
-// inspects the nearest agent.
+// The bird's-eye or chase view of the current frame, with its toolbar. Split (ViewState::split):
+// two pictures side by side, the shown plan on the left and the Compare panel's choice on the
+// right, with one camera, frame and selection.
 class SceneViewPanel {
  public:
   // The panel's content (the registry's window holds it).
   void draw(debug::Session& s, ViewState& v, HostLink& host);
-  void set_meshes(const MeshLibrary* m) { renderer_.set_meshes(m); }
+  void set_meshes(const MeshLibrary* m) {
+    main_.set_meshes(m);
+    other_.set_meshes(m);
+  }
 
  private:
   void toolbar(debug::Session& s, ViewState& v);
   void follow(const debug::Session& s, ViewState& v, float height);
-  void interact(const debug::Session& s, ViewState& v, const ImVec2& origin, const ImVec2& size);
-  void overlay_text(const debug::Session& s, const ViewState& v, const ImVec2& origin,
-                    const ImVec2& size);
-
-  // Everything the picture depends on; the scene is re-rendered only when it changes (an idle or
-  // hovering UI frame reuses the texture).
-  struct Key {
-    const void* scene = nullptr;
-    const void* model = nullptr;
-    std::size_t frame = 0;
-    int replans = 0;
-    std::uint64_t shown_plan = 0;  // Session::shown_plan_serial
-    float flow_t = 0;
-    std::array<float, 8> camera{};
-    std::array<bool, 11> flags{};
-    int collision_row = -1;
-    int source = 0;
-    int head = 0, query = 0;
-    std::int64_t selected = -1;
-    int width = 0, height = 0;
-    bool operator==(const Key&) const = default;
-  };
-  static Key key_of(const debug::Session& s, const ViewState& v, int w, int h);
-
-  // While the picture changes frame after frame (playing, dragging a slider or the view), it is
-  // drawn without multisampling, which costs a software rasteriser about as much as all the rest
-  // of the UI; once it has held still for kSettleSeconds, and for a change after a pause, with 4×
-  // MSAA. Snapshots always get the multisampled picture.
-  static constexpr double kSettleSeconds = 0.25;
-  void render(const debug::Session& s, const ViewState& v, int w, int h, bool smooth);
-  RenderTarget smooth_{4}, fast_{0};
-  const RenderTarget* shown_ = nullptr;
-  double changed_at_ = -1e9;
-  std::optional<Key> rendered_;
-  SceneRenderer renderer_;
-  std::vector<SceneLabel> labels_;
+  ScenePicture main_, other_;
 };
 
 }  // namespace gw::viewer

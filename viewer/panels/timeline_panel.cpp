@@ -1,8 +1,12 @@
 #include "panels/timeline_panel.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
+#include "gw/debug/failure_ranking.hpp"
 #include "panels/panel_common.hpp"
 
 namespace gw::viewer {
@@ -36,6 +40,56 @@ void advance_playback(debug::Session& s, ViewState& v, double dt) {
     }
     s.set_frame(s.frame() + 1);
   }
+}
+
+// Where frame k sits on an integer slider over [0, last] (ImGui 1.86's SliderInt: the grab is at
+// least GrabMinSize wide, 2 px in from each end).
+float slider_x(const ImVec2& lo, const ImVec2& hi, int k, int last) {
+  const float pad = 2, span = hi.x - lo.x - 2 * pad;
+  const float grab = std::max(span / static_cast<float>(last + 1), ImGui::GetStyle().GrabMinSize);
+  const float u = last > 0 ? static_cast<float>(k) / static_cast<float>(last) : 0.0f;
+  return lo.x + pad + 0.5f * grab + u * (span - grab);
+}
+
+// The failure finder's worst frames (at most kMarked, those with a positive score) and the
+// bookmarks, as ticks under and over the frame slider, with a read-out when hovered.
+void draw_marks(const debug::Session& s, const ViewState& v, const ImVec2& lo, const ImVec2& hi,
+                int last) {
+  constexpr std::size_t kMarked = 5;
+  const auto stats = s.series().results();
+  const auto done = s.series().done_mask();
+  const int seconds = debug::failure_horizon_seconds(s.horizon_steps(), s.scene().period);
+  const int steps = static_cast<int>(std::lround(seconds / s.scene().period));
+  const auto criterion = static_cast<debug::FailureCriterion>(v.failure_metric);
+  std::vector<int> worst;
+  for (int f : debug::rank_failures(stats, done, criterion, steps)) {
+    if (worst.size() >= kMarked) break;
+    if (debug::failure_score(stats[static_cast<std::size_t>(f)], criterion, steps) > 0)
+      worst.push_back(f);
+  }
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  const bool hovered = mouse.y >= lo.y && mouse.y <= hi.y && mouse.x >= lo.x && mouse.x <= hi.x;
+  std::string tip;
+  for (std::size_t i = 0; i < worst.size(); ++i) {
+    const float x = slider_x(lo, hi, worst[i], last);
+    dl->AddTriangleFilled(ImVec2(x - 4, hi.y), ImVec2(x + 4, hi.y), ImVec2(x, hi.y - 6),
+                          to_imu32(palette::kCollision));
+    if (hovered && std::fabs(mouse.x - x) < 5) {
+      const auto& st = stats[static_cast<std::size_t>(worst[i])];
+      tip += numbered("frame ", worst[i]) + numbered(": failure finder's #", i + 1) +
+             (st.explanation.empty() ? "" : "\n  " + st.explanation) + "\n";
+    }
+  }
+  for (const auto& [frame, note] : v.timeline_bookmarks) {
+    if (static_cast<int>(frame) > last) continue;
+    const float x = slider_x(lo, hi, static_cast<int>(frame), last);
+    dl->AddTriangleFilled(ImVec2(x - 4, lo.y), ImVec2(x, lo.y + 6), ImVec2(x + 4, lo.y),
+                          to_imu32(palette::kBookmark));
+    if (hovered && std::fabs(mouse.x - x) < 5)
+      tip += numbered("frame ", static_cast<long long>(frame)) + ": bookmark " + note + "\n";
+  }
+  if (!tip.empty()) ImGui::SetTooltip("%s", tip.c_str());
 }
 
 }  // namespace
@@ -77,6 +131,7 @@ void draw_timeline_panel(debug::Session& s, ViewState& v, const HostLink& h, dou
   if (ImGui::SliderInt("##frame", &frame, 0, last, text)) {
     s.set_frame(static_cast<std::size_t>(frame));
   }
+  draw_marks(s, v, ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), last);
   if (!h.status.empty()) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1), "%s", h.status.c_str());
 }
 

@@ -45,6 +45,25 @@ Rgba heat(float v) {
   return interpolate(kStops, v);
 }
 
+Rgba attention_colour(float v) {
+  const float u = 0.3f + 0.7f * std::clamp(v, 0.0f, 1.0f);
+  const Rgba& b = palette::kBackground;
+  const Rgba& a = palette::kAttention;
+  return {b.r + (a.r - b.r) * u, b.g + (a.g - b.g) * u, b.b + (a.b - b.b) * u, 1};
+}
+
+Rgba mode_colour(int mode) {
+  static constexpr std::array<Rgba, 8> kModes{{{0.90f, 0.62f, 0.0f, 1},
+                                               {0.34f, 0.71f, 0.91f, 1},
+                                               {0.0f, 0.62f, 0.45f, 1},
+                                               {0.94f, 0.89f, 0.26f, 1},
+                                               {0.0f, 0.45f, 0.70f, 1},
+                                               {0.84f, 0.37f, 0.0f, 1},
+                                               {0.80f, 0.47f, 0.65f, 1},
+                                               {0.75f, 0.75f, 0.75f, 1}}};
+  return kModes[static_cast<std::size_t>(((mode % 8) + 8) % 8)];
+}
+
 Rgba class_colour(AgentClass c) {
   switch (c) {
     case AgentClass::Car:

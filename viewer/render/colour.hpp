@@ -14,9 +14,14 @@ struct Rgba {
 
 // Perceptual sequential map (viridis-like) for weights in [0, 1].
 Rgba sequential(float v);
-// Diverging-free "heat" map for attention edges: dark blue -> yellow.
+// Diverging-free "heat" map for categories along a line (dark blue -> yellow).
 Rgba heat(float v);
+// Attention edges: one hue (palette::kAttention), from faint at 0 to full at 1.
+Rgba attention_colour(float v);
 Rgba class_colour(AgentClass c);
+// Distinct colours for the M modes of a plot (Okabe-Ito order, safe under colour-vision
+// deficiency); repeats after eight.
+Rgba mode_colour(int mode);
 
 namespace palette {
 inline constexpr Rgba kBackground{0.105f, 0.115f, 0.13f, 1};
@@ -26,14 +31,20 @@ inline constexpr Rgba kDivider{0.78f, 0.78f, 0.74f, 1};
 inline constexpr Rgba kBoundary{0.93f, 0.93f, 0.9f, 1};
 inline constexpr Rgba kCrosswalk{0.85f, 0.85f, 0.8f, 0.55f};
 inline constexpr Rgba kStopLine{0.95f, 0.35f, 0.3f, 1};
-inline constexpr Rgba kEgo{0.2f, 0.85f, 0.45f, 1};
-inline constexpr Rgba kSelected{0.25f, 0.85f, 1.0f, 1};
-inline constexpr Rgba kCandidate{1.0f, 0.62f, 0.15f, 1};
-inline constexpr Rgba kExcluded{0.95f, 0.25f, 0.25f, 1};
-inline constexpr Rgba kInspected{1.0f, 0.95f, 0.3f, 1};
-inline constexpr Rgba kGroundTruth{1.0f, 1.0f, 1.0f, 0.85f};
-inline constexpr Rgba kDefaultPlan{0.75f, 0.55f, 1.0f, 0.9f};
-inline constexpr Rgba kCollision{1.0f, 0.2f, 0.8f, 1};  // magenta: no other role is near it
+// The roles: pairwise distinct (CIE76 distance at least 10) to normal vision and under protan,
+// deutan and tritan simulation, and visible on kBackground; tests/viewer/test_palette.cpp checks.
+inline constexpr Rgba kEgo{0.15f, 0.80f, 0.35f, 1};
+inline constexpr Rgba kSelected{0.30f, 0.70f, 1.0f, 1};   // a neighbour
+inline constexpr Rgba kCandidate{1.0f, 0.60f, 0.10f, 1};  // within tau, trimmed by K
+inline constexpr Rgba kExcluded{0.82f, 0.10f, 0.10f, 1};
+inline constexpr Rgba kInspected{1.0f, 1.0f, 1.0f, 1};
+inline constexpr Rgba kChosenPlan{0.993f, 0.906f, 0.144f, 1};  // sequential(1): the top mode
+inline constexpr Rgba kGroundTruth{0.70f, 0.70f, 0.70f, 1};
+inline constexpr Rgba kDefaultPlan{0.70f, 0.45f, 1.0f, 1};
+inline constexpr Rgba kCollision{1.0f, 0.2f, 0.8f, 1};
+inline constexpr Rgba kBookmark{0.45f, 0.90f, 0.85f, 1};
+// The hue of attention edges: they fade from kBackground towards it with the weight.
+inline constexpr Rgba kAttention{0.70f, 0.0f, 1.0f, 1};
 inline constexpr Rgba kTauCircle{0.25f, 0.85f, 1.0f, 0.6f};
 }  // namespace palette
 

@@ -175,7 +175,7 @@ void SceneRenderer::add_ecig_overlay(const debug::Session& s, const ViewState& v
     if (row < 0 || !sel.mask[j]) continue;
     const V2 p = ego_to_world(f.ego.pose, in.x(row), in.y(row));
     const float u = w[j] / top;
-    const Rgba col = heat(u).with_alpha(0.9f);
+    const Rgba col = attention_colour(u);
     // Star graph: the neighbour sends its feature to the ego, so the arrow points at the ego.
     const V2 dir = ego - p;
     const float len = dir.norm();
@@ -187,7 +187,7 @@ void SceneRenderer::add_ecig_overlay(const debug::Session& s, const ViewState& v
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.2f", w[j]);
       const V2 mid = 0.5f * (p + ego);
-      labels.push_back({Eigen::Vector3f(mid.x(), mid.y(), 0.3f), buf, heat(u)});
+      labels.push_back({Eigen::Vector3f(mid.x(), mid.y(), 0.3f), buf, attention_colour(1.0f)});
     }
   }
 }

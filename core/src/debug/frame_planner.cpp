@@ -134,6 +134,38 @@ std::string explain_frame(const Scene& scene, std::size_t frame, const model::Tr
   return line;
 }
 
+std::string_view to_string(AgentFrameRole r) {
+  switch (r) {
+    case AgentFrameRole::Absent:
+      return "not in the frame";
+    case AgentFrameRole::Neighbour:
+      return "neighbour";
+    case AgentFrameRole::Trimmed:
+      return "within tau, trimmed by K";
+    case AgentFrameRole::Excluded:
+      return "excluded";
+    case AgentFrameRole::OutsideTau:
+      return "outside tau";
+    default:
+      return "not a neighbour";
+  }
+}
+
+AgentFrameRole agent_frame_role(const FrameStats& st, const AgentState* agent, int row,
+                                const model::InferenceSettings& settings) {
+  if (!agent || row < 0) return AgentFrameRole::Absent;
+  if (std::find(st.slot_rows.begin(), st.slot_rows.end(), row) != st.slot_rows.end())
+    return AgentFrameRole::Neighbour;
+  if (!st.roles_from_rules) return AgentFrameRole::NotNeighbour;
+  if (std::find(st.trimmed_rows.begin(), st.trimmed_rows.end(), row) != st.trimmed_rows.end())
+    return AgentFrameRole::Trimmed;
+  if (settings.excluded.count(agent->id) ||
+      (settings.ignore_static && model::is_static_class(static_cast<int>(agent->cls))))
+    return AgentFrameRole::Excluded;
+  return settings.strategy == model::NeighbourStrategy::Radius ? AgentFrameRole::OutsideTau
+                                                               : AgentFrameRole::NotNeighbour;
+}
+
 FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& tr, int heads) {
   FrameStats st;
   const auto hits =
@@ -194,6 +226,16 @@ FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace
     ++agents;
   }
   st.alpha_collapse = agents > 0 ? 1.0 - spread / agents : 0.0;
+  st.slot_rows = sel.index;
+  for (Eigen::Index j = 0; j < attn.cols(); ++j) st.slot_attention.push_back(attn.col(j).mean());
+  st.roles_from_rules = sel.from_rules;
+  if (sel.from_rules) {
+    for (int c : sel.candidates) {
+      if (std::find(sel.index.begin(), sel.index.end(), c) == sel.index.end())
+        st.trimmed_rows.push_back(c);
+    }
+  }
+  st.alpha = tr.decoded.alpha;
   return st;
 }
 

@@ -234,6 +234,83 @@ void Session::show(const model::Trace* trace, const model::ModelInputs* inputs, 
   explanation_ = explain_frame(*scene_, frame_, *trace, collisions_);
 }
 
+void Session::interpolate_w() {
+  const auto& w = shown_trace_->w_steps;
+  if (w.empty()) {
+    w_t_.resize(0, 0);
+    return;
+  }
+  // Piecewise linear through the solver states at t_k = k / S, as the head's probe.
+  const int S = static_cast<int>(w.size()) - 1;
+  if (S == 0) {
+    w_t_ = w.front();
+    return;
+  }
+  const int k = std::min(static_cast<int>(flow_t_ * S), S - 1);
+  const float u = flow_t_ * static_cast<float>(S) - static_cast<float>(k);
+  w_t_ = (1 - u) * w[static_cast<std::size_t>(k)] + u * w[static_cast<std::size_t>(k + 1)];
+}
+
+void Session::swap_shown(ShownState& st) {
+  std::swap(shown_trace_, st.trace);
+  std::swap(shown_inputs_, st.inputs);
+  std::swap(collisions_, st.collisions);
+  std::swap(explanation_, st.explanation);
+  std::swap(plan_problem_, st.plan_problem);
+  std::swap(metrics_, st.metrics);
+  std::swap(w_t_, st.w_t);
+  std::swap(decoded_t_, st.decoded_t);
+  std::swap(settings_, st.settings);
+  std::swap(chosen_source_, st.source);
+}
+
+std::unique_ptr<Session::OtherPlanShown> Session::show_other(std::optional<PlanSource> other) {
+  if (other_shown_) throw std::logic_error("show_other: another plan is shown already");
+  ShownState st;
+  st.settings = other ? settings_ : defaults_;
+  st.source = other.value_or(PlanSource::Model);
+  if (!other) {
+    if (weights_) {
+      st.trace = &default_planner_->trace();
+      st.inputs = &default_planner_->inputs();
+    }
+  } else if (*other == PlanSource::Model) {
+    if (weights_) {
+      st.trace = &planner_->trace();
+      st.inputs = &planner_->inputs();
+    }
+  } else if (*other == PlanSource::Recorded) {
+    st.trace = recorded_trace_ok_ ? &recorded_trace_ : nullptr;
+    st.inputs = &recorded_inputs_;
+  } else if ((st.trace = trace_of(PlanSource::Planner))) {
+    st.inputs = &planner_result_->inputs;
+  }
+  if (!st.trace) st.inputs = nullptr;
+  swap_shown(st);
+  other_saved_ = std::move(st);
+  other_shown_ = true;
+  // What show() and the probe give the shown plan, for this one (at t = 1, W interpolated).
+  if (shown_trace_) {
+    const auto& d = shown_trace_->decoded;
+    const std::vector<Point2> plan = plan_points(d, d.chosen_mode);
+    plan_problem_ = non_finite_output(d);
+    if (plan_problem_.empty()) {
+      metrics_ = metrics::evaluate_plan(*scene_, frame_, plan);
+      collisions_ = metrics::explain_collisions(*scene_, frame_, plan);
+      explanation_ = explain_frame(*scene_, frame_, *shown_trace_, collisions_);
+    }
+    decoded_t_ = d;
+    interpolate_w();
+  }
+  return std::unique_ptr<OtherPlanShown>(new OtherPlanShown(*this));
+}
+
+Session::OtherPlanShown::~OtherPlanShown() {
+  s_.swap_shown(s_.other_saved_);
+  s_.other_saved_ = {};
+  s_.other_shown_ = false;
+}
+
 void Session::update() {
   if (!scene_ || scene_->frames.empty()) return;
   if (recorded_dirty_) {
@@ -285,16 +362,7 @@ void Session::update() {
       planner_->probe(flow_t_, w_t_, decoded_t_);
     } else {
       decoded_t_ = shown_trace_->decoded;
-      const auto& w = shown_trace_->w_steps;
-      if (w.empty()) {
-        w_t_.resize(0, 0);
-      } else {
-        // Piecewise linear through the solver states at t_k = k / S, as the head's probe.
-        const int S = static_cast<int>(w.size()) - 1;
-        const int k = std::min(static_cast<int>(flow_t_ * S), S - 1);
-        const float u = flow_t_ * static_cast<float>(S) - static_cast<float>(k);
-        w_t_ = (1 - u) * w[static_cast<std::size_t>(k)] + u * w[static_cast<std::size_t>(k + 1)];
-      }
+      interpolate_w();
     }
     probe_dirty_ = false;
   }

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gw/debug/plan_backend.hpp"
@@ -68,7 +69,24 @@ struct FrameStats {
   // and where it predicted the partner against where it went, e.g. "collides with car #3 at
   // 2.0 s (0.9 m deep); #3 was outside tau; predicted to move 12.0 m by then, moved 3.1 m".
   std::string explanation;
+  // For the agent timeline. The agent row in each K slot (-1: padding or the ego), the attention
+  // each slot received (mean over heads and ego queries; empty when the source gave none), the
+  // rows within tau that K trimmed (known only when the slots come from the rules: see
+  // NeighbourSelection::from_rules), and alpha [N, M] (empty when not given).
+  std::vector<int> slot_rows;
+  std::vector<float> slot_attention;
+  std::vector<int> trimmed_rows;
+  bool roles_from_rules = true;
+  nn::Mat alpha;
 };
+
+// What an agent was to the plan of one frame, for the agent timeline.
+enum class AgentFrameRole { Absent, Neighbour, Trimmed, Excluded, OutsideTau, NotNeighbour };
+std::string_view to_string(AgentFrameRole r);
+// `row` is the agent's row in that frame (-1: not in it); `settings` those the frame was planned
+// with. NotNeighbour: a recording's or a planner's slots, whose rules are not known.
+AgentFrameRole agent_frame_role(const FrameStats& st, const AgentState* agent, int row,
+                                const model::InferenceSettings& settings);
 
 // The explanation line above for one frame's trace and the collisions of its chosen plan
 // (metrics::explain_collisions); "" when none counts.

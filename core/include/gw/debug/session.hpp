@@ -123,6 +123,24 @@ class Session {
   // One line on the first counted collision ("" when none): explain_frame of the shown trace.
   const std::string& plan_explanation() const { return explanation_; }
 
+  // A second plan of the current frame, for the split view: while the guard lives, plan_source(),
+  // the shown-plan accessors above (has_plan, trace, inputs, heads, plan_metrics, plan_collisions,
+  // plan_explanation, plan_problem, w_at_flow_t, decoded_at_flow_t) and settings() answer for
+  // `other` (std::nullopt: the model with its default settings). Nothing is replanned; the serial
+  // stays. Call after update(), drop before the next one.
+  class OtherPlanShown {
+   public:
+    OtherPlanShown(const OtherPlanShown&) = delete;
+    OtherPlanShown& operator=(const OtherPlanShown&) = delete;
+    ~OtherPlanShown();
+
+   private:
+    friend class Session;
+    explicit OtherPlanShown(Session& s) : s_(s) {}
+    Session& s_;
+  };
+  [[nodiscard]] std::unique_ptr<OtherPlanShown> show_other(std::optional<PlanSource> other);
+
   // Every frame with the current parameters, from the plan source in use (the external planner
   // through a second process of it); restarted by update() when they or the source change.
   FrameSeries& series() { return series_; }
@@ -169,6 +187,22 @@ class Session {
   void submit_to_planner();
   bool take_planner_result();
   void show(const model::Trace* trace, const model::ModelInputs* inputs, const char* who);
+  void interpolate_w();  // w_t_ between the shown trace's solver states at flow_t_
+  // What show_other swaps out and back.
+  struct ShownState {
+    const model::Trace* trace = nullptr;
+    const model::ModelInputs* inputs = nullptr;
+    std::vector<metrics::PlanCollision> collisions;
+    std::string explanation, plan_problem;
+    std::optional<metrics::FramePlanMetrics> metrics;
+    nn::Mat w_t;
+    model::Decoded decoded_t;
+    model::InferenceSettings settings;
+    PlanSource source = PlanSource::Model;
+  };
+  void swap_shown(ShownState& st);
+  ShownState other_saved_;
+  bool other_shown_ = false;
 };
 
 }  // namespace gw::debug

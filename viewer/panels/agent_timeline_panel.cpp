@@ -1,0 +1,229 @@
+#include "panels/agent_timeline_panel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gw/debug/failure_ranking.hpp"
+#include "panels/panel_common.hpp"
+#include "plot.hpp"
+
+namespace gw::viewer {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+Rgba role_colour(debug::AgentFrameRole r) {
+  switch (r) {
+    case debug::AgentFrameRole::Neighbour:
+      return palette::kSelected;
+    case debug::AgentFrameRole::Trimmed:
+      return palette::kCandidate;
+    case debug::AgentFrameRole::Excluded:
+      return palette::kExcluded;
+    case debug::AgentFrameRole::Absent:
+      return palette::kBackground;
+    default:
+      return Rgba{0.36f, 0.38f, 0.42f, 1};
+  }
+}
+
+// Seconds since the scene's first frame, one per frame: the x of every plot here.
+std::vector<double> frame_times(const Scene& scene) {
+  std::vector<double> t;
+  for (const Frame& f : scene.frames) t.push_back(f.timestamp - scene.frames.front().timestamp);
+  return t;
+}
+
+void go_to_time(debug::Session& s, const std::vector<double>& t, std::optional<double> clicked) {
+  if (!clicked || t.empty()) return;
+  const auto nearest = std::min_element(t.begin(), t.end(), [&](double a, double b) {
+    return std::fabs(a - *clicked) < std::fabs(b - *clicked);
+  });
+  s.set_frame(static_cast<std::size_t>(nearest - t.begin()));
+}
+
+// Plots over one time axis, stacked in a tall panel (only the last one carries the axis' numbers
+// and label) or side by side in a wide one (each with its own); the state band above them.
+class PlotGrid {
+ public:
+  PlotGrid(int plots, bool band) : plots_(plots) {
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float gap = ImGui::GetStyle().ItemSpacing.y;
+    band_ = ImVec2(avail.x, band ? 30.0f : 0.0f);
+    const float rest = avail.y - band_.y - (band ? gap : 0.0f);
+    wide_ = avail.x > 2.6f * rest;
+    if (wide_) {
+      const float gx = ImGui::GetStyle().ItemSpacing.x;
+      size_ = ImVec2((avail.x - gx * static_cast<float>(plots - 1)) / static_cast<float>(plots),
+                     std::max(60.0f, rest));
+    } else {
+      size_ = ImVec2(avail.x, std::max(44.0f, (rest - kAxis - gap * static_cast<float>(plots)) /
+                                                  static_cast<float>(plots)));
+    }
+  }
+  ImVec2 band() const { return band_; }
+  // The size of plot i, and whether it labels the x axis.
+  ImVec2 next(PlotAxes& axes) {
+    const int i = drawn_++;
+    if (wide_ && i > 0) ImGui::SameLine();
+    axes.x_axis_labels = wide_ || i == plots_ - 1;
+    return !wide_ && i == plots_ - 1 ? ImVec2(size_.x, size_.y + kAxis) : size_;
+  }
+
+ private:
+  static constexpr float kAxis = 27;
+  int plots_, drawn_ = 0;
+  bool wide_ = false;
+  ImVec2 band_, size_;
+};
+
+void draw_ego(debug::Session& s, const std::vector<double>& t, const PlotAxes& base) {
+  ImGui::TextDisabled("Click an agent in the scene to see it over the scene's frames.");
+  const auto stats = s.series().results();
+  const auto done = s.series().done_mask();
+  const int seconds = debug::failure_horizon_seconds(s.horizon_steps(), s.scene().period);
+  const int steps = static_cast<int>(std::lround(seconds / s.scene().period));
+  PlotSeries speed{"ego speed", {}, {}, palette::kEgo, 1.5f};
+  PlotSeries l2{numbered("plan L2@", seconds) + "s", {}, {}, sequential(1.0f), 1.5f};
+  for (std::size_t k = 0; k < s.frame_count(); ++k) {
+    const Frame& f = s.scene().frames[k];
+    speed.x.push_back(t[k]);
+    speed.y.push_back(std::hypot(f.ego.vx, f.ego.vy));
+    l2.x.push_back(t[k]);
+    l2.y.push_back(k < stats.size() && done[k] && stats[k].plan
+                       ? metrics::l2_up_to(*stats[k].plan, steps)
+                       : kNaN);
+  }
+  PlotGrid grid(2, false);
+  PlotAxes a = base;
+  a.y_label = "ego speed (m/s)";
+  ImVec2 size = grid.next(a);
+  go_to_time(s, t, draw_plot("ego_speed", size, a, {speed}));
+  a.y_label = l2.name + " (m)";
+  size = grid.next(a);
+  go_to_time(s, t, draw_plot("ego_l2", size, a, {l2}));
+}
+
+}  // namespace
+
+void draw_agent_timeline_panel(debug::Session& s, ViewState& v) {
+  const Scene& scene = s.scene();
+  const std::vector<double> t = frame_times(scene);
+  PlotAxes base{"scene time (s)", ""};
+  base.cursor_x = t[s.frame()];
+  base.x_min = t.front();
+  base.x_max = std::max(t.back(), t.front() + scene.period);
+  const auto& series = s.series();
+  if (series.running()) {
+    ImGui::ProgressBar(series.progress(), ImVec2(-1, 0), "replanning every frame...");
+  }
+  if (!v.selected_agent) {
+    draw_ego(s, t, base);
+    return;
+  }
+  const std::int64_t id = *v.selected_agent;
+  const auto stats = series.results();
+  const auto done = series.done_mask();
+  const model::InferenceSettings settings = series.settings();
+  PlotSeries distance{"distance to the ego", {}, {}, palette::kInspected, 1.5f};
+  PlotSeries attention{"attention received", {}, {}, palette::kSelected, 1.5f};
+  std::vector<PlotSeries> alpha;
+  std::vector<BandSpan> roles;
+  std::map<debug::AgentFrameRole, int> counts;
+  std::vector<debug::AgentFrameRole> span_role;  // runs of frames with one role
+  std::vector<std::size_t> span_first, span_last;
+  const AgentState* any = nullptr;
+  for (std::size_t k = 0; k < scene.frames.size(); ++k) {
+    const Frame& f = scene.frames[k];
+    int row = -1;
+    for (std::size_t i = 0; i < f.agents.size(); ++i) {
+      if (f.agents[i].id == id) row = static_cast<int>(i);
+    }
+    const AgentState* a = row >= 0 ? &f.agents[static_cast<std::size_t>(row)] : nullptr;
+    if (a) any = a;
+    distance.x.push_back(t[k]);
+    distance.y.push_back(a ? std::hypot(a->pose.x - f.ego.pose.x, a->pose.y - f.ego.pose.y) : kNaN);
+    const bool known = k < stats.size() && done[k];
+    attention.x.push_back(t[k]);
+    double received = kNaN;
+    if (known && a && !stats[k].slot_attention.empty()) {
+      received = 0;
+      const auto& rows = stats[k].slot_rows;
+      for (std::size_t j = 0; j < rows.size() && j < stats[k].slot_attention.size(); ++j) {
+        if (rows[j] == row) received = stats[k].slot_attention[j];
+      }
+    }
+    attention.y.push_back(received);
+    const nn::Mat* al = known && a ? &stats[k].alpha : nullptr;
+    const int modes = al && row < al->rows() ? static_cast<int>(al->cols()) : 0;
+    for (int m = 0; m < modes; ++m) {
+      if (static_cast<int>(alpha.size()) <= m) {
+        alpha.push_back({numbered("alpha mode ", m), std::vector<double>(k, kNaN),
+                         std::vector<double>(k, kNaN), mode_colour(m), 1.5f});
+      }
+    }
+    for (int m = 0; m < static_cast<int>(alpha.size()); ++m) {
+      alpha[static_cast<std::size_t>(m)].x.push_back(t[k]);
+      alpha[static_cast<std::size_t>(m)].y.push_back(m < modes ? (*al)(row, m) : kNaN);
+    }
+    if (!known) continue;
+    const auto role = debug::agent_frame_role(stats[k], a, row, settings);
+    ++counts[role];
+    if (!span_role.empty() && span_role.back() == role && span_last.back() + 1 == k) {
+      span_last.back() = k;
+    } else {
+      span_role.push_back(role);
+      span_first.push_back(k);
+      span_last.push_back(k);
+    }
+  }
+  for (std::size_t i = 0; i < span_role.size(); ++i) {
+    const double half = 0.5 * scene.period;
+    std::string frames = numbered("frame ", static_cast<long long>(span_first[i]));
+    if (span_last[i] > span_first[i]) frames += numbered("-", static_cast<long long>(span_last[i]));
+    roles.push_back({t[span_first[i]] - half, t[span_last[i]] + half, role_colour(span_role[i]),
+                     frames + ": " + std::string(debug::to_string(span_role[i]))});
+  }
+  std::string summary = agent_label(id) + " " +
+                        (any ? std::string(to_string(any->cls)) : "(not in this scene)") + ":";
+  for (const auto& [role, n] : counts) {
+    summary += (summary.back() == ':' ? " " : ", ") + std::string(debug::to_string(role)) +
+               numbered(" x", n);
+  }
+  ImGui::TextUnformatted(summary.c_str());
+  PlotGrid grid(3, true);
+  go_to_time(s, t,
+             draw_band("agent_roles", grid.band(), "neighbour / trimmed by K / outside tau",
+                       base.x_min, base.x_max, base.cursor_x, roles));
+  PlotAxes a = base;
+  a.y_label = "distance to ego (m)";
+  ImVec2 size = grid.next(a);
+  go_to_time(s, t, draw_plot("agent_distance", size, a, {distance}));
+  a.y_label = "attention received";
+  a.y_min = 0;
+  a.y_max = 1;
+  size = grid.next(a);
+  if (std::all_of(attention.y.begin(), attention.y.end(), [](double y) { return std::isnan(y); })) {
+    ImGui::BeginChild("no_attention", size);
+    explain_missing_output(s, "attention", "record recorded.attention", "reply ecig_attn");
+    ImGui::EndChild();
+  } else {
+    go_to_time(s, t, draw_plot("agent_attention", size, a, {attention}));
+  }
+  a.y_label = "alpha per mode";
+  size = grid.next(a);
+  if (alpha.empty()) {
+    ImGui::BeginChild("no_alpha", size);
+    explain_missing_output(s, "importance alpha", "record recorded.alpha [N, M]", "reply alpha");
+    ImGui::EndChild();
+  } else {
+    go_to_time(s, t, draw_plot("agent_alpha", size, a, alpha));
+  }
+}
+
+}  // namespace gw::viewer
