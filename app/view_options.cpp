@@ -60,6 +60,9 @@ void ViewOptions::add_to(CLI::App& app) {
                  "planner (--planner)")
       ->check(CLI::IsMember({"model", "recorded", "planner"}));
   app.add_flag("--show-help", show_help, "Open with the keys-and-mouse overlay (F1) shown");
+  app.add_flag("--all-labels", all_labels,
+               "Label every agent near the view's centre, not only the ego, neighbours, the "
+               "inspected agent and collision partners");
   app.add_flag("--split", split,
                "Split the scene view: the shown plan on the left, --compare-with's on the right");
   app.add_option("--rank-by", rank_by,
@@ -134,6 +137,7 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
   }
   v.show_help = show_help;
   v.split = split;
+  if (all_labels) v.all_labels = true;
   if (rank_by) {
     const std::vector<std::string> names{
         "collision", "l2", "entropy", "alpha", "static-attention", "unseen-collision"};

@@ -34,6 +34,7 @@ struct ViewOptions {
   std::optional<std::string> compare;      // what Compare sets the shown plan against
   bool show_help = false;
   bool split = false;
+  bool all_labels = false;
   std::optional<std::string> rank_by;  // the failure finder's criterion
   double planner_timeout_s = 10;
   InferenceOptions inference;

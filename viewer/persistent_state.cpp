@@ -29,6 +29,7 @@ std::string to_json(const ViewState& v, const std::string& model_path,
                {"plans", v.show_plans},
                {"default_plan", v.show_default_plan},
                {"labels", v.show_labels},
+               {"all_labels", v.all_labels},
                {"failure_metric", v.failure_metric},
                {"metrics_horizon", v.metrics_horizon},
                {"hidden_panels", v.hidden_panels}};
@@ -85,6 +86,7 @@ PersistentState from_json(const std::string& text) {
   v.show_plans = get(view, "plans", v.show_plans);
   v.show_default_plan = get(view, "default_plan", v.show_default_plan);
   v.show_labels = get(view, "labels", v.show_labels);
+  v.all_labels = get(view, "all_labels", v.all_labels);
   const int fm = get(view, "failure_metric", 0);
   if (fm >= 0 && fm <= 5) v.failure_metric = fm;
   const int mh = get(view, "metrics_horizon", v.metrics_horizon);

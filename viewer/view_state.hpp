@@ -21,6 +21,7 @@ struct ViewState {
 
   bool show_tau_circle = true, show_edges = true, show_history = true, show_gt_future = true;
   bool show_agent_modes = true, show_plans = true, show_labels = true, show_default_plan = false;
+  bool all_labels = false;  // false: only the ego, neighbours, the inspected agent, collisions
   // What the Compare panel sets the shown plan against: -1 the model with its default settings,
   // else a debug::PlanSource (another source's plan of the same frame).
   int compare_against = -1;

@@ -183,6 +183,19 @@ set(SPLIT_VIEW --model ${GW_GOLDEN_MODEL} --k 1 --select 56 --panels scene,compa
 gw_add_golden_test(split_k_1_vs_defaults ${COLLISION} ARGS ${SPLIT_VIEW} --split)
 gw_add_golden_test(split_k_1_unsplit ${COLLISION} DIFFERS_FROM split_k_1_vs_defaults ARGS ${SPLIT_VIEW})
 
+# A real crowd: nuScenes scene-0061 frame 26 has 121 agents (65 barriers, 71 cones in the scene).
+# By default only the ego, the neighbours, the inspected cone #198 and the plan's collision partners
+# are named, apart from each other; --all-labels names the crowd near the centre.
+if(EXISTS ${GW_SHARED_DATA}/scenarionet)
+  set(NUSCENES_0061 SCENE_FILE ${GW_IMPORT_OUT}/scenarionet/nuscenes_scene-0061.gwscene.json
+                    FIXTURE imported_scenarionet FRAME 26)
+  gw_add_golden_test(declutter_nuscenes_0061 ${NUSCENES_0061}
+                     ARGS --model ${GW_GOLDEN_MODEL} --select 198 --panels scene --size 1200x800)
+  gw_add_golden_test(all_labels_nuscenes_0061 ${NUSCENES_0061} DIFFERS_FROM declutter_nuscenes_0061
+                     ARGS --model ${GW_GOLDEN_MODEL} --select 198 --panels scene --size 1200x800
+                          --all-labels)
+endif()
+
 # F1: every key and mouse action, over the panels.
 gw_add_golden_test(help_overlay SCENE urban_stop_and_go FRAME 20 DIFFERS_FROM urban_stop_and_go
                    ARGS --model ${GW_GOLDEN_MODEL} --show-help)

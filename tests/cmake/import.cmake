@@ -9,6 +9,7 @@ if(EXISTS ${GW_SHARED_DATA}/commonroad AND EXISTS ${GW_SHARED_DATA}/scenarionet)
               import ${GW_SHARED_DATA}/commonroad/USA_US101-4_1_T-1.xml --ego 373 -o ${GW_IMPORT_OUT}/ego373 --force)
   gw_cli_test(import_scenarionet_folder 0 "waymo_eb4b91b10ca94ff2: 40 frames" import ${GW_SHARED_DATA}/scenarionet
               -o ${GW_IMPORT_OUT}/scenarionet --force)
+  set_tests_properties(cli_import_scenarionet_folder PROPERTIES FIXTURES_SETUP imported_scenarionet)
   # The user's scenes are never replaced without --force, nor by another input of the same run.
   add_test(NAME cli_import_keeps_existing_scenes
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_twice.sh $<TARGET_FILE:gwdebug>

@@ -66,6 +66,7 @@ float MenuBar::draw(debug::Session& s, ViewState& v, HostLink& h,
       ImGui::MenuItem("ego plans", nullptr, &v.show_plans);
       ImGui::MenuItem("default-parameter plan", nullptr, &v.show_default_plan);
       ImGui::MenuItem("labels", nullptr, &v.show_labels);
+      ImGui::MenuItem("all labels", nullptr, &v.all_labels);
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Panels")) {

@@ -104,12 +104,21 @@ void ScenePicture::overlay_text(const debug::Session& s, const ViewState& v, con
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
   const int w = static_cast<int>(size.x), h = static_cast<int>(size.y);
-  for (const SceneLabel& l : labels_) {
-    const auto p = v.camera.project(l.world, w, h);
-    if (!p) continue;
-    const ImVec2 at(origin.x + p->x() + 6, origin.y + p->y() - 14);
-    dl->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 200), l.text.c_str());
-    dl->AddText(at, to_imu32(l.colour), l.text.c_str());
+  for (std::size_t i = 0; i < labels_.size() && i < placed_.size(); ++i) {
+    const LabelPlacement& at = placed_[i];
+    if (!at.shown) continue;
+    const SceneLabel& l = labels_[i];
+    const ImVec2 p(origin.x + at.x, origin.y + at.y);
+    if (at.leader) {
+      const auto a = v.camera.project(l.world, w, h);
+      const ImVec2 size_px = ImGui::CalcTextSize(l.text.c_str());
+      const ImVec2 near(std::clamp(origin.x + a->x(), p.x, p.x + size_px.x),
+                        std::clamp(origin.y + a->y(), p.y, p.y + size_px.y));
+      dl->AddLine(ImVec2(origin.x + a->x(), origin.y + a->y()), near,
+                  to_imu32(l.colour.with_alpha(0.6f)), 1.0f);
+    }
+    dl->AddText(ImVec2(p.x + 1, p.y + 1), IM_COL32(0, 0, 0, 200), l.text.c_str());
+    dl->AddText(p, to_imu32(l.colour), l.text.c_str());
   }
   if (legend) draw_legend(dl, origin, size);
   float banner_y = origin.y + 8;
@@ -174,9 +183,9 @@ ScenePicture::Key ScenePicture::key_of(const debug::Session& s, const ViewState&
               c.chase_heading,
               c.chase_distance,
               c.chase_height};
-  k.flags = {v.show_tau_circle,     v.show_edges, v.show_history,   v.show_gt_future,
-             v.show_agent_modes,    v.show_plans, v.show_labels,    v.show_default_plan,
-             v.modes_of_all_agents, v.follow_ego, v.show_collisions};
+  k.flags = {v.show_tau_circle,     v.show_edges, v.show_history,    v.show_gt_future,
+             v.show_agent_modes,    v.show_plans, v.show_labels,     v.show_default_plan,
+             v.modes_of_all_agents, v.follow_ego, v.show_collisions, v.all_labels};
   k.collision_row = v.collision_row;
   k.source = static_cast<int>(s.plan_source());
   k.head = v.attention_head;
@@ -192,6 +201,15 @@ void ScenePicture::render(const debug::Session& s, const ViewState& v, int w, in
   target.resize(w, h);
   target.bind_for_drawing();
   renderer_.render(s, v, w, h, labels_);
+  // Where each label goes, kept apart (the ego, collisions and the inspected agent always shown).
+  std::vector<LabelRequest> requests;
+  for (const SceneLabel& l : labels_) {
+    const auto p = v.camera.project(l.world, w, h);
+    const ImVec2 size = ImGui::CalcTextSize(l.text.c_str());
+    requests.push_back({p ? p->x() : -1.0f, p ? p->y() : -1.0f, size.x, size.y, l.priority});
+  }
+  placed_ =
+      place_labels(requests, static_cast<float>(w), static_cast<float>(h), label_priority::kAlways);
   target.resolve();
   shown_ = &target;
 }

@@ -10,6 +10,7 @@
 
 #include "gw/debug/session.hpp"
 #include "host_link.hpp"
+#include "label_layout.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_renderer.hpp"
 #include "view_state.hpp"
@@ -44,7 +45,7 @@ class ScenePicture {
     std::uint64_t shown_plan = 0;  // Session::shown_plan_serial
     float flow_t = 0;
     std::array<float, 8> camera{};
-    std::array<bool, 11> flags{};
+    std::array<bool, 12> flags{};
     int collision_row = -1;
     int source = 0;
     int head = 0, query = 0;
@@ -67,6 +68,7 @@ class ScenePicture {
   std::optional<Key> rendered_;
   SceneRenderer renderer_;
   std::vector<SceneLabel> labels_;
+  std::vector<LabelPlacement> placed_;  // one per label, in picture pixels
 };
 
 }  // namespace gw::viewer

@@ -50,6 +50,8 @@ void SceneViewPanel::toolbar(debug::Session& s, ViewState& v) {
     ImGui::Checkbox("default-parameter plan", &v.show_default_plan);
     ImGui::Checkbox("collision (ego box and partner)", &v.show_collisions);
     ImGui::Checkbox("labels", &v.show_labels);
+    ImGui::Checkbox("  ... of every agent near the centre (not only those the plan uses)",
+                    &v.all_labels);
     ImGui::Separator();
     ImGui::Checkbox("split: the Compare panel's plan on the right", &v.split);
     ImGui::EndPopup();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 
 namespace gw::viewer {
 
@@ -187,7 +188,8 @@ void SceneRenderer::add_ecig_overlay(const debug::Session& s, const ViewState& v
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.2f", w[j]);
       const V2 mid = 0.5f * (p + ego);
-      labels.push_back({Eigen::Vector3f(mid.x(), mid.y(), 0.3f), buf, attention_colour(1.0f)});
+      labels.push_back({Eigen::Vector3f(mid.x(), mid.y(), 0.3f), buf, attention_colour(1.0f),
+                        label_priority::kEdge});
     }
   }
 }
@@ -285,6 +287,14 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
   const Frame& f = s.current_frame();
   const std::vector<std::size_t> rank = nearness_rank(f, v.camera.centre);
   const std::vector<AgentRole> roles = agent_roles(s);
+  // Every agent the plan hits is named; the one the collision overlay names already is not.
+  std::set<std::int64_t> partners;
+  const metrics::PlanCollision* drawn = v.show_collisions ? shown_collision(s, v) : nullptr;
+  if (s.has_plan()) {
+    for (const auto& h : s.plan_collisions()) {
+      if (h.counted && (!drawn || h.agent_id != drawn->agent_id)) partners.insert(h.agent_id);
+    }
+  }
   auto body = [&](const V2& c, float yaw, const BoxSize& size, AgentClass cls, const Rgba& col,
                   bool small, bool detailed) {
     const float L = static_cast<float>(size.length), W = static_cast<float>(size.width);
@@ -334,12 +344,23 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
       overlay_.segment(c - d2, c + d2, 0.2f, palette::kExcluded, kOverlayZ);
     }
     if (inspected) outline(palette::kInspected, 0.3f);
-    if (v.show_labels && (rank[i] < kLabelledAgents || role == AgentRole::Neighbour || inspected)) {
+    // By default only who matters to the plan is named; "all labels" names the nearest crowd.
+    const bool partner = partners.count(a.id) > 0;
+    const bool named = role == AgentRole::Neighbour || inspected || partner;
+    if (v.show_labels && (named || (v.all_labels && rank[i] < kLabelledAgents))) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "#%lld", static_cast<long long>(a.id));
-      labels.push_back(
-          {Eigen::Vector3f(c.x(), c.y(), static_cast<float>(a.size.height) + 0.3f), buf,
-           role == AgentRole::Neighbour ? palette::kSelected : Rgba{0.85f, 0.85f, 0.85f, 1}});
+      const int priority = inspected                      ? label_priority::kInspected
+                           : partner                      ? label_priority::kCollision
+                           : role == AgentRole::Neighbour ? label_priority::kNeighbour
+                                                          : label_priority::kOther;
+      labels.push_back({Eigen::Vector3f(c.x(), c.y(), static_cast<float>(a.size.height) + 0.3f),
+                        buf,
+                        inspected                      ? palette::kInspected
+                        : partner                      ? palette::kCollision
+                        : role == AgentRole::Neighbour ? palette::kSelected
+                                                       : Rgba{0.85f, 0.85f, 0.85f, 1},
+                        priority});
     }
   }
   const Pose& e = f.ego.pose;
@@ -347,7 +368,7 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
        true);
   if (v.show_labels) {
     labels.push_back({Eigen::Vector3f(static_cast<float>(e.x), static_cast<float>(e.y), 2.0f),
-                      "ego", palette::kEgo});
+                      "ego", palette::kEgo, label_priority::kEgo});
   }
 }
 
@@ -369,7 +390,7 @@ void SceneRenderer::add_collision(const debug::Session& s, const ViewState& v,
                 static_cast<long long>(c->agent_id));
   labels.push_back({Eigen::Vector3f(static_cast<float>(c->agent_box.x),
                                     static_cast<float>(c->agent_box.y), 2.5f),
-                    buf, palette::kCollision});
+                    buf, palette::kCollision, label_priority::kCollision});
 }
 
 void SceneRenderer::render(const debug::Session& s, const ViewState& v, int width, int height,

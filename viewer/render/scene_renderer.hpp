@@ -11,11 +11,19 @@
 
 namespace gw::viewer {
 
-// A text label at a world point, drawn by the scene view over the picture.
+// Which labels win where they would overlap (lower first); the first three are always drawn.
+namespace label_priority {
+inline constexpr int kEgo = 0, kCollision = 1, kInspected = 2, kAlways = 3;
+inline constexpr int kNeighbour = 3, kEdge = 4, kOther = 5;
+}  // namespace label_priority
+
+// A text label at a world point, drawn by the scene view over the picture (place_labels keeps
+// them apart).
 struct SceneLabel {
   Eigen::Vector3f world;
   std::string text;
   Rgba colour;
+  int priority = label_priority::kOther;
 };
 
 // Per-agent role in the current replan, for colours and the inspector.
