@@ -48,13 +48,20 @@ void DebuggerUi::draw(debug::Session& s, ViewState& v, HostLink& host, float wid
   }
   const bool menu = shown.size() > 1;
   const float menu_h = menu ? menu_bar_.draw(s, v, host, panels_) : 0.0f;
-  const auto rects = compute_layout(width, height, menu_h, shown);
+  const auto places = compute_layout(width, height, menu_h, shown, v.splits);
   PanelContext c{s, v, host, dt};
+  LayoutSplits moved = v.splits;
+  const bool tracks = tracks_shown(shown);
   const auto draw = [&](const PanelSpec* p) {
-    const PanelRect& r = rects.at(p->id);
+    const PanelPlace& place = places.at(p->id);
+    const PanelRect& r = place.rect;
     ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
-    draw_panel_window(*p, c);
+    // Dragging a panel's edge moves the border between tiles: every panel follows next frame.
+    if (const auto now = draw_panel_window(*p, c)) {
+      const LayoutSplits m = moved_splits(v.splits, place, *now, width, height, menu_h, tracks);
+      if (!(m == v.splits)) moved = m;
+    }
   };
   for (const PanelSpec* p : shown) {
     if (p->before_update) draw(p);
@@ -66,6 +73,10 @@ void DebuggerUi::draw(debug::Session& s, ViewState& v, HostLink& host, float wid
   reported_problem_ = s.plan_problem();
   for (const PanelSpec* p : shown) {
     if (!p->before_update) draw(p);
+  }
+  if (!(moved == v.splits)) {
+    v.splits = moved;
+    host.redraw_requested = true;
   }
   if (host.help_key) v.show_help = !v.show_help;
   host.help_key = false;

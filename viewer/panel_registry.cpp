@@ -44,7 +44,7 @@ std::vector<PanelSpec> make_panels(const MeshLibrary* meshes) {
        [](PanelContext& c) { draw_world_state_panel(c.session, c.view); }},
       {"metrics", "Metrics", Tile::Bottom2, 1, N::Plan,
        [](PanelContext& c) { draw_metrics_panel(c.session, c.view); }},
-      {"agent_timeline", "Agent over the scene", Tile::Bottom2, 1.5f, N::Scene,
+      {"agent_timeline", "Agent over the scene", Tile::Tracks, 1, N::Scene,
        [](PanelContext& c) { draw_agent_timeline_panel(c.session, c.view); }},
       {"compare", "Compare", Tile::Bottom3, 1, N::Plan,
        [](PanelContext& c) { draw_compare_panel(c.session, c.view); }},

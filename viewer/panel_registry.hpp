@@ -16,7 +16,7 @@ class MeshLibrary;
 
 // Tiles of the layout (layout.cpp): the scene view top left, two columns on the right, the
 // timeline across, four columns along the bottom. Panels sharing a tile stack top to bottom.
-enum class Tile { Scene, Right, FarRight, Timeline, Bottom1, Bottom2, Bottom3, Bottom4 };
+enum class Tile { Scene, Right, FarRight, Timeline, Tracks, Bottom1, Bottom2, Bottom3, Bottom4 };
 
 // What a panel's content needs before it can draw; without it the window shows why instead.
 // What a panel needs before it can draw: a scene, a loaded C++ model, or a plan for the current

@@ -31,14 +31,21 @@ bool explain_missing(const debug::Session& s, PanelNeeds needs) {
 
 }  // namespace
 
-void draw_panel_window(const PanelSpec& panel, PanelContext& c) {
+std::optional<PanelRect> draw_panel_window(const PanelSpec& panel, PanelContext& c) {
   if (panel.padding >= 0) {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(panel.padding, panel.padding));
   }
   const bool open = ImGui::Begin(panel.title.c_str(), nullptr, panel.window_flags);
   if (panel.padding >= 0) ImGui::PopStyleVar();
   if (open && !explain_missing(c.session, panel.needs)) panel.content(c);
+  // A collapsed window is not a resized one; an edge moves only while the mouse drags it.
+  std::optional<PanelRect> rect;
+  if (!ImGui::IsWindowCollapsed() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    rect = PanelRect{pos.x, pos.y, size.x, size.y};
+  }
   ImGui::End();
+  return rect;
 }
 
 }  // namespace gw::viewer

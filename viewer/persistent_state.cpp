@@ -33,6 +33,12 @@ std::string to_json(const ViewState& v, const std::string& model_path,
                {"failure_metric", v.failure_metric},
                {"metrics_horizon", v.metrics_horizon},
                {"hidden_panels", v.hidden_panels}};
+  const LayoutSplits& l = v.splits;
+  j["layout"] = {{"scene", l.scene},
+                 {"right", l.right},
+                 {"top", l.top},
+                 {"tracks", l.tracks},
+                 {"bottom", {l.bottom[0], l.bottom[1], l.bottom[2]}}};
   j["model"] = model_path;
   if (s) {
     j["parameters"] = {{"K", s->K},
@@ -94,6 +100,25 @@ PersistentState from_json(const std::string& text) {
   if (view.contains("hidden_panels") && view["hidden_panels"].is_array()) {
     for (const json& id : view["hidden_panels"]) {
       if (id.is_string()) v.hidden_panels.insert(id.get<std::string>());
+    }
+  }
+  // A border outside (0, 1) is ignored: the default is used for it.
+  const json layout = j.value("layout", json::object());
+  auto fraction = [&](const json& o, const char* key) {
+    const float f = get(o, key, 0.0f);
+    return f > 0 && f < 1 ? f : 0.0f;
+  };
+  if (layout.is_object()) {
+    v.splits.scene = fraction(layout, "scene");
+    v.splits.right = fraction(layout, "right");
+    v.splits.top = fraction(layout, "top");
+    v.splits.tracks = fraction(layout, "tracks");
+    if (layout.contains("bottom") && layout["bottom"].is_array() && layout["bottom"].size() == 3) {
+      for (int i = 0; i < 3; ++i) {
+        const json& b = layout["bottom"][static_cast<std::size_t>(i)];
+        const float f = b.is_number() ? b.get<float>() : 0.0f;
+        v.splits.bottom[i] = f > 0 && f < 1 ? f : 0.0f;
+      }
     }
   }
   st.model_path = get(j, "model", std::string());

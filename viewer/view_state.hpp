@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "layout_splits.hpp"
 #include "render/camera.hpp"
 
 namespace gw::viewer {
@@ -38,6 +39,7 @@ struct ViewState {
   // `hidden_panels` those the user closed from the View menu.
   std::vector<std::string> panels;
   std::set<std::string> hidden_panels;
+  LayoutSplits splits;         // where the user dragged the borders between the panels
   bool show_help = false;      // the F1 overlay of keys and mouse actions
   bool deterministic = false;  // snapshots: no clocks, timings or frame rates in the picture
 

@@ -29,3 +29,9 @@ add_test(NAME window_collision_row_exclude_undo
                  ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window/collision_undo.py
                  $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS} ${BUILTIN}/urban_stop_and_go.gwscene.json
                  ${CMAKE_CURRENT_BINARY_DIR}/collision_undo)
+# Drag the border between the scene view and the right-hand panels; it is kept on restart.
+add_test(NAME window_splitter_drag
+         COMMAND timeout 300 xvfb-run -a -s "-screen 0 1600x900x24"
+                 ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window/splitter_drag.py
+                 $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS} ${BUILTIN}/urban_stop_and_go.gwscene.json
+                 ${CMAKE_CURRENT_BINARY_DIR}/splitter_drag)

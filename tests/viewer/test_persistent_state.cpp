@@ -58,4 +58,19 @@ TEST(PersistentState, HiddenPanelsAreRemembered) {
   EXPECT_EQ(back.view.hidden_panels, v.hidden_panels);
 }
 
+TEST(PersistentState, KeepsTheDraggedLayoutAndIgnoresBordersOutsideTheDisplay) {
+  ViewState v;
+  v.splits.scene = 0.55f;
+  v.splits.bottom[1] = 0.62f;
+  const PersistentState back = from_json(to_json(v, "", nullptr));
+  EXPECT_EQ(back.view.splits, v.splits);
+  const PersistentState bad = from_json(
+      R"({"layout": {"scene": 1.5, "top": -0.2, "right": "x", "bottom": [0.3, 2, 0.9]}})");
+  EXPECT_EQ(bad.view.splits.scene, 0);
+  EXPECT_EQ(bad.view.splits.top, 0);
+  EXPECT_EQ(bad.view.splits.right, 0);
+  EXPECT_FLOAT_EQ(bad.view.splits.bottom[0], 0.3f);
+  EXPECT_EQ(bad.view.splits.bottom[1], 0);
+}
+
 }  // namespace gw::viewer

@@ -3,7 +3,7 @@
   xvfb-run -a -s "-screen 0 1600x900x24" /usr/bin/python3 click_through.py GWDEBUG MODEL SCENE OUT_DIR
 
 Opens SCENE at frame 20 in a 1600x900 window, steps three frames with the right arrow key,
-inspects agent #53 by clicking its row in the importance table, types K = 5 into the K slider
+inspects agent #53 by clicking it in the scene view, types K = 5 into the K slider
 (ctrl+click), waits for the picture to settle, saves a screenshot with F12 and quits with
 Ctrl+Q. Then checks, each failure a line naming what went wrong:
 - the window exited 0 and printed the screenshot's name;
@@ -23,7 +23,7 @@ import time
 from xdriver import KEY_DELAY, NEUTRAL, drive, fail, press, type_into_slider, xdotool
 
 STEP_FRAMES = 3
-IMPORTANCE_ROW_53 = (1300, 503)  # the agent column of #53's row at frame 23, sorted by id
+AGENT_53 = (510, 352)  # car #53 in the scene view at frame 23 (the view follows the ego)
 K_SLIDER = (1060, 97)
 
 
@@ -40,7 +40,7 @@ def main():
         time.sleep(KEY_DELAY)
         for _ in range(STEP_FRAMES):
             press("Right")
-        xdotool("mousemove", *IMPORTANCE_ROW_53)
+        xdotool("mousemove", *AGENT_53)
         time.sleep(KEY_DELAY)
         xdotool("click", "1")
         time.sleep(KEY_DELAY)

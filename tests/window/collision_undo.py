@@ -18,8 +18,8 @@ import time
 
 from xdriver import NEUTRAL, drive, fail, press, xdotool
 
-COLLISION_ROW = (989, 300)  # "0.5 car #56" in Collisions of the plan
-EXCLUDE_BUTTON = (1033, 456)  # "Exclude and replan" in the Inspector, #56 inspected
+COLLISION_ROW = (989, 267)  # "0.5 car #56" in Collisions of the plan
+EXCLUDE_BUTTON = (1033, 398)  # "Exclude and replan" in the Inspector, #56 inspected
 
 
 def click(at):

@@ -47,38 +47,29 @@ void go_to_time(debug::Session& s, const std::vector<double>& t, std::optional<d
   s.set_frame(static_cast<std::size_t>(nearest - t.begin()));
 }
 
-// Plots over one time axis, stacked in a tall panel (only the last one carries the axis' numbers
-// and label) or side by side in a wide one (each with its own); the state band above them.
-class PlotGrid {
+// Tracks stacked over one time axis, as in a timeline: a label column on the left, the state band
+// on top, and the axis' numbers and label under the last track only.
+class Tracks {
  public:
-  PlotGrid(int plots, bool band) : plots_(plots) {
+  Tracks(int plots, bool band) : plots_(plots) {
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float gap = ImGui::GetStyle().ItemSpacing.y;
-    band_ = ImVec2(avail.x, band ? 30.0f : 0.0f);
-    const float rest = avail.y - band_.y - (band ? gap : 0.0f);
-    wide_ = avail.x > 2.6f * rest;
-    if (wide_) {
-      const float gx = ImGui::GetStyle().ItemSpacing.x;
-      size_ = ImVec2((avail.x - gx * static_cast<float>(plots - 1)) / static_cast<float>(plots),
-                     std::max(60.0f, rest));
-    } else {
-      size_ = ImVec2(avail.x, std::max(44.0f, (rest - kAxis - gap * static_cast<float>(plots)) /
-                                                  static_cast<float>(plots)));
-    }
+    band_ = ImVec2(avail.x, band ? 18.0f : 0.0f);
+    const float rest = avail.y - (band ? band_.y + gap : 0.0f) - kAxis;
+    size_ = ImVec2(avail.x, std::max(26.0f, rest / static_cast<float>(plots) - gap));
   }
   ImVec2 band() const { return band_; }
-  // The size of plot i, and whether it labels the x axis.
+  // The size of the next track, and whether it carries the x axis.
   ImVec2 next(PlotAxes& axes) {
-    const int i = drawn_++;
-    if (wide_ && i > 0) ImGui::SameLine();
-    axes.x_axis_labels = wide_ || i == plots_ - 1;
-    return !wide_ && i == plots_ - 1 ? ImVec2(size_.x, size_.y + kAxis) : size_;
+    const bool last = ++drawn_ == plots_;
+    axes.track = true;
+    axes.x_axis_labels = last;
+    return last ? ImVec2(size_.x, size_.y + kAxis) : size_;
   }
 
  private:
   static constexpr float kAxis = 27;
   int plots_, drawn_ = 0;
-  bool wide_ = false;
   ImVec2 band_, size_;
 };
 
@@ -99,7 +90,7 @@ void draw_ego(debug::Session& s, const std::vector<double>& t, const PlotAxes& b
                        ? metrics::l2_up_to(*stats[k].plan, steps)
                        : kNaN);
   }
-  PlotGrid grid(2, false);
+  Tracks grid(2, false);
   PlotAxes a = base;
   a.y_label = "ego speed (m/s)";
   ImVec2 size = grid.next(a);
@@ -196,12 +187,12 @@ void draw_agent_timeline_panel(debug::Session& s, ViewState& v) {
                numbered(" x", n);
   }
   ImGui::TextUnformatted(summary.c_str());
-  PlotGrid grid(3, true);
+  Tracks grid(3, true);
   go_to_time(s, t,
-             draw_band("agent_roles", grid.band(), "neighbour / trimmed by K / outside tau",
-                       base.x_min, base.x_max, base.cursor_x, roles));
+             draw_band("agent_roles", grid.band(), "in K / trimmed / outside", base.x_min,
+                       base.x_max, base.cursor_x, roles, true));
   PlotAxes a = base;
-  a.y_label = "distance to ego (m)";
+  a.y_label = "distance to the ego (m)";
   ImVec2 size = grid.next(a);
   go_to_time(s, t, draw_plot("agent_distance", size, a, {distance}));
   a.y_label = "attention received";

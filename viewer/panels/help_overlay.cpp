@@ -26,7 +26,10 @@ const Entry kEntries[] = {
     {"click a table row",
      "inspect that agent (Importance), jump to that frame (Failure finder, "
      "Bookmarks) or step (Collisions)"},
-    {"click a plot", "jump to that frame (Metrics) or flow time (World state)"},
+    {"click or drag along a plot",
+     "go to that frame (Metrics, Agent over the scene) or flow time (World state)"},
+    {"drag a panel's edge", "move the border between panels (Panels > Reset the layout)"},
+    {"timeline marks", "magenta: the failure finder's worst frames; teal: bookmarks"},
     {"left drag in the scene", "pan (bird's eye)"},
     {"right drag in the scene", "turn the view"},
     {"mouse wheel in the scene", "zoom"},

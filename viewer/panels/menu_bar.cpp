@@ -81,6 +81,10 @@ float MenuBar::draw(debug::Session& s, ViewState& v, HostLink& h,
           }
         }
       }
+      ImGui::Separator();
+      if (ImGui::MenuItem("Reset the layout (dragged borders)", nullptr, false,
+                          !(v.splits == LayoutSplits{})))
+        v.splits = {};
       ImGui::EndMenu();
     }
     if (!v.deterministic) {

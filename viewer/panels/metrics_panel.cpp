@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "panels/panel_common.hpp"
+#include "plot.hpp"
 
 namespace gw::viewer {
 
@@ -77,41 +78,33 @@ void curve(debug::Session& s, ViewState& v) {
                        "L2@%ds: first %d of %d frames (series stopped at its %.0f s budget)",
                        horizon, series.frames_done(), series.frame_total(), series.time_budget());
   } else {
-    ImGui::TextDisabled("L2@%ds per frame (red: collision); max %.2f m", horizon, top);
+    ImGui::TextDisabled("L2@%ds per frame (magenta: collision); max %.2f m", horizon, top);
   }
+  const Scene& scene = s.scene();
+  PlotSeries l2{numbered("L2@", horizon) + "s", {}, {}, Rgba{0.47f, 0.75f, 1.0f, 1}, 1.5f};
+  PlotSeries hits{"collision", {}, {}, palette::kCollision, 1.5f};
+  hits.markers_only = true;
+  for (std::size_t f = 0; f < values.size(); ++f) {
+    const double t = scene.frames[f].timestamp - scene.frames.front().timestamp;
+    l2.x.push_back(t);
+    l2.y.push_back(values[f]);
+    hits.x.push_back(t);
+    hits.y.push_back(collided[f] ? values[f] : std::nan(""));
+  }
+  PlotAxes axes{"scene time (s)", numbered("L2@", horizon) + "s (m)"};
+  axes.cursor_x = scene.frames[s.frame()].timestamp - scene.frames.front().timestamp;
+  axes.x_min = 0;
+  axes.x_max = std::max(scene.frames.back().timestamp - scene.frames.front().timestamp, 1e-3);
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const ImVec2 a = ImGui::GetCursorScreenPos();
-  const ImVec2 size(avail.x, std::max(avail.y, 40.0f));
-  const ImVec2 b(a.x + size.x, a.y + size.y);
-  ImGui::InvisibleButton("curve", size);
-  const int n = static_cast<int>(values.size());
-  auto px = [&](int f, float val) {
-    const float x = n > 1 ? float(f) / float(n - 1) : 0.5f;
-    return ImVec2(a.x + 6 + x * (size.x - 12), b.y - 4 - val / top * (size.y - 10));
-  };
-  if (ImGui::IsItemClicked() && n > 1) {
-    const float x = (ImGui::GetIO().MousePos.x - a.x - 6) / (size.x - 12);
-    s.set_frame(static_cast<std::size_t>(std::clamp(std::lround(x * (n - 1)), 0L, long(n - 1))));
-  }
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(a, b, IM_COL32(24, 26, 30, 255));
-  dl->AddRect(a, b, IM_COL32(70, 72, 78, 255));
-  for (int f = 0; f + 1 < n; ++f) {
-    if (std::isnan(values[static_cast<std::size_t>(f)]) ||
-        std::isnan(values[static_cast<std::size_t>(f + 1)]))
-      continue;
-    dl->AddLine(px(f, values[static_cast<std::size_t>(f)]),
-                px(f + 1, values[static_cast<std::size_t>(f + 1)]), IM_COL32(120, 190, 255, 255),
-                1.5f);
-  }
-  for (int f = 0; f < n; ++f) {
-    if (collided[static_cast<std::size_t>(f)]) {
-      dl->AddCircleFilled(px(f, values[static_cast<std::size_t>(f)]), 3,
-                          to_imu32(palette::kExcluded));
+  const auto clicked =
+      draw_plot("curve", ImVec2(avail.x, std::max(avail.y, 60.0f)), axes, {l2, hits});
+  if (clicked) {
+    std::size_t best = 0;
+    for (std::size_t f = 0; f < l2.x.size(); ++f) {
+      if (std::fabs(l2.x[f] - *clicked) < std::fabs(l2.x[best] - *clicked)) best = f;
     }
+    s.set_frame(best);
   }
-  const ImVec2 m = px(static_cast<int>(s.frame()), 0);
-  dl->AddLine(ImVec2(m.x, a.y), ImVec2(m.x, b.y), IM_COL32(255, 240, 80, 255), 2);
 }
 
 }  // namespace

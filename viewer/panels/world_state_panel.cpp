@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "panels/panel_common.hpp"
+#include "plot.hpp"
 
 namespace gw::viewer {
 
@@ -46,55 +47,27 @@ Eigen::VectorXf w_row_at(const model::Trace& tr, int r, float t) {
          u * tr.w_steps[static_cast<std::size_t>(k + 1)].row(r).transpose();
 }
 
-void frame_box(ImDrawList* dl, ImVec2 a, ImVec2 b) {
-  dl->AddRectFilled(a, b, IM_COL32(24, 26, 30, 255));
-  dl->AddRect(a, b, IM_COL32(70, 72, 78, 255));
-}
-
 void displacement_plot(debug::Session& s, const std::vector<Node>& nodes, ImVec2 size) {
   const auto& tr = s.trace();
   constexpr int kSamples = 48;
-  std::vector<std::vector<float>> curves;
-  float top = 1e-6f;
+  std::vector<PlotSeries> curves;
   for (const Node& n : nodes) {
     const Eigen::VectorXf w0 = tr.w_steps.front().row(n.row).transpose();
-    std::vector<float> c;
+    PlotSeries c{n.label, {}, {}, n.colour, 1.5f};
     for (int i = 0; i <= kSamples; ++i) {
-      c.push_back((w_row_at(tr, n.row, float(i) / kSamples) - w0).norm());
-      top = std::max(top, c.back());
+      const float t = static_cast<float>(i) / kSamples;
+      c.x.push_back(t);
+      c.y.push_back((w_row_at(tr, n.row, t) - w0).norm());
     }
     curves.push_back(std::move(c));
   }
-  const ImVec2 a = ImGui::GetCursorScreenPos();
-  const ImVec2 b(a.x + size.x, a.y + size.y);
-  ImGui::InvisibleButton("wnorm", size);
-  if (ImGui::IsItemActive()) {
-    s.set_flow_t(std::clamp((ImGui::GetIO().MousePos.x - a.x) / size.x, 0.0f, 1.0f));
-  }
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  frame_box(dl, a, b);
-  const float pad = 6;
-  auto px = [&](float t, float val) {
-    return ImVec2(a.x + pad + t * (size.x - 2 * pad),
-                  b.y - pad - val / top * (size.y - 2 * pad - 14));
-  };
-  const int S = static_cast<int>(tr.w_steps.size()) - 1;
-  for (int k = 0; k <= S; ++k) {
-    const ImVec2 p = px(float(k) / S, 0);
-    dl->AddLine(ImVec2(p.x, a.y + 14), ImVec2(p.x, b.y - pad), IM_COL32(60, 62, 68, 255));
-  }
-  for (std::size_t n = 0; n < nodes.size(); ++n) {
-    std::vector<ImVec2> pts;
-    for (int i = 0; i <= kSamples; ++i)
-      pts.push_back(px(float(i) / kSamples, curves[n][static_cast<std::size_t>(i)]));
-    dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), to_imu32(nodes[n].colour), 0, 1.5f);
-  }
-  const ImVec2 m = px(s.flow_t(), 0);
-  dl->AddLine(ImVec2(m.x, a.y + 14), ImVec2(m.x, b.y - pad), IM_COL32(255, 240, 80, 255), 2);
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "||W(t) - W_cur||   max %.3g   t = %.2f   S = %d", top, s.flow_t(),
-                S);
-  dl->AddText(ImVec2(a.x + pad, a.y + 1), IM_COL32(200, 200, 200, 255), buf);
+  PlotAxes axes{"flow time t",
+                numbered("||W(t) - W_cur||, S = ", static_cast<long long>(tr.w_steps.size()) - 1)};
+  axes.cursor_x = s.flow_t();
+  axes.x_min = 0;
+  axes.x_max = 1;
+  if (const auto t = draw_plot("wnorm", size, axes, curves))
+    s.set_flow_t(std::clamp(static_cast<float>(*t), 0.0f, 1.0f));
 }
 
 // Principal axes of every active node's states (solver steps and target), computed once per
@@ -150,39 +123,31 @@ void projection_plot(const debug::Session& s, const std::vector<Node>& nodes, Im
   auto project = [&](const Eigen::VectorXf& x) {
     return Eigen::Vector2f((x - pr.mean).dot(pr.e1), (x - pr.mean).dot(pr.e2));
   };
-  const Eigen::Vector2f lo = pr.lo, hi = pr.hi;
-  const ImVec2 a = ImGui::GetCursorScreenPos();
-  const ImVec2 b(a.x + size.x, a.y + size.y);
-  ImGui::Dummy(size);
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  frame_box(dl, a, b);
-  const float pad = 12;
-  const float span = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-6f});
-  const float scale = std::min(size.x - 2 * pad, size.y - 2 * pad - 14) / span;
-  const Eigen::Vector2f mid = 0.5f * (lo + hi);
-  auto px = [&](const Eigen::Vector2f& p) {
-    return ImVec2(a.x + 0.5f * size.x + (p.x() - mid.x()) * scale,
-                  a.y + 7 + 0.5f * size.y - (p.y() - mid.y()) * scale);
-  };
+  // Each node's path through the solver states, its target (x) and where it is at flow time t.
+  std::vector<PlotSeries> series;
   for (const Node& n : nodes) {
-    const ImU32 col = to_imu32(n.colour);
-    std::vector<ImVec2> pts;
-    for (const auto& w : tr.w_steps) pts.push_back(px(project(w.row(n.row).transpose())));
-    dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col, 0, 1.5f);
-    for (const ImVec2& p : pts) dl->AddCircle(p, 2.5f, col);
-    if (tr.w_tgt.rows() > n.row) {
-      const ImVec2 t = px(project(tr.w_tgt.row(n.row).transpose()));
-      dl->AddLine(ImVec2(t.x - 3, t.y - 3), ImVec2(t.x + 3, t.y + 3), col);
-      dl->AddLine(ImVec2(t.x - 3, t.y + 3), ImVec2(t.x + 3, t.y - 3), col);
+    PlotSeries path{n.label + " W(t_k)", {}, {}, n.colour, 1.5f};
+    for (const auto& w : tr.w_steps) {
+      const Eigen::Vector2f p = project(w.row(n.row).transpose());
+      path.x.push_back(p.x());
+      path.y.push_back(p.y());
     }
-    const ImVec2 now = px(project(w_row_at(tr, n.row, s.flow_t())));
-    dl->AddCircleFilled(now, 4, col);
-    dl->AddText(ImVec2(now.x + 5, now.y - 6), col, n.label.c_str());
+    series.push_back(std::move(path));
+    if (tr.w_tgt.rows() > n.row) {
+      const Eigen::Vector2f p = project(tr.w_tgt.row(n.row).transpose());
+      PlotSeries target{n.label + " W_tgt", {p.x()}, {p.y()}, n.colour.with_alpha(0.6f), 1.0f};
+      target.markers_only = true;
+      series.push_back(std::move(target));
+    }
+    const Eigen::Vector2f now = project(w_row_at(tr, n.row, s.flow_t()));
+    PlotSeries here{"W(t)", {now.x()}, {now.y()}, n.colour, 2.5f};
+    here.markers_only = true;
+    here.point_labels = {n.label};
+    series.push_back(std::move(here));
   }
   char buf[96];
-  std::snprintf(buf, sizeof buf, "PCA of W: PC1+PC2 %.0f%% of variance%s", pr.explained,
-                tr.w_tgt.rows() > 0 ? "; x = W_tgt" : "");
-  dl->AddText(ImVec2(a.x + 4, a.y + 1), IM_COL32(200, 200, 200, 255), buf);
+  std::snprintf(buf, sizeof buf, "PC2 (PC1+PC2: %.0f%% of variance)", pr.explained);
+  draw_plot("pca", size, {"PC1 of W", buf}, series);
 }
 
 }  // namespace
