@@ -113,7 +113,7 @@ int run_snapshot(const ViewOptions& view, const SnapshotOptions& o) {
   }
 
   const auto context = HeadlessContext::create();
-  viewer::UiContext ui_context("");
+  viewer::UiContext ui_context("", view.ui_scale.value_or(1.0f));
   viewer::DebuggerUi ui(assets_dir());
   if (const std::string unknown = ui.unknown_panel(v.panels); !unknown.empty()) {
     throw UsageError("--panels",

@@ -60,6 +60,10 @@ void ViewOptions::add_to(CLI::App& app) {
                  "planner (--planner)")
       ->check(CLI::IsMember({"model", "recorded", "planner"}));
   app.add_flag("--show-help", show_help, "Open with the keys-and-mouse overlay (F1) shown");
+  app.add_option("--ui-scale", ui_scale,
+                 "Font and spacing scale of the panels (default: the monitor's content scale in "
+                 "the window, 1 in a snapshot)")
+      ->check(CLI::Range(0.5f, 4.0f));
   app.add_flag("--all-labels", all_labels,
                "Label every agent near the view's centre, not only the ego, neighbours, the "
                "inspected agent and collision partners");
@@ -103,6 +107,7 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
                                     std::to_string(frames - 1) + ")");
   }
   v.scene_path = this->scene;
+  v.remember_file(std::filesystem::absolute(this->scene).lexically_normal().string());
   if (frame) s.set_frame(static_cast<std::size_t>(*frame));
   std::string model_path;
   if (model) {
@@ -158,7 +163,11 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
   if (view) {
     v.camera.mode = *view == "chase" ? viewer::Camera::Mode::Chase : viewer::Camera::Mode::Bev;
   }
-  if (zoom) v.camera.pixels_per_metre = *zoom;
+  if (zoom) {
+    v.camera.pixels_per_metre = *zoom;
+  } else if (ui_scale) {
+    v.camera.pixels_per_metre *= *ui_scale;  // the scene at the size of the text around it
+  }
   v.panels.clear();
   if (panels != "all") {
     std::stringstream ids(panels);

@@ -27,6 +27,7 @@ struct ViewOptions {
   std::optional<std::int64_t> select;
   std::optional<std::string> view;  // bev | chase; default: bird's eye (or the last one used)
   std::optional<float> zoom;
+  std::optional<float> ui_scale;  // the window: the monitor's content scale when not given
   std::string panels = "all";
   std::string size = "1600x900";
   std::string planner;  // the user's planner command (docs/planner-protocol.md), or ""

@@ -253,7 +253,11 @@ int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) 
   GLFWwindow* window =
       open_glfw_window(view.width(), view.height(), "gwdebug - " + session.scene().name);
   {
-    viewer::UiContext ui_context(scripted ? "" : settings_dir() + "/imgui.ini");
+    // A high-density monitor (content scale 2 on a 4K screen) gets a UI to match.
+    float content_scale = 1, unused = 1;
+    glfwGetWindowContentScale(window, &content_scale, &unused);
+    const float scale = view.ui_scale.value_or(std::clamp(content_scale, 0.5f, 4.0f));
+    viewer::UiContext ui_context(scripted ? "" : settings_dir() + "/imgui.ini", scale);
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     frame_loop(window, session, v, ui_context, screenshot_and_exit, first_status);
     ImGui_ImplGlfw_Shutdown();

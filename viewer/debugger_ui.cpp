@@ -9,6 +9,7 @@
 #include "panel_window.hpp"
 #include "panels/help_overlay.hpp"
 #include "panels/panel_common.hpp"
+#include "theme.hpp"
 
 namespace gw::viewer {
 
@@ -48,7 +49,7 @@ void DebuggerUi::draw(debug::Session& s, ViewState& v, HostLink& host, float wid
   }
   const bool menu = shown.size() > 1;
   const float menu_h = menu ? menu_bar_.draw(s, v, host, panels_) : 0.0f;
-  const auto places = compute_layout(width, height, menu_h, shown, v.splits);
+  const auto places = compute_layout(width, height, menu_h, shown, v.splits, ui_scale());
   PanelContext c{s, v, host, dt};
   LayoutSplits moved = v.splits;
   const bool tracks = tracks_shown(shown);
@@ -59,7 +60,8 @@ void DebuggerUi::draw(debug::Session& s, ViewState& v, HostLink& host, float wid
     ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
     // Dragging a panel's edge moves the border between tiles: every panel follows next frame.
     if (const auto now = draw_panel_window(*p, c)) {
-      const LayoutSplits m = moved_splits(v.splits, place, *now, width, height, menu_h, tracks);
+      const LayoutSplits m =
+          moved_splits(v.splits, place, *now, width, height, menu_h, tracks, ui_scale());
       if (!(m == v.splits)) moved = m;
     }
   };

@@ -1,6 +1,7 @@
 #include "file_actions.hpp"
 
 #include <exception>
+#include <filesystem>
 
 namespace gw::viewer {
 
@@ -10,6 +11,7 @@ bool open_scene_file(debug::Session& s, ViewState& v, HostLink& h, const std::st
     v.selected_agent.reset();
     v.playing = false;
     v.scene_path = path;
+    v.remember_file(std::filesystem::absolute(path).lexically_normal().string());
     // A camera panned or turned for the last scene points at nothing here: follow the new ego
     // again (the zoom is kept).
     const float zoom = v.camera.pixels_per_metre;
@@ -33,6 +35,7 @@ bool open_model_file(debug::Session& s, ViewState& v, HostLink& h, const std::st
   try {
     s.open_model(path);
     v.model_path = path;
+    v.remember_file(std::filesystem::absolute(path).lexically_normal().string());
     h.status = "loaded model " + path;
     return true;
   } catch (const std::exception& e) {

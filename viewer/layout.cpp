@@ -15,12 +15,13 @@ float pick(float split, float fallback) {
 
 // The tile borders in display pixels (below the menu bar).
 struct Grid {
-  float scene_w, side_a, side_b, top_h, tracks_h, bottom_y, bottom_h;
+  float scene_w, side_a, side_b, top_h, timeline_h, tracks_h, bottom_y, bottom_h;
   float col[4];  // x of each bottom column's left edge
 };
 
-Grid grid(float width, float height, bool tracks, const LayoutSplits& s) {
+Grid grid(float width, float height, bool tracks, const LayoutSplits& s, float scale) {
   Grid g{};
+  g.timeline_h = kTimelineH * scale;
   const float side = std::max(260.0f, 0.2f * width);
   g.scene_w = std::clamp(pick(s.scene, 1.0f - 2 * side / width) * width, 200.0f,
                          std::max(200.0f, width - 2 * 120.0f));
@@ -33,8 +34,8 @@ Grid grid(float width, float height, bool tracks, const LayoutSplits& s) {
                                 60.0f, std::max(60.0f, 0.6f * height))
                    : 0.0f;
   g.top_h = std::clamp(pick(s.top, tracks ? 0.5f : 0.6f) * height, 200.0f,
-                       std::max(200.0f, height - kTimelineH - g.tracks_h - 100.0f));
-  g.bottom_y = g.top_h + kTimelineH + g.tracks_h;
+                       std::max(200.0f, height - g.timeline_h - g.tracks_h - 100.0f));
+  g.bottom_y = g.top_h + g.timeline_h + g.tracks_h;
   g.bottom_h = std::max(100.0f, height - g.bottom_y);
   const float defaults[3] = {0.34f, 0.6f, 0.8f};
   g.col[0] = 0;
@@ -45,8 +46,9 @@ Grid grid(float width, float height, bool tracks, const LayoutSplits& s) {
   return g;
 }
 
-std::map<Tile, PanelPlace> tiles(float width, float height, bool tracks, const LayoutSplits& s) {
-  const Grid g = grid(width, height, tracks, s);
+std::map<Tile, PanelPlace> tiles(float width, float height, bool tracks, const LayoutSplits& s,
+                                 float scale) {
+  const Grid g = grid(width, height, tracks, s, scale);
   using B = Border;
   std::map<Tile, PanelPlace> t;
   t[Tile::Scene] = {{0, 0, g.scene_w, g.top_h}, B::None, B::SceneRight, B::None, B::Top};
@@ -54,13 +56,13 @@ std::map<Tile, PanelPlace> tiles(float width, float height, bool tracks, const L
       {g.scene_w, 0, g.side_a, g.top_h}, B::SceneRight, B::RightFarRight, B::None, B::Top};
   t[Tile::FarRight] = {
       {g.scene_w + g.side_a, 0, g.side_b, g.top_h}, B::RightFarRight, B::None, B::None, B::Top};
-  t[Tile::Timeline] = {{0, g.top_h, width, kTimelineH},
+  t[Tile::Timeline] = {{0, g.top_h, width, g.timeline_h},
                        B::None,
                        B::None,
                        B::Top,
                        tracks ? B::None : B::TracksBottom};
   t[Tile::Tracks] = {
-      {0, g.top_h + kTimelineH, width, g.tracks_h}, B::None, B::None, B::None, B::TracksBottom};
+      {0, g.top_h + g.timeline_h, width, g.tracks_h}, B::None, B::None, B::None, B::TracksBottom};
   const Tile bottom[4] = {Tile::Bottom1, Tile::Bottom2, Tile::Bottom3, Tile::Bottom4};
   const Border between[3] = {B::Bottom1, B::Bottom2, B::Bottom3};
   for (int i = 0; i < 4; ++i) {
@@ -78,14 +80,14 @@ std::map<Tile, PanelPlace> tiles(float width, float height, bool tracks, const L
 
 std::map<std::string, PanelPlace> compute_layout(float width, float height, float top,
                                                  const std::vector<const PanelSpec*>& shown,
-                                                 const LayoutSplits& splits) {
+                                                 const LayoutSplits& splits, float scale) {
   std::map<std::string, PanelPlace> out;
   if (shown.size() == 1 && shown.front()->tile == Tile::Scene) {
     out[shown.front()->id] = {{0, top, width, height - top}};
     return out;
   }
   const bool tracks = tracks_shown(shown);
-  const std::map<Tile, PanelPlace> t = tiles(width, height - top, tracks, splits);
+  const std::map<Tile, PanelPlace> t = tiles(width, height - top, tracks, splits, scale);
   std::map<Tile, float> total, used;
   for (const PanelSpec* p : shown) total[p->tile] += p->weight;
   for (const PanelSpec* p : shown) {
@@ -109,11 +111,11 @@ bool tracks_shown(const std::vector<const PanelSpec*>& shown) {
 }
 
 LayoutSplits moved_splits(const LayoutSplits& splits, const PanelPlace& before,
-                          const PanelRect& after, float width, float height, float top,
-                          bool tracks) {
+                          const PanelRect& after, float width, float height, float top, bool tracks,
+                          float scale) {
   const PanelRect& b = before.rect;
   const float h = height - top;
-  const Grid g = grid(width, h, tracks, splits);
+  const Grid g = grid(width, h, tracks, splits, scale);
   LayoutSplits s = splits;
   auto set = [&](Border border, float x_or_y) {
     switch (border) {
@@ -129,9 +131,9 @@ LayoutSplits moved_splits(const LayoutSplits& splits, const PanelPlace& before,
         break;
       case Border::TracksBottom:  // the tracks' height, or without them the top row's
         if (tracks) {
-          s.tracks = std::max(0.01f, (x_or_y - top - g.top_h - kTimelineH) / h);
+          s.tracks = std::max(0.01f, (x_or_y - top - g.top_h - g.timeline_h) / h);
         } else {
-          s.top = (x_or_y - top - kTimelineH) / h;
+          s.top = (x_or_y - top - g.timeline_h) / h;
         }
         break;
       case Border::Bottom1:

@@ -28,16 +28,18 @@ struct PanelPlace {
 // place when a panel elsewhere is added or hidden, so a picture of a fixed set of panels does
 // not move when the registry grows. The scene view alone fills the display. `top` is taken off
 // the display's height above the tiles (the menu bar's). Every tile keeps a usable minimum size
-// whatever the splits say.
+// whatever the splits say. `scale` is the UI's (theme.hpp): the timeline's fixed height grows
+// with the font.
 std::map<std::string, PanelPlace> compute_layout(float width, float height, float top,
                                                  const std::vector<const PanelSpec*>& shown,
-                                                 const LayoutSplits& splits = {});
+                                                 const LayoutSplits& splits = {},
+                                                 float scale = 1.0f);
 
 // The splits after the user dragged one edge of a panel placed at `before` to `after` (the
 // window's rectangle as ImGui left it); unchanged when no edge on a border moved.
 LayoutSplits moved_splits(const LayoutSplits& splits, const PanelPlace& before,
                           const PanelRect& after, float width, float height, float top,
-                          bool tracks_shown);
+                          bool tracks_shown, float scale = 1.0f);
 // Whether the per-agent tracks tile is in use among `shown`.
 bool tracks_shown(const std::vector<const PanelSpec*>& shown);
 

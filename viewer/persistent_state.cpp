@@ -32,7 +32,8 @@ std::string to_json(const ViewState& v, const std::string& model_path,
                {"all_labels", v.all_labels},
                {"failure_metric", v.failure_metric},
                {"metrics_horizon", v.metrics_horizon},
-               {"hidden_panels", v.hidden_panels}};
+               {"hidden_panels", v.hidden_panels},
+               {"recent_files", v.recent_files}};
   const LayoutSplits& l = v.splits;
   j["layout"] = {{"scene", l.scene},
                  {"right", l.right},
@@ -97,6 +98,12 @@ PersistentState from_json(const std::string& text) {
   if (fm >= 0 && fm <= 5) v.failure_metric = fm;
   const int mh = get(view, "metrics_horizon", v.metrics_horizon);
   if (mh >= 0 && mh <= 5) v.metrics_horizon = mh;
+  if (view.contains("recent_files") && view["recent_files"].is_array()) {
+    for (const json& f : view["recent_files"]) {
+      if (f.is_string() && v.recent_files.size() < ViewState::kRecentFiles)
+        v.recent_files.push_back(f.get<std::string>());
+    }
+  }
   if (view.contains("hidden_panels") && view["hidden_panels"].is_array()) {
     for (const json& id : view["hidden_panels"]) {
       if (id.is_string()) v.hidden_panels.insert(id.get<std::string>());

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "theme.hpp"
+
 namespace gw::viewer {
 
 namespace {
@@ -75,9 +77,10 @@ std::optional<double> draw_plot(const char* id, const ImVec2& size, const PlotAx
   ImGui::InvisibleButton(id, size);
   const bool hovered = ImGui::IsItemHovered();
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const float bottom = axes.x_axis_labels ? kBottom : 3;
-  const float left = axes.track ? kTrackLeft : kLeft, top = axes.track ? 3 : kTop;
-  const ImVec2 lo(a.x + left, a.y + top), hi(a.x + size.x - kRight, a.y + size.y - bottom);
+  const float u = ui_scale();
+  const float bottom = (axes.x_axis_labels ? kBottom : 3) * u;
+  const float left = (axes.track ? kTrackLeft : kLeft) * u, top = (axes.track ? 3 : kTop) * u;
+  const ImVec2 lo(a.x + left, a.y + top), hi(a.x + size.x - kRight * u, a.y + size.y - bottom);
   if (hi.x - lo.x < 20 || hi.y - lo.y < 12) return std::nullopt;
   const auto px = [&](double x, double y) {
     return ImVec2(lo.x + static_cast<float>((x - x0) / (x1 - x0)) * (hi.x - lo.x),
@@ -92,23 +95,23 @@ std::optional<double> draw_plot(const char* id, const ImVec2& size, const PlotAx
     dl->AddLine(ImVec2(p.x, lo.y), ImVec2(p.x, hi.y), grid);
     if (!axes.x_axis_labels) continue;
     std::snprintf(buf, sizeof buf, "%g", std::abs(x) < 1e-12 ? 0.0 : x);
-    dl->AddText(ImVec2(p.x - 6, hi.y + 2), text, buf);
+    dl->AddText(ImVec2(p.x - 6 * u, hi.y + 2 * u), text, buf);
   }
   // Numbers at least a line apart (a low track keeps its top and bottom ones).
   float last_label_y = 1e9f;
   for (double y = std::ceil(y0 / ys) * ys; y <= y1 + 1e-9; y += ys) {
     const ImVec2 p = px(x0, y);
     dl->AddLine(ImVec2(lo.x, p.y), ImVec2(hi.x, p.y), std::abs(y) < 1e-12 ? text : grid);
-    if (last_label_y - p.y < 13) continue;
+    if (last_label_y - p.y < 13 * u) continue;
     std::snprintf(buf, sizeof buf, "%g", std::abs(y) < 1e-12 ? 0.0 : y);
-    dl->AddText(ImVec2(lo.x - 42, p.y - 7), text, buf);
+    dl->AddText(ImVec2(lo.x - (kLeft - 2) * u, p.y - 7 * u), text, buf);
     last_label_y = p.y;
   }
   dl->AddRect(lo, hi, grid);
   if (axes.x_axis_labels)
-    dl->AddText(ImVec2(0.5f * (lo.x + hi.x) - 20, hi.y + 15), text, axes.x_label.c_str());
+    dl->AddText(ImVec2(0.5f * (lo.x + hi.x) - 20 * u, hi.y + 15 * u), text, axes.x_label.c_str());
   if (axes.track) {
-    dl->AddText(ImVec2(a.x + 2, 0.5f * (lo.y + hi.y) - 7), text, axes.y_label.c_str());
+    dl->AddText(ImVec2(a.x + 2, 0.5f * (lo.y + hi.y) - 7 * u), text, axes.y_label.c_str());
   } else {
     dl->AddText(ImVec2(lo.x, a.y), text, axes.y_label.c_str());
   }
@@ -176,14 +179,15 @@ std::optional<double> draw_band(const char* id, const ImVec2& size, const std::s
   ImGui::InvisibleButton(id, size);
   const bool hovered = ImGui::IsItemHovered();
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const ImVec2 lo(a.x + (track ? kTrackLeft : kLeft), a.y + (track ? 2 : kTop)),
-      hi(a.x + size.x - kRight, a.y + size.y - 2);
+  const float u = ui_scale();
+  const ImVec2 lo(a.x + (track ? kTrackLeft : kLeft) * u, a.y + (track ? 2 : kTop) * u),
+      hi(a.x + size.x - kRight * u, a.y + size.y - 2 * u);
   if (hi.x - lo.x < 20 || hi.y - lo.y < 4) return std::nullopt;
   const auto px = [&](double x) {
     return lo.x + static_cast<float>((x - x0) / (x1 - x0)) * (hi.x - lo.x);
   };
   const ImU32 grid = IM_COL32(70, 74, 82, 255), text = IM_COL32(170, 170, 170, 255);
-  dl->AddText(track ? ImVec2(a.x + 2, 0.5f * (lo.y + hi.y) - 7) : ImVec2(lo.x, a.y), text,
+  dl->AddText(track ? ImVec2(a.x + 2, 0.5f * (lo.y + hi.y) - 7 * u) : ImVec2(lo.x, a.y), text,
               label.c_str());
   const BandSpan* under = nullptr;
   const float mx = ImGui::GetIO().MousePos.x;

@@ -10,12 +10,19 @@
 
 namespace gw::viewer {
 
-UiContext::UiContext(const std::string& ini_path) : ini_path_(ini_path) {
+UiContext::UiContext(const std::string& ini_path, float scale) : ini_path_(ini_path) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = ini_path_.empty() ? nullptr : ini_path_.c_str();
   apply_theme();
+  if (scale != 1.0f) {
+    // The built-in font rasterised at the scaled size (sharp, unlike FontGlobalScale).
+    ImFontConfig font;
+    font.SizePixels = 13.0f * scale;
+    io.Fonts->AddFontDefault(&font);
+    ImGui::GetStyle().ScaleAllSizes(scale);
+  }
   if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
     ImGui::DestroyContext();
     throw std::runtime_error("the ImGui OpenGL 3 renderer cannot start on this context");

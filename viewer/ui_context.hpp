@@ -6,9 +6,10 @@ namespace gw::viewer {
 
 // The ImGui context with the debugger's theme and the OpenGL 3 renderer backend, for whichever
 // host owns the GL context. `ini_path` empty: no layout file (snapshots are reproducible).
+// `scale` enlarges the font and every spacing (a 4K monitor's content scale, or --ui-scale).
 class UiContext {
  public:
-  explicit UiContext(const std::string& ini_path);
+  explicit UiContext(const std::string& ini_path, float scale = 1.0f);
   ~UiContext();
   UiContext(const UiContext&) = delete;
   UiContext& operator=(const UiContext&) = delete;

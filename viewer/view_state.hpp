@@ -53,6 +53,16 @@ struct ViewState {
   int metrics_horizon = 5;  // index into 1..6 s for the curve
 
   std::string scene_path, model_path;  // what is open, for dialogs and bookmarks
+  // Scenes and models opened lately, newest first (File > Open recent; kept in state.json).
+  std::vector<std::string> recent_files;
+  static constexpr std::size_t kRecentFiles = 10;
+  void remember_file(const std::string& path) {
+    if (path.empty()) return;
+    recent_files.erase(std::remove(recent_files.begin(), recent_files.end(), path),
+                       recent_files.end());
+    recent_files.insert(recent_files.begin(), path);
+    if (recent_files.size() > kRecentFiles) recent_files.resize(kRecentFiles);
+  }
 
   bool panel_shown(const std::string& id) const {
     if (hidden_panels.count(id)) return false;

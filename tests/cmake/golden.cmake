@@ -196,6 +196,30 @@ if(EXISTS ${GW_SHARED_DATA}/scenarionet)
                           --all-labels)
 endif()
 
+# Every panel at the two display sizes users have: a laptop's 1280x720 (tables scroll, the
+# collision explanation keeps to two lines, the alpha table keeps its agent column) and a 4K
+# monitor's 2560x1440 at content scale 2 (--ui-scale 2: fonts, spacing and the scene's zoom
+# doubled), each against its neighbour at another scale.
+set(LAYOUT_VIEW ${COLLISION} ARGS --model ${GW_GOLDEN_MODEL} --select 56 --panels all)
+gw_add_golden_test(layout_1280x720 ${LAYOUT_VIEW} --size 1280x720)
+gw_add_golden_test(layout_1280x720_scale_0_8 ${COLLISION} DIFFERS_FROM layout_1280x720
+                   ARGS --model ${GW_GOLDEN_MODEL} --select 56 --panels all --size 1280x720
+                        --ui-scale 0.8)
+gw_add_golden_test(layout_2560x1440 ${LAYOUT_VIEW} --size 2560x1440 --ui-scale 2)
+gw_add_golden_test(layout_2560x1440_scale_1 ${COLLISION} DIFFERS_FROM layout_2560x1440
+                   ARGS --model ${GW_GOLDEN_MODEL} --select 56 --panels all --size 2560x1440)
+
+# The attention heatmap at K = 32 on the nuScenes crowd: column labels take turns on four rows.
+if(EXISTS ${GW_SHARED_DATA}/scenarionet)
+  gw_add_golden_test(attention_k_32_nuscenes_0061 ${NUSCENES_0061}
+                     ARGS --model ${GW_GOLDEN_MODEL} --k 32 --radius 30
+                          --panels scene,attention,importance)
+  gw_add_golden_test(attention_k_8_nuscenes_0061 ${NUSCENES_0061}
+                     DIFFERS_FROM attention_k_32_nuscenes_0061
+                     ARGS --model ${GW_GOLDEN_MODEL} --k 8 --radius 30
+                          --panels scene,attention,importance)
+endif()
+
 # F1: every key and mouse action, over the panels.
 gw_add_golden_test(help_overlay SCENE urban_stop_and_go FRAME 20 DIFFERS_FROM urban_stop_and_go
                    ARGS --model ${GW_GOLDEN_MODEL} --show-help)

@@ -35,3 +35,6 @@ add_test(NAME window_splitter_drag
                  ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window/splitter_drag.py
                  $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS} ${BUILTIN}/urban_stop_and_go.gwscene.json
                  ${CMAKE_CURRENT_BINARY_DIR}/splitter_drag)
+# Each drives a real window against the clock: alone, so that a busy machine does not starve it.
+set_tests_properties(window_matches_snapshot window_click_through window_planner_changes_k
+                     window_collision_row_exclude_undo window_splitter_drag PROPERTIES RUN_SERIAL TRUE)

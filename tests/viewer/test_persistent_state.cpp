@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+
 #include "persistent_state.hpp"
 
 namespace gw::viewer {
@@ -71,6 +74,18 @@ TEST(PersistentState, KeepsTheDraggedLayoutAndIgnoresBordersOutsideTheDisplay) {
   EXPECT_EQ(bad.view.splits.right, 0);
   EXPECT_FLOAT_EQ(bad.view.splits.bottom[0], 0.3f);
   EXPECT_EQ(bad.view.splits.bottom[1], 0);
+}
+
+TEST(PersistentState, RecentFilesAreNewestFirstWithoutRepeatsAndKept) {
+  ViewState v;
+  for (int i = 0; i < 12; ++i) v.remember_file("/scenes/s" + std::to_string(i) + ".gwscene.json");
+  v.remember_file("/scenes/s5.gwscene.json");  // opened again: moves to the top
+  ASSERT_EQ(v.recent_files.size(), ViewState::kRecentFiles);
+  EXPECT_EQ(v.recent_files[0], "/scenes/s5.gwscene.json");
+  EXPECT_EQ(v.recent_files[1], "/scenes/s11.gwscene.json");
+  EXPECT_EQ(std::count(v.recent_files.begin(), v.recent_files.end(), "/scenes/s5.gwscene.json"), 1);
+  const PersistentState back = from_json(to_json(v, "", nullptr));
+  EXPECT_EQ(back.view.recent_files, v.recent_files);
 }
 
 }  // namespace gw::viewer

@@ -33,7 +33,7 @@ def main():
     def actions():
         type_into_slider(K_SLIDER, "1")
         xdotool("mousemove", *NEUTRAL)
-        time.sleep(3.0)  # the planner's answer for K = 1, the settled picture
+        time.sleep(8.0)  # the answer for K = 1, the per-frame series through a second planner
         press("F12")
         time.sleep(1.0)
 

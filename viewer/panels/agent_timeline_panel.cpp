@@ -10,6 +10,7 @@
 #include "gw/debug/failure_ranking.hpp"
 #include "panels/panel_common.hpp"
 #include "plot.hpp"
+#include "theme.hpp"
 
 namespace gw::viewer {
 
@@ -54,9 +55,11 @@ class Tracks {
   Tracks(int plots, bool band) : plots_(plots) {
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float gap = ImGui::GetStyle().ItemSpacing.y;
-    band_ = ImVec2(avail.x, band ? 18.0f : 0.0f);
-    const float rest = avail.y - (band ? band_.y + gap : 0.0f) - kAxis;
-    size_ = ImVec2(avail.x, std::max(26.0f, rest / static_cast<float>(plots) - gap));
+    const float u = ui_scale();
+    axis_ = kAxis * u;
+    band_ = ImVec2(avail.x, band ? 18.0f * u : 0.0f);
+    const float rest = avail.y - (band ? band_.y + gap : 0.0f) - axis_;
+    size_ = ImVec2(avail.x, std::max(26.0f * u, rest / static_cast<float>(plots) - gap));
   }
   ImVec2 band() const { return band_; }
   // The size of the next track, and whether it carries the x axis.
@@ -64,12 +67,13 @@ class Tracks {
     const bool last = ++drawn_ == plots_;
     axes.track = true;
     axes.x_axis_labels = last;
-    return last ? ImVec2(size_.x, size_.y + kAxis) : size_;
+    return last ? ImVec2(size_.x, size_.y + axis_) : size_;
   }
 
  private:
   static constexpr float kAxis = 27;
   int plots_, drawn_ = 0;
+  float axis_ = kAxis;
   ImVec2 band_, size_;
 };
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "panels/panel_common.hpp"
+#include "theme.hpp"
 
 namespace gw::viewer {
 
@@ -27,10 +28,21 @@ int heatmap(const char* id, const std::vector<std::vector<float>>& values,
   const int rows = static_cast<int>(values.size());
   const int cols = rows ? static_cast<int>(values[0].size()) : 0;
   if (rows == 0 || cols == 0) return -1;
-  const float label_w = 34, label_h = 16;
+  const float u = ui_scale(), line = ImGui::GetTextLineHeight();
+  float row_label_w = 0, col_label_w = 0;
+  for (const auto& l : row_labels)
+    row_label_w = std::max(row_label_w, ImGui::CalcTextSize(l.c_str()).x);
+  for (const auto& l : col_labels)
+    col_label_w = std::max(col_label_w, ImGui::CalcTextSize(l.c_str()).x);
+  const float label_w = row_label_w + 6 * u;
   const float avail = ImGui::GetContentRegionAvail().x - label_w;
-  const float cell_w = std::clamp(avail / cols, 12.0f, 48.0f);
-  const float cell_h = std::clamp(cell_w * 0.6f, 14.0f, 22.0f);
+  const float cell_w = std::clamp(avail / cols, 10.0f * u, 48.0f * u);
+  const float cell_h = std::clamp(cell_w * 0.6f, 14.0f * u, 22.0f * u);
+  // Many slots (K = 16, 32): the column labels take turns on up to four rows, so each has the
+  // width of that many cells; the hover read-out names any cell's agent.
+  int stagger = 1;
+  while (col_label_w + 3 * u > cell_w * static_cast<float>(stagger) && stagger < 4) ++stagger;
+  const float label_h = line * static_cast<float>(stagger) + 2 * u;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   ImGui::InvisibleButton(id, ImVec2(label_w + cols * cell_w, label_h + rows * cell_h));
@@ -40,16 +52,25 @@ int heatmap(const char* id, const std::vector<std::vector<float>>& values,
   for (const auto& r : values) top = std::max(top, *std::max_element(r.begin(), r.end()));
   int hovered_row = -1;
   for (int c = 0; c < cols; ++c) {
-    const ImVec2 p(origin.x + label_w + c * cell_w + 2, origin.y);
-    dl->PushClipRect(p, ImVec2(p.x + cell_w - 2, p.y + label_h), true);
-    dl->AddText(p, IM_COL32(200, 200, 200, 255), col_labels[static_cast<std::size_t>(c)].c_str());
+    const float x = origin.x + label_w + c * cell_w;
+    const float y = origin.y + line * static_cast<float>(c % stagger);
+    dl->PushClipRect(ImVec2(x, origin.y),
+                     ImVec2(x + cell_w * static_cast<float>(stagger), origin.y + label_h), true);
+    dl->AddText(ImVec2(x + 2 * u, y), IM_COL32(200, 200, 200, 255),
+                col_labels[static_cast<std::size_t>(c)].c_str());
     dl->PopClipRect();
+    if (stagger > 1) {
+      dl->AddLine(ImVec2(x + 0.5f * cell_w, y + line),
+                  ImVec2(x + 0.5f * cell_w, origin.y + label_h), IM_COL32(90, 92, 100, 255));
+    }
+    if (hovered && mouse.y < origin.y + label_h && mouse.x >= x && mouse.x < x + cell_w)
+      ImGui::SetTooltip("%s", col_labels[static_cast<std::size_t>(c)].c_str());
   }
   for (int r = 0; r < rows; ++r) {
     const float y = origin.y + label_h + r * cell_h;
     const ImU32 lc =
         r == highlighted_row ? IM_COL32(255, 240, 80, 255) : IM_COL32(200, 200, 200, 255);
-    dl->AddText(ImVec2(origin.x, y + 0.5f * (cell_h - 13)), lc,
+    dl->AddText(ImVec2(origin.x, y + 0.5f * (cell_h - line)), lc,
                 row_labels[static_cast<std::size_t>(r)].c_str());
     for (int c = 0; c < cols; ++c) {
       const ImVec2 a(origin.x + label_w + c * cell_w, y), b(a.x + cell_w - 1, a.y + cell_h - 1);
@@ -99,10 +120,10 @@ void draw_attention_panel(debug::Session& s, ViewState& v) {
     head_items.push_back('\0');
   }
   int head_choice = v.attention_head + 1;
-  ImGui::SetNextItemWidth(140);
+  ImGui::SetNextItemWidth(140 * ui_scale());
   if (ImGui::Combo("##head", &head_choice, head_items.c_str())) v.attention_head = head_choice - 1;
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(140);
+  ImGui::SetNextItemWidth(140 * ui_scale());
   std::string query_items = "all ego queries";
   query_items.push_back('\0');
   for (int q = 0; q < q_count; ++q) {

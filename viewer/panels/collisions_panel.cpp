@@ -31,8 +31,21 @@ void draw_collisions_panel(debug::Session& s, ViewState& v) {
     ImGui::TextColored(to_imvec4(palette::kEgo), "no collision within %.1f s",
                        static_cast<double>(steps) * s.scene().period);
   } else {
+    // In a short panel the explanation keeps to two lines (all of it on hover), so the table of
+    // overlaps stays in view.
+    const float line = ImGui::GetTextLineHeightWithSpacing();
+    const float wrap = ImGui::GetContentRegionAvail().x;
+    const float needed = ImGui::CalcTextSize(first.c_str(), nullptr, false, wrap).y;
+    const bool short_panel = ImGui::GetContentRegionAvail().y < 7 * line && needed > 2 * line;
     ImGui::PushStyleColor(ImGuiCol_Text, to_imvec4(palette::kCollision));
-    ImGui::TextWrapped("%s", first.c_str());
+    if (short_panel) {
+      ImGui::BeginChild("explanation", ImVec2(0, 2 * line), false, ImGuiWindowFlags_NoScrollbar);
+      ImGui::TextWrapped("%s", first.c_str());
+      ImGui::EndChild();
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", first.c_str());
+    } else {
+      ImGui::TextWrapped("%s", first.c_str());
+    }
     ImGui::PopStyleColor();
   }
   if (all.empty()) return;

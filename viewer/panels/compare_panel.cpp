@@ -8,6 +8,7 @@
 
 #include "panels/panel_common.hpp"
 #include "panels/plan_column.hpp"
+#include "theme.hpp"
 
 namespace gw::viewer {
 
@@ -86,7 +87,7 @@ void draw_compare_panel(debug::Session& s, ViewState& v) {
     target = targets.front();
     v.compare_against = target->source ? static_cast<int>(*target->source) : -1;
   }
-  ImGui::SetNextItemWidth(200);
+  ImGui::SetNextItemWidth(200 * ui_scale());
   if (ImGui::BeginCombo("against", target->label.c_str())) {
     for (const CompareTarget& t : targets) {
       if (ImGui::Selectable(t.label.c_str(), t.label == target->label))

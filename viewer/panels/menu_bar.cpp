@@ -6,6 +6,7 @@
 
 #include "file_actions.hpp"
 #include "panels/panel_common.hpp"
+#include "theme.hpp"
 
 namespace gw::viewer {
 
@@ -31,6 +32,14 @@ float MenuBar::draw(debug::Session& s, ViewState& v, HostLink& h,
       if (ImGui::MenuItem("Open model...")) {
         dialog_.open("Open model", folder_of(v.model_path), {".safetensors"});
         pending_ = Pending::Model;
+      }
+      if (ImGui::BeginMenu("Open recent", !v.recent_files.empty())) {
+        std::string chosen;
+        for (const std::string& path : v.recent_files) {
+          if (ImGui::MenuItem(path.c_str())) chosen = path;
+        }
+        ImGui::EndMenu();
+        if (!chosen.empty()) open_any_file(s, v, h, chosen);  // it reorders the list
       }
       ImGui::Separator();
       if (ImGui::MenuItem("Quit", "Ctrl+Q")) h.quit_requested = true;
@@ -93,7 +102,7 @@ float MenuBar::draw(debug::Session& s, ViewState& v, HostLink& h,
           "F1: keys and mouse");
       // The last frame's drawing time (not the time between frames, which includes sleeping while
       // nothing changes), so a slow panel or scene is noticed.
-      ImGui::SameLine(ImGui::GetWindowWidth() - 150);
+      ImGui::SameLine(ImGui::GetWindowWidth() - 150 * ui_scale());
       ImGui::TextDisabled("frame %.1f ms", h.frame_ms);
     }
     ImGui::EndMainMenuBar();

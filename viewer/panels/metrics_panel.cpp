@@ -7,6 +7,7 @@
 
 #include "panels/panel_common.hpp"
 #include "plot.hpp"
+#include "theme.hpp"
 
 namespace gw::viewer {
 
@@ -61,7 +62,7 @@ void curve(debug::Session& s, ViewState& v) {
     collided[f] = metrics::collision_up_to(*stats[f].plan, k) > 0;
     top = std::max(top, values[f]);
   }
-  ImGui::SetNextItemWidth(90);
+  ImGui::SetNextItemWidth(90 * ui_scale());
   ImGui::Combo("horizon", &v.metrics_horizon,
                "1 s\0"
                "2 s\0"
@@ -113,7 +114,8 @@ void draw_metrics_panel(debug::Session& s, ViewState& v) {
   const Scene& scene = s.scene();
   if (ImGui::BeginTable("l2", kHorizons + 1,
                         ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchSame)) {
-    ImGui::TableSetupColumn("L2 (m)");
+    ImGui::TableSetupColumn("L2 (m)", ImGuiTableColumnFlags_WidthFixed,
+                            ImGui::CalcTextSize("current").x);
     for (int h = 1; h <= kHorizons; ++h)
       ImGui::TableSetupColumn((std::to_string(h) + " s").c_str());
     ImGui::TableHeadersRow();

@@ -8,6 +8,7 @@
 
 #include "panels/panel_common.hpp"
 #include "render/gl.hpp"
+#include "theme.hpp"
 
 namespace gw::viewer {
 
@@ -37,14 +38,18 @@ void draw_legend(ImDrawList* dl, const ImVec2& origin, const ImVec2& size) {
                            {"ground truth", palette::kGroundTruth},
                            {"attention edge (by weight)", palette::kAttention},
                            {"collision: planned ego box, partner", palette::kCollision}};
-  float y = origin.y + size.y - 8 - 15.0f * static_cast<float>(std::size(entries));
-  dl->AddRectFilled(ImVec2(origin.x + 6, y - 4), ImVec2(origin.x + 236, origin.y + size.y - 6),
+  const float u = ui_scale(), row = ImGui::GetTextLineHeight() + 2 * u;
+  float wide = 0;
+  for (const Entry& e : entries) wide = std::max(wide, ImGui::CalcTextSize(e.text).x);
+  float y = origin.y + size.y - 8 * u - row * static_cast<float>(std::size(entries));
+  dl->AddRectFilled(ImVec2(origin.x + 6 * u, y - 4 * u),
+                    ImVec2(origin.x + 36 * u + wide, origin.y + size.y - 6 * u),
                     IM_COL32(15, 16, 18, 190), 3);
   for (const Entry& e : entries) {
-    dl->AddRectFilled(ImVec2(origin.x + 12, y + 3), ImVec2(origin.x + 24, y + 11),
+    dl->AddRectFilled(ImVec2(origin.x + 12 * u, y + 3 * u), ImVec2(origin.x + 24 * u, y + 11 * u),
                       to_imu32(e.colour));
-    dl->AddText(ImVec2(origin.x + 30, y), IM_COL32(220, 220, 220, 255), e.text);
-    y += 15;
+    dl->AddText(ImVec2(origin.x + 30 * u, y), IM_COL32(220, 220, 220, 255), e.text);
+    y += row;
   }
 }
 

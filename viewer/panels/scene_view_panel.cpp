@@ -8,12 +8,13 @@
 #include "panels/panel_common.hpp"
 #include "panels/plan_column.hpp"
 #include "render/gl.hpp"
+#include "theme.hpp"
 
 namespace gw::viewer {
 
 void SceneViewPanel::toolbar(debug::Session& s, ViewState& v) {
   int mode = v.camera.mode == Camera::Mode::Bev ? 0 : 1;
-  ImGui::SetNextItemWidth(110);
+  ImGui::SetNextItemWidth(110 * ui_scale());
   if (ImGui::Combo("##view", &mode, "bird's eye\0chase 3-D\0")) {
     v.camera.mode = mode == 0 ? Camera::Mode::Bev : Camera::Mode::Chase;
   }
@@ -28,7 +29,7 @@ void SceneViewPanel::toolbar(debug::Session& s, ViewState& v) {
     if (s.source_available(src)) sources.push_back(src);
   }
   if (sources.size() > 1) {
-    ImGui::SetNextItemWidth(130);
+    ImGui::SetNextItemWidth(130 * ui_scale());
     if (ImGui::BeginCombo("##source", std::string(debug::to_string(s.plan_source())).c_str())) {
       for (auto src : sources) {
         if (ImGui::Selectable(std::string(debug::to_string(src)).c_str(), src == s.plan_source()))

@@ -8,6 +8,7 @@
 
 #include "gw/debug/failure_ranking.hpp"
 #include "panels/panel_common.hpp"
+#include "theme.hpp"
 
 namespace gw::viewer {
 
@@ -102,13 +103,14 @@ void draw_timeline_panel(debug::Session& s, ViewState& v, const HostLink& h, dou
   ImGui::SameLine();
   if (ImGui::Button("<") && s.frame() > 0) s.set_frame(s.frame() - 1);
   ImGui::SameLine();
-  if (ImGui::Button(v.playing ? "pause" : "play", ImVec2(50, 0))) v.playing = !v.playing;
+  if (ImGui::Button(v.playing ? "pause" : "play", ImVec2(50 * ui_scale(), 0)))
+    v.playing = !v.playing;
   ImGui::SameLine();
   if (ImGui::Button(">")) s.set_frame(std::min<std::size_t>(s.frame() + 1, last));
   ImGui::SameLine();
   if (ImGui::Button(">|")) s.set_frame(last);
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(80);
+  ImGui::SetNextItemWidth(80 * ui_scale());
   static const float kSpeeds[] = {0.25f, 0.5f, 1.0f, 2.0f, 4.0f};
   int speed = static_cast<int>(std::find(std::begin(kSpeeds), std::end(kSpeeds), v.play_speed) -
                                std::begin(kSpeeds));

@@ -184,7 +184,8 @@ void SceneRenderer::add_ecig_overlay(const debug::Session& s, const ViewState& v
     const V2 tip = ego - dir / len * 1.6f;
     ground_.segment(p, tip, 0.08f + 0.5f * u, col, kEdgeZ);
     ground_.arrow_head(tip + dir / len * 0.5f, dir, 0.6f + 0.6f * u, col, kEdgeZ);
-    if (v.show_labels) {
+    // The weights worth reading: a quarter of the strongest edge or more (all with all labels).
+    if (v.show_labels && (v.all_labels || u >= 0.25f)) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.2f", w[j]);
       const V2 mid = 0.5f * (p + ego);
