@@ -132,7 +132,11 @@ std::optional<double> draw_plot(const char* id, const ImVec2& size, const PlotAx
       }
       const ImVec2 p = px(s.x[i], s.y[i]);
       run.push_back(p);
-      dl->AddCircleFilled(p, s.markers_only ? s.width + 1.5f : s.width + 0.5f, s.colour.packed());
+      // A track is read as a line: its points get no dots (hundreds a frame on a software
+      // rasteriser); a plot's do.
+      if (s.markers_only || !axes.track)
+        dl->AddCircleFilled(p, s.markers_only ? s.width + 1.5f : s.width + 0.5f, s.colour.packed(),
+                            8);
       if (i < s.point_labels.size() && !s.point_labels[i].empty())
         dl->AddText(ImVec2(p.x + 4, p.y - 13), s.colour.packed(), s.point_labels[i].c_str());
     }

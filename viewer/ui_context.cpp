@@ -2,6 +2,7 @@
 
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <Eigen/Core>
 
 #include <stdexcept>
 
@@ -11,6 +12,9 @@
 namespace gw::viewer {
 
 UiContext::UiContext(const std::string& ini_path, float scale) : ini_path_(ini_path) {
+  // The UI's replans are small: Eigen's OpenMP team would spin between products on the cores the
+  // software rasteriser draws with (a third of a UI frame on two cores). One thread each.
+  Eigen::setNbThreads(1);
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();

@@ -2,6 +2,7 @@
 // inside each iteration: what the window costs per frame when idle, when a parameter changes
 // (replan + redraw) and while playing (a new frame each time).
 #include <benchmark/benchmark.h>
+#include <cstdlib>
 
 #include <chrono>
 #include <memory>
@@ -25,10 +26,24 @@ struct Fixture {
   gw::viewer::ViewState view;
   gw::viewer::HostLink host;
 
-  explicit Fixture(const char* scene) {
-    session.open_scene(std::string(GW_SOURCE_DIR) + "/scenes/builtin/" + scene + ".gwscene.json");
+  // GW_BENCH_SCENE: any scene file (an imported real one: nuScenes scene-0061 has up to 155
+  // agents a frame), at GW_BENCH_FRAME (default 20) with track GW_BENCH_SELECT inspected.
+  Fixture() {
+    const char* scene = std::getenv("GW_BENCH_SCENE");
+    session.open_scene(scene ? std::string(scene)
+                             : GW_SOURCE_DIR + "/scenes/builtin/urban_stop_and_go.gwscene.json");
     session.open_model(GW_SOURCE_DIR + "/tests/fixtures/head_small/weights.safetensors");
-    session.set_frame(20);
+    const char* frame = std::getenv("GW_BENCH_FRAME");
+    session.set_frame(frame ? std::stoul(frame) : 20);
+    if (const char* id = std::getenv("GW_BENCH_SELECT")) view.selected_agent = std::stoll(id);
+    if (const char* only = std::getenv("GW_BENCH_PANELS")) {  // e.g. "scene": what costs what
+      std::string list = only;
+      for (std::size_t at = 0; at != std::string::npos;) {
+        const std::size_t comma = list.find(',', at);
+        view.panels.push_back(list.substr(at, comma == std::string::npos ? comma : comma - at));
+        at = comma == std::string::npos ? comma : comma + 1;
+      }
+    }
     view.deterministic =
         false;  // as in the window: a picture that changes every frame is not multisampled
     target.resize(1600, 900);
@@ -44,7 +59,7 @@ struct Fixture {
 };
 
 Fixture& fixture() {
-  static Fixture f("urban_stop_and_go");
+  static Fixture f;
   return f;
 }
 

@@ -3,7 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <thread>
 
 #include "gw/debug/plan_queue.hpp"
@@ -20,6 +26,30 @@ using namespace std::chrono_literals;
 std::shared_ptr<const Scene> builtin() {
   return std::make_shared<Scene>(
       load_scene(test::source_dir() + "/scenes/builtin/highway_cut_in.gwscene.json"));
+}
+
+// Child processes of this test running the fake planner.
+int planner_children() {
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string pid = entry.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(entry.path() / "stat");
+    std::string line;
+    if (!std::getline(stat, line)) continue;
+    // pid (comm) state ppid ...: the comm may hold spaces, so read after its closing parenthesis.
+    const auto close = line.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));
+    char state = 0;
+    long ppid = 0;
+    rest >> state >> ppid;
+    if (ppid != static_cast<long>(getpid()) || state == 'Z') continue;
+    std::ifstream cmd(entry.path() / "cmdline");
+    const std::string args((std::istreambuf_iterator<char>(cmd)), std::istreambuf_iterator<char>());
+    n += args.find("fake_planner") != std::string::npos;
+  }
+  return n;
 }
 
 PlanQueue::Request at(std::shared_ptr<const Scene> s, std::size_t frame, int K = 8) {
@@ -109,7 +139,14 @@ TEST(PlanQueue, TheSeriesRunsThePlannerOverEveryFrameAndRestartsWithoutWaiting) 
   const double restart_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(restart_ms, 200.0) << "restarting the series waited for the planner";
-  for (int i = 0; i < 200 && !s.series().complete(); ++i) std::this_thread::sleep_for(50ms);
+  // The live planner and at most one for the series: a cancelled series' planner is not joined
+  // by another per restart (dragging a slider would start one per UI frame).
+  EXPECT_LE(planner_children(), 2);
+  for (int i = 0; i < 200 && !s.series().complete(); ++i) {
+    s.update();  // as the UI does every frame: the postponed series starts here
+    std::this_thread::sleep_for(50ms);
+    EXPECT_LE(planner_children(), 2);
+  }
   ASSERT_TRUE(s.series().complete()) << s.series().error();
   EXPECT_EQ(s.series().settings().K, 5);
   const auto stats = s.series().results();

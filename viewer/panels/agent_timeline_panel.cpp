@@ -83,8 +83,8 @@ void draw_ego(debug::Session& s, const std::vector<double>& t, const PlotAxes& b
   const auto done = s.series().done_mask();
   const int seconds = debug::failure_horizon_seconds(s.horizon_steps(), s.scene().period);
   const int steps = static_cast<int>(std::lround(seconds / s.scene().period));
-  PlotSeries speed{"ego speed", {}, {}, palette::kEgo, 1.5f};
-  PlotSeries l2{numbered("plan L2@", seconds) + "s", {}, {}, sequential(1.0f), 1.5f};
+  PlotSeries speed{"ego speed", {}, {}, palette::kEgo, 1.0f};
+  PlotSeries l2{numbered("plan L2@", seconds) + "s", {}, {}, sequential(1.0f), 1.0f};
   for (std::size_t k = 0; k < s.frame_count(); ++k) {
     const Frame& f = s.scene().frames[k];
     speed.x.push_back(t[k]);
@@ -125,8 +125,8 @@ void draw_agent_timeline_panel(debug::Session& s, ViewState& v) {
   const auto stats = series.results();
   const auto done = series.done_mask();
   const model::InferenceSettings settings = series.settings();
-  PlotSeries distance{"distance to the ego", {}, {}, palette::kInspected, 1.5f};
-  PlotSeries attention{"attention received", {}, {}, palette::kSelected, 1.5f};
+  PlotSeries distance{"distance to the ego", {}, {}, palette::kInspected, 1.0f};
+  PlotSeries attention{"attention received", {}, {}, palette::kSelected, 1.0f};
   std::vector<PlotSeries> alpha;
   std::vector<BandSpan> roles;
   std::map<debug::AgentFrameRole, int> counts;
@@ -159,7 +159,7 @@ void draw_agent_timeline_panel(debug::Session& s, ViewState& v) {
     for (int m = 0; m < modes; ++m) {
       if (static_cast<int>(alpha.size()) <= m) {
         alpha.push_back({numbered("alpha mode ", m), std::vector<double>(k, kNaN),
-                         std::vector<double>(k, kNaN), mode_colour(m), 1.5f});
+                         std::vector<double>(k, kNaN), mode_colour(m), 1.0f});
       }
     }
     for (int m = 0; m < static_cast<int>(alpha.size()); ++m) {

@@ -321,7 +321,10 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
     if (!in_view(c, static_cast<float>(std::max(a.size.length, a.size.width)))) continue;
     const AgentRole role = roles[i];
     const bool inspected = v.selected_agent && *v.selected_agent == a.id;
-    const bool detailed = rank[i] < kDetailedAgents || role == AgentRole::Neighbour || inspected;
+    // Cones, barriers and the like are a few pixels across from above: flat shapes, no meshes.
+    const bool clutter = model::is_static_class(static_cast<int>(a.cls)) && !chase_;
+    const bool detailed =
+        !clutter && (rank[i] < kDetailedAgents || role == AgentRole::Neighbour || inspected);
     Rgba col = class_colour(a.cls);
     if (role == AgentRole::Other && s.has_plan())
       col = {col.r * 0.6f, col.g * 0.6f, col.b * 0.6f, 1};

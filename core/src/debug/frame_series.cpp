@@ -91,6 +91,11 @@ void FrameSeries::cancel() {
   running_ = false;
 }
 
+bool FrameSeries::busy() {
+  join_finished_runs();
+  return !runs_.empty();
+}
+
 void FrameSeries::join_finished_runs() {
   for (auto it = runs_.begin(); it != runs_.end();) {
     if ((*it)->finished && (*it)->thread.joinable()) (*it)->thread.join();

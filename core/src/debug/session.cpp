@@ -366,6 +366,27 @@ void Session::update() {
     }
     probe_dirty_ = false;
   }
+  // In the background the series starts once the parameters have held still for a moment: a
+  // slider being dragged would restart it every UI frame, each start wasted, and its replans take
+  // the cores the window draws with.
+  if (series_dirty_ && series_background_) {
+    const auto now = std::chrono::steady_clock::now();
+    const SeriesKey key{settings_, plan_source(), scene_.get(), weights_.get()};
+    if (!series_pending_ || !(*series_pending_ == key)) {
+      series_pending_ = key;
+      series_pending_since_ = now;
+    }
+    if (now - series_pending_since_ < kSeriesSettle) {
+      series_.cancel();
+      return;
+    }
+  }
+  // A planner's series is its own process: while a cancelled one still starts or answers, the new
+  // one waits for it (dragging a slider would otherwise start a planner per UI frame).
+  if (series_dirty_ && plan_source() == PlanSource::Planner && series_.busy()) {
+    series_.cancel();
+    return;
+  }
   if (series_dirty_) {
     switch (plan_source()) {
       case PlanSource::Model:
@@ -390,6 +411,7 @@ void Session::update() {
       }
     }
     series_dirty_ = false;
+    series_pending_.reset();
   }
 }
 

@@ -39,6 +39,9 @@ class FrameSeries {
   // Why the run stopped early ("" when it did not): the backend failed (a planner fault).
   std::string error() const;
   void cancel();  // stops the run; results so far are kept, nothing later is added
+  // Whether any run, the current or a cancelled one, is still working (a cancelled one finishes
+  // its frame, or an external planner's start, on its own thread).
+  bool busy();
 
   bool running() const { return running_.load(); }
   bool complete() const;   // every frame done for the settings below

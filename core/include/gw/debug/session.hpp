@@ -201,6 +201,17 @@ class Session {
     PlanSource source = PlanSource::Model;
   };
   void swap_shown(ShownState& st);
+  // What the per-frame series is waiting to start for, and since when (see update()).
+  struct SeriesKey {
+    model::InferenceSettings settings;
+    PlanSource source;
+    const void* scene;
+    const void* weights;
+    bool operator==(const SeriesKey&) const = default;
+  };
+  static constexpr std::chrono::milliseconds kSeriesSettle{200};
+  std::optional<SeriesKey> series_pending_;
+  std::chrono::steady_clock::time_point series_pending_since_;
   ShownState other_saved_;
   bool other_shown_ = false;
 };
