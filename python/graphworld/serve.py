@@ -47,6 +47,14 @@ def make_plan_fn(model):
         excluded = torch.from_numpy(request.excluded_mask())[None]
         with torch.no_grad():
             out = model(x, excluded=excluded, enc=enc)
+            t = float(s.get("flow_t", 1.0))
+            if t < 1.0:
+                # The flow-time slider: the plan and modes decoded from W(t), as the C++ probe
+                # does; the trace (neighbours, attention, W at the solver steps) stays the run's.
+                probed = model.probe(out, x, t)
+                out = dict(out)
+                out.update({k: probed[k] for k in ("plan_traj", "plan_prob", "alpha",
+                                                   "motion_traj", "motion_prob")})
         return {"plan_traj": out["plan_traj"][0], "plan_prob": out["plan_prob"][0],
                 "neighbours": out["nbr_idx"][0].float(), "ecig_attn": out["ecig_attn"][0],
                 "alpha": out["alpha"][0], "motion_traj": out["motion_traj"][0],
@@ -68,7 +76,7 @@ def main(argv=None):
         return 1
     cfg = model.cfg
     serve(make_plan_fn(model), name="graphworld-reference", version="torch " + torch.__version__,
-          settings=["tau", "K", "S", "solver", "strategy", "graph", "exclusions"],
+          settings=["tau", "K", "S", "solver", "strategy", "graph", "exclusions", "flow_t"],
           outputs=["plan_prob", "neighbours", "ecig_attn", "alpha", "motion_traj", "motion_prob",
                    "w_steps"],
           history=cfg.L, map_points=cfg.map_points, horizon=cfg.T)

@@ -88,6 +88,33 @@ TEST(ReferencePlanner, MatchesTheCppHeadTo1e5) {
   std::printf("largest relative difference over %zu cases: %.3g\n", cases().size(), worst);
 }
 
+// The flow-time slider through the planner: at t = 0.3 and 0.7 the reference answers with the
+// plan decoded from W(t), and it equals the C++ head's probe at the same t.
+TEST(ReferencePlanner, FlowTimeProbeMatchesTheCppHead) {
+  const std::string weights = test::source_dir() + "/assets/models/graphworld-demo.safetensors";
+  planner::ExternalPlanner external(test::reference_planner(weights));
+  EXPECT_TRUE(external.info().settings.count("flow_t"));
+  debug::FramePlanner head(model::ModelWeights::load(weights));
+  const Scene scene =
+      load_scene(test::source_dir() + "/scenes/builtin/urban_stop_and_go.gwscene.json");
+  const model::InferenceSettings s;
+  head.plan(scene, 31, s);
+  const nn::Mat final_plan = head.trace().decoded.plan_traj;
+  for (float t : {0.3f, 0.7f}) {
+    SCOPED_TRACE("flow t " + std::to_string(t));
+    nn::Mat w_t;
+    model::Decoded probed;
+    head.probe(t, w_t, probed);
+    external.plan_at(scene, 31, s, t);
+    const model::Decoded& a = external.trace().decoded;
+    EXPECT_LE(relative_error(a.plan_traj, probed.plan_traj), kTolerance);
+    EXPECT_LE(relative_error(a.plan_prob, probed.plan_prob), kTolerance);
+    EXPECT_LE(relative_error(a.alpha, probed.alpha), kTolerance);
+    EXPECT_GT((probed.plan_traj - final_plan).cwiseAbs().maxCoeff(), 1e-3)
+        << "the probe at t < 1 should not be the final plan";
+  }
+}
+
 }  // namespace
 
 }  // namespace gw
