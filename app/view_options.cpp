@@ -38,6 +38,8 @@ void ViewOptions::add_to(CLI::App& app) {
   app.add_option("--flow-t", flow_t, "Flow time t of the shown world state and plan")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--select", select, "Track id of the agent to inspect");
+  app.add_option("--mark", mark,
+                 "Track ids to mark, as Shift+click does (the Inspector excludes them at once)");
   app.add_option("--view", view, "bev | chase")->check(CLI::IsMember({"bev", "chase"}));
   app.add_option("--zoom", zoom, "Bird's-eye scale, pixels per metre")
       ->check(CLI::Range(0.5, 80.0));
@@ -153,6 +155,13 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
     v.compare_against = *compare == "defaults" ? -1 : static_cast<int>(source_named(*compare));
   }
   if (flow_t) s.set_flow_t(*flow_t);
+  for (std::int64_t id : mark) {
+    if (!s.current_frame().find_agent(id)) {
+      throw UsageError("--mark", "no agent with track id " + std::to_string(id) + " in frame " +
+                                     std::to_string(s.frame()));
+    }
+    v.marked_agents.insert(id);
+  }
   if (select) {
     if (!s.current_frame().find_agent(*select)) {
       throw UsageError("--select", "no agent with track id " + std::to_string(*select) +

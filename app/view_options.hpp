@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gw/planner/external_planner.hpp"
 
@@ -25,6 +26,7 @@ struct ViewOptions {
   std::optional<int> frame;
   std::optional<float> flow_t;
   std::optional<std::int64_t> select;
+  std::vector<std::int64_t> mark;   // as Shift+click marks them
   std::optional<std::string> view;  // bev | chase; default: bird's eye (or the last one used)
   std::optional<float> zoom;
   std::optional<float> ui_scale;  // the window: the monitor's content scale when not given

@@ -34,6 +34,7 @@ struct ViewState {
   int attention_query = -1;          // -1: mean over ego queries
 
   std::optional<std::int64_t> selected_agent;  // inspected track id
+  std::set<std::int64_t> marked_agents;        // Shift+click or Shift+drag: to exclude at once
 
   // Panels by id (see panel_registry.cpp): `panels` lists the ones shown (empty: all of them),
   // `hidden_panels` those the user closed from the View menu.

@@ -90,6 +90,12 @@ set(AGENT_VIEW --panels scene,timeline,agent_timeline,failures)
 gw_add_golden_test(agent_timeline ${COLLISION} ARGS --model ${GW_GOLDEN_MODEL} --select 56 ${AGENT_VIEW})
 gw_add_golden_test(agent_timeline_select_4 ${COLLISION} DIFFERS_FROM agent_timeline
                    ARGS --model ${GW_GOLDEN_MODEL} --select 4 ${AGENT_VIEW})
+# Several agents marked at once (Shift+click, a Shift+drag lasso): outlined, named, and one
+# Inspector button excludes them all.
+set(MARK_VIEW --model ${GW_GOLDEN_MODEL} --panels scene,inspector,collisions)
+gw_add_golden_test(marked_agents ${COLLISION} ARGS ${MARK_VIEW} --mark 14 55 56)
+gw_add_golden_test(marked_agents_excluded ${COLLISION} DIFFERS_FROM marked_agents
+                   ARGS ${MARK_VIEW} --mark 14 55 56 --exclude 14 55 56)
 gw_add_golden_test(no_model SCENE urban_stop_and_go FRAME 20 DIFFERS_FROM urban_stop_and_go ARGS --no-model)
 
 set(BAD_PNG ${CMAKE_CURRENT_BINARY_DIR}/bad.png)

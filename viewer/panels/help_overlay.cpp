@@ -31,6 +31,8 @@ const Entry kEntries[] = {
     {"drag a panel's edge", "move the border between panels (Panels > Reset the layout)"},
     {"timeline marks", "magenta: the failure finder's worst frames; teal: bookmarks"},
     {"left drag in the scene", "pan (bird's eye)"},
+    {"Shift+click, Shift+drag in the scene",
+     "mark agents (one by one, or in a box); the Inspector excludes them all at once"},
     {"right drag in the scene", "turn the view"},
     {"mouse wheel in the scene", "zoom"},
     {"drop a file on the window", "open a .gwscene.json or a .safetensors model"},

@@ -185,9 +185,37 @@ void modes(const debug::Session& s, int row) {
   ImGui::EndTable();
 }
 
+// The agents marked with Shift+click or a Shift+drag lasso: exclude them all in one step (one
+// undo), or clear the marks.
+void marked_agents(debug::Session& s, ViewState& v, HostLink& h) {
+  std::string ids;
+  for (std::int64_t id : v.marked_agents) ids += (ids.empty() ? "" : " ") + agent_label(id);
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextColored(to_imvec4(palette::kInspected), "%zu marked: %s", v.marked_agents.size(),
+                     ids.c_str());
+  ImGui::PopTextWrapPos();
+  model::InferenceSettings next = s.settings();
+  const bool all_excluded = std::all_of(v.marked_agents.begin(), v.marked_agents.end(),
+                                        [&](std::int64_t id) { return next.excluded.count(id); });
+  if (ImGui::Button(all_excluded ? "Include them again" : "Exclude them and replan")) {
+    for (std::int64_t id : v.marked_agents) {
+      if (all_excluded) {
+        next.excluded.erase(id);
+      } else {
+        next.excluded.insert(id);
+      }
+    }
+    apply_settings(s, h, next);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Clear the marks")) v.marked_agents.clear();
+  ImGui::Separator();
+}
+
 }  // namespace
 
 void draw_inspector_panel(debug::Session& s, ViewState& v, HostLink& h) {
+  if (!v.marked_agents.empty() && s.has_scene()) marked_agents(s, v, h);
   const AgentState* a =
       v.selected_agent && s.has_scene() ? s.current_frame().find_agent(*v.selected_agent) : nullptr;
   if (!a) {

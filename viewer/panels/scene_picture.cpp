@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "agent_picking.hpp"
 #include "panels/panel_common.hpp"
 #include "render/gl.hpp"
 #include "theme.hpp"
@@ -70,8 +71,18 @@ void ScenePicture::interact(const debug::Session& s, ViewState& v, const ImVec2&
     }
   }
   const int w = static_cast<int>(size.x), h = static_cast<int>(size.y);
-  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && v.camera.mode == Camera::Mode::Bev) {
-    const Eigen::Vector2f now(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
+  const ImVec2 m(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
+  // Shift+drag draws a lasso (marks every agent inside); a plain drag pans the bird's eye.
+  const bool lasso = io.KeyShift && ImGui::IsMouseDragging(ImGuiMouseButton_Left);
+  if (lasso) {
+    const ImVec2 d = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0);
+    lasso_from_ = ImVec2(m.x - d.x, m.y - d.y);
+    lasso_active_ = true;
+    ImGui::GetWindowDrawList()->AddRect(ImVec2(origin.x + lasso_from_.x, origin.y + lasso_from_.y),
+                                        io.MousePos, to_imu32(palette::kInspected), 0, 0, 1.5f);
+  } else if (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && v.camera.mode == Camera::Mode::Bev &&
+             !lasso_active_) {
+    const Eigen::Vector2f now(m.x, m.y);
     const Eigen::Vector2f before = now - Eigen::Vector2f(io.MouseDelta.x, io.MouseDelta.y);
     v.camera.centre += v.camera.unproject_bev(before, w, h) - v.camera.unproject_bev(now, w, h);
     v.follow_ego = false;
@@ -82,25 +93,26 @@ void ScenePicture::interact(const debug::Session& s, ViewState& v, const ImVec2&
     v.ego_up = false;
     v.follow_ego = v.follow_ego && v.camera.mode == Camera::Mode::Bev;
   }
-  // A click without a drag picks the agent nearest to the pointer.
-  if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
-      ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0).x == 0 &&
-      ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0).y == 0 && s.has_scene()) {
-    const ImVec2 m(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
-    float best = 24.0f * 24.0f;
-    std::optional<std::int64_t> pick;
-    for (const AgentState& a : s.current_frame().agents) {
-      const auto p = v.camera.project(
-          Eigen::Vector3f(static_cast<float>(a.pose.x), static_cast<float>(a.pose.y), 0.5f), w, h);
-      if (!p) continue;
-      const float d = (p->x() - m.x) * (p->x() - m.x) + (p->y() - m.y) * (p->y() - m.y);
-      if (d < best) {
-        best = d;
-        pick = a.id;
-      }
-    }
-    v.selected_agent = pick;
+  if (!ImGui::IsMouseReleased(ImGuiMouseButton_Left) || !s.has_scene()) return;
+  const Frame& f = s.current_frame();
+  if (lasso_active_) {
+    lasso_active_ = false;
+    for (std::int64_t id :
+         agents_in_rect(f, v.camera, w, h, lasso_from_.x, lasso_from_.y, m.x, m.y))
+      v.marked_agents.insert(id);
+    return;
   }
+  const ImVec2 d = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0);
+  if (d.x != 0 || d.y != 0) return;
+  // A click picks the agent nearest to the pointer; Shift+click adds it to (or takes it out of)
+  // the marked agents, to exclude several at once.
+  const auto pick = agent_at(f, v.camera, w, h, m.x, m.y, 24.0f);
+  if (io.KeyShift) {
+    if (pick && !v.marked_agents.erase(*pick)) v.marked_agents.insert(*pick);
+  } else {
+    v.marked_agents.clear();
+  }
+  v.selected_agent = pick;
 }
 
 void ScenePicture::overlay_text(const debug::Session& s, const ViewState& v, const ImVec2& origin,
@@ -196,6 +208,7 @@ ScenePicture::Key ScenePicture::key_of(const debug::Session& s, const ViewState&
   k.head = v.attention_head;
   k.query = v.attention_query;
   k.selected = v.selected_agent.value_or(-1);
+  k.marked = v.marked_agents;
   k.width = w;
   k.height = h;
   return k;

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,7 @@ class ScenePicture {
     std::int64_t selected = -1;
     int width = 0, height = 0;
     int variant = 0;
+    std::set<std::int64_t> marked;
     bool operator==(const Key&) const = default;
   };
   static Key key_of(const debug::Session& s, const ViewState& v, int w, int h);
@@ -69,6 +71,8 @@ class ScenePicture {
   SceneRenderer renderer_;
   std::vector<SceneLabel> labels_;
   std::vector<LabelPlacement> placed_;  // one per label, in picture pixels
+  bool lasso_active_ = false;           // a Shift+drag is drawing a lasso from lasso_from_
+  ImVec2 lasso_from_;
 };
 
 }  // namespace gw::viewer

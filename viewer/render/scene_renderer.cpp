@@ -348,9 +348,12 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
       overlay_.segment(c - d2, c + d2, 0.2f, palette::kExcluded, kOverlayZ);
     }
     if (inspected) outline(palette::kInspected, 0.3f);
+    const bool marked = v.marked_agents.count(a.id) > 0;
+    if (marked && !inspected) outline(palette::kInspected.with_alpha(0.8f), 0.15f);
     // By default only who matters to the plan is named; "all labels" names the nearest crowd.
     const bool partner = partners.count(a.id) > 0;
-    const bool named = role == AgentRole::Neighbour || inspected || partner;
+    const bool named =
+        role == AgentRole::Neighbour || inspected || partner || v.marked_agents.count(a.id) > 0;
     if (v.show_labels && (named || (v.all_labels && rank[i] < kLabelledAgents))) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "#%lld", static_cast<long long>(a.id));
