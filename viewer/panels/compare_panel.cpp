@@ -8,39 +8,29 @@
 
 #include "panels/panel_common.hpp"
 #include "panels/plan_column.hpp"
+#include "plot.hpp"
 #include "theme.hpp"
 
 namespace gw::viewer {
 
 namespace {
 
+// Both plans and the ground truth in the ego frame, forward up (x: to the left is negative y).
 void plans_plot(const std::vector<Point2>& cur, const std::vector<Point2>& def,
                 const std::vector<Point2>& gt, ImVec2 size) {
-  const ImVec2 a = ImGui::GetCursorScreenPos();
-  const ImVec2 b(a.x + size.x, a.y + size.y);
-  ImGui::Dummy(size);
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(a, b, IM_COL32(24, 26, 30, 255));
-  dl->AddRect(a, b, IM_COL32(70, 72, 78, 255));
-  double reach = 5;
-  for (const auto* v : {&cur, &def, &gt}) {
-    for (const Point2& p : *v) reach = std::max({reach, std::fabs(p.x), std::fabs(p.y)});
-  }
-  const float scale = static_cast<float>((std::min(size.x, size.y) - 16) / (2 * reach));
-  // Ego frame: forward (+x) points up.
-  auto px = [&](const Point2& p) {
-    return ImVec2(a.x + 0.5f * size.x - static_cast<float>(p.y) * scale,
-                  a.y + 0.5f * size.y - static_cast<float>(p.x) * scale);
+  auto series = [](const std::string& name, const std::vector<Point2>& pts, const Rgba& colour,
+                   float width) {
+    PlotSeries s{name, {0.0}, {0.0}, colour, width};
+    for (const Point2& p : pts) {
+      s.x.push_back(-p.y);
+      s.y.push_back(p.x);
+    }
+    return s;
   };
-  auto line = [&](const std::vector<Point2>& pts, ImU32 col, float w) {
-    std::vector<ImVec2> q{px({0, 0})};
-    for (const Point2& p : pts) q.push_back(px(p));
-    dl->AddPolyline(q.data(), static_cast<int>(q.size()), col, 0, w);
-  };
-  line(gt, to_imu32(palette::kGroundTruth), 1.0f);
-  line(def, to_imu32(palette::kDefaultPlan), 2.0f);
-  line(cur, to_imu32(palette::kChosenPlan), 2.0f);
-  dl->AddCircleFilled(px({0, 0}), 3, to_imu32(palette::kEgo));
+  draw_plot("plans", size, {"left (m, ego frame)", "forward (m)"},
+            {series("ground truth", gt, palette::kGroundTruth, 1.0f),
+             series("against (right)", def, palette::kDefaultPlan, 2.0f),
+             series("shown (left)", cur, palette::kChosenPlan, 2.0f)});
 }
 
 void aligned_table(const PlanColumn& a, const PlanColumn& b, bool deterministic) {
