@@ -29,7 +29,7 @@ namespace {
 
 struct EvalOptions {
   std::vector<std::string> inputs;
-  std::string model, csv, markdown, grid, title, planner;
+  std::string model, csv, markdown, grid, title, planner, per_frame;
   double planner_timeout_s = 10;
   std::vector<std::string> compare;  // NAME=WEIGHTS
   std::vector<int> horizons{1, 2, 3, 4, 5, 6};
@@ -126,6 +126,7 @@ int run_eval(const EvalOptions& o) {
   if (jobs.empty()) throw UsageError("eval", "nothing to evaluate (no model, --no-baseline)");
 
   const int frames = eval::evaluable_frames(scenes, 1);
+  std::vector<eval::FrameResult> per_frame;
   ProgressBar bar(std::cerr, !o.quiet);
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     const Job& job = jobs[j];
@@ -134,20 +135,22 @@ int run_eval(const EvalOptions& o) {
           static_cast<double>(j) / jobs.size() + static_cast<double>(done) / total / jobs.size(),
           "row " + std::to_string(j + 1) + "/" + std::to_string(jobs.size()) + " " + job.label);
     };
+    std::vector<eval::FrameResult>* keep = o.per_frame.empty() ? nullptr : &per_frame;
     if (job.model == -2) {
-      rows.push_back(eval::evaluate_recorded(scenes, progress));
+      rows.push_back(eval::evaluate_recorded(scenes, progress, keep));
     } else if (job.model == -3) {
       auto make = [&]() -> std::unique_ptr<debug::PlanBackend> {
         auto p = std::make_unique<planner::ExternalPlanner>(o.planner, planner_options);
         p->set_wanted_outputs({"plan_traj", "plan_prob"});
         return p;
       };
-      rows.push_back(eval::evaluate_backend(scenes, make, job.settings, "", o.jobs, progress));
+      rows.push_back(
+          eval::evaluate_backend(scenes, make, job.settings, "", o.jobs, progress, keep));
     } else if (job.model < 0) {
-      rows.push_back(eval::evaluate_constant_velocity(scenes, progress));
+      rows.push_back(eval::evaluate_constant_velocity(scenes, progress, keep));
     } else {
       rows.push_back(eval::evaluate_model(scenes, weights[static_cast<std::size_t>(job.model)],
-                                          job.settings, job.label, o.jobs, progress));
+                                          job.settings, job.label, o.jobs, progress, keep));
     }
   }
   bar.finish();
@@ -159,6 +162,8 @@ int run_eval(const EvalOptions& o) {
         " with the complete one the metrics need.\n";
   std::cout << md;
   if (!o.csv.empty()) write_file(o.csv, eval::csv_table(rows));
+  if (!o.per_frame.empty())
+    write_file(o.per_frame, eval::per_frame_csv(per_frame, scenes.front().period));
   if (!o.markdown.empty()) write_file(o.markdown, md);
   return 0;
 }
@@ -180,6 +185,9 @@ Action add_eval_command(CLI::App& app) {
   cmd->add_option("--horizons", o->horizons, "Seconds shown in the Markdown table (1..6)")
       ->delimiter(',');
   cmd->add_option("--csv", o->csv, "Write every row with all columns as CSV");
+  cmd->add_option("--per-frame", o->per_frame,
+                  "Write one CSV line per scene, frame and row: L2 and collision per horizon, the "
+                  "collision partner, the chosen mode, its confidence, the replan time");
   cmd->add_option("--markdown", o->markdown, "Write the Markdown table to this file");
   cmd->add_option("--title", o->title, "Heading above the Markdown table");
   cmd->add_option("--jobs", o->jobs, "Threads, one head each (replan times compare within a run)")

@@ -47,6 +47,7 @@ add_library(gwcore STATIC
   src/planner/external_planner.cpp
   src/planner/planner_protocol.cpp
   src/eval/evaluation.cpp
+  src/eval/frame_result.cpp
   src/eval/report.cpp
   src/eval/sweep_grid.cpp
   src/import/commonroad_import.cpp

@@ -32,3 +32,9 @@ gw_cli_test(eval_bad_horizon 2 "--horizons" eval --quiet --model ${SMALL_WEIGHTS
 gw_cli_test(eval_truncated_scene 1 "truncated.gwscene.json" eval --model ${SMALL_WEIGHTS}
             ${BAD}/truncated.gwscene.json)
 
+# eval --per-frame: one line per scene, frame and row, and the table is their mean.
+add_test(NAME eval_per_frame_matches_the_table
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_per_frame.py
+                 $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/per_frame
+                 ${BUILTIN}/urban_stop_and_go.gwscene.json ${BUILTIN}/highway_cut_in.gwscene.json
+                 -- --model ${SMALL_WEIGHTS} --grid "tau=6,12 K=1,3")

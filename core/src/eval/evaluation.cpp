@@ -41,11 +41,29 @@ double common_period(const std::vector<Scene>& scenes) {
   return p;
 }
 
+FrameResult result_of(const std::vector<Scene>& scenes, const FrameRef& ref,
+                      const std::string& method, const std::string& settings) {
+  FrameResult r;
+  r.method = method;
+  r.settings = settings;
+  r.scene = scenes[ref.scene].name;
+  r.frame = ref.frame;
+  r.timestamp = scenes[ref.scene].frames[ref.frame].timestamp;
+  return r;
+}
+
+// Scores a plan into its frame's result: metrics and the collision partner.
+void score(FrameResult& r, const Scene& s, std::size_t frame, const std::vector<Point2>& plan) {
+  r.metrics = metrics::evaluate_plan(s, frame, plan);
+  if (r.metrics) note_partner(r, s, frame, plan);
+}
+
+// The table row from the frames' results: the one path from per-frame rows to the aggregate.
 EvalRow summarise(const std::vector<Scene>& scenes, const std::string& method,
-                  const std::vector<std::optional<metrics::FramePlanMetrics>>& per_frame) {
+                  const std::vector<FrameResult>& per_frame) {
   metrics::HorizonAccumulator acc(common_period(scenes));
-  for (const auto& m : per_frame) {
-    if (m) acc.add(*m);
+  for (const FrameResult& r : per_frame) {
+    if (r.metrics) acc.add(*r.metrics);
   }
   EvalRow row;
   row.method = method;
@@ -70,47 +88,57 @@ int evaluable_frames(const std::vector<Scene>& scenes, int steps) {
   return n;
 }
 
-EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const Progress& progress) {
+EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const Progress& progress,
+                                   std::vector<FrameResult>* frames) {
   const auto refs = all_frames(scenes);
-  std::vector<std::optional<metrics::FramePlanMetrics>> per_frame(refs.size());
+  std::vector<FrameResult> per_frame;
   for (std::size_t i = 0; i < refs.size(); ++i) {
     const Scene& s = scenes[refs[i].scene];
-    per_frame[i] =
-        metrics::evaluate_plan(s, refs[i].frame, metrics::constant_velocity_plan(s, refs[i].frame));
+    FrameResult& r = per_frame.emplace_back(result_of(scenes, refs[i], "constant velocity", ""));
+    score(r, s, refs[i].frame, metrics::constant_velocity_plan(s, refs[i].frame));
     if (progress) progress(static_cast<int>(i + 1), static_cast<int>(refs.size()));
   }
-  return summarise(scenes, "constant velocity", per_frame);
+  EvalRow row = summarise(scenes, "constant velocity", per_frame);
+  if (frames) frames->insert(frames->end(), per_frame.begin(), per_frame.end());
+  return row;
 }
 
-EvalRow evaluate_recorded(const std::vector<Scene>& scenes, const Progress& progress) {
+EvalRow evaluate_recorded(const std::vector<Scene>& scenes, const Progress& progress,
+                          std::vector<FrameResult>* frames) {
   const auto refs = all_frames(scenes);
-  std::vector<std::optional<metrics::FramePlanMetrics>> per_frame(refs.size());
+  std::vector<FrameResult> per_frame;
   for (std::size_t i = 0; i < refs.size(); ++i) {
     const Scene& s = scenes[refs[i].scene];
+    FrameResult& r = per_frame.emplace_back(result_of(scenes, refs[i], "recorded", ""));
     if (const auto plan = debug::recorded_plan(s, refs[i].frame)) {
-      per_frame[i] = metrics::evaluate_plan(s, refs[i].frame, plan->chosen_plan());
+      score(r, s, refs[i].frame, plan->chosen_plan());
+      r.chosen_mode = plan->chosen;
+      if (plan->chosen < static_cast<int>(plan->confidence.size()))
+        r.confidence = plan->confidence[static_cast<std::size_t>(plan->chosen)];
     }
     if (progress) progress(static_cast<int>(i + 1), static_cast<int>(refs.size()));
   }
-  return summarise(scenes, "recorded", per_frame);
+  EvalRow row = summarise(scenes, "recorded", per_frame);
+  if (frames) frames->insert(frames->end(), per_frame.begin(), per_frame.end());
+  return row;
 }
 
 EvalRow evaluate_model(const std::vector<Scene>& scenes,
                        std::shared_ptr<const model::ModelWeights> weights,
                        const model::InferenceSettings& settings, const std::string& method,
-                       int jobs, const Progress& progress) {
+                       int jobs, const Progress& progress, std::vector<FrameResult>* frames) {
   return evaluate_backend(
       scenes, [&] { return std::make_unique<debug::FramePlanner>(weights); }, settings, method,
-      jobs, progress);
+      jobs, progress, frames);
 }
 
 EvalRow evaluate_backend(const std::vector<Scene>& scenes, const BackendFactory& make,
                          const model::InferenceSettings& settings, const std::string& method,
-                         int jobs, const Progress& progress) {
+                         int jobs, const Progress& progress, std::vector<FrameResult>* frames) {
   if (auto p = settings.problem(); !p.empty()) throw std::invalid_argument(method + ": " + p);
   common_period(scenes);
   const auto refs = all_frames(scenes);
-  std::vector<std::optional<metrics::FramePlanMetrics>> per_frame(refs.size());
+  std::vector<FrameResult> per_frame(refs.size());
   std::vector<double> times(refs.size(), -1.0);
   std::atomic<std::size_t> next{0};
   std::atomic<int> done{0};
@@ -135,7 +163,11 @@ EvalRow evaluate_backend(const std::vector<Scene>& scenes, const BackendFactory&
                                    std::to_string(k) + ": the model's output is not finite (" +
                                    bad + ") with " + debug::describe_settings(settings));
         }
-        per_frame[i] = metrics::evaluate_plan(s, k, debug::plan_points(d, d.chosen_mode));
+        FrameResult& r = per_frame[i];
+        score(r, s, k, debug::plan_points(d, d.chosen_mode));
+        r.chosen_mode = d.chosen_mode;
+        r.confidence = d.plan_prob(d.chosen_mode);
+        r.replan_ms = times[i];
         if (reports && progress) progress(done, static_cast<int>(refs.size()));
       }
     } catch (...) {
@@ -148,7 +180,20 @@ EvalRow evaluate_backend(const std::vector<Scene>& scenes, const BackendFactory&
   for (auto& t : threads) t.join();
   if (error) std::rethrow_exception(error);
   if (progress) progress(static_cast<int>(refs.size()), static_cast<int>(refs.size()));
+  const std::string described = debug::describe_settings(settings);
+  for (std::size_t i = 0; i < refs.size(); ++i) {
+    FrameResult base = result_of(scenes, refs[i], name, described);
+    base.metrics = std::move(per_frame[i].metrics);
+    base.partner_id = per_frame[i].partner_id;
+    base.partner_class = per_frame[i].partner_class;
+    base.partner_step = per_frame[i].partner_step;
+    base.chosen_mode = per_frame[i].chosen_mode;
+    base.confidence = per_frame[i].confidence;
+    base.replan_ms = per_frame[i].replan_ms;
+    per_frame[i] = std::move(base);
+  }
   EvalRow row = summarise(scenes, name, per_frame);
+  if (frames) frames->insert(frames->end(), per_frame.begin(), per_frame.end());
   std::vector<double> measured;
   for (double t : times) {
     if (t >= 0) measured.push_back(t);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gw/debug/plan_backend.hpp"
+#include "gw/eval/frame_result.hpp"
 #include "gw/model/model_config.hpp"
 #include "gw/model/model_weights.hpp"
 #include "gw/scene.hpp"
@@ -30,18 +31,23 @@ using Progress = std::function<void(int done, int total)>;
 // Frames the metrics can use (a complete ground-truth future), over all scenes.
 int evaluable_frames(const std::vector<Scene>& scenes, int steps);
 
-EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const Progress& progress = {});
+// Each evaluation appends its frames' results to `frames` when given (eval --per-frame); its
+// row is computed from them (summarise), so the table and the per-frame file agree.
+EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const Progress& progress = {},
+                                   std::vector<FrameResult>* frames = nullptr);
 
 // The plans recorded in the scenes (recorded.plan, the most confident mode), scored like any
 // planner's; frames without a recorded plan are left out (EvalRow::frames says how many counted).
-EvalRow evaluate_recorded(const std::vector<Scene>& scenes, const Progress& progress = {});
+EvalRow evaluate_recorded(const std::vector<Scene>& scenes, const Progress& progress = {},
+                          std::vector<FrameResult>* frames = nullptr);
 
 // Replans every frame with `settings`; `jobs` threads, each with its own head (replan times are
 // only comparable between rows run with the same number of jobs).
 EvalRow evaluate_model(const std::vector<Scene>& scenes,
                        std::shared_ptr<const model::ModelWeights> weights,
                        const model::InferenceSettings& settings, const std::string& method,
-                       int jobs, const Progress& progress = {});
+                       int jobs, const Progress& progress = {},
+                       std::vector<FrameResult>* frames = nullptr);
 
 // Makes one backend per worker thread (an external planner: one process each).
 using BackendFactory = std::function<std::unique_ptr<debug::PlanBackend>()>;
@@ -50,6 +56,7 @@ using BackendFactory = std::function<std::unique_ptr<debug::PlanBackend>()>;
 // the row after the backend (its name()).
 EvalRow evaluate_backend(const std::vector<Scene>& scenes, const BackendFactory& make,
                          const model::InferenceSettings& settings, const std::string& method,
-                         int jobs, const Progress& progress = {});
+                         int jobs, const Progress& progress = {},
+                         std::vector<FrameResult>* frames = nullptr);
 
 }  // namespace gw::eval

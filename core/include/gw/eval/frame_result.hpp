@@ -1,0 +1,42 @@
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gw/metrics/planning_metrics.hpp"
+#include "gw/scene.hpp"
+
+namespace gw::eval {
+
+// One scene frame of one evaluated method or grid point: what a row of the aggregate table is
+// computed from (summarise), and a row of `eval --per-frame`.
+struct FrameResult {
+  std::string method;    // the table row's name ("GraphWorld", "tau=5 K=4", "constant velocity")
+  std::string settings;  // debug::describe_settings of the run; "" for the baselines
+  std::string scene;     // the scene's name
+  std::size_t frame = 0;
+  double timestamp = 0;
+  // Empty where the frame is not scored: an incomplete ground-truth future, no recorded plan.
+  std::optional<metrics::FramePlanMetrics> metrics;
+  // The first counted collision of the chosen plan: the partner and the step (-1: none).
+  std::int64_t partner_id = -1;
+  AgentClass partner_class = AgentClass::Other;
+  int partner_step = -1;
+  int chosen_mode = -1;  // -1: a baseline without modes
+  double confidence = std::numeric_limits<double>::quiet_NaN();
+  double replan_ms = std::numeric_limits<double>::quiet_NaN();
+};
+
+// The chosen plan's collision partner into `r` (metrics::explain_collisions).
+void note_partner(FrameResult& r, const Scene& scene, std::size_t frame,
+                  const std::vector<Point2>& plan);
+
+// One line per result: scene, frame, timestamp, method, settings, L2 and collision at 1..6 s
+// (this frame's running means up to the horizon, empty past the plan), the collision partner
+// (id, class, step), the chosen mode, its confidence and the replan time in ms.
+std::string per_frame_csv(const std::vector<FrameResult>& rows, double period);
+
+}  // namespace gw::eval
