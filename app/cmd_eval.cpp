@@ -29,7 +29,7 @@ namespace {
 
 struct EvalOptions {
   std::vector<std::string> inputs;
-  std::string model, csv, markdown, grid, title, planner, per_frame;
+  std::string model, csv, markdown, grid, title, planner, per_frame, shard;
   double planner_timeout_s = 10;
   std::vector<std::string> compare;  // NAME=WEIGHTS
   std::vector<int> horizons{1, 2, 3, 4, 5, 6};
@@ -125,11 +125,40 @@ int run_eval(const EvalOptions& o) {
   }
   if (jobs.empty()) throw UsageError("eval", "nothing to evaluate (no model, --no-baseline)");
 
+  // --shard I/N: the work units are (row, scene) pairs in row-major order; this run takes every
+  // N-th from the I-th. Any N splits the run's per-frame lines exactly, each once.
+  int shard_index = 0, shard_count = 1;
+  if (!o.shard.empty()) {
+    const auto slash = o.shard.find('/');
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("no slash");
+      std::size_t used = 0;
+      shard_index = std::stoi(o.shard.substr(0, slash), &used) - 1;
+      if (used != slash) throw std::invalid_argument("index");
+      const std::string n = o.shard.substr(slash + 1);
+      shard_count = std::stoi(n, &used);
+      if (used != n.size()) throw std::invalid_argument("count");
+    } catch (const std::exception&) {
+      throw UsageError("--shard", "expected I/N with 1 <= I <= N, found '" + o.shard + "'");
+    }
+    if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
+      throw UsageError("--shard", "expected I/N with 1 <= I <= N, found '" + o.shard + "'");
+  }
   const int frames = eval::evaluable_frames(scenes, 1);
   std::vector<eval::FrameResult> per_frame;
   ProgressBar bar(std::cerr, !o.quiet);
+  std::vector<std::size_t> rows_run;  // the jobs this shard has units of
+  const std::vector<Scene> all_scenes = std::move(scenes);
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     const Job& job = jobs[j];
+    scenes.clear();
+    for (std::size_t k = 0; k < all_scenes.size(); ++k) {
+      if ((j * all_scenes.size() + k) % static_cast<std::size_t>(shard_count) ==
+          static_cast<std::size_t>(shard_index))
+        scenes.push_back(all_scenes[k]);
+    }
+    if (scenes.empty()) continue;
+    rows_run.push_back(j);
     auto progress = [&](int done, int total) {
       bar.update(
           static_cast<double>(j) / jobs.size() + static_cast<double>(done) / total / jobs.size(),
@@ -154,8 +183,14 @@ int run_eval(const EvalOptions& o) {
     }
   }
   bar.finish();
+  scenes = all_scenes;
   const bool all = o.horizons.size() == 6;
+  if (rows.empty()) throw UsageError("--shard", o.shard + " has no work: fewer units than shards");
   std::string md = o.title.empty() ? "" : "### " + o.title + "\n\n";
+  if (shard_count > 1) {
+    md += "Shard " + o.shard + ": a part of the units (rows x scenes); merge the shards' " +
+          "--per-frame files for the whole table.\n\n";
+  }
   md += eval::markdown_table(rows, o.horizons, all, true);
   md += "\n" + std::to_string(scenes.size()) + " scenes, " + std::to_string(frames) +
         " frames with a ground-truth future; " + std::to_string(rows.front().frames) +
@@ -185,6 +220,8 @@ Action add_eval_command(CLI::App& app) {
   cmd->add_option("--horizons", o->horizons, "Seconds shown in the Markdown table (1..6)")
       ->delimiter(',');
   cmd->add_option("--csv", o->csv, "Write every row with all columns as CSV");
+  cmd->add_option("--shard", o->shard,
+                  "I/N: evaluate the I-th of N deterministic parts of the (row, scene) units");
   cmd->add_option("--per-frame", o->per_frame,
                   "Write one CSV line per scene, frame and row: L2 and collision per horizon, the "
                   "collision partner, the chosen mode, its confidence, the replan time");

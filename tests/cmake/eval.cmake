@@ -38,3 +38,16 @@ add_test(NAME eval_per_frame_matches_the_table
                  $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/per_frame
                  ${BUILTIN}/urban_stop_and_go.gwscene.json ${BUILTIN}/highway_cut_in.gwscene.json
                  -- --model ${SMALL_WEIGHTS} --grid "tau=6,12 K=1,3")
+# eval --shard I/N: any N splits the units so that together they are the whole run, each once.
+foreach(n 2 3 7)
+  add_test(NAME eval_shards_${n}_cover_the_run_once
+           COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_shards.py
+                   $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/shards_${n} ${n}
+                   ${BUILTIN}/urban_stop_and_go.gwscene.json ${BUILTIN}/highway_cut_in.gwscene.json
+                   ${BUILTIN}/pedestrian_crossing.gwscene.json
+                   -- --model ${SMALL_WEIGHTS} --grid "tau=6,12 K=1,3")
+endforeach()
+gw_cli_test(eval_bad_shard 2 "--shard: expected I/N with 1 <= I <= N, found '4/3'" eval --quiet
+            --model ${SMALL_WEIGHTS} --shard 4/3 ${BUILTIN}/highway_cut_in.gwscene.json)
+gw_cli_test(eval_shard_without_work 2 "--shard: 9/9 has no work" eval --quiet --no-baseline
+            --model ${SMALL_WEIGHTS} --shard 9/9 ${BUILTIN}/highway_cut_in.gwscene.json)
