@@ -132,6 +132,10 @@ add_test(NAME snapshot_is_deterministic
                  ${CMAKE_CURRENT_BINARY_DIR}/determinism ${BUILTIN}/pedestrian_crossing.gwscene.json
                  --model ${GW_GOLDEN_MODEL} --frame 12 --select 37)
 gw_gl_test(snapshot_is_deterministic)
+gw_snapshot_cli_test(snapshot_mark_unknown_agent 2 "--mark: no agent with track id 9999 in frame 20"
+                     ${BUILTIN}/highway_cut_in.gwscene.json --mark 9999 --snapshot ${BAD_PNG})
+gw_snapshot_cli_test(snapshot_ui_scale_out_of_range 2 "--ui-scale: Value 9 not in range 0.5"
+                     ${BUILTIN}/highway_cut_in.gwscene.json --ui-scale 9 --snapshot ${BAD_PNG})
 gw_snapshot_cli_test(snapshot_unknown_panel 2 "--panels: no panel named 'bogus' \\(panels: timeline,scene,"
                      ${BUILTIN}/highway_cut_in.gwscene.json --panels scene,bogus --snapshot ${BAD_PNG})
 

@@ -15,12 +15,11 @@ Coordinates are the layout's at 1600x900 (viewer/layout.cpp).
 
 import json
 import os
-import shutil
-import subprocess
 import sys
 import time
 
-from xdriver import KEY_DELAY, NEUTRAL, drive, fail, press, type_into_slider, xdotool
+from xdriver import (KEY_DELAY, NEUTRAL, drive, fail, fresh_home, matches_snapshot, press,
+                     type_into_slider, xdotool)
 
 STEP_FRAMES = 3
 AGENT_53 = (510, 352)  # car #53 in the scene view at frame 23 (the view follows the ego)
@@ -29,11 +28,7 @@ K_SLIDER = (1060, 97)
 
 def main():
     gwdebug, model, scene, out = (os.path.abspath(a) for a in sys.argv[1:5])
-    os.makedirs(out, exist_ok=True)
-    env = dict(os.environ, HOME=out)
-    config = os.path.join(out, ".config", "gwdebug")
-    state = os.path.join(config, "state.json")
-    shutil.rmtree(config, ignore_errors=True)  # a first run: no remembered state or layout
+    env, state = fresh_home(out)
 
     def actions():
         xdotool("mousemove", *NEUTRAL)
@@ -63,13 +58,8 @@ def main():
         fail(f"{state}: no remembered parameters.K ({e})")
     if k != 5:
         fail(f"{state}: parameters.K is {k}, typed 5")
-    expected = os.path.join(out, "snapshot.png")
-    check = subprocess.run([gwdebug, scene, "--model", model, "--frame", "23", "--select", "53",
-                            "--k", "5", "--size", "1600x900", "--snapshot", expected,
-                            "--compare", shot, "--threshold", "0.01"],
-                           capture_output=True, text=True, timeout=120)
-    print(check.stdout + check.stderr, end="")
-    if check.returncode != 0:
+    if not matches_snapshot(gwdebug, [scene, "--model", model, "--frame", "23", "--select", "53",
+                                      "--k", "5", "--size", "1600x900"], shot):
         fail("the window after the clicks does not show what a snapshot of frame 23, #53, K = 5 shows")
     print("click-through: frame 23, #53 inspected, K = 5; window matches the snapshot")
 

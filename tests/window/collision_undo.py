@@ -11,12 +11,10 @@ and nothing excluded. Coordinates are the layout's at 1600x900.
 """
 
 import os
-import shutil
-import subprocess
 import sys
 import time
 
-from xdriver import NEUTRAL, drive, fail, press, xdotool
+from xdriver import NEUTRAL, drive, fail, fresh_home, matches_snapshot, press, xdotool
 
 COLLISION_ROW = (989, 267)  # "0.5 car #56" in Collisions of the plan
 EXCLUDE_BUTTON = (1033, 398)  # "Exclude and replan" in the Inspector, #56 inspected
@@ -40,19 +38,10 @@ def screenshot(out, name):
     os.replace(saved, os.path.join(out, name))
 
 
-def matches(gwdebug, scene, model, shot, extra):
-    check = subprocess.run([gwdebug, scene, "--model", model, "--frame", "31", "--size", "1600x900",
-                            *extra, "--snapshot", shot + ".expected.png", "--compare", shot,
-                            "--threshold", "0.01"], capture_output=True, text=True, timeout=120)
-    print(check.stdout + check.stderr, end="")
-    return check.returncode == 0
-
-
 def main():
     gwdebug, model, scene, out = (os.path.abspath(a) for a in sys.argv[1:5])
-    os.makedirs(out, exist_ok=True)
-    env = dict(os.environ, HOME=out)
-    shutil.rmtree(os.path.join(out, ".config"), ignore_errors=True)
+    env, _ = fresh_home(out)
+    view = [scene, "--model", model, "--frame", "31", "--size", "1600x900", "--select", "56"]
     def actions():
         click(COLLISION_ROW)
         click(EXCLUDE_BUTTON)
@@ -64,11 +53,10 @@ def main():
 
     drive([gwdebug, scene, "--model", model, "--frame", "31", "--size", "1600x900"], out, env,
           actions)
-    if not matches(gwdebug, scene, model, os.path.join(out, "excluded.png"),
-                   ["--select", "56", "--exclude", "56"]):
+    if not matches_snapshot(gwdebug, [*view, "--exclude", "56"], os.path.join(out, "excluded.png")):
         fail("after clicking the collision row and Exclude, the window does not show #56 "
              "inspected and excluded")
-    if not matches(gwdebug, scene, model, os.path.join(out, "undone.png"), ["--select", "56"]):
+    if not matches_snapshot(gwdebug, view, os.path.join(out, "undone.png")):
         fail("after Ctrl+Z the window does not show #56 inspected with nothing excluded")
     print("collision row -> #56 inspected -> excluded -> Ctrl+Z -> included again")
 

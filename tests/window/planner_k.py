@@ -11,12 +11,11 @@ and K = 8 are different pictures). Coordinates are the layout's at 1600x900.
 """
 
 import os
-import shutil
-import subprocess
 import sys
 import time
 
-from xdriver import NEUTRAL, drive, fail, press, type_into_slider, xdotool
+from xdriver import (NEUTRAL, drive, fail, fresh_home, matches_snapshot, press, type_into_slider,
+                     xdotool)
 
 K_SLIDER = (1060, 119)  # one line lower than with a model: "planner: NAME" heads the panel
 
@@ -24,11 +23,9 @@ K_SLIDER = (1060, 119)  # one line lower than with a model: "planner: NAME" head
 def main():
     gwdebug, python, weights, scene, out = sys.argv[1:6]
     out = os.path.abspath(out)
-    os.makedirs(out, exist_ok=True)
     root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
     serve = f"PYTHONPATH={root}/python {python} -m graphworld.serve --weights {weights}"
-    env = dict(os.environ, HOME=out)
-    shutil.rmtree(os.path.join(out, ".config"), ignore_errors=True)
+    env, _ = fresh_home(out)
     args = [scene, "--no-model", "--planner", serve, "--frame", "31", "--size", "1600x900"]
     def actions():
         type_into_slider(K_SLIDER, "1")
@@ -42,13 +39,7 @@ def main():
     shot = os.path.join(out, "gwdebug-urban_stop_and_go-frame031.png")
     if not os.path.exists(shot):
         fail(f"F12 did not save {shot}")
-    expected = os.path.join(out, "snapshot_k1.png")
-    check = subprocess.run([gwdebug, scene, "--no-model", "--planner", serve, "--frame", "31",
-                            "--k", "1", "--size", "1600x900", "--snapshot", expected,
-                            "--compare", shot, "--threshold", "0.01"],
-                           capture_output=True, text=True, timeout=120)
-    print(check.stdout + check.stderr, end="")
-    if check.returncode != 0:
+    if not matches_snapshot(gwdebug, [*args, "--k", "1"], shot):
         fail("after typing K = 1 the window does not show the planner's K = 1 plan")
     print("planner in the window: K = 1 typed, the planner's new plan shown")
 

@@ -9,11 +9,10 @@ x = 800, so state.json must say layout.scene = 0.5, and the next start must keep
 
 import json
 import os
-import shutil
 import sys
 import time
 
-from xdriver import KEY_DELAY, NEUTRAL, drive, fail, press, xdotool
+from xdriver import KEY_DELAY, NEUTRAL, drive, fail, fresh_home, press, xdotool
 
 BORDER = (959, 250)
 TO_X = 800
@@ -29,11 +28,7 @@ def remembered_scene_split(state):
 
 def main():
     gwdebug, model, scene, out = (os.path.abspath(a) for a in sys.argv[1:5])
-    os.makedirs(out, exist_ok=True)
-    env = dict(os.environ, HOME=out)
-    config = os.path.join(out, ".config", "gwdebug")
-    state = os.path.join(config, "state.json")
-    shutil.rmtree(config, ignore_errors=True)
+    env, state = fresh_home(out)
 
     def drag():
         xdotool("mousemove", *BORDER)

@@ -1,5 +1,7 @@
 """Driving the real gwdebug window under Xvfb with xdotool, shared by the window tests."""
 
+import os
+import shutil
 import subprocess
 import sys
 import time
@@ -41,6 +43,23 @@ def type_into_slider(at, text):
     xdotool("type", text)
     time.sleep(KEY_DELAY)
     press("Return")
+
+
+def fresh_home(out):
+    """A HOME of its own under OUT, with no remembered state or layout (a first run): the
+    environment to start the window with, and where it keeps its state.json."""
+    os.makedirs(out, exist_ok=True)
+    shutil.rmtree(os.path.join(out, ".config"), ignore_errors=True)
+    return dict(os.environ, HOME=out), os.path.join(out, ".config", "gwdebug", "state.json")
+
+
+def matches_snapshot(gwdebug, args, shot):
+    """Whether the window's picture SHOT equals a headless snapshot of `args` (scene and
+    options) up to 1 % of the pixels (the window shows timings a snapshot does not)."""
+    check = subprocess.run([gwdebug, *args, "--snapshot", shot + ".expected.png", "--compare", shot,
+                            "--threshold", "0.01"], capture_output=True, text=True, timeout=120)
+    print(check.stdout + check.stderr, end="")
+    return check.returncode == 0
 
 
 def fail(message):

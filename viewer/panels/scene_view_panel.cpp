@@ -2,12 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstdio>
 
 #include "panels/panel_common.hpp"
 #include "panels/plan_column.hpp"
-#include "render/gl.hpp"
 #include "theme.hpp"
 
 namespace gw::viewer {

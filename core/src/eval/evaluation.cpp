@@ -41,15 +41,14 @@ double common_period(const std::vector<Scene>& scenes) {
   return p;
 }
 
-FrameResult result_of(const std::vector<Scene>& scenes, const FrameRef& ref,
-                      const std::string& method, const std::string& settings) {
-  FrameResult r;
+// Which frame of which row a result is.
+void name_result(FrameResult& r, const std::vector<Scene>& scenes, const FrameRef& ref,
+                 const std::string& method, const std::string& settings) {
   r.method = method;
   r.settings = settings;
   r.scene = scenes[ref.scene].name;
   r.frame = ref.frame;
   r.timestamp = scenes[ref.scene].frames[ref.frame].timestamp;
-  return r;
 }
 
 // Scores a plan into its frame's result: metrics and the collision partner.
@@ -94,7 +93,8 @@ EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const Progr
   std::vector<FrameResult> per_frame;
   for (std::size_t i = 0; i < refs.size(); ++i) {
     const Scene& s = scenes[refs[i].scene];
-    FrameResult& r = per_frame.emplace_back(result_of(scenes, refs[i], "constant velocity", ""));
+    FrameResult& r = per_frame.emplace_back();
+    name_result(r, scenes, refs[i], "constant velocity", "");
     score(r, s, refs[i].frame, metrics::constant_velocity_plan(s, refs[i].frame));
     if (progress) progress(static_cast<int>(i + 1), static_cast<int>(refs.size()));
   }
@@ -109,7 +109,8 @@ EvalRow evaluate_recorded(const std::vector<Scene>& scenes, const Progress& prog
   std::vector<FrameResult> per_frame;
   for (std::size_t i = 0; i < refs.size(); ++i) {
     const Scene& s = scenes[refs[i].scene];
-    FrameResult& r = per_frame.emplace_back(result_of(scenes, refs[i], "recorded", ""));
+    FrameResult& r = per_frame.emplace_back();
+    name_result(r, scenes, refs[i], "recorded", "");
     if (const auto plan = debug::recorded_plan(s, refs[i].frame)) {
       score(r, s, refs[i].frame, plan->chosen_plan());
       r.chosen_mode = plan->chosen;
@@ -180,18 +181,10 @@ EvalRow evaluate_backend(const std::vector<Scene>& scenes, const BackendFactory&
   for (auto& t : threads) t.join();
   if (error) std::rethrow_exception(error);
   if (progress) progress(static_cast<int>(refs.size()), static_cast<int>(refs.size()));
+  // The row's name is known once a backend started (its name()); the workers filled the rest.
   const std::string described = debug::describe_settings(settings);
-  for (std::size_t i = 0; i < refs.size(); ++i) {
-    FrameResult base = result_of(scenes, refs[i], name, described);
-    base.metrics = std::move(per_frame[i].metrics);
-    base.partner_id = per_frame[i].partner_id;
-    base.partner_class = per_frame[i].partner_class;
-    base.partner_step = per_frame[i].partner_step;
-    base.chosen_mode = per_frame[i].chosen_mode;
-    base.confidence = per_frame[i].confidence;
-    base.replan_ms = per_frame[i].replan_ms;
-    per_frame[i] = std::move(base);
-  }
+  for (std::size_t i = 0; i < refs.size(); ++i)
+    name_result(per_frame[i], scenes, refs[i], name, described);
   EvalRow row = summarise(scenes, name, per_frame);
   if (frames) frames->insert(frames->end(), per_frame.begin(), per_frame.end());
   std::vector<double> measured;

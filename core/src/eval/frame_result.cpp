@@ -3,19 +3,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "gw/eval/report.hpp"
 #include "gw/metrics/collision_explanation.hpp"
 
 namespace gw::eval {
 
 namespace {
-
-// A CSV field: quoted when it holds a comma, a quote or a line break.
-std::string field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 std::string number(double v, const char* format = "%.4f") {
   if (!std::isfinite(v)) return "";
@@ -43,8 +36,8 @@ std::string per_frame_csv(const std::vector<FrameResult>& rows, double period) {
   for (int h = 1; h <= 6; ++h) out += ",col_" + std::to_string(h) + "s";
   out += ",partner_id,partner_class,partner_step,chosen_mode,confidence,replan_ms\n";
   for (const FrameResult& r : rows) {
-    out += field(r.scene) + "," + std::to_string(r.frame) + "," + number(r.timestamp, "%.3f") +
-           "," + field(r.method) + "," + field(r.settings);
+    out += csv_field(r.scene) + "," + std::to_string(r.frame) + "," + number(r.timestamp, "%.3f") +
+           "," + csv_field(r.method) + "," + csv_field(r.settings);
     for (int pass = 0; pass < 2; ++pass) {
       for (int h = 1; h <= 6; ++h) {
         const int steps = static_cast<int>(std::lround(h / period));

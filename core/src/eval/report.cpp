@@ -15,14 +15,14 @@ std::string num(double v, int decimals) {
   return buf;
 }
 
+}  // namespace
+
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
 }
-
-}  // namespace
 
 std::string csv_table(const std::vector<EvalRow>& rows) {
   std::ostringstream out;

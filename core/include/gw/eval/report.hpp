@@ -7,6 +7,9 @@
 
 namespace gw::eval {
 
+// A CSV field: quoted when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& s);
+
 // The CSV columns: method,scenes,frames,l2_1s..l2_6s,l2_avg,col_1s..col_6s,col_avg,replan_ms.
 std::string csv_table(const std::vector<EvalRow>& rows);
 
