@@ -5,15 +5,21 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "gw/debug/recorded_plan.hpp"
 #include "gw/eval/evaluation.hpp"
+#include "gw/eval/per_frame_csv.hpp"
 #include "gw/eval/report.hpp"
+#include "gw/eval/run_merge.hpp"
+#include "gw/eval/run_store.hpp"
 #include "gw/eval/sweep_grid.hpp"
+#include "gw/load_error.hpp"
 #include "gw/output_file.hpp"
 #include "gw/planner/external_planner.hpp"
 #include "gw/scene_io.hpp"
@@ -29,7 +35,7 @@ namespace {
 
 struct EvalOptions {
   std::vector<std::string> inputs;
-  std::string model, csv, markdown, grid, title, planner, per_frame, shard;
+  std::string model, csv, markdown, grid, title, planner, per_frame, shard, resume;
   double planner_timeout_s = 10;
   std::vector<std::string> compare;  // NAME=WEIGHTS
   std::vector<int> horizons{1, 2, 3, 4, 5, 6};
@@ -64,8 +70,59 @@ void write_file(const std::string& path, const std::string& text) {
   write_file_atomically(path, text);
 }
 
+// --shard I/N as (index from 0, count).
+std::pair<int, int> parse_shard(const std::string& shard) {
+  if (shard.empty()) return {0, 1};
+  const std::string usage = "expected I/N with 1 <= I <= N, found '" + shard + "'";
+  int index = 0, count = 0;
+  const auto slash = shard.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    index = std::stoi(shard.substr(0, slash), &used) - 1;
+    if (used != slash) throw std::invalid_argument("index");
+    const std::string n = shard.substr(slash + 1);
+    count = std::stoi(n, &used);
+    if (used != n.size()) throw std::invalid_argument("count");
+  } catch (const std::exception&) {
+    throw UsageError("--shard", usage);
+  }
+  if (count < 1 || index < 0 || index >= count) throw UsageError("--shard", usage);
+  return {index, count};
+}
+
+// What stdout shows (and --markdown writes): the title, the table and what it was computed over.
+std::string markdown_report(const std::string& title, const std::string& preface,
+                            const std::vector<eval::EvalRow>& rows,
+                            const std::vector<int>& horizons, const std::string& footer) {
+  std::string md = title.empty() ? "" : "### " + title + "\n\n";
+  md += preface;
+  md += eval::markdown_table(rows, horizons, horizons.size() == 6, true);
+  return md + "\n" + footer;
+}
+
+void check_horizons(const std::vector<int>& horizons) {
+  for (const int h : horizons) {
+    if (h < 1 || h > 6) throw UsageError("--horizons", "whole seconds in [1, 6]");
+  }
+}
+
+// A unit of an earlier run that cannot be read is kept aside and evaluated again.
+std::optional<std::vector<eval::FrameResult>> finished_unit(const eval::RunStore& store,
+                                                            std::size_t row, std::size_t scene) {
+  try {
+    return store.load(row, scene);
+  } catch (const LoadError& e) {
+    const std::string kept = move_aside(store.unit_path(row, scene));
+    std::cerr << "gwdebug: " << e.what() << "; kept as " << kept << " and evaluated again\n";
+    return std::nullopt;
+  }
+}
+
 int run_eval(const EvalOptions& o) {
   Eigen::setNbThreads(1);
+  if (o.inputs.empty())
+    throw UsageError("scenes", "give scene files or folders (or: eval merge DIR...)");
   const std::string model_path = !o.model.empty() ? o.model
                                  : std::filesystem::exists(default_model_path())
                                      ? default_model_path()
@@ -80,16 +137,14 @@ int run_eval(const EvalOptions& o) {
   }
   if (!o.grid.empty() && model_path.empty())
     throw UsageError("--grid", "needs a model (--model W)");
+  check_horizons(o.horizons);
+  const auto [shard_index, shard_count] = parse_shard(o.shard);
 
-  for (const int h : o.horizons) {
-    if (h < 1 || h > 6) throw UsageError("--horizons", "whole seconds in [1, 6]");
-  }
-  std::vector<Scene> scenes;
-  for (const std::string& p : scene_paths(o.inputs)) scenes.push_back(load_scene(p));
+  std::vector<Scene> all_scenes;
+  for (const std::string& p : scene_paths(o.inputs)) all_scenes.push_back(load_scene(p));
   std::vector<std::shared_ptr<const model::ModelWeights>> weights;
   for (const auto& m : models) weights.push_back(model::ModelWeights::load(m.second));
 
-  std::vector<eval::EvalRow> rows;
   struct Job {
     std::string label;
     int model = -1;  // -1: constant velocity, -2: the recorded plans, -3: the external planner
@@ -97,7 +152,7 @@ int run_eval(const EvalOptions& o) {
   };
   std::vector<Job> jobs;
   if (o.recorded) {
-    if (std::none_of(scenes.begin(), scenes.end(), debug::has_recorded_plans))
+    if (std::none_of(all_scenes.begin(), all_scenes.end(), debug::has_recorded_plans))
       throw UsageError("--recorded", "none of these scenes has recorded.plan tensors");
     jobs.push_back({"recorded", -2, {}});
   }
@@ -125,80 +180,155 @@ int run_eval(const EvalOptions& o) {
   }
   if (jobs.empty()) throw UsageError("eval", "nothing to evaluate (no model, --no-baseline)");
 
-  // --shard I/N: the work units are (row, scene) pairs in row-major order; this run takes every
-  // N-th from the I-th. Any N splits the run's per-frame lines exactly, each once.
-  int shard_index = 0, shard_count = 1;
-  if (!o.shard.empty()) {
-    const auto slash = o.shard.find('/');
-    try {
-      if (slash == std::string::npos) throw std::invalid_argument("no slash");
-      std::size_t used = 0;
-      shard_index = std::stoi(o.shard.substr(0, slash), &used) - 1;
-      if (used != slash) throw std::invalid_argument("index");
-      const std::string n = o.shard.substr(slash + 1);
-      shard_count = std::stoi(n, &used);
-      if (used != n.size()) throw std::invalid_argument("count");
-    } catch (const std::exception&) {
-      throw UsageError("--shard", "expected I/N with 1 <= I <= N, found '" + o.shard + "'");
-    }
-    if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
-      throw UsageError("--shard", "expected I/N with 1 <= I <= N, found '" + o.shard + "'");
+  // The run's units are (row, scene) pairs, row-major; every shard, resumed run and merge agrees
+  // on them through this plan.
+  eval::RunPlan plan;
+  plan.period = all_scenes.front().period;
+  std::vector<std::string> fingerprints;
+  for (const auto& m : models)
+    fingerprints.push_back("weights " + eval::file_fingerprint(m.second));
+  for (const Job& job : jobs) {
+    const bool planned = job.model >= 0 || job.model == -3;
+    plan.rows.push_back({job.label, planned ? debug::describe_settings(job.settings) : "",
+                         job.model >= 0    ? fingerprints[static_cast<std::size_t>(job.model)]
+                         : job.model == -3 ? "planner: " + o.planner
+                         : job.model == -2 ? "recorded"
+                                           : ""});
   }
-  const int frames = eval::evaluable_frames(scenes, 1);
+  for (const Scene& s : all_scenes) {
+    plan.scenes.push_back(s.name);
+    plan.scene_frames.push_back(s.frames.size());
+  }
+  std::optional<eval::RunStore> store;
+  if (!o.resume.empty()) store = eval::RunStore::open(o.resume, plan);
+
+  std::vector<eval::EvalRow> rows;
   std::vector<eval::FrameResult> per_frame;
+  std::size_t units_mine = 0, units_resumed = 0;
   ProgressBar bar(std::cerr, !o.quiet);
-  std::vector<std::size_t> rows_run;  // the jobs this shard has units of
-  const std::vector<Scene> all_scenes = std::move(scenes);
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     const Job& job = jobs[j];
-    scenes.clear();
+    // --shard I/N: every N-th unit from the I-th; any N splits the run's units exactly, each once.
+    std::vector<std::size_t> mine;
     for (std::size_t k = 0; k < all_scenes.size(); ++k) {
       if ((j * all_scenes.size() + k) % static_cast<std::size_t>(shard_count) ==
           static_cast<std::size_t>(shard_index))
-        scenes.push_back(all_scenes[k]);
+        mine.push_back(k);
     }
-    if (scenes.empty()) continue;
-    rows_run.push_back(j);
-    auto progress = [&](int done, int total) {
-      bar.update(
-          static_cast<double>(j) / jobs.size() + static_cast<double>(done) / total / jobs.size(),
-          "row " + std::to_string(j + 1) + "/" + std::to_string(jobs.size()) + " " + job.label);
-    };
-    std::vector<eval::FrameResult>* keep = o.per_frame.empty() ? nullptr : &per_frame;
-    if (job.model == -2) {
-      rows.push_back(eval::evaluate_recorded(scenes, progress, keep));
-    } else if (job.model == -3) {
-      auto make = [&]() -> std::unique_ptr<debug::PlanBackend> {
-        auto p = std::make_unique<planner::ExternalPlanner>(o.planner, planner_options);
-        p->set_wanted_outputs({"plan_traj", "plan_prob"});
-        return p;
+    if (mine.empty()) continue;
+    units_mine += mine.size();
+    std::map<std::size_t, std::vector<eval::FrameResult>> units;
+    std::vector<std::size_t> todo;
+    for (const std::size_t k : mine) {
+      auto done = store ? finished_unit(*store, j, k) : std::nullopt;
+      if (done) {
+        units[k] = std::move(*done);
+        ++units_resumed;
+      } else {
+        todo.push_back(k);
+      }
+    }
+    std::string name = units.empty() || units.begin()->second.empty()
+                           ? job.label
+                           : units.begin()->second.front().method;
+    if (!todo.empty()) {
+      std::vector<Scene> scenes;
+      for (const std::size_t k : todo) scenes.push_back(all_scenes[k]);
+      eval::EvalHooks hooks;
+      hooks.progress = [&](int done, int total) {
+        bar.update(
+            static_cast<double>(j) / jobs.size() + static_cast<double>(done) / total / jobs.size(),
+            "row " + std::to_string(j + 1) + "/" + std::to_string(jobs.size()) + " " + job.label);
       };
-      rows.push_back(
-          eval::evaluate_backend(scenes, make, job.settings, "", o.jobs, progress, keep));
-    } else if (job.model < 0) {
-      rows.push_back(eval::evaluate_constant_velocity(scenes, progress, keep));
-    } else {
-      rows.push_back(eval::evaluate_model(scenes, weights[static_cast<std::size_t>(job.model)],
-                                          job.settings, job.label, o.jobs, progress, keep));
+      hooks.scene_done = [&](std::size_t s, const std::vector<eval::FrameResult>& results) {
+        if (store) store->save(j, todo[s], results);
+        units[todo[s]] = results;
+      };
+      if (job.model == -2) {
+        name = eval::evaluate_recorded(scenes, hooks).method;
+      } else if (job.model == -3) {
+        auto make = [&]() -> std::unique_ptr<debug::PlanBackend> {
+          auto p = std::make_unique<planner::ExternalPlanner>(o.planner, planner_options);
+          p->set_wanted_outputs({"plan_traj", "plan_prob"});
+          return p;
+        };
+        name = eval::evaluate_backend(scenes, make, job.settings, "", o.jobs, hooks).method;
+      } else if (job.model < 0) {
+        name = eval::evaluate_constant_velocity(scenes, hooks).method;
+      } else {
+        name = eval::evaluate_model(scenes, weights[static_cast<std::size_t>(job.model)],
+                                    job.settings, job.label, o.jobs, hooks)
+                   .method;
+      }
     }
+    // The row from its units in scene order, whether evaluated now or finished before.
+    std::vector<eval::FrameResult> row_results;
+    for (auto& [k, results] : units)
+      row_results.insert(row_results.end(), results.begin(), results.end());
+    rows.push_back(eval::summarise(name, row_results));
+    per_frame.insert(per_frame.end(), row_results.begin(), row_results.end());
   }
   bar.finish();
-  scenes = all_scenes;
-  const bool all = o.horizons.size() == 6;
   if (rows.empty()) throw UsageError("--shard", o.shard + " has no work: fewer units than shards");
-  std::string md = o.title.empty() ? "" : "### " + o.title + "\n\n";
-  if (shard_count > 1) {
-    md += "Shard " + o.shard + ": a part of the units (rows x scenes); merge the shards' " +
-          "--per-frame files for the whole table.\n\n";
+  if (store) {
+    std::cerr << "gwdebug: " << units_resumed << " of " << units_mine << " units were finished in "
+              << o.resume << ", " << units_mine - units_resumed << " evaluated now\n";
   }
-  md += eval::markdown_table(rows, o.horizons, all, true);
-  md += "\n" + std::to_string(scenes.size()) + " scenes, " + std::to_string(frames) +
-        " frames with a ground-truth future; " + std::to_string(rows.front().frames) +
-        " with the complete one the metrics need.\n";
+  const std::string preface =
+      shard_count > 1 ? "Shard " + o.shard + ": a part of the units (rows x scenes); merge the " +
+                            "shards' --resume folders (eval merge) for the whole table.\n\n"
+                      : "";
+  const int frames = eval::evaluable_frames(all_scenes, 1);
+  const std::string md = markdown_report(
+      o.title, preface, rows, o.horizons,
+      std::to_string(all_scenes.size()) + " scenes, " + std::to_string(frames) +
+          " frames with a ground-truth future; " + std::to_string(rows.front().frames) +
+          " with the complete one the metrics need.\n");
   std::cout << md;
   if (!o.csv.empty()) write_file(o.csv, eval::csv_table(rows));
-  if (!o.per_frame.empty())
-    write_file(o.per_frame, eval::per_frame_csv(per_frame, scenes.front().period));
+  if (!o.per_frame.empty()) write_file(o.per_frame, eval::per_frame_csv(per_frame));
+  if (!o.markdown.empty()) write_file(o.markdown, md);
+  return 0;
+}
+
+struct MergeOptions {
+  std::vector<std::string> dirs;
+  std::string csv, markdown, per_frame, title;
+  std::vector<int> horizons{1, 2, 3, 4, 5, 6};
+  bool partial = false;
+};
+
+int run_merge(const MergeOptions& o) {
+  check_horizons(o.horizons);
+  const eval::MergedRun m = eval::merge_runs(o.dirs);
+  const std::size_t expected = m.plan.units();
+  std::cerr << "gwdebug eval merge: " << m.found << " of " << expected << " units found, "
+            << m.missing.size() << " missing, " << m.duplicated.size() << " duplicated\n";
+  for (const std::string& d : m.duplicated) std::cerr << "  duplicated: " << d << "\n";
+  if (!m.missing.empty()) {
+    for (const std::string& u : m.missing) std::cerr << "  missing: " << u << "\n";
+    if (!o.partial) {
+      throw UsageError(o.dirs.front(), std::to_string(m.missing.size()) + " of " +
+                                           std::to_string(expected) +
+                                           " units missing (first: " + m.missing.front() +
+                                           "); wait for every shard, or --partial");
+    }
+  }
+  if (m.rows.empty()) throw UsageError(o.dirs.front(), "no finished units to merge");
+  int frames = 0;
+  for (const auto& r : m.rows) frames = std::max(frames, r.frames);
+  const std::string preface = m.missing.empty()
+                                  ? ""
+                                  : "Partial: " + std::to_string(m.missing.size()) + " of " +
+                                        std::to_string(expected) + " units missing.\n\n";
+  const std::string md = markdown_report(
+      o.title, preface, m.rows, o.horizons,
+      "Merged from " + std::to_string(o.dirs.size()) + " folders: " + std::to_string(m.found) +
+          " units over " + std::to_string(m.plan.scenes.size()) + " scenes; " +
+          std::to_string(frames) + " frames with the complete future the metrics need.\n");
+  std::cout << md;
+  if (!o.csv.empty()) write_file(o.csv, eval::csv_table(m.rows));
+  if (!o.per_frame.empty()) write_file(o.per_frame, eval::per_frame_csv(m.per_frame));
   if (!o.markdown.empty()) write_file(o.markdown, md);
   return 0;
 }
@@ -209,22 +339,29 @@ Action add_eval_command(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand(
       "eval", "Open-loop planning metrics (L2, collision rate) over scenes, with sweeps");
-  cmd->add_option("scenes", o->inputs, "Scene files or folders of them")->required();
+  cmd->add_option("scenes", o->inputs, "Scene files or folders of them");
   cmd->add_option("--model", o->model, "Weights (default: the demo model)");
-  cmd->add_option("--compare", o->compare, "More models as rows: NAME=WEIGHTS (repeatable)");
+  // One value per occurrence for the lists: without a required positional (eval merge has none
+  // of eval's), CLI11 would let a list take the scene paths that follow it.
+  cmd->add_option("--compare", o->compare, "More models as rows: NAME=WEIGHTS (repeatable)")
+      ->allow_extra_args(false);
   cmd->add_flag("--no-baseline", o->no_baseline, "Leave out the constant-velocity row");
   cmd->add_flag("--recorded", o->recorded,
                 "A row for the plans recorded in the scenes (recorded.plan, most confident mode)");
   cmd->add_option("--grid", o->grid,
                   "Sweep: \"tau=5,10 K=4,8 S=1,2 solver=euler,heun strategy=radius,nearest\"");
   cmd->add_option("--horizons", o->horizons, "Seconds shown in the Markdown table (1..6)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->allow_extra_args(false);
   cmd->add_option("--csv", o->csv, "Write every row with all columns as CSV");
   cmd->add_option("--shard", o->shard,
                   "I/N: evaluate the I-th of N deterministic parts of the (row, scene) units");
   cmd->add_option("--per-frame", o->per_frame,
                   "Write one CSV line per scene, frame and row: L2 and collision per horizon, the "
                   "collision partner, the chosen mode, its confidence, the replan time");
+  cmd->add_option("--resume", o->resume,
+                  "Write each finished (row, scene) unit into this folder at once, and skip the "
+                  "units already there (a killed run loses only the units in flight)");
   cmd->add_option("--markdown", o->markdown, "Write the Markdown table to this file");
   cmd->add_option("--title", o->title, "Heading above the Markdown table");
   cmd->add_option("--jobs", o->jobs, "Threads, one head each (replan times compare within a run)")
@@ -235,7 +372,21 @@ Action add_eval_command(CLI::App& app) {
                   "\"python3 -m graphworld.serve --weights W\"");
   add_planner_timeout_option(*cmd, o->planner_timeout_s);
   o->inference.add_to(*cmd);
-  return [o]() { return run_eval(*o); };
+  cmd->get_option("--exclude")->allow_extra_args(false);
+
+  auto m = std::make_shared<MergeOptions>();
+  CLI::App* merge = cmd->add_subcommand(
+      "merge", "Put the --resume folders of a run's shards together into the run's tables");
+  merge->add_option("folders", m->dirs, "The shards' --resume folders")->required();
+  merge->add_option("--csv", m->csv, "Write every row with all columns as CSV");
+  merge->add_option("--markdown", m->markdown, "Write the Markdown table to this file");
+  merge->add_option("--per-frame", m->per_frame, "Write the run's per-frame CSV");
+  merge->add_option("--title", m->title, "Heading above the Markdown table");
+  merge->add_option("--horizons", m->horizons, "Seconds shown in the Markdown table (1..6)")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  merge->add_flag("--partial", m->partial, "Merge what is there when units are missing");
+  return [o, m, merge]() { return merge->parsed() ? run_merge(*m) : run_eval(*o); };
 }
 
 }  // namespace gw::app

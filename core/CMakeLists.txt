@@ -48,6 +48,9 @@ add_library(gwcore STATIC
   src/planner/planner_protocol.cpp
   src/eval/evaluation.cpp
   src/eval/frame_result.cpp
+  src/eval/per_frame_csv.cpp
+  src/eval/run_merge.cpp
+  src/eval/run_store.cpp
   src/eval/report.cpp
   src/eval/sweep_grid.cpp
   src/import/commonroad_import.cpp

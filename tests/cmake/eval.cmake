@@ -51,3 +51,25 @@ gw_cli_test(eval_bad_shard 2 "--shard: expected I/N with 1 <= I <= N, found '4/3
             --model ${SMALL_WEIGHTS} --shard 4/3 ${BUILTIN}/highway_cut_in.gwscene.json)
 gw_cli_test(eval_shard_without_work 2 "--shard: 9/9 has no work" eval --quiet --no-baseline
             --model ${SMALL_WEIGHTS} --shard 9/9 ${BUILTIN}/highway_cut_in.gwscene.json)
+# eval merge: the shards' --resume folders give the single run's tables, byte for byte.
+foreach(n 1 3)
+  add_test(NAME eval_merge_of_${n}_shards_equals_one_run
+           COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_merge.py
+                   $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/merge_${n} ${n} ${BUILTIN}
+                   -- --model ${SMALL_WEIGHTS} --grid "tau=6,12 K=1,3")
+endforeach()
+add_test(NAME eval_merge_with_baselines_equals_one_run
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_merge.py
+                 $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/merge_baselines 2 ${BUILTIN}
+                 -- --model ${SMALL_WEIGHTS})
+add_test(NAME eval_merge_and_resume_errors
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_merge_errors.py
+                 $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/merge_errors ${SMALL_WEIGHTS}
+                 ${PROJECT_SOURCE_DIR}/assets/models/graphworld-demo.safetensors ${BUILTIN}/highway_cut_in.gwscene.json
+                 ${BUILTIN}/highway_merge.gwscene.json)
+# eval --resume: SIGKILL halfway through a slow planner's row, then finish the rest.
+add_test(NAME eval_resume_after_sigkill
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_resume.py
+                 $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/resume
+                 "${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/fake_planner.py --delay-ms 3"
+                 ${BUILTIN} -- --model ${SMALL_WEIGHTS})

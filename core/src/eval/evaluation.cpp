@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -53,31 +55,101 @@ void name_result(FrameResult& r, const std::vector<Scene>& scenes, const FrameRe
 
 // Scores a plan into its frame's result: metrics and the collision partner.
 void score(FrameResult& r, const Scene& s, std::size_t frame, const std::vector<Point2>& plan) {
-  r.metrics = metrics::evaluate_plan(s, frame, plan);
-  if (r.metrics) note_partner(r, s, frame, plan);
+  if (const auto m = metrics::evaluate_plan(s, frame, plan)) {
+    r.scores = horizon_scores(*m, s.period);
+    note_partner(r, s, frame, plan);
+  }
 }
 
-// The table row from the frames' results: the one path from per-frame rows to the aggregate.
-EvalRow summarise(const std::vector<Scene>& scenes, const std::string& method,
-                  const std::vector<FrameResult>& per_frame) {
-  metrics::HorizonAccumulator acc(common_period(scenes));
-  for (const FrameResult& r : per_frame) {
-    if (r.metrics) acc.add(*r.metrics);
+// Tells hooks.scene_done about each scene whose last frame is done, in any order of frames.
+class SceneCompletion {
+ public:
+  SceneCompletion(const std::vector<Scene>& scenes, const std::vector<FrameResult>& results,
+                  const SceneDone& done)
+      : results_(results), done_(done), remaining_(scenes.size()), first_(scenes.size() + 1) {
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+      first_[s + 1] = first_[s] + scenes[s].frames.size();
+      remaining_[s] = scenes[s].frames.size();
+      if (remaining_[s] == 0) report(s);
+    }
+  }
+
+  // After a result of scene `s` was written.
+  void frame_done(std::size_t s) {
+    if (remaining_[s].fetch_sub(1) == 1) report(s);
+  }
+
+ private:
+  void report(std::size_t s) {
+    if (!done_) return;
+    const auto at = [&](std::size_t i) {
+      return results_.begin() + static_cast<std::ptrdiff_t>(i);
+    };
+    const std::vector<FrameResult> unit(at(first_[s]), at(first_[s + 1]));
+    std::lock_guard lock(mutex_);
+    done_(s, unit);
+  }
+
+  const std::vector<FrameResult>& results_;
+  const SceneDone& done_;
+  std::vector<std::atomic<std::size_t>> remaining_;
+  std::vector<std::size_t> first_;  // scene s's results are [first_[s], first_[s + 1])
+  std::mutex mutex_;
+};
+
+// Frame by frame on this thread: the baselines.
+template <class Plan>
+EvalRow evaluate_in_turn(const std::vector<Scene>& scenes, const std::string& method,
+                         const EvalHooks& hooks, Plan plan_and_score) {
+  common_period(scenes);
+  const auto refs = all_frames(scenes);
+  std::vector<FrameResult> per_frame(refs.size());
+  SceneCompletion completion(scenes, per_frame, hooks.scene_done);
+  for (std::size_t i = 0; i < refs.size(); ++i) {
+    FrameResult& r = per_frame[i];
+    name_result(r, scenes, refs[i], method, "");
+    plan_and_score(r, scenes[refs[i].scene], refs[i].frame);
+    completion.frame_done(refs[i].scene);
+    if (hooks.progress) hooks.progress(static_cast<int>(i + 1), static_cast<int>(refs.size()));
+  }
+  if (hooks.frames) hooks.frames->insert(hooks.frames->end(), per_frame.begin(), per_frame.end());
+  return summarise(method, per_frame);
+}
+
+}  // namespace
+
+EvalRow summarise(const std::string& method, const std::vector<FrameResult>& results) {
+  std::array<double, 6> l2_sum{}, col_sum{};
+  std::array<bool, 6> covered{};
+  std::set<std::string> scenes;
+  std::vector<double> times;
+  int frames = 0;
+  for (const FrameResult& r : results) {
+    scenes.insert(r.scene);
+    if (std::isfinite(r.replan_ms)) times.push_back(r.replan_ms);
+    if (!r.scores) continue;
+    ++frames;
+    for (std::size_t h = 0; h < 6; ++h) {
+      if (!std::isfinite(r.scores->l2[h])) continue;
+      covered[h] = true;
+      l2_sum[h] += r.scores->l2[h];
+      col_sum[h] += r.scores->collision[h];
+    }
   }
   EvalRow row;
   row.method = method;
   row.scenes = static_cast<int>(scenes.size());
-  row.frames = acc.frames();
-  for (int h = 1; h <= 6; ++h) {
-    row.l2[static_cast<std::size_t>(h - 1)] = acc.l2_at(h);
-    row.collision[static_cast<std::size_t>(h - 1)] = acc.collision_percent_at(h);
-    row.l2_avg += acc.l2_at(h) / 6;
-    row.collision_avg += acc.collision_percent_at(h) / 6;
+  row.frames = frames;
+  for (std::size_t h = 0; h < 6; ++h) {
+    const bool some = frames > 0 && covered[h];
+    row.l2[h] = some ? l2_sum[h] / frames : std::nan("");
+    row.collision[h] = some ? 100.0 * col_sum[h] / frames : std::nan("");
+    row.l2_avg += row.l2[h] / 6;
+    row.collision_avg += row.collision[h] / 6;
   }
+  row.replan_ms = median(times);
   return row;
 }
-
-}  // namespace
 
 int evaluable_frames(const std::vector<Scene>& scenes, int steps) {
   int n = 0;
@@ -87,112 +159,90 @@ int evaluable_frames(const std::vector<Scene>& scenes, int steps) {
   return n;
 }
 
-EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const Progress& progress,
-                                   std::vector<FrameResult>* frames) {
-  const auto refs = all_frames(scenes);
-  std::vector<FrameResult> per_frame;
-  for (std::size_t i = 0; i < refs.size(); ++i) {
-    const Scene& s = scenes[refs[i].scene];
-    FrameResult& r = per_frame.emplace_back();
-    name_result(r, scenes, refs[i], "constant velocity", "");
-    score(r, s, refs[i].frame, metrics::constant_velocity_plan(s, refs[i].frame));
-    if (progress) progress(static_cast<int>(i + 1), static_cast<int>(refs.size()));
-  }
-  EvalRow row = summarise(scenes, "constant velocity", per_frame);
-  if (frames) frames->insert(frames->end(), per_frame.begin(), per_frame.end());
-  return row;
+EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const EvalHooks& hooks) {
+  return evaluate_in_turn(scenes, "constant velocity", hooks,
+                          [](FrameResult& r, const Scene& s, std::size_t k) {
+                            score(r, s, k, metrics::constant_velocity_plan(s, k));
+                          });
 }
 
-EvalRow evaluate_recorded(const std::vector<Scene>& scenes, const Progress& progress,
-                          std::vector<FrameResult>* frames) {
-  const auto refs = all_frames(scenes);
-  std::vector<FrameResult> per_frame;
-  for (std::size_t i = 0; i < refs.size(); ++i) {
-    const Scene& s = scenes[refs[i].scene];
-    FrameResult& r = per_frame.emplace_back();
-    name_result(r, scenes, refs[i], "recorded", "");
-    if (const auto plan = debug::recorded_plan(s, refs[i].frame)) {
-      score(r, s, refs[i].frame, plan->chosen_plan());
-      r.chosen_mode = plan->chosen;
-      if (plan->chosen < static_cast<int>(plan->confidence.size()))
-        r.confidence = plan->confidence[static_cast<std::size_t>(plan->chosen)];
-    }
-    if (progress) progress(static_cast<int>(i + 1), static_cast<int>(refs.size()));
-  }
-  EvalRow row = summarise(scenes, "recorded", per_frame);
-  if (frames) frames->insert(frames->end(), per_frame.begin(), per_frame.end());
-  return row;
+EvalRow evaluate_recorded(const std::vector<Scene>& scenes, const EvalHooks& hooks) {
+  return evaluate_in_turn(
+      scenes, "recorded", hooks, [](FrameResult& r, const Scene& s, std::size_t k) {
+        const auto plan = debug::recorded_plan(s, k);
+        if (!plan) return;
+        score(r, s, k, plan->chosen_plan());
+        r.chosen_mode = plan->chosen;
+        if (plan->chosen < static_cast<int>(plan->confidence.size()))
+          r.confidence = plan->confidence[static_cast<std::size_t>(plan->chosen)];
+      });
 }
 
 EvalRow evaluate_model(const std::vector<Scene>& scenes,
                        std::shared_ptr<const model::ModelWeights> weights,
                        const model::InferenceSettings& settings, const std::string& method,
-                       int jobs, const Progress& progress, std::vector<FrameResult>* frames) {
+                       int jobs, const EvalHooks& hooks) {
   return evaluate_backend(
       scenes, [&] { return std::make_unique<debug::FramePlanner>(weights); }, settings, method,
-      jobs, progress, frames);
+      jobs, hooks);
 }
 
 EvalRow evaluate_backend(const std::vector<Scene>& scenes, const BackendFactory& make,
                          const model::InferenceSettings& settings, const std::string& method,
-                         int jobs, const Progress& progress, std::vector<FrameResult>* frames) {
+                         int jobs, const EvalHooks& hooks) {
   if (auto p = settings.problem(); !p.empty()) throw std::invalid_argument(method + ": " + p);
   common_period(scenes);
   const auto refs = all_frames(scenes);
+  // The first backend is made here: the row is named after it (its name()) before any scene is
+  // reported done.
+  std::unique_ptr<debug::PlanBackend> first = make();
+  const std::string name = method.empty() ? first->name() : method;
+  const std::string described = debug::describe_settings(settings);
   std::vector<FrameResult> per_frame(refs.size());
-  std::vector<double> times(refs.size(), -1.0);
+  SceneCompletion completion(scenes, per_frame, hooks.scene_done);
   std::atomic<std::size_t> next{0};
   std::atomic<int> done{0};
   std::exception_ptr error;
   std::atomic<bool> failed{false};
-  std::string name = method;
-  auto worker = [&](bool reports) {
+  auto worker = [&](std::unique_ptr<debug::PlanBackend> planner, bool reports) {
     try {
-      const std::unique_ptr<debug::PlanBackend> planner = make();
-      if (reports && name.empty()) name = planner->name();
+      if (!planner) planner = make();
       const int T = planner->horizon();
       for (std::size_t i = next++; i < refs.size() && !failed; i = next++) {
         const Scene& s = scenes[refs[i].scene];
         const std::size_t k = refs[i].frame;
-        ++done;
-        if (static_cast<int>(s.frames[k].ego.future.size()) < T) continue;  // skipped by metrics
-        planner->plan(s, k, settings);
-        times[i] = planner->replan_ms();  // the head's replan (features excluded), or a round trip
-        const auto& d = planner->trace().decoded;
-        if (const std::string bad = debug::non_finite_output(d); !bad.empty()) {
-          throw std::runtime_error((s.json_path.empty() ? s.name : s.json_path) + ": frame " +
-                                   std::to_string(k) + ": the model's output is not finite (" +
-                                   bad + ") with " + debug::describe_settings(settings));
-        }
         FrameResult& r = per_frame[i];
-        score(r, s, k, debug::plan_points(d, d.chosen_mode));
-        r.chosen_mode = d.chosen_mode;
-        r.confidence = d.plan_prob(d.chosen_mode);
-        r.replan_ms = times[i];
-        if (reports && progress) progress(done, static_cast<int>(refs.size()));
+        name_result(r, scenes, refs[i], name, described);
+        ++done;
+        if (static_cast<int>(s.frames[k].ego.future.size()) >= T) {  // else skipped by metrics
+          planner->plan(s, k, settings);
+          const auto& d = planner->trace().decoded;
+          if (const std::string bad = debug::non_finite_output(d); !bad.empty()) {
+            throw std::runtime_error((s.json_path.empty() ? s.name : s.json_path) + ": frame " +
+                                     std::to_string(k) + ": the model's output is not finite (" +
+                                     bad + ") with " + described);
+          }
+          score(r, s, k, debug::plan_points(d, d.chosen_mode));
+          r.chosen_mode = d.chosen_mode;
+          r.confidence = d.plan_prob(d.chosen_mode);
+          // The head's replan (features excluded), or a planner's round trip.
+          r.replan_ms = planner->replan_ms();
+        }
+        completion.frame_done(refs[i].scene);
+        if (reports && hooks.progress) hooks.progress(done, static_cast<int>(refs.size()));
       }
     } catch (...) {
       if (!failed.exchange(true)) error = std::current_exception();
     }
   };
   std::vector<std::thread> threads;
-  for (int j = 1; j < std::max(1, jobs); ++j) threads.emplace_back(worker, false);
-  worker(true);
+  for (int j = 1; j < std::max(1, jobs); ++j) threads.emplace_back(worker, nullptr, false);
+  worker(std::move(first), true);
   for (auto& t : threads) t.join();
   if (error) std::rethrow_exception(error);
-  if (progress) progress(static_cast<int>(refs.size()), static_cast<int>(refs.size()));
-  // The row's name is known once a backend started (its name()); the workers filled the rest.
-  const std::string described = debug::describe_settings(settings);
-  for (std::size_t i = 0; i < refs.size(); ++i)
-    name_result(per_frame[i], scenes, refs[i], name, described);
-  EvalRow row = summarise(scenes, name, per_frame);
-  if (frames) frames->insert(frames->end(), per_frame.begin(), per_frame.end());
-  std::vector<double> measured;
-  for (double t : times) {
-    if (t >= 0) measured.push_back(t);
-  }
-  row.replan_ms = median(measured);
-  return row;
+  if (hooks.progress) hooks.progress(static_cast<int>(refs.size()), static_cast<int>(refs.size()));
+  if (hooks.frames) hooks.frames->insert(hooks.frames->end(), per_frame.begin(), per_frame.end());
+  return summarise(name, per_frame);
 }
 
 }  // namespace gw::eval

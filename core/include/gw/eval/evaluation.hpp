@@ -28,26 +28,38 @@ struct EvalRow {
 // Called after each frame: frames done so far of this row, and the row's total.
 using Progress = std::function<void(int done, int total)>;
 
+// Called once per scene when all its frames are done, with their results in frame order (`scene`
+// indexes the scenes evaluated); called from worker threads, one call at a time.
+using SceneDone = std::function<void(std::size_t scene, const std::vector<FrameResult>& results)>;
+
+// What an evaluation reports besides its row. `frames` receives every frame's result (eval
+// --per-frame); the row is computed from them (summarise), so the table and the file agree.
+struct EvalHooks {
+  Progress progress;
+  std::vector<FrameResult>* frames = nullptr;
+  SceneDone scene_done;  // eval --resume: a finished unit is written at once
+};
+
+// The table row from frames' results, in the order given: the one path from per-frame results
+// to the aggregate (a run, a shard, a merge). `scenes` counts the distinct scene names; replan_ms
+// is the median of the measured replan times (0 when none).
+EvalRow summarise(const std::string& method, const std::vector<FrameResult>& results);
+
 // Frames the metrics can use (a complete ground-truth future), over all scenes.
 int evaluable_frames(const std::vector<Scene>& scenes, int steps);
 
-// Each evaluation appends its frames' results to `frames` when given (eval --per-frame); its
-// row is computed from them (summarise), so the table and the per-frame file agree.
-EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const Progress& progress = {},
-                                   std::vector<FrameResult>* frames = nullptr);
+EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const EvalHooks& hooks = {});
 
 // The plans recorded in the scenes (recorded.plan, the most confident mode), scored like any
 // planner's; frames without a recorded plan are left out (EvalRow::frames says how many counted).
-EvalRow evaluate_recorded(const std::vector<Scene>& scenes, const Progress& progress = {},
-                          std::vector<FrameResult>* frames = nullptr);
+EvalRow evaluate_recorded(const std::vector<Scene>& scenes, const EvalHooks& hooks = {});
 
 // Replans every frame with `settings`; `jobs` threads, each with its own head (replan times are
 // only comparable between rows run with the same number of jobs).
 EvalRow evaluate_model(const std::vector<Scene>& scenes,
                        std::shared_ptr<const model::ModelWeights> weights,
                        const model::InferenceSettings& settings, const std::string& method,
-                       int jobs, const Progress& progress = {},
-                       std::vector<FrameResult>* frames = nullptr);
+                       int jobs, const EvalHooks& hooks = {});
 
 // Makes one backend per worker thread (an external planner: one process each).
 using BackendFactory = std::function<std::unique_ptr<debug::PlanBackend>()>;
@@ -56,7 +68,6 @@ using BackendFactory = std::function<std::unique_ptr<debug::PlanBackend>()>;
 // the row after the backend (its name()).
 EvalRow evaluate_backend(const std::vector<Scene>& scenes, const BackendFactory& make,
                          const model::InferenceSettings& settings, const std::string& method,
-                         int jobs, const Progress& progress = {},
-                         std::vector<FrameResult>* frames = nullptr);
+                         int jobs, const EvalHooks& hooks = {});
 
 }  // namespace gw::eval

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -11,8 +12,14 @@
 
 namespace gw::eval {
 
+// A scored frame at the whole-second horizons 1..6 s: the frame's running means up to the horizon
+// (metrics::l2_up_to, collision_up_to as a fraction of steps); NaN past the end of the plan.
+struct HorizonScores {
+  std::array<double, 6> l2{}, collision{};
+};
+
 // One scene frame of one evaluated method or grid point: what a row of the aggregate table is
-// computed from (summarise), and a row of `eval --per-frame`.
+// computed from (summarise), and a line of `eval --per-frame`.
 struct FrameResult {
   std::string method;    // the table row's name ("GraphWorld", "tau=5 K=4", "constant velocity")
   std::string settings;  // debug::describe_settings of the run; "" for the baselines
@@ -20,7 +27,7 @@ struct FrameResult {
   std::size_t frame = 0;
   double timestamp = 0;
   // Empty where the frame is not scored: an incomplete ground-truth future, no recorded plan.
-  std::optional<metrics::FramePlanMetrics> metrics;
+  std::optional<HorizonScores> scores;
   // The first counted collision of the chosen plan: the partner and the step (-1: none).
   std::int64_t partner_id = -1;
   AgentClass partner_class = AgentClass::Other;
@@ -30,13 +37,11 @@ struct FrameResult {
   double replan_ms = std::numeric_limits<double>::quiet_NaN();
 };
 
+// The per-horizon scores of a frame's metrics, for a scene sampled every `period` seconds.
+HorizonScores horizon_scores(const metrics::FramePlanMetrics& m, double period);
+
 // The chosen plan's collision partner into `r` (metrics::explain_collisions).
 void note_partner(FrameResult& r, const Scene& scene, std::size_t frame,
                   const std::vector<Point2>& plan);
-
-// One line per result: scene, frame, timestamp, method, settings, L2 and collision at 1..6 s
-// (this frame's running means up to the horizon, empty past the plan), the collision partner
-// (id, class, step), the chosen mode, its confidence and the replan time in ms.
-std::string per_frame_csv(const std::vector<FrameResult>& rows, double period);
 
 }  // namespace gw::eval

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gw/eval/frame_result.hpp"
+
+namespace gw::eval {
+
+// One row of a run as it is planned: its label, its settings (debug::describe_settings) and what
+// plans it ("weights FINGERPRINT", "planner: COMMAND", "recorded", "" for constant velocity).
+struct RunRow {
+  std::string label, settings, source;
+  bool operator==(const RunRow&) const = default;
+};
+
+// What a run evaluates. Its units are (row, scene) pairs, row-major; shards, resumed runs and
+// merges all agree on these indices, so two runs whose plans agree can be merged.
+struct RunPlan {
+  std::vector<RunRow> rows;
+  std::vector<std::string> scenes;  // scene names, in the order evaluated
+  std::vector<std::size_t> scene_frames;
+  double period = 0;
+  std::size_t units() const { return rows.size() * scenes.size(); }
+};
+
+// The first difference that keeps two plans from being one run ("" when there is none), said
+// from `b`'s side: "row 2 'tau=5 K=4': settings are 'tau=5 K=4 S=2' here, 'tau=5 K=4 S=1' there".
+std::string plan_conflict(const RunPlan& a, const RunPlan& b);
+
+// A folder of finished units (eval --resume DIR): DIR/run.json holds the plan, DIR/units/ one
+// per-frame CSV per finished unit, each written atomically, so a run killed at any point leaves
+// only whole units behind.
+class RunStore {
+ public:
+  // Creates DIR and its run.json, or checks that the run.json there is this plan's. Throws
+  // LoadError(DIR/run.json, ...) naming the difference.
+  static RunStore open(const std::string& dir, const RunPlan& plan);
+  // An existing folder, for eval merge: its run.json read, nothing written.
+  static RunStore read(const std::string& dir);
+
+  const RunPlan& plan() const { return plan_; }
+  const std::string& dir() const { return dir_; }
+  std::string manifest_path() const;
+  std::string unit_path(std::size_t row, std::size_t scene) const;
+
+  // The unit's results when it finished; empty when not. Throws LoadError for a damaged file.
+  std::optional<std::vector<FrameResult>> load(std::size_t row, std::size_t scene) const;
+  void save(std::size_t row, std::size_t scene, const std::vector<FrameResult>& results) const;
+
+ private:
+  std::string dir_;
+  RunPlan plan_;
+};
+
+// A 64-bit FNV-1a fingerprint of a file's bytes, as 16 hex digits: tells weight files apart.
+std::string file_fingerprint(const std::string& path);
+
+}  // namespace gw::eval

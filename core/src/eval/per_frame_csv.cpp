@@ -1,0 +1,208 @@
+#include "gw/eval/per_frame_csv.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <string_view>
+
+#include "gw/eval/report.hpp"
+#include "gw/input_file.hpp"
+#include "gw/load_error.hpp"
+
+namespace gw::eval {
+
+namespace {
+
+// Exact: the shortest text that reads back to the same double.
+std::string exact(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  return {buf, end};
+}
+
+std::string fixed(double v, const char* format) {
+  if (!std::isfinite(v)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+std::vector<std::string> columns() {
+  std::vector<std::string> c{"scene", "frame", "timestamp", "method", "settings"};
+  for (const char* m : {"l2_", "col_"}) {
+    for (int h = 1; h <= 6; ++h) c.push_back(m + std::to_string(h) + "s");
+  }
+  for (const char* m :
+       {"partner_id", "partner_class", "partner_step", "chosen_mode", "confidence", "replan_ms"})
+    c.emplace_back(m);
+  return c;
+}
+
+// The fields of one CSV line (RFC 4180 quoting); false when a quote is left open.
+bool split_line(std::string_view line, std::vector<std::string>& fields) {
+  fields.assign(1, "");
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c != '"') {
+        fields.back() += c;
+      } else if (i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else {
+        quoted = false;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return !quoted;
+}
+
+class LineReader {
+ public:
+  LineReader(const std::string& source, std::size_t line, const std::vector<std::string>& names,
+             const std::vector<std::string>& fields)
+      : source_(source), line_(line), names_(names), fields_(fields) {}
+
+  const std::string& text(std::size_t c) const { return fields_[c]; }
+
+  // NaN for an empty field.
+  double number(std::size_t c) const {
+    const std::string& f = fields_[c];
+    if (f.empty()) return std::nan("");
+    double v = 0;
+    const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
+    if (ec != std::errc() || end != f.data() + f.size() || !std::isfinite(v))
+      fail(c, "expected a number, found '" + f + "'");
+    return v;
+  }
+
+  // `absent` for an empty field.
+  long long integer(std::size_t c, long long absent, long long lowest) const {
+    const std::string& f = fields_[c];
+    if (f.empty()) return absent;
+    long long v = 0;
+    const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
+    if (ec != std::errc() || end != f.data() + f.size() || v < lowest)
+      fail(c, "expected a whole number >= " + std::to_string(lowest) + ", found '" + f + "'");
+    return v;
+  }
+
+  [[noreturn]] void fail(std::size_t c, const std::string& message) const {
+    throw LoadError(source_, "line " + std::to_string(line_) + ": " + names_[c], message);
+  }
+
+ private:
+  const std::string& source_;
+  std::size_t line_;
+  const std::vector<std::string>& names_;
+  const std::vector<std::string>& fields_;
+};
+
+FrameResult parse_result(const LineReader& in) {
+  FrameResult r;
+  r.scene = in.text(0);
+  if (r.scene.empty()) in.fail(0, "empty");
+  r.frame = static_cast<std::size_t>(in.integer(1, -1, 0));
+  if (in.text(1).empty()) in.fail(1, "empty");
+  r.timestamp = in.number(2);
+  r.method = in.text(3);
+  if (r.method.empty()) in.fail(3, "empty");
+  r.settings = in.text(4);
+  HorizonScores s;
+  bool any = false;
+  for (std::size_t h = 0; h < 6; ++h) {
+    s.l2[h] = in.number(5 + h);
+    s.collision[h] = in.number(11 + h);
+    if (std::isfinite(s.l2[h]) != std::isfinite(s.collision[h]))
+      in.fail(5 + h, "an L2 without its collision (or the other way round)");
+    if (std::isfinite(s.collision[h]) && (s.collision[h] < 0 || s.collision[h] > 1))
+      in.fail(11 + h, "a fraction of steps in [0, 1], found '" + in.text(11 + h) + "'");
+    any = any || std::isfinite(s.l2[h]);
+  }
+  if (any) r.scores = s;
+  r.partner_id = in.integer(17, -1, 0);
+  if (!in.text(18).empty()) {
+    const auto c = parse_agent_class(in.text(18));
+    if (!c) in.fail(18, "not an agent class: '" + in.text(18) + "'");
+    r.partner_class = *c;
+  }
+  r.partner_step = static_cast<int>(in.integer(19, -1, 0));
+  r.chosen_mode = static_cast<int>(in.integer(20, -1, 0));
+  r.confidence = in.number(21);
+  r.replan_ms = in.number(22);
+  return r;
+}
+
+}  // namespace
+
+std::string per_frame_csv(const std::vector<FrameResult>& rows) {
+  std::string out;
+  for (const std::string& c : columns()) out += (out.empty() ? "" : ",") + c;
+  out += "\n";
+  for (const FrameResult& r : rows) {
+    out += csv_field(r.scene) + "," + std::to_string(r.frame) + "," + fixed(r.timestamp, "%.3f") +
+           "," + csv_field(r.method) + "," + csv_field(r.settings);
+    for (int pass = 0; pass < 2; ++pass) {
+      for (std::size_t h = 0; h < 6; ++h) {
+        out += ",";
+        if (r.scores) out += exact(pass == 0 ? r.scores->l2[h] : r.scores->collision[h]);
+      }
+    }
+    const bool partner = r.partner_id >= 0;
+    out += "," + (partner ? std::to_string(r.partner_id) : std::string()) + "," +
+           (partner ? std::string(to_string(r.partner_class)) : std::string()) + "," +
+           (r.partner_step >= 0 ? std::to_string(r.partner_step) : std::string()) + "," +
+           (r.chosen_mode >= 0 ? std::to_string(r.chosen_mode) : std::string()) + "," +
+           exact(r.confidence) + "," + fixed(r.replan_ms, "%.3f") + "\n";
+  }
+  return out;
+}
+
+std::vector<FrameResult> read_per_frame_csv(const std::string& text, const std::string& source) {
+  const std::vector<std::string> names = columns();
+  std::vector<FrameResult> rows;
+  std::vector<std::string> fields;
+  std::size_t line_no = 0, begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + begin, end - begin);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    begin = end + 1;
+    ++line_no;
+    if (!split_line(line, fields))
+      throw LoadError(source, "line " + std::to_string(line_no), "a quoted field is not closed");
+    if (line_no == 1) {
+      if (fields != names) {
+        throw LoadError(source, "line 1",
+                        "not a per-frame file of gwdebug eval --per-frame (expected the columns "
+                        "scene,frame,timestamp,method,settings,l2_1s,...)");
+      }
+      continue;
+    }
+    if (line.empty()) continue;
+    if (fields.size() != names.size()) {
+      throw LoadError(source, "line " + std::to_string(line_no),
+                      "expected " + std::to_string(names.size()) + " fields, found " +
+                          std::to_string(fields.size()));
+    }
+    rows.push_back(parse_result(LineReader(source, line_no, names, fields)));
+  }
+  if (line_no == 0) throw LoadError(source, "line 1", "empty file, expected the column names");
+  return rows;
+}
+
+std::vector<FrameResult> load_per_frame_csv(const std::string& path) {
+  const auto bytes = FileBytes::read(path, kMaxJsonFileBytes);
+  return read_per_frame_csv(std::string(bytes->text()), path);
+}
+
+}  // namespace gw::eval

@@ -1,0 +1,197 @@
+#include "gw/eval/run_store.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <system_error>
+
+#include "gw/eval/per_frame_csv.hpp"
+#include "gw/input_file.hpp"
+#include "gw/json_input.hpp"
+#include "gw/load_error.hpp"
+#include "gw/output_file.hpp"
+
+namespace gw::eval {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kFormat = "gwdebug eval run";
+
+std::string in_quotes(const std::string& s) {
+  return "'" + s + "'";
+}
+
+nlohmann::ordered_json plan_json(const RunPlan& p) {
+  nlohmann::ordered_json j;
+  j["format"] = kFormat;
+  j["version"] = 1;
+  j["period"] = p.period;
+  j["rows"] = nlohmann::ordered_json::array();
+  for (const RunRow& r : p.rows)
+    j["rows"].push_back({{"label", r.label}, {"settings", r.settings}, {"source", r.source}});
+  j["scenes"] = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < p.scenes.size(); ++k)
+    j["scenes"].push_back({{"name", p.scenes[k]}, {"frames", p.scene_frames[k]}});
+  return j;
+}
+
+RunPlan read_plan(const std::string& path) {
+  const auto bytes = FileBytes::read(path, kMaxJsonFileBytes);
+  const nlohmann::json j = parse_json_input(bytes->text(), path);
+  auto field = [&](const nlohmann::json& o, const char* key, const std::string& where,
+                   nlohmann::json::value_t type) -> const nlohmann::json& {
+    if (!o.is_object() || !o.contains(key))
+      throw LoadError(path, where.empty() ? key : where + "." + key, "missing");
+    const nlohmann::json& v = o[key];
+    const bool ok = type == nlohmann::json::value_t::number_float      ? v.is_number()
+                    : type == nlohmann::json::value_t::number_unsigned ? v.is_number_unsigned()
+                                                                       : v.type() == type;
+    if (!ok) throw LoadError(path, where.empty() ? key : where + "." + key, "wrong type");
+    return v;
+  };
+  using T = nlohmann::json::value_t;
+  if (field(j, "format", "", T::string).get<std::string>() != kFormat)
+    throw LoadError(path, "format", std::string("expected '") + kFormat + "'");
+  RunPlan p;
+  p.period = field(j, "period", "", T::number_float).get<double>();
+  if (!(p.period > 0) || !std::isfinite(p.period))
+    throw LoadError(path, "period", "expected seconds > 0");
+  const auto& rows = field(j, "rows", "", T::array);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string at = "rows[" + std::to_string(i) + "]";
+    p.rows.push_back({field(rows[i], "label", at, T::string).get<std::string>(),
+                      field(rows[i], "settings", at, T::string).get<std::string>(),
+                      field(rows[i], "source", at, T::string).get<std::string>()});
+  }
+  const auto& scenes = field(j, "scenes", "", T::array);
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const std::string at = "scenes[" + std::to_string(i) + "]";
+    p.scenes.push_back(field(scenes[i], "name", at, T::string).get<std::string>());
+    p.scene_frames.push_back(field(scenes[i], "frames", at, T::number_unsigned).get<std::size_t>());
+  }
+  if (p.rows.empty()) throw LoadError(path, "rows", "empty");
+  if (p.scenes.empty()) throw LoadError(path, "scenes", "empty");
+  return p;
+}
+
+}  // namespace
+
+std::string plan_conflict(const RunPlan& a, const RunPlan& b) {
+  if (std::abs(a.period - b.period) > 1e-9) {
+    return "the period is " + std::to_string(b.period) + " s here, " + std::to_string(a.period) +
+           " s there";
+  }
+  if (a.rows.size() != b.rows.size()) {
+    return std::to_string(b.rows.size()) + " rows here, " + std::to_string(a.rows.size()) +
+           " there (another --grid or set of models)";
+  }
+  for (std::size_t i = 0; i < a.rows.size(); ++i) {
+    const RunRow &x = a.rows[i], &y = b.rows[i];
+    const std::string row = "row " + std::to_string(i + 1) + " " + in_quotes(y.label);
+    if (x.label != y.label) return row + ": labelled " + in_quotes(x.label) + " there";
+    if (x.source != y.source)
+      return row + ": planned by " + in_quotes(y.source) + " here, " + in_quotes(x.source) +
+             " there";
+    if (x.settings != y.settings)
+      return row + ": settings are " + in_quotes(y.settings) + " here, " + in_quotes(x.settings) +
+             " there";
+  }
+  if (a.scenes != b.scenes || a.scene_frames != b.scene_frames) {
+    for (std::size_t k = 0; k < std::min(a.scenes.size(), b.scenes.size()); ++k) {
+      if (a.scenes[k] != b.scenes[k])
+        return "scene " + std::to_string(k + 1) + " is " + in_quotes(b.scenes[k]) + " here, " +
+               in_quotes(a.scenes[k]) + " there";
+      if (a.scene_frames[k] != b.scene_frames[k])
+        return "scene " + in_quotes(b.scenes[k]) + " has " + std::to_string(b.scene_frames[k]) +
+               " frames here, " + std::to_string(a.scene_frames[k]) + " there";
+    }
+    return std::to_string(b.scenes.size()) + " scenes here, " + std::to_string(a.scenes.size()) +
+           " there";
+  }
+  return "";
+}
+
+RunStore RunStore::open(const std::string& dir, const RunPlan& plan) {
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "units", ec);
+  if (ec) throw LoadError(dir, "", "cannot make the folder: " + ec.message());
+  RunStore store;
+  store.dir_ = dir;
+  store.plan_ = plan;
+  const std::string manifest = store.manifest_path();
+  if (!fs::exists(manifest)) {
+    write_file_atomically(manifest, plan_json(plan).dump(2) + "\n");
+    return store;
+  }
+  const RunPlan there = read_plan(manifest);
+  if (const std::string c = plan_conflict(there, plan); !c.empty()) {
+    throw LoadError(manifest, "",
+                    "holds another run (" + c +
+                        "); resume with the same scenes, models and "
+                        "settings, or give another folder");
+  }
+  return store;
+}
+
+RunStore RunStore::read(const std::string& dir) {
+  RunStore store;
+  store.dir_ = dir;
+  if (!fs::is_directory(dir)) throw LoadError(dir, "", "no such folder");
+  store.plan_ = read_plan(store.manifest_path());
+  return store;
+}
+
+std::string RunStore::manifest_path() const {
+  return (fs::path(dir_) / "run.json").string();
+}
+
+std::string RunStore::unit_path(std::size_t row, std::size_t scene) const {
+  char name[48];
+  std::snprintf(name, sizeof name, "row%04zu-scene%06zu.csv", row + 1, scene + 1);
+  return (fs::path(dir_) / "units" / name).string();
+}
+
+std::optional<std::vector<FrameResult>> RunStore::load(std::size_t row, std::size_t scene) const {
+  const std::string path = unit_path(row, scene);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return std::nullopt;
+  std::vector<FrameResult> results = load_per_frame_csv(path);
+  const std::string& name = plan_.scenes[scene];
+  if (results.size() != plan_.scene_frames[scene]) {
+    throw LoadError(path, "",
+                    "holds " + std::to_string(results.size()) + " frames, scene " +
+                        in_quotes(name) + " has " + std::to_string(plan_.scene_frames[scene]));
+  }
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (results[i].scene != name || results[i].frame != i) {
+      throw LoadError(path, "line " + std::to_string(i + 2),
+                      "expected scene " + in_quotes(name) + " frame " + std::to_string(i) +
+                          ", found " + in_quotes(results[i].scene) + " frame " +
+                          std::to_string(results[i].frame));
+    }
+  }
+  return results;
+}
+
+void RunStore::save(std::size_t row, std::size_t scene,
+                    const std::vector<FrameResult>& results) const {
+  write_file_atomically(unit_path(row, scene), per_frame_csv(results));
+}
+
+std::string file_fingerprint(const std::string& path) {
+  const auto bytes = FileBytes::read(path, kMaxBinaryFileBytes);
+  std::uint64_t h = 14695981039346656037ull;
+  for (std::size_t i = 0; i < bytes->size(); ++i) {
+    h ^= bytes->data()[i];
+    h *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+}  // namespace gw::eval
