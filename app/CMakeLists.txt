@@ -11,6 +11,7 @@ add_executable(gwdebug
   cmd_generate.cpp
   bench_planner.cpp
   cmd_bench.cpp
+  cmd_check.cpp
   cmd_eval.cpp
   planner_options.cpp
   cmd_import.cpp

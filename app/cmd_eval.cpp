@@ -208,12 +208,14 @@ int run_eval(const EvalOptions& o) {
   ProgressBar bar(std::cerr, !o.quiet);
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     const Job& job = jobs[j];
-    // --shard I/N: every N-th unit from the I-th; any N splits the run's units exactly, each once.
+    // --shard I/N: the units in row-major order, each row's scenes rotated by the row's index,
+    // and every N-th from the I-th. Any N splits the units exactly, each once, in parts that
+    // differ by at most one unit; the rotation gives every shard each scene of a grid about
+    // equally often, so the heavy scenes do not all land in one shard.
+    const std::size_t S = all_scenes.size(), N = static_cast<std::size_t>(shard_count);
     std::vector<std::size_t> mine;
-    for (std::size_t k = 0; k < all_scenes.size(); ++k) {
-      if ((j * all_scenes.size() + k) % static_cast<std::size_t>(shard_count) ==
-          static_cast<std::size_t>(shard_index))
-        mine.push_back(k);
+    for (std::size_t k = 0; k < S; ++k) {
+      if ((j * S + (k + j) % S) % N == static_cast<std::size_t>(shard_index)) mine.push_back(k);
     }
     if (mine.empty()) continue;
     units_mine += mine.size();
@@ -279,11 +281,14 @@ int run_eval(const EvalOptions& o) {
                             "shards' --resume folders (eval merge) for the whole table.\n\n"
                       : "";
   const int frames = eval::evaluable_frames(all_scenes, 1);
-  const std::string md = markdown_report(
-      o.title, preface, rows, o.horizons,
-      std::to_string(all_scenes.size()) + " scenes, " + std::to_string(frames) +
-          " frames with a ground-truth future; " + std::to_string(rows.front().frames) +
-          " with the complete one the metrics need.\n");
+  const std::string footer =
+      shard_count > 1
+          ? "This shard: " + std::to_string(units_mine) + " of " + std::to_string(plan.units()) +
+                " units (rows x scenes) over " + std::to_string(all_scenes.size()) + " scenes.\n"
+          : std::to_string(all_scenes.size()) + " scenes, " + std::to_string(frames) +
+                " frames with a ground-truth future; " + std::to_string(rows.front().frames) +
+                " with the complete one the metrics need.\n";
+  const std::string md = markdown_report(o.title, preface, rows, o.horizons, footer);
   std::cout << md;
   if (!o.csv.empty()) write_file(o.csv, eval::csv_table(rows));
   if (!o.per_frame.empty()) write_file(o.per_frame, eval::per_frame_csv(per_frame));

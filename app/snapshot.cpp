@@ -39,6 +39,22 @@ image::RgbaImage render(debug::Session& s, viewer::ViewState& v, viewer::Debugge
   return img;
 }
 
+// The session's frame once the planner answered (or failed: never a half state; the handshake
+// and the request each have the timeout), after `warmup` UI frames.
+image::RgbaImage render_frame(debug::Session& session, viewer::ViewState& v, viewer::DebuggerUi& ui,
+                              viewer::UiContext& ui_context, viewer::RenderTarget& target,
+                              const ViewOptions& view, int warmup) {
+  session.update();
+  const auto timeout =
+      planner::PlannerOptions{}.start_timeout +
+      std::chrono::milliseconds(static_cast<long long>(view.planner_timeout_s * 1000) + 1000);
+  session.wait_for_planner(timeout);
+  if (!session.plan_problem().empty()) {
+    throw std::runtime_error(view.scene + ": " + session.plan_problem());
+  }
+  return render(session, v, ui, ui_context, target, warmup);
+}
+
 bool parse_range(const std::string& text, std::size_t frames, std::size_t& a, std::size_t& b) {
   long x = 0, y = 0;
   char colon = 0, rest = 0;
@@ -74,6 +90,24 @@ int compare_with_golden(const image::RgbaImage& img, const std::string& output,
 }
 
 }  // namespace
+
+image::RgbaImage render_view(const ViewOptions& view, int warmup, double series_budget) {
+  debug::Session session;
+  session.set_series_in_background(false);
+  session.set_series_time_budget(series_budget);
+  viewer::ViewState v;
+  v.deterministic = true;
+  view.open(session, v);
+  viewer::UiContext ui_context("", view.ui_scale.value_or(1.0f));
+  viewer::DebuggerUi ui(assets_dir());
+  if (const std::string unknown = ui.unknown_panel(v.panels); !unknown.empty()) {
+    throw UsageError("--panels",
+                     "no panel named '" + unknown + "' (panels: " + ui.panel_ids() + ")");
+  }
+  viewer::RenderTarget target(0);
+  target.resize(view.width(), view.height());
+  return render_frame(session, v, ui, ui_context, target, view, warmup);
+}
 
 void SnapshotOptions::add_to(CLI::App& app) {
   app.add_option("--snapshot", output, "Render the window headless (EGL) into this PNG and exit");
@@ -125,17 +159,7 @@ int run_snapshot(const ViewOptions& view, const SnapshotOptions& o) {
   if (o.frames) std::filesystem::create_directories(o.out_dir);
   for (std::size_t k = first; k <= last; ++k) {
     session.set_frame(k);
-    session.update();
-    // The picture shows the planner's answer for this frame, or its fault (never a half state):
-    // the handshake and the request each have the timeout.
-    const auto timeout =
-        planner::PlannerOptions{}.start_timeout +
-        std::chrono::milliseconds(static_cast<long long>(view.planner_timeout_s * 1000) + 1000);
-    session.wait_for_planner(timeout);
-    if (!session.plan_problem().empty()) {
-      throw std::runtime_error(view.scene + ": " + session.plan_problem());
-    }
-    const image::RgbaImage img = render(session, v, ui, ui_context, target, o.warmup);
+    const image::RgbaImage img = render_frame(session, v, ui, ui_context, target, view, o.warmup);
     std::string path = o.output;
     if (o.frames) {
       char name[64];

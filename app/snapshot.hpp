@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 
+#include "gw/image/rgba_image.hpp"
 #include "view_options.hpp"
 
 namespace CLI {
@@ -28,5 +29,10 @@ struct SnapshotOptions {
 
 // Exit codes: 0 written (and matching), 1 bad input or no EGL, 2 bad options, 3 no match.
 int run_snapshot(const ViewOptions& view, const SnapshotOptions& snap);
+
+// The picture of `view` as --snapshot takes it, into a GL context current on this thread (a
+// HeadlessContext): the scene and model opened, the planner's answer waited for, `warmup` UI
+// frames drawn. Throws LoadError, UsageError or std::runtime_error as --snapshot reports them.
+image::RgbaImage render_view(const ViewOptions& view, int warmup = 3, double series_budget = 20);
 
 }  // namespace gw::app

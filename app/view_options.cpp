@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "build_paths.hpp"
+#include "eval_results.hpp"
 #include "gw/load_error.hpp"
 #include "gw/scene_io.hpp"
 #include "planner_options.hpp"
@@ -71,6 +72,9 @@ void ViewOptions::add_to(CLI::App& app) {
                "inspected agent and collision partners");
   app.add_flag("--split", split,
                "Split the scene view: the shown plan on the left, --compare-with's on the right");
+  app.add_option("--results", results,
+                 "An evaluation's per-frame CSV (eval --per-frame, eval merge): the failure finder "
+                 "ranks its frames over all its scenes");
   app.add_option("--rank-by", rank_by,
                  "The failure finder's ranking: collision, l2, entropy, alpha, static-attention "
                  "(largest attention on a barrier, cone or other) or unseen-collision (nearest "
@@ -145,6 +149,10 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
   v.show_help = show_help;
   v.split = split;
   if (all_labels) v.all_labels = true;
+  if (results) {
+    v.eval_results = viewer::EvalResults::load(*results);
+    if (rank_by == "l2") v.eval_results->criterion = static_cast<int>(eval::ResultCriterion::L2);
+  }
   if (rank_by) {
     const std::vector<std::string> names{
         "collision", "l2", "entropy", "alpha", "static-attention", "unseen-collision"};

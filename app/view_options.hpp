@@ -39,6 +39,7 @@ struct ViewOptions {
   bool split = false;
   bool all_labels = false;
   std::optional<std::string> rank_by;  // the failure finder's criterion
+  std::optional<std::string> results;  // a per-frame CSV for the failure finder
   double planner_timeout_s = 10;
   InferenceOptions inference;
 

@@ -46,12 +46,15 @@ add_library(gwcore STATIC
   src/planner/child_process.cpp
   src/planner/external_planner.cpp
   src/planner/planner_protocol.cpp
+  src/check/check_report.cpp
+  src/check/snapshot_suite.cpp
   src/eval/evaluation.cpp
   src/eval/frame_result.cpp
   src/eval/per_frame_csv.cpp
   src/eval/run_merge.cpp
   src/eval/run_store.cpp
   src/eval/report.cpp
+  src/eval/result_ranking.cpp
   src/eval/sweep_grid.cpp
   src/import/commonroad_import.cpp
   src/import/importer.cpp

@@ -10,6 +10,7 @@ packages=(
   xvfb xauth xdotool
   python3-torch python3-numpy libopenblas0-pthread
   clang-14 libclang-rt-14-dev libomp-14-dev
+  slurm-wlm munge parallel
 )
 
 missing=()

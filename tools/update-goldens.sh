@@ -5,4 +5,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)" --target gwdebug
-GW_UPDATE_GOLDENS=1 ctest --test-dir build -L golden -E differs_from -j"$(nproc)" --output-on-failure
+GW_UPDATE_GOLDENS=1 ctest --test-dir build -L golden -j"$(nproc)" --output-on-failure

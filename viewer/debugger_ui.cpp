@@ -41,6 +41,7 @@ void DebuggerUi::draw(debug::Session& s, ViewState& v, HostLink& host, float wid
   reported_meshes_ = true;
   for (const std::string& path : host.dropped_files) open_any_file(s, v, host, path);
   host.dropped_files.clear();
+  apply_result_jump(s, v, host);
   note_ui_frame();
 
   std::vector<const PanelSpec*> shown;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -12,6 +13,8 @@
 #include "render/camera.hpp"
 
 namespace gw::viewer {
+
+class EvalResults;
 
 // What the user chose to look at, beside the session's parameters: camera, overlays, selection,
 // playback, which panels. Shared by the window and the snapshot.
@@ -49,6 +52,8 @@ struct ViewState {
   double play_clock = 0.0;  // accumulated time towards the next frame
 
   int failure_metric = 0;  // FailureFinder ranking criterion (debug::FailureCriterion)
+  // An evaluation's per-frame results, ranked by the failure finder over all their scenes.
+  std::shared_ptr<EvalResults> eval_results;
   // The open scene's bookmarks (frame, note), marked on the timeline; kept by the Bookmarks panel.
   std::vector<std::pair<std::size_t, std::string>> timeline_bookmarks;
   int metrics_horizon = 5;  // index into 1..6 s for the curve

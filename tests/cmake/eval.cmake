@@ -73,3 +73,18 @@ add_test(NAME eval_resume_after_sigkill
                  $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/resume
                  "${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/fake_planner.py --delay-ms 3"
                  ${BUILTIN} -- --model ${SMALL_WEIGHTS})
+# A real single-node Slurm (slurmctld, slurmd and munged started by the test): a 4-task array
+# of tools/slurm/eval-array.sh and its merge equal a single run. Skipped (77) without root or
+# without the packages.
+add_test(NAME slurm_array_merge_equals_one_run
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/check_slurm_array.py
+                 $<TARGET_FILE:gwdebug> ${PROJECT_SOURCE_DIR}/tools/slurm/eval-array.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm ${BUILTIN}
+                 -- --model ${SMALL_WEIGHTS} --grid "tau=6,12")
+set_tests_properties(slurm_array_merge_equals_one_run PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400
+                     RUN_SERIAL TRUE LABELS slurm)
+# docs/cli.md's GNU parallel example: 4 shards at once, merged, equal to one run.
+add_test(NAME eval_gnu_parallel_shards_merge
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_gnu_parallel.sh $<TARGET_FILE:gwdebug>
+                 ${CMAKE_CURRENT_BINARY_DIR}/gnu_parallel ${BUILTIN} ${SMALL_WEIGHTS})
+set_tests_properties(eval_gnu_parallel_shards_merge PROPERTIES SKIP_RETURN_CODE 77)

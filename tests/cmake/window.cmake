@@ -35,6 +35,15 @@ add_test(NAME window_splitter_drag
                  ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window/splitter_drag.py
                  $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS} ${BUILTIN}/urban_stop_and_go.gwscene.json
                  ${CMAKE_CURRENT_BINARY_DIR}/splitter_drag)
+# Click the first row of an evaluation's per-frame results in the failure finder: its scene opens
+# at its frame with the row's settings.
+add_test(NAME window_results_jump
+         COMMAND timeout 300 xvfb-run -a -s "-screen 0 1600x900x24"
+                 ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window/results_jump.py
+                 $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS} ${BUILTIN} ${GW_RESULTS_CSV}
+                 ${CMAKE_CURRENT_BINARY_DIR}/results_jump)
+set_tests_properties(window_results_jump PROPERTIES FIXTURES_REQUIRED builtin_per_frame)
 # Each drives a real window against the clock: alone, so that a busy machine does not starve it.
 set_tests_properties(window_matches_snapshot window_click_through window_planner_changes_k
-                     window_collision_row_exclude_undo window_splitter_drag PROPERTIES RUN_SERIAL TRUE)
+                     window_collision_row_exclude_undo window_splitter_drag window_results_jump
+                     PROPERTIES RUN_SERIAL TRUE)

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "gw/eval/per_frame_csv.hpp"
+#include "gw/eval/result_ranking.hpp"
 #include "gw/eval/run_merge.hpp"
 #include "gw/eval/run_store.hpp"
 #include "gw/load_error.hpp"
@@ -160,6 +161,33 @@ TEST(RunStore, KeepsFinishedUnitsAndMergesThemInRunOrder) {
   EXPECT_EQ(m.per_frame.front().scene, "a");
   EXPECT_EQ(m.per_frame.back().scene, "b");
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace gw::eval
+
+namespace gw::eval {
+
+TEST(ResultRanking, WorstFramesOfOneRowAcrossScenes) {
+  std::vector<FrameResult> rs{scored("a", 0, 1.0), scored("a", 1, 3.0), scored("b", 0, 2.0)};
+  rs[1].scores->collision[3] = 0;
+  FrameResult other = scored("b", 1, 9.0);
+  other.method = "constant velocity";
+  rs.push_back(other);
+  FrameResult unscored;
+  unscored.method = rs[0].method;
+  rs.push_back(unscored);
+  EXPECT_EQ(result_methods(rs), (std::vector<std::string>{"tau=5 K=4", "constant velocity"}));
+  const auto by_l2 = rank_results(rs, "tau=5 K=4", ResultCriterion::L2, 4);
+  ASSERT_EQ(by_l2.size(), 3u);
+  EXPECT_EQ(by_l2[0].index, 1u);
+  EXPECT_EQ(by_l2[1].index, 2u);
+  EXPECT_DOUBLE_EQ(by_l2[0].score, 3.0 * 4 / 3);
+  // Collision: only colliding frames, ties in file order; past the plan nothing.
+  const auto by_col = rank_results(rs, "tau=5 K=4", ResultCriterion::Collision, 4);
+  ASSERT_EQ(by_col.size(), 2u);
+  EXPECT_EQ(by_col[0].index, 0u);
+  EXPECT_EQ(by_col[1].index, 2u);
+  EXPECT_TRUE(rank_results(rs, "tau=5 K=4", ResultCriterion::L2, 6).empty());
 }
 
 }  // namespace gw::eval

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "gw/debug/frame_planner.hpp"
 #include "gw/eval/sweep_grid.hpp"
 
 namespace gw::eval {
@@ -51,6 +52,27 @@ TEST(SweepGrid, BadGridsNameTheKeyAndValue) {
   expect_error("solver=rk4", "expected euler or heun, found 'rk4'");
   expect_error("K=0", "grid: K=0:");
   expect_error("tau=-1", "grid: tau=-1:");
+}
+
+}  // namespace gw::eval
+
+namespace gw::eval {
+
+TEST(SweepGrid, DescribedSettingsReadBack) {
+  model::InferenceSettings s;
+  s.K = 3;
+  s.tau = 12.5;
+  s.S = 4;
+  s.solver = model::Solver::Heun;
+  s.graph = model::GraphStructure::Full;
+  s.ignore_static = true;
+  model::InferenceSettings base;
+  base.ignore_static = false;
+  EXPECT_EQ(described_settings(debug::describe_settings(s), base), s);
+  s.ignore_static = false;
+  base.ignore_static = true;
+  EXPECT_EQ(described_settings(debug::describe_settings(s), base), s);
+  EXPECT_THROW(described_settings("K=x", base), std::invalid_argument);
 }
 
 }  // namespace gw::eval

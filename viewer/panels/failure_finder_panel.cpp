@@ -2,16 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 #include <string>
 #include <vector>
 
 #include "gw/debug/failure_ranking.hpp"
 #include "panels/panel_common.hpp"
+#include "panels/results_failures.hpp"
 
 namespace gw::viewer {
 
-void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
+namespace {
+
+void draw_scene_failures(debug::Session& s, ViewState& v) {
   ImGui::SetNextItemWidth(-1);
   ImGui::Combo("##criterion", &v.failure_metric,
                "collision (fraction of steps)\0L2 (longest horizon)\0attention entropy\0alpha "
@@ -79,6 +83,38 @@ void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
     }
     ImGui::EndTable();
   }
+}
+
+}  // namespace
+
+void draw_failure_finder_panel(debug::Session& s, ViewState& v) {
+  if (!v.eval_results) {
+    draw_scene_failures(s, v);
+    return;
+  }
+  EvalResults& r = *v.eval_results;
+  bool keep = true;
+  if (ImGui::BeginTabBar("finder_source")) {
+    if (ImGui::BeginTabItem("this scene")) {
+      draw_scene_failures(s, v);
+      ImGui::EndTabItem();
+    }
+    const std::string title = std::filesystem::path(r.path()).filename().string() + "###results";
+    const ImGuiTabItemFlags select = r.select_tab ? ImGuiTabItemFlags_SetSelected : 0;
+    r.select_tab = false;
+    if (ImGui::BeginTabItem(title.c_str(), &keep, select)) {
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", r.path().c_str());
+      draw_results_failures(s, r, v.scene_path);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::TabItemButton("scenes...", ImGuiTabItemFlags_Trailing))
+      ImGui::OpenPopup("scene_folder");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("where the results' scenes are opened from: %s", r.scene_folder.c_str());
+    draw_scene_folder_popup(r);
+    ImGui::EndTabBar();
+  }
+  if (!keep) v.eval_results.reset();
 }
 
 }  // namespace gw::viewer

@@ -33,6 +33,15 @@ float MenuBar::draw(debug::Session& s, ViewState& v, HostLink& h,
         dialog_.open("Open model", folder_of(v.model_path), {".safetensors"});
         pending_ = Pending::Model;
       }
+      if (ImGui::MenuItem("Open evaluation results...")) {
+        dialog_.open("Open evaluation results (eval --per-frame)", folder_of(v.scene_path),
+                     {".csv"});
+        pending_ = Pending::Results;
+      }
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "a per-frame CSV of gwdebug eval or eval merge: the failure finder ranks "
+            "its frames over all its scenes");
       if (ImGui::BeginMenu("Open recent", !v.recent_files.empty())) {
         std::string chosen;
         for (const std::string& path : v.recent_files) {
@@ -120,6 +129,7 @@ float MenuBar::draw(debug::Session& s, ViewState& v, HostLink& h,
   if (const auto chosen = dialog_.draw()) {
     if (pending_ == Pending::Scene) open_scene_file(s, v, h, *chosen);
     if (pending_ == Pending::Model) open_model_file(s, v, h, *chosen);
+    if (pending_ == Pending::Results) open_results_file(v, h, *chosen);
     pending_ = Pending::None;
   }
   return height;

@@ -17,7 +17,7 @@ class MenuBar {
   float draw(debug::Session& s, ViewState& v, HostLink& h, const std::vector<PanelSpec>& panels);
 
  private:
-  enum class Pending { None, Scene, Model };
+  enum class Pending { None, Scene, Model, Results };
   FileDialog dialog_;
   Pending pending_ = Pending::None;
 };

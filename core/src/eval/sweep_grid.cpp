@@ -127,4 +127,18 @@ std::vector<SweepPoint> expand_grid(const std::string& grid, const model::Infere
   return points;
 }
 
+model::InferenceSettings described_settings(const std::string& text,
+                                            const model::InferenceSettings& base) {
+  std::string grid = text;
+  const std::string flag = "ignore_static";
+  if (const auto at = grid.find(flag); at != std::string::npos) {
+    grid.replace(at, flag.size(), "static=ignore");
+  } else {
+    grid += " static=keep";
+  }
+  const std::vector<SweepPoint> points = expand_grid(grid, base);
+  if (points.size() != 1) throw std::invalid_argument("settings: one value per key expected");
+  return points.front().settings;
+}
+
 }  // namespace gw::eval
