@@ -9,6 +9,7 @@
 
 #include "build_paths.hpp"
 #include "eval_results.hpp"
+#include "gw/eval/sweep_grid.hpp"
 #include "gw/load_error.hpp"
 #include "gw/scene_io.hpp"
 #include "planner_options.hpp"
@@ -72,6 +73,11 @@ void ViewOptions::add_to(CLI::App& app) {
                "inspected agent and collision partners");
   app.add_flag("--split", split,
                "Split the scene view: the shown plan on the left, --compare-with's on the right");
+  app.add_option("--sweep", sweep,
+                 "Run the Sweep panel's grid of two settings at once: \"tau=4,6,8 K=1,2,4\" "
+                 "(shown with --panels ...,sweep)");
+  app.add_option("--sweep-scope", sweep_scope, "frame | scene: what the --sweep runs over")
+      ->check(CLI::IsMember({"frame", "scene"}));
   app.add_option("--results", results,
                  "An evaluation's per-frame CSV (eval --per-frame, eval merge): the failure finder "
                  "ranks its frames over all its scenes");
@@ -149,6 +155,20 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
   v.show_help = show_help;
   v.split = split;
   if (all_labels) v.all_labels = true;
+  if (sweep) {
+    const auto parts = std::count(sweep->begin(), sweep->end(), '=');
+    try {
+      if (parts != 2 || sweep->find(' ') == std::string::npos)
+        throw std::invalid_argument("expected two settings, \"KEY=V1,V2,... KEY=V1,V2,...\"");
+      (void)eval::expand_grid(*sweep,
+                              s.has_model() ? s.default_settings() : model::InferenceSettings{});
+    } catch (const std::invalid_argument& e) {
+      throw UsageError("--sweep", e.what());
+    }
+    if (!s.has_model()) throw UsageError("--sweep", "needs a model (--model W)");
+    v.sweep_grid = *sweep;
+    v.sweep_scope = sweep_scope == "frame" ? 0 : 1;
+  }
   if (results) {
     v.eval_results = viewer::EvalResults::load(*results);
     if (rank_by == "l2") v.eval_results->criterion = static_cast<int>(eval::ResultCriterion::L2);

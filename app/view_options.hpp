@@ -40,6 +40,8 @@ struct ViewOptions {
   bool all_labels = false;
   std::optional<std::string> rank_by;  // the failure finder's criterion
   std::optional<std::string> results;  // a per-frame CSV for the failure finder
+  std::optional<std::string> sweep;    // the Sweep panel's grid, run at once
+  std::string sweep_scope = "scene";
   double planner_timeout_s = 10;
   InferenceOptions inference;
 

@@ -56,6 +56,7 @@ add_library(gwcore STATIC
   src/eval/report.cpp
   src/eval/result_ranking.cpp
   src/eval/sweep_grid.cpp
+  src/eval/sweep_run.cpp
   src/import/commonroad_import.cpp
   src/import/importer.cpp
 )

@@ -46,7 +46,7 @@ void DebuggerUi::draw(debug::Session& s, ViewState& v, HostLink& host, float wid
 
   std::vector<const PanelSpec*> shown;
   for (const PanelSpec& p : panels_) {
-    if (v.panel_shown(p.id)) shown.push_back(&p);
+    if (v.panel_shown(p.id, p.opt_in)) shown.push_back(&p);
   }
   const bool menu = shown.size() > 1;
   const float menu_h = menu ? menu_bar_.draw(s, v, host, panels_) : 0.0f;

@@ -12,10 +12,17 @@ namespace gw::viewer {
 namespace fs = std::filesystem;
 
 std::shared_ptr<EvalResults> EvalResults::load(const std::string& path) {
+  auto results = eval::load_per_frame_csv(path);
+  if (results.empty()) throw LoadError(path, "", "no results in this file");
+  return of(path, std::move(results), fs::path(path).parent_path().string());
+}
+
+std::shared_ptr<EvalResults> EvalResults::of(const std::string& name,
+                                             std::vector<eval::FrameResult> results,
+                                             const std::string& scene_folder) {
   auto r = std::make_shared<EvalResults>();
-  r->path_ = path;
-  r->results_ = eval::load_per_frame_csv(path);
-  if (r->results_.empty()) throw LoadError(path, "", "no results in this file");
+  r->path_ = name;
+  r->results_ = std::move(results);
   r->methods_ = eval::result_methods(r->results_);
   // The first row that planned with modes (a model or planner), not a baseline.
   for (const eval::FrameResult& f : r->results_) {
@@ -31,7 +38,7 @@ std::shared_ptr<EvalResults> EvalResults::load(const std::string& path) {
       if (std::isfinite(f.scores->l2[static_cast<std::size_t>(h - 1)])) r->horizon_s = h;
     }
   }
-  r->scene_folder = fs::path(path).parent_path().string();
+  r->scene_folder = scene_folder;
   return r;
 }
 

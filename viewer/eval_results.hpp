@@ -18,6 +18,10 @@ class EvalResults {
  public:
   // Throws LoadError naming the file, the line and the column.
   static std::shared_ptr<EvalResults> load(const std::string& path);
+  // Results made in the window (a Sweep cell's frames), named `name` in the tab.
+  static std::shared_ptr<EvalResults> of(const std::string& name,
+                                         std::vector<eval::FrameResult> results,
+                                         const std::string& scene_folder);
 
   const std::string& path() const { return path_; }
   const std::vector<eval::FrameResult>& results() const { return results_; }

@@ -14,6 +14,7 @@
 #include "panels/metrics_panel.hpp"
 #include "panels/parameters_panel.hpp"
 #include "panels/scene_view_panel.hpp"
+#include "panels/sweep_panel.hpp"
 #include "panels/timeline_panel.hpp"
 #include "panels/world_state_panel.hpp"
 
@@ -24,6 +25,7 @@ std::vector<PanelSpec> make_panels(const MeshLibrary* meshes) {
   auto scene_view = std::make_shared<SceneViewPanel>();
   scene_view->set_meshes(meshes);
   auto bookmarks = std::make_shared<BookmarksPanel>();
+  auto sweep = std::make_shared<SweepPanel>();
   std::vector<PanelSpec> p = {
       {"timeline", "Timeline", Tile::Timeline, 1, N::Scene,
        [](PanelContext& c) { draw_timeline_panel(c.session, c.view, c.host, c.dt); }, true},
@@ -54,6 +56,8 @@ std::vector<PanelSpec> make_panels(const MeshLibrary* meshes) {
        [](PanelContext& c) { draw_failure_finder_panel(c.session, c.view); }},
       {"bookmarks", "Bookmarks", Tile::Bottom4, 0.4f, N::Model,
        [bookmarks](PanelContext& c) { bookmarks->draw(c.session, c.view, c.host); }},
+      {"sweep", "Sweep", Tile::FarRight, 1.0f, N::Model,
+       [sweep](PanelContext& c) { sweep->draw(c.session, c.view, c.host); }, false, 0, -1, true},
   };
   return p;
 }

@@ -42,6 +42,9 @@ struct PanelSpec {
   bool before_update = false;
   ImGuiWindowFlags window_flags = 0;
   float padding = -1;  // window padding in pixels; -1: the theme's
+  // Shown only when asked for (--panels lists it, or the Panels menu opened it): a panel whose
+  // tile would otherwise squeeze the ones there by default.
+  bool opt_in = false;
 };
 
 // Every panel, in drawing order. Add a panel here: its own files plus one line.

@@ -52,6 +52,12 @@ struct ViewState {
   double play_clock = 0.0;  // accumulated time towards the next frame
 
   int failure_metric = 0;  // FailureFinder ranking criterion (debug::FailureCriterion)
+  // --sweep "tau=4,6,8 K=1,2,4": the Sweep panel runs this grid when it first draws, over the
+  // frame (0), the scene (1).
+  std::string sweep_grid;
+  int sweep_scope = 1;
+  // Opt-in panels (the Sweep panel) the user opened from the Panels menu.
+  std::set<std::string> opened_panels;
   // An evaluation's per-frame results, ranked by the failure finder over all their scenes.
   std::shared_ptr<EvalResults> eval_results;
   // The open scene's bookmarks (frame, note), marked on the timeline; kept by the Bookmarks panel.
@@ -70,9 +76,11 @@ struct ViewState {
     if (recent_files.size() > kRecentFiles) recent_files.resize(kRecentFiles);
   }
 
-  bool panel_shown(const std::string& id) const {
+  bool panel_shown(const std::string& id, bool opt_in = false) const {
     if (hidden_panels.count(id)) return false;
-    return panels.empty() || std::find(panels.begin(), panels.end(), id) != panels.end();
+    const bool listed = std::find(panels.begin(), panels.end(), id) != panels.end();
+    if (opt_in) return listed || opened_panels.count(id);
+    return panels.empty() || listed;
   }
 };
 

@@ -133,3 +133,12 @@ gw_cli_test(check_bad_var 2 "--var: expected NAME=VALUE, found 'novalue'" check
             ${GW_SUITE} --var novalue)
 gw_cli_test(check_unknown_case 2 "--case: no case 'nope' in" check ${GW_SUITE} --case nope
             ${GW_SUITE_VARS})
+# The Sweep panel's --sweep: its errors.
+gw_snapshot_cli_test(snapshot_sweep_one_axis 2 "--sweep: expected two settings"
+                     ${BUILTIN}/highway_merge.gwscene.json --snapshot ${BAD_PNG} --sweep "tau=4,6")
+gw_snapshot_cli_test(snapshot_sweep_bad_value 2 "--sweep: grid: tau: 'x' is not a number"
+                     ${BUILTIN}/highway_merge.gwscene.json --snapshot ${BAD_PNG}
+                     --sweep "tau=4,x K=1")
+gw_snapshot_cli_test(snapshot_sweep_without_model 2 "--sweep: needs a model"
+                     ${BUILTIN}/highway_merge.gwscene.json --snapshot ${BAD_PNG} --no-model
+                     --sweep "tau=4,6 K=1")

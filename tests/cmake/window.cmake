@@ -43,7 +43,13 @@ add_test(NAME window_results_jump
                  $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS} ${BUILTIN} ${GW_RESULTS_CSV}
                  ${CMAKE_CURRENT_BINARY_DIR}/results_jump)
 set_tests_properties(window_results_jump PROPERTIES FIXTURES_REQUIRED builtin_per_frame)
+# Click a cell of the Sweep panel's tau x K heatmap: its settings apply.
+add_test(NAME window_sweep_click
+         COMMAND timeout 300 xvfb-run -a -s "-screen 0 1600x900x24"
+                 ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window/sweep_click.py
+                 $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS} ${BUILTIN}/urban_stop_and_go.gwscene.json
+                 ${CMAKE_CURRENT_BINARY_DIR}/sweep_click)
 # Each drives a real window against the clock: alone, so that a busy machine does not starve it.
 set_tests_properties(window_matches_snapshot window_click_through window_planner_changes_k
-                     window_collision_row_exclude_undo window_splitter_drag window_results_jump
+                     window_collision_row_exclude_undo window_splitter_drag window_results_jump window_sweep_click
                      PROPERTIES RUN_SERIAL TRUE)

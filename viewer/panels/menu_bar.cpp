@@ -90,12 +90,14 @@ float MenuBar::draw(debug::Session& s, ViewState& v, HostLink& h,
     if (ImGui::BeginMenu("Panels")) {
       for (const PanelSpec& p : panels) {
         if (p.id == "scene") continue;
-        const bool shown = !v.hidden_panels.count(p.id);
+        const bool shown = v.panel_shown(p.id, p.opt_in);
         if (ImGui::MenuItem(p.title.c_str(), nullptr, shown)) {
           if (shown) {
             v.hidden_panels.insert(p.id);
+            v.opened_panels.erase(p.id);
           } else {
             v.hidden_panels.erase(p.id);
+            if (p.opt_in) v.opened_panels.insert(p.id);
           }
         }
       }

@@ -25,6 +25,10 @@ void draw_scene_folder_popup(EvalResults& r) {
 
 void draw_results_failures(const debug::Session& s, EvalResults& r, const std::string& scene_path) {
   const auto& methods = r.methods();
+  if (methods.empty()) {
+    ImGui::TextDisabled("no results");
+    return;
+  }
   const float avail = ImGui::GetContentRegionAvail().x;
   const float gap = ImGui::GetStyle().ItemSpacing.x;
   ImGui::SetNextItemWidth(avail * 0.45f - gap);
