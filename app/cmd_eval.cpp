@@ -234,8 +234,13 @@ int run_eval(const EvalOptions& o) {
                            ? job.label
                            : units.begin()->second.front().method;
     if (!todo.empty()) {
-      std::vector<Scene> scenes;
-      for (const std::size_t k : todo) scenes.push_back(all_scenes[k]);
+      // The scenes of this row's units: all of them (no copy) unless a shard or a resumed run
+      // leaves out some.
+      std::vector<Scene> subset;
+      if (todo.size() != all_scenes.size()) {
+        for (const std::size_t k : todo) subset.push_back(all_scenes[k]);
+      }
+      const std::vector<Scene>& scenes = todo.size() == all_scenes.size() ? all_scenes : subset;
       eval::EvalHooks hooks;
       hooks.progress = [&](int done, int total) {
         bar.update(
