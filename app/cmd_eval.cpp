@@ -33,12 +33,48 @@ namespace gw::app {
 
 namespace {
 
+// What a run and a merge print and write: the same tables from the same per-frame results.
+struct TableOutputs {
+  std::string csv, markdown, per_frame, title;
+  std::vector<int> horizons{1, 2, 3, 4, 5, 6};
+
+  void add_to(CLI::App& cmd, const char* per_frame_help) {
+    cmd.add_option("--csv", csv, "Write every row with all columns as CSV");
+    cmd.add_option("--per-frame", per_frame, per_frame_help);
+    cmd.add_option("--markdown", markdown, "Write the Markdown table to this file");
+    cmd.add_option("--title", title, "Heading above the Markdown table");
+    // One value per occurrence: without a required positional (eval merge has none of eval's),
+    // CLI11 would let a list take the scene paths that follow it.
+    cmd.add_option("--horizons", horizons, "Seconds shown in the Markdown table (1..6)")
+        ->delimiter(',')
+        ->allow_extra_args(false);
+  }
+
+  void check() const {
+    for (const int h : horizons) {
+      if (h < 1 || h > 6) throw UsageError("--horizons", "whole seconds in [1, 6]");
+    }
+  }
+
+  // Prints the Markdown report and writes the files asked for.
+  void write(const std::string& preface, const std::vector<eval::EvalRow>& rows,
+             const std::vector<eval::FrameResult>& frames, const std::string& footer) const {
+    std::string md = title.empty() ? "" : "### " + title + "\n\n";
+    md += preface + eval::markdown_table(rows, horizons, horizons.size() == 6, true);
+    md += "\n" + footer;
+    std::cout << md;
+    if (!csv.empty()) write_file_atomically(csv, eval::csv_table(rows));
+    if (!per_frame.empty()) write_file_atomically(per_frame, eval::per_frame_csv(frames));
+    if (!markdown.empty()) write_file_atomically(markdown, md);
+  }
+};
+
 struct EvalOptions {
   std::vector<std::string> inputs;
-  std::string model, csv, markdown, grid, title, planner, per_frame, shard, resume;
+  std::string model, grid, planner, shard, resume;
+  TableOutputs out;
   double planner_timeout_s = 10;
   std::vector<std::string> compare;  // NAME=WEIGHTS
-  std::vector<int> horizons{1, 2, 3, 4, 5, 6};
   bool no_baseline = false, quiet = false, recorded = false;
   int jobs = 1;
   InferenceOptions inference;
@@ -66,10 +102,6 @@ std::vector<std::string> scene_paths(const std::vector<std::string>& inputs) {
   return paths;
 }
 
-void write_file(const std::string& path, const std::string& text) {
-  write_file_atomically(path, text);
-}
-
 // --shard I/N as (index from 0, count).
 std::pair<int, int> parse_shard(const std::string& shard) {
   if (shard.empty()) return {0, 1};
@@ -89,22 +121,6 @@ std::pair<int, int> parse_shard(const std::string& shard) {
   }
   if (count < 1 || index < 0 || index >= count) throw UsageError("--shard", usage);
   return {index, count};
-}
-
-// What stdout shows (and --markdown writes): the title, the table and what it was computed over.
-std::string markdown_report(const std::string& title, const std::string& preface,
-                            const std::vector<eval::EvalRow>& rows,
-                            const std::vector<int>& horizons, const std::string& footer) {
-  std::string md = title.empty() ? "" : "### " + title + "\n\n";
-  md += preface;
-  md += eval::markdown_table(rows, horizons, horizons.size() == 6, true);
-  return md + "\n" + footer;
-}
-
-void check_horizons(const std::vector<int>& horizons) {
-  for (const int h : horizons) {
-    if (h < 1 || h > 6) throw UsageError("--horizons", "whole seconds in [1, 6]");
-  }
 }
 
 // A unit of an earlier run that cannot be read is kept aside and evaluated again.
@@ -137,7 +153,7 @@ int run_eval(const EvalOptions& o) {
   }
   if (!o.grid.empty() && model_path.empty())
     throw UsageError("--grid", "needs a model (--model W)");
-  check_horizons(o.horizons);
+  o.out.check();
   const auto [shard_index, shard_count] = parse_shard(o.shard);
 
   std::vector<Scene> all_scenes;
@@ -293,23 +309,18 @@ int run_eval(const EvalOptions& o) {
           : std::to_string(all_scenes.size()) + " scenes, " + std::to_string(frames) +
                 " frames with a ground-truth future; " + std::to_string(rows.front().frames) +
                 " with the complete one the metrics need.\n";
-  const std::string md = markdown_report(o.title, preface, rows, o.horizons, footer);
-  std::cout << md;
-  if (!o.csv.empty()) write_file(o.csv, eval::csv_table(rows));
-  if (!o.per_frame.empty()) write_file(o.per_frame, eval::per_frame_csv(per_frame));
-  if (!o.markdown.empty()) write_file(o.markdown, md);
+  o.out.write(preface, rows, per_frame, footer);
   return 0;
 }
 
 struct MergeOptions {
   std::vector<std::string> dirs;
-  std::string csv, markdown, per_frame, title;
-  std::vector<int> horizons{1, 2, 3, 4, 5, 6};
+  TableOutputs out;
   bool partial = false;
 };
 
 int run_merge(const MergeOptions& o) {
-  check_horizons(o.horizons);
+  o.out.check();
   const eval::MergedRun m = eval::merge_runs(o.dirs);
   const std::size_t expected = m.plan.units();
   std::cerr << "gwdebug eval merge: " << m.found << " of " << expected << " units found, "
@@ -331,15 +342,11 @@ int run_merge(const MergeOptions& o) {
                                   ? ""
                                   : "Partial: " + std::to_string(m.missing.size()) + " of " +
                                         std::to_string(expected) + " units missing.\n\n";
-  const std::string md = markdown_report(
-      o.title, preface, m.rows, o.horizons,
-      "Merged from " + std::to_string(o.dirs.size()) + " folders: " + std::to_string(m.found) +
-          " units over " + std::to_string(m.plan.scenes.size()) + " scenes; " +
-          std::to_string(frames) + " frames with the complete future the metrics need.\n");
-  std::cout << md;
-  if (!o.csv.empty()) write_file(o.csv, eval::csv_table(m.rows));
-  if (!o.per_frame.empty()) write_file(o.per_frame, eval::per_frame_csv(m.per_frame));
-  if (!o.markdown.empty()) write_file(o.markdown, md);
+  o.out.write(preface, m.rows, m.per_frame,
+              "Merged from " + std::to_string(o.dirs.size()) +
+                  " folders: " + std::to_string(m.found) + " units over " +
+                  std::to_string(m.plan.scenes.size()) + " scenes; " + std::to_string(frames) +
+                  " frames with the complete future the metrics need.\n");
   return 0;
 }
 
@@ -351,8 +358,7 @@ Action add_eval_command(CLI::App& app) {
       "eval", "Open-loop planning metrics (L2, collision rate) over scenes, with sweeps");
   cmd->add_option("scenes", o->inputs, "Scene files or folders of them");
   cmd->add_option("--model", o->model, "Weights (default: the demo model)");
-  // One value per occurrence for the lists: without a required positional (eval merge has none
-  // of eval's), CLI11 would let a list take the scene paths that follow it.
+  // One value per occurrence for the lists (see TableOutputs::add_to).
   cmd->add_option("--compare", o->compare, "More models as rows: NAME=WEIGHTS (repeatable)")
       ->allow_extra_args(false);
   cmd->add_flag("--no-baseline", o->no_baseline, "Leave out the constant-velocity row");
@@ -360,20 +366,14 @@ Action add_eval_command(CLI::App& app) {
                 "A row for the plans recorded in the scenes (recorded.plan, most confident mode)");
   cmd->add_option("--grid", o->grid,
                   "Sweep: \"tau=5,10 K=4,8 S=1,2 solver=euler,heun strategy=radius,nearest\"");
-  cmd->add_option("--horizons", o->horizons, "Seconds shown in the Markdown table (1..6)")
-      ->delimiter(',')
-      ->allow_extra_args(false);
-  cmd->add_option("--csv", o->csv, "Write every row with all columns as CSV");
   cmd->add_option("--shard", o->shard,
                   "I/N: evaluate the I-th of N deterministic parts of the (row, scene) units");
-  cmd->add_option("--per-frame", o->per_frame,
-                  "Write one CSV line per scene, frame and row: L2 and collision per horizon, the "
-                  "collision partner, the chosen mode, its confidence, the replan time");
   cmd->add_option("--resume", o->resume,
                   "Write each finished (row, scene) unit into this folder at once, and skip the "
                   "units already there (a killed run loses only the units in flight)");
-  cmd->add_option("--markdown", o->markdown, "Write the Markdown table to this file");
-  cmd->add_option("--title", o->title, "Heading above the Markdown table");
+  o->out.add_to(*cmd,
+                "Write one CSV line per scene, frame and row: L2 and collision per horizon, the "
+                "collision partner, the chosen mode, its confidence, the replan time");
   cmd->add_option("--jobs", o->jobs, "Threads, one head each (replan times compare within a run)")
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
@@ -388,13 +388,7 @@ Action add_eval_command(CLI::App& app) {
   CLI::App* merge = cmd->add_subcommand(
       "merge", "Put the --resume folders of a run's shards together into the run's tables");
   merge->add_option("folders", m->dirs, "The shards' --resume folders")->required();
-  merge->add_option("--csv", m->csv, "Write every row with all columns as CSV");
-  merge->add_option("--markdown", m->markdown, "Write the Markdown table to this file");
-  merge->add_option("--per-frame", m->per_frame, "Write the run's per-frame CSV");
-  merge->add_option("--title", m->title, "Heading above the Markdown table");
-  merge->add_option("--horizons", m->horizons, "Seconds shown in the Markdown table (1..6)")
-      ->delimiter(',')
-      ->allow_extra_args(false);
+  m->out.add_to(*merge, "Write the run's per-frame CSV");
   merge->add_flag("--partial", m->partial, "Merge what is there when units are missing");
   return [o, m, merge]() { return merge->parsed() ? run_merge(*m) : run_eval(*o); };
 }
