@@ -250,6 +250,7 @@ int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) 
   debug::Session session;
   viewer::ViewState v;
   const std::string first_status = open_session(view, scripted, state_path, session, v);
+  v.state_dir = settings_dir();
   GLFWwindow* window =
       open_glfw_window(view.width(), view.height(), "gwdebug - " + session.scene().name);
   {

@@ -65,6 +65,7 @@ struct ViewState {
   int metrics_horizon = 5;  // index into 1..6 s for the curve
 
   std::string scene_path, model_path;  // what is open, for dialogs and bookmarks
+  std::string state_dir;  // where the window keeps what it remembers (kept sweeps); "" snapshots
   // Scenes and models opened lately, newest first (File > Open recent; kept in state.json).
   std::vector<std::string> recent_files;
   static constexpr std::size_t kRecentFiles = 10;

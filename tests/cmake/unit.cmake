@@ -46,7 +46,8 @@ gw_add_gtest(gwmodel_tests
 
 gw_add_gtest(gwviewer_tests viewer/test_mesh_library.cpp viewer/test_persistent_state.cpp
              viewer/test_file_actions.cpp viewer/test_palette.cpp viewer/test_label_layout.cpp
-             viewer/test_layout.cpp viewer/test_agent_picking.cpp viewer/test_eval_results.cpp)
+             viewer/test_layout.cpp viewer/test_agent_picking.cpp viewer/test_eval_results.cpp
+             viewer/test_sweep_store.cpp)
 target_link_libraries(gwviewer_tests PRIVATE gwviewer)
 
 # Its own binary: it replaces malloc to count allocations.

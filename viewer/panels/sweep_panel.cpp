@@ -9,9 +9,11 @@
 #include <filesystem>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "eval_results.hpp"
 #include "gw/debug/failure_ranking.hpp"
+#include "gw/debug/frame_planner.hpp"
 #include "gw/eval/report.hpp"
 #include "gw/output_file.hpp"
 #include "gw/scene_io.hpp"
@@ -95,10 +97,15 @@ void SweepPanel::start(debug::Session& s, ViewState& v, HostLink& h) {
       if (paths.empty()) throw std::invalid_argument(std::string(folder_) + ": no scene files");
       for (const std::string& p : paths) r.scenes.push_back(load_scene(p));
     }
-    running_ = {nullptr, r.x_key, r.y_key,
+    running_ = {nullptr,
+                r.x_key,
+                r.y_key,
                 scope_ == 0   ? "frame " + std::to_string(s.frame())
                 : scope_ == 1 ? "this scene"
-                              : std::to_string(r.scenes.size()) + " scenes in " + folder_};
+                              : std::to_string(r.scenes.size()) + " scenes in " + folder_,
+                r.x_values,
+                r.y_values,
+                debug::describe_settings(r.base)};
     run_ = std::make_unique<eval::SweepRun>(std::move(r));
     error_.clear();
   } catch (const std::exception& e) {
@@ -333,6 +340,11 @@ void SweepPanel::draw(debug::Session& s, ViewState& v, HostLink& h) {
       } else if (auto r = run_->result()) {
         running_.result = r;
         kept_[memory_key(v)] = running_;
+        try {
+          save_sweep(v.state_dir, v.scene_path, v.model_path, running_);
+        } catch (const std::exception& e) {
+          h.status = std::string("error: the sweep is not kept: ") + e.what();
+        }
         h.status = "sweep: " + std::to_string(r->rows.size()) + " cells in " +
                    std::to_string(r->seconds).substr(0, 4) + " s";
       }
@@ -343,6 +355,23 @@ void SweepPanel::draw(debug::Session& s, ViewState& v, HostLink& h) {
     ImGui::PushStyleColor(ImGuiCol_Text, to_imvec4(palette::kCollision));
     ImGui::TextWrapped("%s", error_.c_str());
     ImGui::PopStyleColor();
+  }
+  if (const std::string key = memory_key(v); !kept_.count(key) && looked_up_.insert(key).second) {
+    try {
+      if (auto k = load_sweep(v.state_dir, v.scene_path, v.model_path, s.default_settings())) {
+        // The controls show what the kept sweep swept, ready to run again.
+        for (auto [axis, name, values] :
+             {std::tuple{&x_, k->x_key, k->x_values}, std::tuple{&y_, k->y_key, k->y_values}}) {
+          std::string text;
+          for (const std::string& value : values) text += (text.empty() ? "" : ",") + value;
+          axis->key = std::max(0, key_index(name));
+          std::snprintf(axis->values, sizeof axis->values, "%s", text.c_str());
+        }
+        kept_[key] = std::move(*k);
+      }
+    } catch (const std::exception& e) {
+      h.status = std::string("error: ") + e.what();
+    }
   }
   if (const auto it = kept_.find(memory_key(v)); it != kept_.end() && it->second.result) {
     draw_result(s, v, h, it->second);

@@ -2,11 +2,13 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "gw/debug/session.hpp"
 #include "gw/eval/sweep_run.hpp"
 #include "host_link.hpp"
+#include "sweep_store.hpp"
 #include "view_state.hpp"
 
 namespace gw::viewer {
@@ -15,8 +17,8 @@ namespace gw::viewer {
 // this frame, this scene or a folder of scenes, in the background on the eval engine; a heatmap of
 // L2, collision or a weighted score, and one of its difference from the model's defaults. Click a
 // cell to apply its settings, Shift+click to open its worst frames in the failure finder. The last
-// sweep of each scene and weight file is kept while the window is open; "export CSV" writes what
-// `eval --grid` writes.
+// sweep of each scene and weight file is kept, also across runs of the window (sweep_store.hpp);
+// "export CSV" writes what `eval --grid` writes.
 class SweepPanel {
  public:
   void draw(debug::Session& s, ViewState& v, HostLink& h);
@@ -26,10 +28,7 @@ class SweepPanel {
     int key = 0;
     char values[160] = {};
   };
-  struct Kept {
-    std::shared_ptr<const eval::SweepResult> result;
-    std::string x_key, y_key, scope;
-  };
+  using Kept = KeptSweep;
 
   void start(debug::Session& s, ViewState& v, HostLink& h);
   void draw_controls(debug::Session& s, ViewState& v, HostLink& h);
@@ -47,6 +46,7 @@ class SweepPanel {
   std::unique_ptr<eval::SweepRun> run_;
   Kept running_;
   std::map<std::string, Kept> kept_;  // per scene and weight file
+  std::set<std::string> looked_up_;   // the keys whose kept sweep on disk was read (or absent)
   std::string error_;
 };
 
