@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gw/eval/per_frame_csv.hpp"
+#include "gw/fnv1a.hpp"
 #include "gw/input_file.hpp"
 #include "gw/json_input.hpp"
 #include "gw/load_error.hpp"
@@ -20,14 +21,7 @@ using Json = nlohmann::json;
 constexpr std::size_t kMaxKeptFrames = 20000;
 
 std::string path_of(const std::string& dir, const std::string& scene, const std::string& model) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const char c : scene + '\n' + model) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  char name[32];
-  std::snprintf(name, sizeof name, "%016llx.json", static_cast<unsigned long long>(h));
-  return (fs::path(dir) / "sweeps" / name).string();
+  return (fs::path(dir) / "sweeps" / (fnv1a_hex(scene + '\n' + model) + ".json")).string();
 }
 
 Json number(double v) {

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "gw/eval/per_frame_csv.hpp"
+#include "gw/fnv1a.hpp"
 #include "gw/input_file.hpp"
 #include "gw/json_input.hpp"
 #include "gw/load_error.hpp"
@@ -183,15 +184,7 @@ void RunStore::save(std::size_t row, std::size_t scene,
 }
 
 std::string file_fingerprint(const std::string& path) {
-  const auto bytes = FileBytes::read(path, kMaxBinaryFileBytes);
-  std::uint64_t h = 14695981039346656037ull;
-  for (std::size_t i = 0; i < bytes->size(); ++i) {
-    h ^= bytes->data()[i];
-    h *= 1099511628211ull;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
+  return fnv1a_hex(FileBytes::read(path, kMaxBinaryFileBytes)->text());
 }
 
 }  // namespace gw::eval
