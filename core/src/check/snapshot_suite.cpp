@@ -1,5 +1,6 @@
 #include "gw/check/snapshot_suite.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <set>
 
@@ -90,7 +91,7 @@ class SuiteReader {
     }
     if (o.contains("channel_tolerance")) {
       const Json& t = o["channel_tolerance"];
-      if (!t.is_number_integer() || t.get<int>() < 0 || t.get<int>() > 255)
+      if (!t.is_number_integer() || t.get<std::int64_t>() < 0 || t.get<std::int64_t>() > 255)
         fail(join(at, "channel_tolerance"), "expected a whole number in 0..255");
       c.channel_tolerance = t.get<int>();
     }
@@ -118,7 +119,12 @@ const SnapshotCase* SnapshotSuite::find(const std::string& name) const {
 SnapshotSuite load_snapshot_suite(const std::string& path,
                                   const std::map<std::string, std::string>& vars) {
   const auto bytes = FileBytes::read(path, kMaxJsonFileBytes);
-  const Json j = parse_json_input(bytes->text(), path);
+  return parse_snapshot_suite(bytes->text(), path, vars);
+}
+
+SnapshotSuite parse_snapshot_suite(std::string_view text, const std::string& path,
+                                   const std::map<std::string, std::string>& vars) {
+  const Json j = parse_json_input(text, path);
   std::map<std::string, std::string> all = vars;
   const std::string dir = fs::path(path).parent_path().string();
   all.emplace("SUITE_DIR", dir.empty() ? "." : dir);

@@ -1,6 +1,7 @@
 #include "gw/eval/per_frame_csv.hpp"
 
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <string_view>
@@ -84,13 +85,13 @@ class LineReader {
     return v;
   }
 
-  // `absent` for an empty field.
+  // `absent` for an empty field; at most INT_MAX (steps, modes, frames all fit an int).
   long long integer(std::size_t c, long long absent, long long lowest) const {
     const std::string& f = fields_[c];
     if (f.empty()) return absent;
     long long v = 0;
     const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-    if (ec != std::errc() || end != f.data() + f.size() || v < lowest)
+    if (ec != std::errc() || end != f.data() + f.size() || v < lowest || v > INT_MAX)
       fail(c, "expected a whole number >= " + std::to_string(lowest) + ", found '" + f + "'");
     return v;
   }

@@ -40,9 +40,10 @@ nlohmann::ordered_json plan_json(const RunPlan& p) {
   return j;
 }
 
-RunPlan read_plan(const std::string& path) {
-  const auto bytes = FileBytes::read(path, kMaxJsonFileBytes);
-  const nlohmann::json j = parse_json_input(bytes->text(), path);
+}  // namespace
+
+RunPlan parse_run_plan(std::string_view text, const std::string& path) {
+  const nlohmann::json j = parse_json_input(text, path);
   auto field = [&](const nlohmann::json& o, const char* key, const std::string& where,
                    nlohmann::json::value_t type) -> const nlohmann::json& {
     if (!o.is_object() || !o.contains(key))
@@ -77,6 +78,13 @@ RunPlan read_plan(const std::string& path) {
   if (p.rows.empty()) throw LoadError(path, "rows", "empty");
   if (p.scenes.empty()) throw LoadError(path, "scenes", "empty");
   return p;
+}
+
+namespace {
+
+RunPlan read_plan(const std::string& path) {
+  const auto bytes = FileBytes::read(path, kMaxJsonFileBytes);
+  return parse_run_plan(bytes->text(), path);
 }
 
 }  // namespace

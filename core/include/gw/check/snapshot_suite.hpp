@@ -2,6 +2,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gw::check {
@@ -38,5 +39,8 @@ struct SnapshotSuite {
 // differs_from naming no case.
 SnapshotSuite load_snapshot_suite(const std::string& path,
                                   const std::map<std::string, std::string>& vars);
+// The same from the suite's text, named `path` in messages and paths resolved against its folder.
+SnapshotSuite parse_snapshot_suite(std::string_view text, const std::string& path,
+                                   const std::map<std::string, std::string>& vars);
 
 }  // namespace gw::check

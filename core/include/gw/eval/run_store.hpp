@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gw/eval/frame_result.hpp"
@@ -54,6 +55,9 @@ class RunStore {
   std::string dir_;
   RunPlan plan_;
 };
+
+// A run.json's text, named `path` in messages. Throws LoadError naming the field.
+RunPlan parse_run_plan(std::string_view text, const std::string& path);
 
 // A 64-bit FNV-1a fingerprint of a file's bytes, as 16 hex digits: tells weight files apart.
 std::string file_fingerprint(const std::string& path);
