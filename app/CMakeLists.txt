@@ -19,6 +19,7 @@ add_executable(gwdebug
   scenarionet_importer.cpp
   progress_bar.cpp
   cmd_info.cpp
+  training_history.cpp
   inference_options.cpp
   snapshot.cpp
   view_options.cpp

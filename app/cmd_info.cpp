@@ -8,6 +8,7 @@
 #include "gw/model/model_weights.hpp"
 #include "gw/scene_io.hpp"
 #include "gw/scene_summary.hpp"
+#include "training_history.hpp"
 
 namespace gw::app {
 
@@ -32,14 +33,14 @@ std::string summarize_weights(const model::ModelWeights& w) {
          "\n";
   for (const char* key :
        {"variant", "training_seed", "corpus", "corpus_scenes", "training_frames", "epochs_stage1",
-        "epochs_stage2", "lambda_world", "training_seconds", "seed"}) {
+        "epochs_stage2", "batch", "lr", "max_agents", "lambda_world", "training_seconds", "seed"}) {
     const auto it = w.metadata.find(key);
     if (it == w.metadata.end()) continue;
     std::string label = key;
     label.resize(std::max<std::size_t>(label.size() + 1, 17), ' ');
     out += "  " + label + it->second + "\n";
   }
-  return out;
+  return out + training_history_table(w.metadata);
 }
 
 }  // namespace

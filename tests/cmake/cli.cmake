@@ -29,3 +29,9 @@ if(CLANG_FORMAT AND NOT GW_SANITIZE)
        ${PROJECT_SOURCE_DIR}/tests/*.[ch]pp)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${GW_SOURCES})
 endif()
+# gwdebug info: a weight file's training history (issue 17's model card, first part).
+add_test(NAME cli_info_training_history
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_info_history.py
+                 $<TARGET_FILE:gwdebug> ${PROJECT_SOURCE_DIR}/assets/models/graphworld-demo.safetensors
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/head_small/weights.safetensors
+                 ${CMAKE_CURRENT_BINARY_DIR}/info_history)
