@@ -14,19 +14,10 @@ import os
 import sys
 import time
 
-from xdriver import NEUTRAL, drive, fail, fresh_home, matches_snapshot, press, xdotool
+from xdriver import click, drive, fail, fresh_home, matches_snapshot, press
 
 COLLISION_ROW = (989, 267)  # "0.5 car #56" in Collisions of the plan
 EXCLUDE_BUTTON = (1033, 398)  # "Exclude and replan" in the Inspector, #56 inspected
-
-
-def click(at):
-    xdotool("mousemove", *at)
-    time.sleep(0.3)
-    xdotool("click", "1")
-    time.sleep(0.3)
-    xdotool("mousemove", *NEUTRAL)
-    time.sleep(1.0)
 
 
 def screenshot(out, name):

@@ -13,7 +13,7 @@ import os
 import sys
 import time
 
-from xdriver import NEUTRAL, drive, fail, fresh_home, matches_snapshot, press, xdotool
+from xdriver import click, drive, fail, fresh_home, matches_snapshot, press
 
 FIRST_RESULT_ROW = (1330, 784)  # "urban_stop_and_go 20 100 car #53" in the failure finder
 
@@ -25,12 +25,7 @@ def main():
     target = os.path.join(scenes, "urban_stop_and_go.gwscene.json")
 
     def actions():
-        xdotool("mousemove", *FIRST_RESULT_ROW)
-        time.sleep(0.3)
-        xdotool("click", "1")
-        time.sleep(0.3)
-        xdotool("mousemove", *NEUTRAL)
-        time.sleep(4.0)  # the scene opens, replans, its series runs
+        click(FIRST_RESULT_ROW, settle=4.0)  # the scene opens, replans, its series runs
         press("F12")
         time.sleep(1.0)
 

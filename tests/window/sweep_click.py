@@ -12,7 +12,7 @@ import os
 import sys
 import time
 
-from xdriver import NEUTRAL, drive, fail, fresh_home, matches_snapshot, press, xdotool
+from xdriver import click, drive, fail, fresh_home, matches_snapshot, press
 
 CELL_TAU_6_K_1 = (1436, 271)
 SWEEP = ["--panels", "scene,timeline,parameters,sweep", "--sweep",
@@ -26,12 +26,7 @@ def main():
 
     def actions():
         time.sleep(2.0)  # the sweep runs (about 0.2 s)
-        xdotool("mousemove", *CELL_TAU_6_K_1)
-        time.sleep(0.3)
-        xdotool("click", "1")
-        time.sleep(0.3)
-        xdotool("mousemove", *NEUTRAL)
-        time.sleep(3.0)  # replan, the series
+        click(CELL_TAU_6_K_1, settle=3.0)  # replan, the series
         press("F12")
         time.sleep(1.0)
 

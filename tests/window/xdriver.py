@@ -45,6 +45,22 @@ def type_into_slider(at, text):
     press("Return")
 
 
+def click(at, settle=1.0, shift=False):
+    """A left click at `at` (Shift held when `shift`), then the mouse back to NEUTRAL (so that
+    no hover tooltip stays in the picture) and `settle` seconds for the window to react."""
+    xdotool("mousemove", *at)
+    time.sleep(0.3)
+    if shift:
+        xdotool("keydown", "shift")
+        time.sleep(KEY_DELAY)
+    xdotool("click", "1")
+    if shift:
+        xdotool("keyup", "shift")
+    time.sleep(0.3)
+    xdotool("mousemove", *NEUTRAL)
+    time.sleep(settle)
+
+
 def fresh_home(out):
     """A HOME of its own under OUT, with no remembered state or layout (a first run): the
     environment to start the window with, and where it keeps its state.json."""

@@ -13,7 +13,6 @@ namespace gw::viewer {
 // y values up the left, the axis titles with their units, one coloured cell per value (NaN:
 // grey, "n/a"), the value written in each cell that is large enough.
 struct HeatmapSpec {
-  std::string id;  // ImGui id, unique in the window
   std::string x_title, y_title;
   std::vector<std::string> x_labels, y_labels;
   std::vector<double> values;  // values[ix * ny + iy]

@@ -73,7 +73,7 @@ double SweepPanel::metric(const eval::EvalRow& row) const {
   return row.l2[h] + collision_weight_ * row.collision[h];
 }
 
-void SweepPanel::start(debug::Session& s, ViewState& v, HostLink& h) {
+void SweepPanel::start(debug::Session& s, HostLink& h) {
   eval::SweepRequest r;
   r.weights = s.weights_ptr();
   r.base = s.settings();
@@ -112,10 +112,9 @@ void SweepPanel::start(debug::Session& s, ViewState& v, HostLink& h) {
     error_ = e.what();
     h.status = "error: sweep: " + error_;
   }
-  (void)v;
 }
 
-void SweepPanel::draw_controls(debug::Session& s, ViewState& v, HostLink& h) {
+void SweepPanel::draw_controls(debug::Session& s, HostLink& h) {
   const float w = ImGui::GetContentRegionAvail().x;
   for (Axis* a : {&x_, &y_}) {
     ImGui::PushID(a);
@@ -146,7 +145,7 @@ void SweepPanel::draw_controls(debug::Session& s, ViewState& v, HostLink& h) {
   if (run_ && !run_->finished()) {
     if (ImGui::Button("cancel")) run_->cancel();
   } else if (ImGui::Button("run sweep")) {
-    start(s, v, h);
+    start(s, h);
   }
   ImGui::SetNextItemWidth(w * 0.3f);
   ImGui::Combo("##metric", &metric_, "L2 (m)\0collision (%)\0score\0");
@@ -221,7 +220,6 @@ void SweepPanel::draw_result(debug::Session& s, ViewState& v, HostLink& h, const
   };
   ImGui::BeginGroup();
   ImGui::PushItemWidth(each);
-  map.id = "sweep";
   map.values = values;
   map.height = height;
   map.colour = [&](double x) {
@@ -244,7 +242,6 @@ void SweepPanel::draw_result(debug::Session& s, ViewState& v, HostLink& h, const
   ImGui::EndGroup();
   if (side) ImGui::SameLine();
   HeatmapSpec diff = map;
-  diff.id = "diff";
   diff.values = diffs;
   diff.format = pct ? "%+.1f" : "%+.2f";
   diff.narrow_format = pct ? "%+.0f" : "%+.1f";
@@ -318,10 +315,10 @@ void SweepPanel::draw(debug::Session& s, ViewState& v, HostLink& h) {
         std::snprintf(a->values, sizeof a->values, "%s", part.substr(eq + 1).c_str());
       }
       scope_ = v.sweep_scope;
-      start(s, v, h);
+      start(s, h);
     }
   }
-  draw_controls(s, v, h);
+  draw_controls(s, h);
   if (run_) {
     if (v.deterministic) {  // a snapshot shows the finished sweep
       while (!run_->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(2));

@@ -30,8 +30,8 @@ class SweepPanel {
   };
   using Kept = KeptSweep;
 
-  void start(debug::Session& s, ViewState& v, HostLink& h);
-  void draw_controls(debug::Session& s, ViewState& v, HostLink& h);
+  void start(debug::Session& s, HostLink& h);
+  void draw_controls(debug::Session& s, HostLink& h);
   void draw_result(debug::Session& s, ViewState& v, HostLink& h, const Kept& k);
   double metric(const eval::EvalRow& row) const;
   std::string memory_key(const ViewState& v) const;
