@@ -88,3 +88,8 @@ add_test(NAME eval_gnu_parallel_shards_merge
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_gnu_parallel.sh $<TARGET_FILE:gwdebug>
                  ${CMAKE_CURRENT_BINARY_DIR}/gnu_parallel ${BUILTIN} ${SMALL_WEIGHTS})
 set_tests_properties(eval_gnu_parallel_shards_merge PROPERTIES SKIP_RETURN_CODE 77)
+# tools/slurm/eval-array.sh's refusals, each one line (no Slurm needed).
+add_test(NAME slurm_eval_array_errors
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/check_eval_array_errors.sh
+                 ${PROJECT_SOURCE_DIR}/tools/slurm/eval-array.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/eval_array_errors)

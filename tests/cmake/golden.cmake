@@ -131,6 +131,8 @@ gw_gl_test(check_suite_junit_and_html_reports)
 gw_cli_test(check_missing_suite 1 "nowhere.json: " check nowhere.json)
 gw_cli_test(check_bad_var 2 "--var: expected NAME=VALUE, found 'novalue'" check
             ${GW_SUITE} --var novalue)
+gw_cli_test(check_no_case_with_tag 2 "--tag: no case of .*suite.json has these tags" check
+            ${GW_SUITE} --tag nope ${GW_SUITE_VARS})
 gw_cli_test(check_unknown_case 2 "--case: no case 'nope' in" check ${GW_SUITE} --case nope
             ${GW_SUITE_VARS})
 # The Sweep panel's --sweep: its errors.
@@ -139,6 +141,9 @@ gw_snapshot_cli_test(snapshot_sweep_one_axis 2 "--sweep: expected two settings"
 gw_snapshot_cli_test(snapshot_sweep_bad_value 2 "--sweep: grid: tau: 'x' is not a number"
                      ${BUILTIN}/highway_merge.gwscene.json --snapshot ${BAD_PNG}
                      --sweep "tau=4,x K=1")
+gw_snapshot_cli_test(snapshot_sweep_bad_scope 2 "--sweep-scope: all not in \\{frame,scene\\}"
+                     ${BUILTIN}/highway_merge.gwscene.json --snapshot ${BAD_PNG}
+                     --sweep "tau=4,6 K=1" --sweep-scope all)
 gw_snapshot_cli_test(snapshot_sweep_without_model 2 "--sweep: needs a model"
                      ${BUILTIN}/highway_merge.gwscene.json --snapshot ${BAD_PNG} --no-model
                      --sweep "tau=4,6 K=1")

@@ -62,6 +62,12 @@ def main():
     expect("--partial", partial, 0, f"{units} missing")
     if "Partial:" not in partial.stdout:
         failures.append("--partial: the table should say it is partial")
+    empty = d("empty")
+    shutil.copytree(d("a1"), empty)
+    for f in os.listdir(os.path.join(empty, "units")):
+        os.remove(os.path.join(empty, "units", f))
+    expect("--partial with nothing finished", run([gwdebug, "eval", "merge", empty, "--partial"]),
+           2, f"{empty}: no finished units to merge")
     expect("not a run's folder", run([gwdebug, "eval", "merge", d("nowhere")]), 1,
            f"{d('nowhere')}: no such folder")
 

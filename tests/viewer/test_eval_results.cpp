@@ -89,6 +89,13 @@ TEST(EvalResults, ABadFileIsOneLineNamingItsLine) {
   EXPECT_FALSE(open_results_file(v, h, path));
   EXPECT_EQ(h.status.find("error: " + path + ": line 1: not a per-frame file"), 0u) << h.status;
   EXPECT_FALSE(v.eval_results);
+  // The column names and no line: nothing to rank is said, not shown as an empty tab.
+  const auto empty = std::filesystem::temp_directory_path() /
+                     ("gw_eval_results_empty_" + std::to_string(::getpid()) + ".csv");
+  std::ofstream(empty) << eval::per_frame_csv({});
+  EXPECT_FALSE(open_results_file(v, h, empty.string()));
+  EXPECT_EQ(h.status, "error: " + empty.string() + ": no results in this file");
+  std::filesystem::remove(empty);
 }
 
 }  // namespace gw::viewer

@@ -72,7 +72,8 @@ chmod +x "$out/eval-task.sh" "$out/merge.sh"
 read -r -a sbatch_extra <<< "$extra"
 array="1-$tasks${max_running:+%$max_running}"
 array_id=$(sbatch --parsable "${sbatch_extra[@]}" --job-name=gwdebug-eval --array="$array" \
-  --output="$out/logs/task-%a.log" "$out/eval-task.sh")
+  --output="$out/logs/task-%a.log" "$out/eval-task.sh") ||
+  die "sbatch refused the array (its message is above); nothing was submitted"
 array_id="${array_id%%;*}"
 echo "eval-array.sh: array job $array_id: $tasks tasks (logs in $out/logs)"
 merge_args=(--parsable "${sbatch_extra[@]}" --job-name=gwdebug-merge
