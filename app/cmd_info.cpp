@@ -26,14 +26,19 @@ std::string summarize_weights(const model::ModelWeights& w) {
   out += "model      C " + std::to_string(a.C) + ", heads " + std::to_string(a.heads) + ", M " +
          std::to_string(a.M) + ", M_ego " + std::to_string(a.M_ego) + ", T " + std::to_string(a.T) +
          ", L " + std::to_string(a.L) + (a.ecig ? "" : ", without ECIG") +
-         (a.wscp ? "" : ", without WSCP") + (a.velocity_prior ? ", velocity prior" : "") + "\n";
+         (a.wscp ? "" : ", without WSCP") + (a.velocity_prior ? ", velocity prior" : "") +
+         (a.plan_anchors ? ", anchor plans" : "") +
+         (a.plan_attends_motion ? ", plans attend to alpha-weighted motion" : "") +
+         (a.plan_score_head ? ", plan score head" : "") +
+         (a.map_signals ? ", traffic lights in the map" : "") + "\n";
   out += "defaults   K " + std::to_string(d.K) + ", tau " + std::to_string(d.tau).substr(0, 4) +
          " m, S " + std::to_string(d.S) + ", " + std::string(model::to_string(d.solver)) + ", " +
          std::string(model::to_string(d.strategy)) + ", " + std::string(model::to_string(d.graph)) +
          "\n";
   for (const char* key :
-       {"variant", "training_seed", "corpus", "corpus_scenes", "training_frames", "epochs_stage1",
-        "epochs_stage2", "batch", "lr", "max_agents", "lambda_world", "training_seconds", "seed"}) {
+       {"summary", "variant", "training_seed", "corpus", "corpus_scenes", "training_frames",
+        "epochs_stage1", "epochs_stage2", "batch", "lr", "max_agents", "lambda_world",
+        "training_seconds", "seed", "plan_selection", "soft_temperature", "target_seconds"}) {
     const auto it = w.metadata.find(key);
     if (it == w.metadata.end()) continue;
     std::string label = key;

@@ -29,18 +29,24 @@ Json number(double v) {
 }
 
 Json row_json(const eval::EvalRow& r) {
-  Json l2 = Json::array(), col = Json::array();
+  Json l2 = Json::array(), col = Json::array(), moving = Json::array(), fixed = Json::array();
   for (std::size_t h = 0; h < 6; ++h) {
     l2.push_back(number(r.l2[h]));
     col.push_back(number(r.collision[h]));
+    moving.push_back(number(r.collision_moving[h]));
+    fixed.push_back(number(r.collision_static[h]));
   }
   return {{"method", r.method},
           {"scenes", r.scenes},
           {"frames", r.frames},
           {"l2", l2},
           {"collision", col},
+          {"collision_moving", moving},
+          {"collision_static", fixed},
           {"l2_avg", number(r.l2_avg)},
           {"col_avg", number(r.collision_avg)},
+          {"col_moving_avg", number(r.collision_moving_avg)},
+          {"col_static_avg", number(r.collision_static_avg)},
           {"replan_ms", number(r.replan_ms)}};
 }
 
@@ -53,12 +59,20 @@ eval::EvalRow row_of(const Json& j) {
   r.method = j.at("method").get<std::string>();
   r.scenes = j.at("scenes").get<int>();
   r.frames = j.at("frames").get<int>();
+  // Sweeps kept before the split by what was hit have no moving/static columns: NaN.
+  const Json none = Json::array({nullptr, nullptr, nullptr, nullptr, nullptr, nullptr});
+  const Json& moving = j.contains("collision_moving") ? j.at("collision_moving") : none;
+  const Json& fixed = j.contains("collision_static") ? j.at("collision_static") : none;
   for (std::size_t h = 0; h < 6; ++h) {
     r.l2[h] = read_number(j.at("l2").at(h));
     r.collision[h] = read_number(j.at("collision").at(h));
+    r.collision_moving[h] = read_number(moving.at(h));
+    r.collision_static[h] = read_number(fixed.at(h));
   }
   r.l2_avg = read_number(j.at("l2_avg"));
   r.collision_avg = read_number(j.at("col_avg"));
+  r.collision_moving_avg = read_number(j.value("col_moving_avg", Json(nullptr)));
+  r.collision_static_avg = read_number(j.value("col_static_avg", Json(nullptr)));
   r.replan_ms = read_number(j.at("replan_ms"));
   return r;
 }

@@ -13,6 +13,8 @@ constexpr std::array<std::string_view, kAgentClassCount> kClassNames = {
 constexpr std::array<std::string_view, 3> kCommandNames = {"left", "straight", "right"};
 constexpr std::array<std::string_view, kMapElementTypeCount> kMapTypeNames = {
     "lane_centerline", "lane_divider", "road_boundary", "crosswalk", "stop_line"};
+constexpr std::array<std::string_view, kSignalStateCount> kSignalNames = {"red", "yellow", "green",
+                                                                          "unknown"};
 
 template <typename E, std::size_t N>
 std::optional<E> parse_from(const std::array<std::string_view, N>& names, std::string_view s) {
@@ -42,6 +44,20 @@ std::optional<Command> parse_command(std::string_view s) {
 }
 std::optional<MapElementType> parse_map_element_type(std::string_view s) {
   return parse_from<MapElementType>(kMapTypeNames, s);
+}
+
+std::string_view to_string(SignalState s) {
+  return kSignalNames[static_cast<int>(s)];
+}
+std::optional<SignalState> parse_signal_state(std::string_view s) {
+  return parse_from<SignalState>(kSignalNames, s);
+}
+
+const Signal* Frame::find_signal(std::int64_t map_id) const {
+  for (const auto& s : signals) {
+    if (s.map_id == map_id) return &s;
+  }
+  return nullptr;
 }
 
 const AgentState* Frame::find_agent(std::int64_t id) const {

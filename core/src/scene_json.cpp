@@ -90,6 +90,23 @@ Frame parse_frame(const Reader& r, const json& v, const std::string& path) {
   for (std::size_t i = 0; i < agents.size(); ++i) {
     f.agents.push_back(parse_agent(r, agents[i], Reader::index(agents_path, i)));
   }
+  if (const json* signals = r.optional_member(v, "signals")) {
+    const std::string signals_path = Reader::join(path, "signals");
+    const json& list = r.array(*signals, signals_path);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string sp = Reader::index(signals_path, i);
+      Signal sig;
+      sig.map_id = r.integer(r.member(list[i], "map_id", sp), Reader::join(sp, "map_id"));
+      const std::string state = r.string(r.member(list[i], "state", sp), Reader::join(sp, "state"));
+      const auto st = parse_signal_state(state);
+      if (!st) {
+        r.fail(Reader::join(sp, "state"),
+               "unknown signal state '" + state + "' (expected red, yellow, green or unknown)");
+      }
+      sig.state = *st;
+      f.signals.push_back(sig);
+    }
+  }
   return f;
 }
 
@@ -290,6 +307,12 @@ std::string scene_to_json(const Scene& s, const std::string& tensors_file) {
     fj["command"] = to_string(f.command);
     fj["ego"] = std::move(ego);
     fj["agents"] = std::move(agents);
+    if (!f.signals.empty()) {
+      ojson signals = ojson::array();
+      for (const Signal& sig : f.signals)
+        signals.push_back({{"map_id", sig.map_id}, {"state", to_string(sig.state)}});
+      fj["signals"] = std::move(signals);
+    }
     frames.push_back(std::move(fj));
   }
   root["frames"] = std::move(frames);

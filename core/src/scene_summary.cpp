@@ -72,6 +72,21 @@ std::string summarize_scene(const Scene& s) {
       out << " " << to_string(static_cast<MapElementType>(t)) << " " << map_counts[t];
   }
   out << "\n";
+  std::set<std::int64_t> lights;
+  std::array<int, kSignalStateCount> states{};
+  for (const auto& f : s.frames) {
+    for (const Signal& sig : f.signals) {
+      lights.insert(sig.map_id);
+      ++states[static_cast<int>(sig.state)];
+    }
+  }
+  if (!lights.empty()) {
+    out << "signals    " << lights.size() << " traffic lights; states over the frames:";
+    for (int k = 0; k < kSignalStateCount; ++k) {
+      if (states[k]) out << " " << to_string(static_cast<SignalState>(k)) << " " << states[k];
+    }
+    out << "\n";
+  }
 
   if (!s.tensors) {
     out << "tensors    none (states only)\n";

@@ -63,6 +63,30 @@ void check_future(const std::vector<Pose>& future, int steps, const std::string&
   for (std::size_t i = 0; i < future.size(); ++i) check_pose(future[i], file, idx(field, i));
 }
 
+// Each signal names a stop line or lane centreline of the map, at most once per frame.
+void check_signals(const std::map<std::int64_t, MapElementType>& map_types, const Frame& f,
+                   const std::string& file, const std::string& frame_field) {
+  std::set<std::int64_t> seen;
+  for (std::size_t i = 0; i < f.signals.size(); ++i) {
+    const Signal& sig = f.signals[i];
+    const std::string field = idx(frame_field + ".signals", i) + ".map_id";
+    const auto it = map_types.find(sig.map_id);
+    if (it == map_types.end())
+      throw LoadError(file, field, "no map element has id " + std::to_string(sig.map_id));
+    if (it->second != MapElementType::StopLine && it->second != MapElementType::LaneCenterline) {
+      throw LoadError(file, field,
+                      "map element " + std::to_string(sig.map_id) + " is a " +
+                          std::string(to_string(it->second)) +
+                          "; a signal controls a stop_line or lane_centerline");
+    }
+    if (!seen.insert(sig.map_id).second) {
+      throw LoadError(
+          file, field,
+          "map element " + std::to_string(sig.map_id) + " has two signals in this frame");
+    }
+  }
+}
+
 }  // namespace
 
 void validate_scene(const Scene& s, const std::string& file) {
@@ -81,11 +105,11 @@ void validate_scene(const Scene& s, const std::string& file) {
   check_size(s.ego_size, file, "ego_size");
   if (s.frames.empty()) throw LoadError(file, "frames", "expected at least one frame");
 
-  std::set<std::int64_t> map_ids;
+  std::map<std::int64_t, MapElementType> map_types;
   for (std::size_t i = 0; i < s.map.size(); ++i) {
     const auto& m = s.map[i];
     const std::string field = idx("map", i);
-    if (!map_ids.insert(m.id).second) {
+    if (!map_types.emplace(m.id, m.type).second) {
       throw LoadError(file, field + ".id", "duplicate map element id " + std::to_string(m.id));
     }
     for (std::size_t k = 0; k < m.points.size(); ++k) {
@@ -139,6 +163,7 @@ void validate_scene(const Scene& s, const std::string& file) {
       }
       check_future(a.future, s.future_steps, file, af + ".future");
     }
+    check_signals(map_types, f, file, field);
   }
 }
 

@@ -17,6 +17,7 @@ STATE_DIM = _CONSTANTS["STATE_DIM"]          # x, y, cos(yaw), sin(yaw), vx, vy,
 NUM_CLASSES = _CONSTANTS["NUM_CLASSES"]      # gw::AgentClass
 NUM_MAP_TYPES = _CONSTANTS["NUM_MAP_TYPES"]  # gw::MapElementType
 NUM_COMMANDS = _CONSTANTS["NUM_COMMANDS"]    # left, straight, right
+NUM_SIGNAL_STATES = _CONSTANTS["NUM_SIGNAL_STATES"]  # gw::SignalState
 # Fixed input/output scales (always applied as a float32 multiply by the inverse, so C++ rounds the
 # same way): positions are fed as metres × (1 / POS_SCALE), velocities as
 # (m/s) / VEL_SCALE, and decoded trajectories are TRAJ_SCALE × the head output (metres).

@@ -18,7 +18,7 @@ from .config import STATE_DIM
 from .features import MAX_MAP_ELEMENTS, frame_inputs
 
 INPUT_KEYS = ("agent_hist", "agent_class", "agent_size", "agent_valid", "ego_hist", "command",
-              "map_pts", "map_type", "map_valid")
+              "map_pts", "map_type", "map_valid", "map_signal")
 
 
 def _local(ego_pose, x, y):
@@ -50,6 +50,7 @@ def frame_sample(scene, k, cfg, max_agents):
         "map_pts": np.zeros((P, cfg.map_points, 2), np.float32),
         "map_type": np.zeros(P, np.int64),
         "map_valid": np.zeros(P, bool),
+        "map_signal": np.zeros(P, np.int64),
         "gt_agents": np.zeros((A, T, 2), np.float32),
         "gt_agents_valid": np.zeros((A, T), bool),
         "gt_ego": np.zeros((T, 2), np.float32),
@@ -71,6 +72,7 @@ def frame_sample(scene, k, cfg, max_agents):
     out["map_pts"][:p] = x["map_pts"]
     out["map_type"][:p] = x["map_type"]
     out["map_valid"][:p] = True
+    out["map_signal"][:p] = x["map_signal"]
     return out
 
 
@@ -126,3 +128,36 @@ def row_match(ids_now, ids_next):
 
 def scene_files(folder):
     return sorted(os.path.join(folder, f) for f in os.listdir(folder) if f.endswith(".gwscene.json"))
+
+
+def _cache_key(paths, cfg, max_agents):
+    """Names, sizes and modification times of the scenes, the shapes that matter and the code
+    that featurises: any change makes a new cache entry."""
+    import hashlib
+
+    h = hashlib.sha256()
+    here = os.path.dirname(os.path.abspath(__file__))
+    for code in ("dataset.py", "features.py"):
+        with open(os.path.join(here, code), "rb") as f:
+            h.update(f.read())
+    h.update(repr((cfg.L, cfg.T, cfg.map_points, max_agents)).encode())
+    for p in paths:
+        st = os.stat(p)
+        h.update(f"{os.path.basename(p)} {st.st_size} {st.st_mtime_ns}\n".encode())
+    return h.hexdigest()[:20]
+
+
+def cached_dataset(paths, cfg, max_agents, cache_dir, jobs=2):
+    """build_dataset, featurised once: the arrays are kept in cache_dir/KEY.npz and read back while
+    the scenes, the shapes and the featuriser are unchanged."""
+    path = os.path.join(cache_dir, _cache_key(paths, cfg, max_agents) + ".npz")
+    if os.path.exists(path):
+        with np.load(path) as z:
+            arrays = {k[2:]: z[k] for k in z.files if k.startswith("a_")}
+            return arrays, z["next_index"]
+    arrays, next_index = build_dataset(paths, cfg, max_agents, jobs)
+    os.makedirs(cache_dir, exist_ok=True)
+    tmp = f"{path}.{os.getpid()}.part.npz"  # two trainings may featurise the same corpus at once
+    np.savez(tmp, next_index=next_index, **{"a_" + k: v for k, v in arrays.items()})
+    os.replace(tmp, path)
+    return arrays, next_index

@@ -12,6 +12,7 @@ CLASS_INDEX = {c: i for i, c in enumerate(
 MAP_TYPE_INDEX = {t: i for i, t in enumerate(
     ("lane_centerline", "lane_divider", "road_boundary", "crosswalk", "stop_line"))}
 COMMAND_INDEX = {"left": 0, "straight": 1, "right": 2}
+SIGNAL_INDEX = {"red": 1, "yellow": 2, "green": 3, "unknown": 4}  # 0: no signal
 MAP_RANGE = 60.0       # metres: map elements with a point this close to the ego are kept
 MAX_MAP_ELEMENTS = 64  # nearest first
 
@@ -68,6 +69,7 @@ def frame_inputs(scene, k, cfg):
 
     ex, ey, eyaw = ego_pose
     c, s = math.cos(eyaw), math.sin(eyaw)
+    signal_of = {s["map_id"]: SIGNAL_INDEX[s["state"]] for s in frame.get("signals", [])}
     kept = []
     for m in scene["map"]:
         pts = np.asarray(m["points"], dtype=np.float64)
@@ -94,6 +96,7 @@ def frame_inputs(scene, k, cfg):
         "map_pts": map_pts[None].astype(np.float32),
         "map_type": np.array([[e[2] for e in kept]], dtype=np.int64).reshape(1, P),
         "map_valid": np.ones((1, P), dtype=bool),
+        "map_signal": np.array([[signal_of.get(e[1], 0) for e in kept]], dtype=np.int64).reshape(1, P),
     }
 
 

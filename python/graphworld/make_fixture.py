@@ -2,7 +2,8 @@
 
   /usr/bin/python3 -m graphworld.make_fixture --size small --scene S.gwscene.json --frame 10 --out DIR
   /usr/bin/python3 -m graphworld.make_fixture --size full --out DIR      (C=256, N=900, synthetic)
-  add --variant no_ecig|no_wscp for the module ablations
+  add --variant no_ecig|no_wscp|neither for the module ablations, --plan-selection for anchor plans
+  attending to the motion queries (always on at full size)
 
 DIR gets weights.safetensors and fixture.safetensors. In the fixture, every tensor of case i is
 named "case<i>.<trace name>"; the settings of each case are in the metadata as JSON.
@@ -23,7 +24,7 @@ from .features import frame_inputs
 from .model import GraphWorldHead
 
 INPUT_NAMES = ("agent_hist", "agent_class", "agent_size", "agent_valid", "ego_hist", "command",
-               "map_pts", "map_type", "map_valid")
+               "map_pts", "map_type", "map_valid", "map_signal")
 ENCODED_NAMES = ("f_agents", "f_ego", "q_motion", "q_ego", "map_pooled")
 PROBE_TIMES = (0.3, 0.75)
 
@@ -87,11 +88,17 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--agents", type=int, default=900)
-    ap.add_argument("--variant", choices=("full", "no_ecig", "no_wscp"), default="full",
+    ap.add_argument("--variant", choices=("full", "no_ecig", "no_wscp", "neither"), default="full",
                     help="module ablation of the weights (see config.py)")
     ap.add_argument("--weights", help="small size: take these trained weights instead of seeded ones")
     ap.add_argument("--velocity-prior", action="store_true",
                     help="trajectories as offsets from constant velocity (config.velocity_prior)")
+    ap.add_argument("--map-signals", action="store_true",
+                    help="traffic-light state in the map encoding (config.map_signals)")
+    ap.add_argument("--plan-selection", action="store_true",
+                    help="anchor plans, plan queries attending to the motion queries and a plan "
+                         "score head (config.plan_anchors, plan_attends_motion, plan_score_head); "
+                         "seeded anchors")
     args = ap.parse_args()
     torch.manual_seed(args.seed)
     torch.set_num_threads(1)
@@ -100,10 +107,16 @@ def main():
         cfg = model.cfg
     else:
         cfg = small_config() if args.size == "small" else full_config()
-        cfg.ecig = args.variant != "no_ecig"
-        cfg.wscp = args.variant != "no_wscp"
+        cfg.ecig = args.variant not in ("no_ecig", "neither")
+        cfg.wscp = args.variant not in ("no_wscp", "neither")
         cfg.velocity_prior = args.velocity_prior
+        cfg.plan_anchors = cfg.plan_attends_motion = args.plan_selection or args.size == "full"
+        cfg.plan_score_head = cfg.plan_anchors
+        cfg.map_signals = args.map_signals
         model = GraphWorldHead(cfg).eval()
+        if cfg.plan_anchors:  # stand-ins for k-means anchors, metres
+            with torch.no_grad():
+                model.heads.plan_anchors.copy_(torch.randn(cfg.M_ego, cfg.T, 2) * 3.0)
     os.makedirs(args.out, exist_ok=True)
     save_weights(model, os.path.join(args.out, "weights.safetensors"), {"seed": args.seed})
 

@@ -11,8 +11,8 @@ import math
 import torch
 from torch import nn
 
-from .config import (NUM_CLASSES, NUM_COMMANDS, NUM_MAP_TYPES, POS_SCALE, SIZE_SCALE, STATE_DIM,
-                     TRAJ_SCALE, VEL_SCALE, GraphWorldConfig)
+from .config import (NUM_CLASSES, NUM_COMMANDS, NUM_MAP_TYPES, NUM_SIGNAL_STATES, POS_SCALE,
+                     SIZE_SCALE, STATE_DIM, TRAJ_SCALE, VEL_SCALE, GraphWorldConfig)
 
 
 class MLP(nn.Module):
@@ -52,20 +52,34 @@ class Encoders(nn.Module):
         self.command_embedding = nn.Embedding(NUM_COMMANDS, C)
         self.plan_queries = nn.Parameter(torch.randn(cfg.M_ego, C) * 0.5)
         self.mode_queries = nn.Parameter(torch.randn(cfg.M, C) * 0.5)
-        self.map_encoder = MLP(2 + NUM_MAP_TYPES, C, C)
+        self.map_encoder = MLP(2 + NUM_MAP_TYPES + (NUM_SIGNAL_STATES if cfg.map_signals else 0), C, C)
+        self.map_signals = cfg.map_signals
+
+    def encode_agents(self, hist, cls, size, valid):
+        """Agent histories [B, N, L, 7] (ego frame) -> instance features f [B, N, C]."""
+        B, N, L, _ = hist.shape
+        onehot = nn.functional.one_hot(cls, NUM_CLASSES).to(hist.dtype)
+        agent_in = torch.cat([scale_state(hist).reshape(B, N, L * STATE_DIM), onehot,
+                              size * SIZE_SCALE], -1)
+        return self.agent_encoder(agent_in) * valid[..., None]
+
+    def encode_ego(self, ego_hist):
+        B, L, _ = ego_hist.shape
+        return self.ego_encoder(scale_state(ego_hist).reshape(B, L * STATE_DIM))
 
     def forward(self, x):
         B, N, L, _ = x["agent_hist"].shape
-        onehot = nn.functional.one_hot(x["agent_class"], NUM_CLASSES).to(x["agent_hist"].dtype)
-        agent_in = torch.cat([scale_state(x["agent_hist"]).reshape(B, N, L * STATE_DIM), onehot,
-                              x["agent_size"] * SIZE_SCALE], -1)
-        f = self.agent_encoder(agent_in) * x["agent_valid"][..., None]
-        f_ego = self.ego_encoder(scale_state(x["ego_hist"]).reshape(B, L * STATE_DIM))
+        f = self.encode_agents(x["agent_hist"], x["agent_class"], x["agent_size"], x["agent_valid"])
+        f_ego = self.encode_ego(x["ego_hist"])
         q_ego = f_ego[:, None] + self.plan_queries[None] + self.command_embedding(x["command"])[:, None]
         q_motion = f[:, :, None] + self.mode_queries[None, None]
         mtype = nn.functional.one_hot(x["map_type"], NUM_MAP_TYPES).to(f.dtype)
         P, Pp = x["map_pts"].shape[1:3]
-        pts = torch.cat([x["map_pts"] * (1 / POS_SCALE), mtype[:, :, None].expand(B, P, Pp, NUM_MAP_TYPES)], -1)
+        parts = [x["map_pts"] * (1 / POS_SCALE), mtype[:, :, None].expand(B, P, Pp, NUM_MAP_TYPES)]
+        if self.map_signals:  # map_signal: 0 none, 1 + gw::SignalState
+            sig = nn.functional.one_hot(x["map_signal"], NUM_SIGNAL_STATES + 1)[..., 1:].to(f.dtype)
+            parts.append(sig[:, :, None].expand(B, P, Pp, NUM_SIGNAL_STATES))
+        pts = torch.cat(parts, -1)
         elements = self.map_encoder(pts).max(dim=2).values
         map_pooled = masked_mean(elements, x["map_valid"][..., None], 1)
         return {"f_agents": f, "f_ego": f_ego, "q_ego": q_ego, "q_motion": q_motion,
@@ -254,6 +268,25 @@ class Heads(nn.Module):
         super().__init__()
         self.motion = MLP(cfg.C, cfg.C, 1 + 2 * cfg.T)
         self.plan = MLP(cfg.C, cfg.C, 1 + 2 * cfg.T)
+        if cfg.plan_attends_motion:
+            self.plan_motion_attn = nn.MultiheadAttention(cfg.C, cfg.heads, batch_first=True)
+            self.plan_motion_norm = nn.LayerNorm(cfg.C)
+        if cfg.plan_score_head:
+            self.plan_score = MLP(cfg.C, cfg.C, 1)
+        if cfg.plan_anchors:
+            # Set by training (k-means of the ego futures minus constant velocity), then fixed.
+            self.register_buffer("plan_anchors", torch.zeros(cfg.M_ego, cfg.T, 2))
+
+    def plan_queries(self, q_plan, q_hat, w_ego, row_mask):
+        """Q_plan <- LN(Q_plan + CrossAttn(Q_plan, [alpha * Q'_motion of selected agents; w_ego])).
+        q_hat [B, N, M, C]; row_mask [B, N + 1]. The ego key keeps the key set non-empty."""
+        B, N, M, C = q_hat.shape
+        keys = torch.cat([q_hat.reshape(B, N * M, C), w_ego[:, None]], 1)
+        valid = torch.cat([row_mask[:, :N, None].expand(B, N, M).reshape(B, N * M),
+                           torch.ones(B, 1, dtype=torch.bool)], 1)
+        att, weights = self.plan_motion_attn(q_plan, keys, keys, key_padding_mask=~valid,
+                                             need_weights=True, average_attn_weights=False)
+        return self.plan_motion_norm(q_plan + att), weights
 
 
 def interpolate_world(w_steps, t):
@@ -298,14 +331,20 @@ class GraphWorldHead(nn.Module):
         motion_logits = m_out[..., 0]
         motion_traj = TRAJ_SCALE * m_out[..., 1:].reshape(B, N, cfg.M, cfg.T, 2) + motion_base
         q_plan = g["q_ego_tilde"] + w_ego[:, None]
+        extra = {}
+        if cfg.plan_attends_motion:
+            q_plan, extra["plan_motion_attn"] = self.heads.plan_queries(q_plan, q_hat, w_ego,
+                                                                        g["row_mask"])
+        if cfg.plan_anchors:
+            plan_base = plan_base + self.heads.plan_anchors[None]
         p_out = self.heads.plan(q_plan)
-        plan_logits = p_out[..., 0]
+        plan_logits = self.heads.plan_score(q_plan)[..., 0] if cfg.plan_score_head else p_out[..., 0]
         plan_prob = torch.softmax(plan_logits, -1)
         return {"q_motion_prime": q_prime, "alpha": alpha, "motion_logits": motion_logits,
                 "motion_prob": torch.softmax(motion_logits, -1), "motion_traj": motion_traj,
                 "q_plan": q_plan, "plan_logits": plan_logits, "plan_prob": plan_prob,
                 "plan_traj": TRAJ_SCALE * p_out[..., 1:].reshape(B, cfg.M_ego, cfg.T, 2) + plan_base,
-                "chosen_mode": plan_prob.argmax(-1)}
+                "chosen_mode": plan_prob.argmax(-1), **extra}
 
     def forward(self, x, excluded=None, enc=None):
         """x: dict of input arrays (see features.py); enc: recorded encoder outputs, if any."""

@@ -32,7 +32,8 @@ def make_plan_fn(model):
              "command": torch.tensor([{"left": 0, "straight": 1, "right": 2}[request.command]]),
              "map_pts": torch.from_numpy(i["map_pts"])[None],
              "map_type": torch.from_numpy(i["map_type"])[None],
-             "map_valid": torch.ones(1, i["map_type"].shape[0], dtype=torch.bool)}
+             "map_valid": torch.ones(1, i["map_type"].shape[0], dtype=torch.bool),
+             "map_signal": torch.from_numpy(i.get("map_signal", np.zeros_like(i["map_type"])))[None]}
         enc = None
         f = request.features
         if "instance_features" in f:

@@ -6,6 +6,11 @@ Stage I: motion prediction and planning (winner-takes-all over modes plus mode c
 flow matching. Stage II adds the temporal world-state consistency ||W_t - StopGrad(W_t+1)||^2 with
 weight lambda, on pairs of consecutive frames. Seeded: the same corpus and seed give the same weights
 (up to the thread scheduling of torch's CPU kernels).
+
+The plan-selection recipe (on unless --no-plan-selection): anchor plan modes (k-means of the
+training futures minus constant velocity), a soft classification target softmax(-ADE / T) and plan
+queries that attend to the alpha-weighted motion queries. Flow matching targets the encoded ground
+truth --target-seconds ahead (future_target.py) unless that is 0.
 """
 
 import argparse
@@ -20,12 +25,17 @@ import numpy as np
 import torch
 
 from .config import GraphWorldConfig
-from .dataset import INPUT_KEYS, build_dataset, row_match, scene_files
+from .anchors import plan_anchors
+from .dataset import INPUT_KEYS, cached_dataset, row_match, scene_files
 from .export import save_weights
-from .losses import flow_matching_loss, motion_loss, planning_loss, world_consistency_loss
+from .future_target import future_world_target
+from .losses import (flow_matching_loss, importance_loss, motion_loss, planning_loss,
+                     target_estimate_loss, world_consistency_loss)
 from .model import GraphWorldHead
+from .validation import validate
 
-VARIANTS = {"full": {}, "no_ecig": {"ecig": False}, "no_wscp": {"wscp": False}}
+VARIANTS = {"full": {}, "no_ecig": {"ecig": False}, "no_wscp": {"wscp": False},
+            "neither": {"ecig": False, "wscp": False}}
 
 
 def parse_args(argv):
@@ -43,6 +53,27 @@ def parse_args(argv):
     p.add_argument("--val-fraction", type=float, default=0.05)
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--corpus-info", default="", help="how the corpus was made, for the metadata")
+    p.add_argument("--no-plan-selection", action="store_false", dest="plan_selection",
+                   help="the first demo model's recipe: free plan modes, hard WTA classification")
+    p.add_argument("--tau", type=float, default=30.0,
+                   help="neighbour radius during training, metres; the weights' default")
+    p.add_argument("--K", type=int, default=8, help="neighbours kept during training; the default")
+    p.add_argument("--no-map-signals", action="store_false", dest="map_signals",
+                   help="leave traffic-light states out of the map encoding")
+    p.add_argument("--plan-cls-weight", type=float, default=2.0,
+                   help="weight of the plan classification loss")
+    p.add_argument("--no-importance-target", action="store_false", dest="importance",
+                   help="leave alpha without its auxiliary target (agent modes near the ego's "
+                        "future)")
+    p.add_argument("--soft-temperature", type=float, default=0.5,
+                   help="metres: plan classification target softmax(-ADE / T)")
+    p.add_argument("--target-seconds", type=float, default=2.0,
+                   help="flow-matching target: the encoded ground truth this far ahead (0: phi_tgt)")
+    p.add_argument("--featurise-only", action="store_true",
+                   help="write the featurised corpus to the cache and stop")
+    p.add_argument("--cache", default=None,
+                   help="folder for the featurised corpus (default $XDG_CACHE_HOME or "
+                        "~/.cache, then gwdebug/features)")
     return p.parse_args(argv)
 
 
@@ -61,21 +92,36 @@ def batch_inputs(data, idx):
     return x
 
 
-def losses_for(model, out, x, gen):
+def losses_for(model, out, x, gen, soft_temperature=None, target_steps=0, importance=False):
+    """The training losses by name; `fm_rel` (the flow loss over ||W_tgt - W_cur||^2) is reported,
+    not optimised."""
     cfg = model.cfg
-    plan_reg, plan_cls = planning_loss(out, x["gt_ego"], x["gt_ego_valid"])
+    plan_reg, plan_cls = planning_loss(out, x["gt_ego"], x["gt_ego_valid"], soft_temperature)
     motion_valid = x["gt_agents_valid"] & x["agent_valid"][..., None]
     mot_reg, mot_cls = motion_loss(out, x["gt_agents"], motion_valid)
     parts = {"plan": plan_reg, "plan_cls": plan_cls, "motion": mot_reg, "motion_cls": mot_cls}
+    if cfg.wscp and importance:
+        parts["alpha"] = importance_loss(out, x["gt_ego"], x["gt_ego_valid"], x["agent_valid"])
     if cfg.wscp:
-        parts["fm"] = flow_matching_loss(model, out, generator=gen)
+        if target_steps > 0:
+            target, known = future_world_target(model, x, target_steps)
+            parts["fm"], parts["fm_rel"] = flow_matching_loss(model, out, generator=gen,
+                                                              target=target, known=known)
+            parts["tgt"] = target_estimate_loss(out, target, known)
+        else:
+            parts["fm"], parts["fm_rel"] = flow_matching_loss(model, out, generator=gen)
     return parts
 
 
-def total(parts, lam):
-    weights = {"plan": 1.0, "plan_cls": 0.5, "motion": 0.5, "motion_cls": 0.25, "fm": 1.0,
-               "world": lam}
-    return sum(weights[k] * v for k, v in parts.items())
+LOSS_WEIGHTS = {"plan": 1.0, "plan_cls": 1.0, "motion": 0.5, "motion_cls": 0.25, "fm": 1.0,
+                "tgt": 0.5, "alpha": 0.5}
+
+
+def total(parts, lam, plan_cls_weight=None):
+    weights = dict(LOSS_WEIGHTS, world=lam)
+    if plan_cls_weight is not None:
+        weights["plan_cls"] = plan_cls_weight
+    return sum(weights[k] * v for k, v in parts.items() if k in weights)
 
 
 def world_pair_loss(out, ids_now, ids_next, B):
@@ -89,25 +135,6 @@ def world_pair_loss(out, ids_now, ids_next, B):
     return world_consistency_loss(w[:B], w[B:], match)
 
 
-@torch.no_grad()
-def validate(model, data, idx, batch):
-    errs = {1: [], 3: [], ("cv", 1): [], ("cv", 3): []}
-    loss = []
-    for i in range(0, len(idx), batch):
-        x = batch_inputs(data, idx[i:i + batch])
-        out = model(x)
-        loss.append(float(planning_loss(out, x["gt_ego"], x["gt_ego_valid"])[0]))
-        best = out["chosen_mode"]
-        plan = out["plan_traj"][torch.arange(len(best)), best]
-        for sec in (1, 3):
-            t = round(sec / model.cfg.step_seconds) - 1
-            ok = x["gt_ego_valid"][:, t]
-            errs[sec].extend((plan[ok, t] - x["gt_ego"][ok, t]).norm(dim=-1).tolist())
-            cv = x["ego_hist"][ok, -1, 4:6] * (t + 1) * model.cfg.step_seconds
-            errs[("cv", sec)].extend((cv - x["gt_ego"][ok, t]).norm(dim=-1).tolist())
-    return float(np.mean(loss)), {s: float(np.mean(v)) if v else math.nan for s, v in errs.items()}
-
-
 def fmt_time(s):
     s = int(round(s))
     return f"{s // 60}:{s % 60:02d}"
@@ -119,7 +146,17 @@ def main(argv=None):
     torch.set_num_threads(a.threads)
     rng = np.random.default_rng(a.seed)
     gen = torch.Generator().manual_seed(a.seed + 1)
-    cfg = dataclasses.replace(GraphWorldConfig(velocity_prior=True), **VARIANTS[a.variant])
+    recipe = ({"plan_anchors": True, "plan_attends_motion": True, "plan_score_head": True}
+              if a.plan_selection else {})
+    cfg = dataclasses.replace(GraphWorldConfig(velocity_prior=True, map_signals=a.map_signals,
+                                               tau=a.tau, K=a.K),
+                              **recipe, **VARIANTS[a.variant])
+    soft_t = a.soft_temperature if a.plan_selection else None
+    if not a.plan_selection:  # the first demo model's recipe
+        a.importance, a.plan_cls_weight = False, 0.5
+    target_steps = int(round(a.target_seconds / cfg.step_seconds))
+    if target_steps > cfg.T:
+        sys.exit(f"error: --target-seconds {a.target_seconds}: beyond the {cfg.T}-step horizon")
     paths = scene_files(a.corpus)
     if not paths:
         sys.exit(f"error: {a.corpus}: no .gwscene.json files")
@@ -129,12 +166,20 @@ def main(argv=None):
     n_val = max(1, int(round(a.val_fraction * len(paths))))
     val_paths = [paths[i] for i in sorted(order[:n_val])]
     train_paths = [paths[i] for i in sorted(order[n_val:])]
-    data, nxt = build_dataset(train_paths, cfg, a.max_agents)
-    vdata, _ = build_dataset(val_paths, cfg, a.max_agents)
+    cache = a.cache or os.path.join(os.environ.get("XDG_CACHE_HOME") or os.path.expanduser("~/.cache"),
+                                    "gwdebug", "features")
+    data, nxt = cached_dataset(train_paths, cfg, a.max_agents, cache)
+    vdata, _ = cached_dataset(val_paths, cfg, a.max_agents, cache)
+    if a.featurise_only:
+        print(f"featurised {len(paths)} scenes into {cache}")
+        return
     print(f"  {len(nxt)} training frames ({int((nxt >= 0).sum())} consecutive pairs), "
           f"{len(vdata['command'])} validation frames, {fmt_time(time.time() - t_start)}", flush=True)
 
     model = GraphWorldHead(cfg)
+    if cfg.plan_anchors:
+        with torch.no_grad():
+            model.heads.plan_anchors.copy_(torch.from_numpy(plan_anchors(data, cfg, a.seed)))
     model.train()
     opt = torch.optim.AdamW(model.parameters(), lr=a.lr, weight_decay=1e-4)
     F = len(nxt)
@@ -158,15 +203,15 @@ def main(argv=None):
                 if stage == 1:
                     x = batch_inputs(data, idx)
                     out = model(x)
-                    parts = losses_for(model, out, x, gen)
+                    parts = losses_for(model, out, x, gen, soft_t, target_steps, a.importance)
                 else:
                     both = np.concatenate([idx, nxt[idx]])
                     x = batch_inputs(data, both)
                     out = model(x)
                     B = len(idx)
-                    parts = losses_for(model, out, x, gen)
+                    parts = losses_for(model, out, x, gen, soft_t, target_steps, a.importance)
                     parts["world"] = world_pair_loss(out, x["agent_id"][:B], x["agent_id"][B:], B)
-                loss = total(parts, a.lam)
+                loss = total(parts, a.lam, a.plan_cls_weight)
                 opt.zero_grad()
                 loss.backward()
                 torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
@@ -183,22 +228,36 @@ def main(argv=None):
                           f"loss {sums['total'] / (s + 1):.3f}  elapsed {fmt_time(el)} "
                           f"left ~{fmt_time(left)}   ", end="", flush=True)
             model.eval()
-            vloss, verr = validate(model, vdata, val_idx, 128)
+            val = validate(model, vdata, val_idx, lambda d, i: batch_inputs(d, i), 128)
             model.train()
             mean = {k: v / max(1, n_steps) for k, v in sums.items()}
-            history.append({"stage": stage, "epoch": epoch + 1, **mean, "val_plan_l1": vloss,
-                            "val_l2_1s": verr[1], "val_l2_3s": verr[3]})
+            history.append({"stage": stage, "epoch": epoch + 1, **mean,
+                            **{"val_" + k: v for k, v in val.items()}})
             parts_txt = " ".join(f"{k} {v:.3f}" for k, v in mean.items() if k != "total")
-            print(f"\rstage {stage} epoch {epoch + 1}/{epochs}: loss {mean['total']:.3f} ({parts_txt}) "
-                  f"| val plan L1 {vloss:.3f}, L2@1s {verr[1]:.2f} m, L2@3s {verr[3]:.2f} m "
-                  f"(constant velocity {verr[('cv', 1)]:.2f}, {verr[('cv', 3)]:.2f}) "
+            print(f"\rstage {stage} epoch {epoch + 1}/{epochs}: loss {mean['total']:.3f} ({parts_txt})"
+                  f"\n  val: L2@1s {val['l2_1s']:.2f} m, L2@3s {val['l2_3s']:.2f} m, "
+                  f"L2@6s chosen {val['l2_6s']:.2f} m, best of M {val['best_l2_6s']:.2f} m "
+                  f"(constant velocity {val['cv_l2_1s']:.2f}, {val['cv_l2_3s']:.2f}, "
+                  f"{val['cv_l2_6s']:.2f}); confidence entropy {val['plan_entropy']:.2f}; "
+                  f"alpha variance explained by mode {val['alpha_mode_r2']:.2f} "
                   f"| {fmt_time(time.time() - t_start)}", flush=True)
     model.eval()
+    last = history[-1]
+    summary = (f"GraphWorld demo model ({a.variant}, seed {a.seed}): {len(paths)} generated scenes, "
+               f"{a.epochs1}+{a.epochs2} epochs; on its validation scenes L2@6s "
+               f"{last.get('val_l2_6s', math.nan):.2f} m (best of its {cfg.M_ego} plans "
+               f"{last.get('val_best_l2_6s', math.nan):.2f} m, constant velocity "
+               f"{last.get('val_cv_l2_6s', math.nan):.2f} m). Generated scenes only: read "
+               f"docs/model-card.md before trusting it on real data.")
     meta = {"training_seed": a.seed, "variant": a.variant, "corpus": a.corpus_info or a.corpus,
             "corpus_scenes": len(paths), "training_frames": F, "epochs_stage1": a.epochs1,
             "epochs_stage2": a.epochs2, "batch": a.batch, "lr": a.lr, "lambda_world": a.lam,
             "max_agents": a.max_agents, "training_seconds": round(time.time() - t_start),
-            "history": json.dumps(history), "torch": torch.__version__}
+            "plan_selection": a.plan_selection, "soft_temperature": soft_t,
+            "plan_cls_weight": a.plan_cls_weight, "importance_target": a.importance,
+            "tau": cfg.tau, "K": cfg.K,
+            "target_seconds": a.target_seconds if cfg.wscp else None,
+            "history": json.dumps(history), "torch": torch.__version__, "summary": summary}
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     tmp = a.out + ".part"
     save_weights(model, tmp, meta)

@@ -134,6 +134,79 @@ def map_type_for(kind):
     return None
 
 
+STOP_LINE_HALF_WIDTH = 1.75  # m: the stop line made for a light spans one lane
+
+
+def signal_state_for(raw):
+    """A ScenarioNet light state (Waymo's "LANE_STATE_STOP", nuPlan's "TRAFFIC_LIGHT_RED", ...) as
+    a scene signal state; None where the step has none."""
+    if raw is None:
+        return None
+    s = str(raw).upper()
+    if s in ("", "NONE"):
+        return None
+    if "STOP" in s or "RED" in s:
+        return "red"
+    if "CAUTION" in s or "YELLOW" in s:
+        return "yellow"
+    if "GO" in s or "GREEN" in s:
+        return "green"
+    return "unknown"
+
+
+def _lane_heading_at(lane, point):
+    """Heading of a lane polyline at its point nearest `point` (None without a usable lane)."""
+    pts = np.asarray(lane if lane is not None else [], dtype=np.float64)
+    if pts.ndim != 2 or len(pts) < 2 or pts.shape[1] < 2 or not np.all(np.isfinite(pts[:, :2])):
+        return None
+    pts = pts[:, :2]
+    j = int(np.argmin(np.hypot(pts[:, 0] - point[0], pts[:, 1] - point[1])))
+    a, b = (pts[j - 1], pts[j]) if j > 0 else (pts[0], pts[1])
+    if np.hypot(*(b - a)) < 1e-6:
+        return None
+    return math.atan2(b[1] - a[1], b[0] - a[0])
+
+
+def _add_signals(path, w, sc, ego_xy, dropped):
+    """Each traffic light of `dynamic_map_states` as a stop line across its lane at its stop
+    point. Returns [(map id, per-source-step states)]."""
+    states = sc.get("dynamic_map_states")
+    if not isinstance(states, dict):
+        return []
+    features = sc["map_features"]
+    out = []
+    for lid, light in states.items():
+        if not isinstance(light, dict):
+            dropped["traffic lights that are not records"] += 1
+            continue
+        stop = np.asarray(light.get("stop_point") if light.get("stop_point") is not None else [],
+                          dtype=np.float64).reshape(-1)
+        lane = features.get(str(light.get("lane"))) if isinstance(features, dict) else None
+        lane_pts = lane.get("polyline") if isinstance(lane, dict) else None
+        if len(stop) < 2 or not np.all(np.isfinite(stop[:2])) or np.abs(stop[:2]).max() > COORDINATE_BOUND:
+            dropped["traffic lights without a stop point"] += 1
+            continue
+        heading = _lane_heading_at(lane_pts, stop[:2])
+        if heading is None:
+            dropped["traffic lights whose lane is not in the map"] += 1
+            continue
+        d = np.min(np.hypot(ego_xy[:, 0] - stop[0], ego_xy[:, 1] - stop[1]))
+        if d > MAP_CROP_METRES:
+            dropped[f"traffic lights farther than {MAP_CROP_METRES:.0f} m from the ego"] += 1
+            continue
+        raw = light.get("state")
+        raw = raw.get("object_state") if isinstance(raw, dict) else raw
+        if raw is None or isinstance(raw, (str, bytes)) or not hasattr(raw, "__len__"):
+            dropped["traffic lights without per-step states"] += 1
+            continue
+        nx, ny = -math.sin(heading), math.cos(heading)  # left of the lane
+        h = STOP_LINE_HALF_WIDTH
+        map_id = w.add_map_element("stop_line", [[stop[0] + h * nx, stop[1] + h * ny],
+                                                 [stop[0] - h * nx, stop[1] - h * ny]])
+        out.append((map_id, [signal_state_for(v) for v in raw]))
+    return out
+
+
 def split_polyline(pts, piece):
     """Pieces of at most `piece` metres along the line; neighbouring pieces share an end point."""
     seg = np.hypot(*(pts[1:] - pts[:-1]).T)
@@ -289,14 +362,13 @@ def _add_map(path, w, sc, ego_xy, dropped):
         for piece in pieces:
             w.add_map_element(mtype, piece)
             mtypes[mtype] += 1
-    if isinstance(sc.get("dynamic_map_states"), dict) and sc["dynamic_map_states"]:
-        dropped["traffic light states (not in the scene format)"] += len(sc["dynamic_map_states"])
     return mtypes
 
 
-def _add_frames(w, ego, tracks, classes, ids, idx, ts, period, future_steps, dropped):
+def _add_frames(w, ego, tracks, classes, ids, idx, ts, period, future_steps, dropped, signals):
     for k in range(len(idx)):
         i = int(idx[k])
+        lights = [(m, states[i]) for m, states in signals if i < len(states) and states[i]]
         agents = []
         for key, cls in classes.items():
             t = tracks[key]
@@ -316,7 +388,7 @@ def _add_frames(w, ego, tracks, classes, ids, idx, ts, period, future_steps, dro
         w.add_frame(timestamp=float(ts[i] - ts[idx[0]]), ego_pose=_pose(ego, i),
                     ego_velocity=tuple(float(v) for v in vel), ego_future=ego_future, agents=agents,
                     command=command_for(float(ego["heading"][i]), ego_future),
-                    ego_acceleration=tuple(float(a) for a in acc))
+                    ego_acceleration=tuple(float(a) for a in acc), signals=lights)
 
 
 def convert(path, period=0.5, future_steps=12):
@@ -351,7 +423,8 @@ def convert(path, period=0.5, future_steps=12):
                     description=f"Imported from ScenarioNet ({dataset}, scenario {scenario_id})",
                     source="ScenarioNet import", provenance=provenance)
     mtypes = _add_map(path, w, sc, ego["position"][idx], dropped)
-    _add_frames(w, ego, tracks, classes, ids, idx, ts, period, future_steps, dropped)
+    signals = _add_signals(path, w, sc, ego["position"][idx], dropped)
+    _add_frames(w, ego, tracks, classes, ids, idx, ts, period, future_steps, dropped, signals)
 
     per_class = Counter(classes.values())
     summary = [
@@ -360,6 +433,7 @@ def convert(path, period=0.5, future_steps=12):
         + (" (length and width swapped back)" if swapped else ""),
         f"  {len(classes)} tracks: " + ", ".join(f"{c} {n}" for c, n in sorted(per_class.items())),
         f"  {sum(mtypes.values())} map elements: " + ", ".join(f"{t} {n}" for t, n in sorted(mtypes.items())),
+        f"  {len(signals)} traffic lights (stop lines at their stop points)",
     ]
     if dropped:
         summary.append("  dropped: " + "; ".join(f"{n} {what}" for what, n in sorted(dropped.items())))

@@ -56,7 +56,7 @@ class PlanRequest:
             "flow_t": float(meta.get("flow_t", "1")),
         }
         self.inputs = {k[len("inputs."):]: v for k, v in tensors.items() if k.startswith("inputs.")}
-        for name in ("agent_class", "map_type"):
+        for name in ("agent_class", "map_type", "map_signal"):
             if name in self.inputs:
                 self.inputs[name] = self.inputs[name].astype(np.int64)
         self.features = {k[len("features."):]: v for k, v in tensors.items()

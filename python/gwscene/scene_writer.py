@@ -13,6 +13,7 @@ CLASSES = ("car", "truck", "bus", "trailer", "construction_vehicle", "bicycle", 
            "pedestrian", "barrier", "traffic_cone", "other")
 COMMANDS = ("left", "straight", "right")
 MAP_TYPES = ("lane_centerline", "lane_divider", "road_boundary", "crosswalk", "stop_line")
+SIGNAL_STATES = ("red", "yellow", "green", "unknown")
 FRAME_TENSORS = ("instance_features", "motion_queries", "planning_queries", "ego_feature",
                  "map_embedding", "recorded.plan", "recorded.plan_confidence",
                  "recorded.attention", "recorded.alpha", "recorded.neighbours",
@@ -58,13 +59,15 @@ class SceneWriter:
         pts = as_numpy(points).reshape(-1, 2)
         self.map.append({"id": int(len(self.map) if id is None else id), "type": type,
                          "points": [_floats(p, 2, "map point") for p in pts]})
+        return self.map[-1]["id"]
 
     def add_frame(self, timestamp, ego_pose, ego_velocity, ego_future, agents, command="straight",
-                  ego_acceleration=(0.0, 0.0), tensors=None, dtype="F32"):
+                  ego_acceleration=(0.0, 0.0), tensors=None, dtype="F32", signals=None):
         """Append a frame. `agents` is a list of dicts with keys id, class, size (l, w, h),
         pose (x, y, yaw), velocity (vx, vy), future (k×3 poses) and optionally score.
         `tensors` maps per-frame tensor names (FRAME_TENSORS) to arrays; row i of an N-row
-        tensor belongs to agents[i]. dtype is "F32", "F16" or "BF16" for this frame's tensors."""
+        tensor belongs to agents[i]. dtype is "F32", "F16" or "BF16" for this frame's tensors.
+        `signals` lists (map element id, state) pairs: the traffic lights seen in this frame."""
         if command not in COMMANDS:
             raise ValueError(f"command must be one of {COMMANDS}, not {command!r}")
         index = len(self.frames)
@@ -90,6 +93,11 @@ class SceneWriter:
                     "future": _poses(ego_future, "ego_future")},
             "agents": frame_agents,
         })
+        if signals:
+            for map_id, state in signals:
+                if state not in SIGNAL_STATES:
+                    raise ValueError(f"signal state must be one of {SIGNAL_STATES}, not {state!r}")
+            self.frames[-1]["signals"] = [{"map_id": int(m), "state": s} for m, s in signals]
         for name, value in (tensors or {}).items():
             if name not in FRAME_TENSORS:
                 raise ValueError(f"unknown per-frame tensor {name!r}; expected one of {FRAME_TENSORS}")

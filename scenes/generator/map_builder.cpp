@@ -48,9 +48,10 @@ void MapBuilder::crosswalk(const Path& p, double s, double width, double left, d
                                   corner(width / 2, left), corner(-width / 2, left)});
 }
 
-void MapBuilder::stop_line(const Path& p, double s, double left, double right) {
+std::int64_t MapBuilder::stop_line(const Path& p, double s, double left, double right) {
   const Pose a = p.pose_at(s, left), b = p.pose_at(s, right);
   add(MapElementType::StopLine, {{a.x, a.y}, {b.x, b.y}});
+  return elements_.back().id;
 }
 
 }  // namespace gw::gen

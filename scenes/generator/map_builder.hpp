@@ -18,7 +18,8 @@ class MapBuilder {
   void boundary(const Path& p, double lateral, double s0, double s1);
   // Crosswalk across a path at arc length s, `width` metres wide, from lateral `left` to `right`.
   void crosswalk(const Path& p, double s, double width, double left, double right);
-  void stop_line(const Path& p, double s, double left, double right);
+  // Returns the stop line's id (for the signal that controls it).
+  std::int64_t stop_line(const Path& p, double s, double left, double right);
   std::vector<MapElement> take() { return std::move(elements_); }
 
  private:

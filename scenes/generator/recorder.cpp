@@ -100,6 +100,8 @@ Scene record_scene(Simulation& sim, const RecordingSpec& spec, std::vector<MapEl
       s.future = future_of(k, a.id);
       f.agents.push_back(std::move(s));
     }
+    for (const SignalHead& head : sim.signal_heads)
+      f.signals.push_back({head.stop_line_id, head.state_at(k * spec.period)});
     scene.frames.push_back(std::move(f));
   }
   return scene;

@@ -104,7 +104,8 @@ Scene build_urban_stop_and_go(const ScenarioRequest& r) {
   map.divider(east, 1.5 * lane_w, 0, east.length());
   map.boundary(east, -(lane_w / 2 + parking), 0, east.length());
   map.boundary(east, 1.5 * lane_w + parking, 0, east.length());
-  for (const auto& sig : signals) map.stop_line(east, sig.s_line, lane_w / 2, -lane_w / 2);
+  for (const auto& sig : signals)
+    sim.signal_heads.push_back({map.stop_line(east, sig.s_line, lane_w / 2, -lane_w / 2), sig});
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;

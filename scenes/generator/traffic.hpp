@@ -51,6 +51,18 @@ struct SignalRule {
   }
 };
 
+// A traffic light the recording reports: the stop line it controls and its red phases. It shows
+// yellow for kYellowSeconds before each red.
+struct SignalHead {
+  static constexpr double kYellowSeconds = 2.0;
+  std::int64_t stop_line_id = 0;
+  SignalRule rule;
+  SignalState state_at(double t) const {
+    if (rule.is_red(t)) return SignalState::Red;
+    return rule.is_red(t + kYellowSeconds) ? SignalState::Yellow : SignalState::Green;
+  }
+};
+
 struct SpeedEvent {
   double t = 0;
   double v0 = 0;  // new desired speed; 0 means come to a stop where comfortable and hold
@@ -128,6 +140,7 @@ class Simulation {
   std::vector<Path> paths;
   std::vector<Vehicle> vehicles;
   std::vector<Pedestrian> pedestrians;
+  std::vector<SignalHead> signal_heads;  // recorded per frame; vehicles obey their own SignalRules
   double dt = 0.05;
 
   void step(double t);

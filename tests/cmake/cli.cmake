@@ -1,5 +1,6 @@
 # gwdebug info, generate and the top-level options; the sources' formatting.
 gw_cli_test(info_builtin 0 "frames +40 at 0.500 s" info ${BUILTIN}/highway_cut_in.gwscene.json)
+gw_cli_test(info_traffic_lights 0 "signals +2 traffic lights. states over the frames: red [0-9]+ yellow [0-9]+ green" info ${BUILTIN}/urban_stop_and_go.gwscene.json)
 gw_cli_test(info_weights 0 "model +C 16, heads 2, M 3" info ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/head_small/weights.safetensors)
 add_test(NAME cli_open_without_display
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY

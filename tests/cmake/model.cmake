@@ -18,9 +18,18 @@ set_tests_properties(replan_allocates_nothing_at_full_size PROPERTIES FIXTURES_R
 
 # The module ablations (no ECIG, no WSCP), with the demo model's velocity prior riding along:
 # fresh small fixtures, the same parity tests as the committed fixture.
-foreach(variant no_ecig no_wscp)
+# The demo model's recipe (anchor plans, plan queries attending to alpha ⊙ Q'_motion, a plan score
+# head, traffic lights in the map encoding) with and without both modules.
+foreach(variant no_ecig no_wscp plan_selection plan_selection_neither)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/head_small_${variant})
-  gw_reference_fixture(${variant} ${dir} --size small --variant ${variant} --velocity-prior
+  if(variant STREQUAL "plan_selection")
+    set(args --variant full --plan-selection --map-signals)
+  elseif(variant STREQUAL "plan_selection_neither")
+    set(args --variant neither --plan-selection --map-signals)
+  else()
+    set(args --variant ${variant})
+  endif()
+  gw_reference_fixture(${variant} ${dir} --size small ${args} --velocity-prior
                        --scene ${BUILTIN}/urban_stop_and_go.gwscene.json --frame 12)
   add_test(NAME cpp_matches_reference_${variant} COMMAND gwmodel_tests --gtest_filter=HeadParitySmall.*)
   set_tests_properties(cpp_matches_reference_${variant} PROPERTIES FIXTURES_REQUIRED head_${variant}

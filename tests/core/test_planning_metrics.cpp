@@ -125,3 +125,75 @@ TEST(PlanningMetrics, ConstantVelocityBaselineInEgoCoordinates) {
 }
 
 }  // namespace gw::metrics
+
+namespace gw::metrics {
+
+namespace {
+
+// straight_scene's frame followed by the frames the recording has after it: an agent that is not
+// in frame 0 enters at frame `enters` and stands on the ego's planned path at x = 3.
+Scene scene_with_a_later_agent(std::size_t enters, AgentClass cls) {
+  Scene s = straight_scene();
+  for (int k = 1; k <= 4; ++k) {
+    Frame f;
+    f.timestamp = 0.5 * k;
+    if (static_cast<std::size_t>(k) >= enters) {
+      AgentState a = parked_car(3, 0, 0);
+      a.id = 40;
+      a.cls = cls;
+      f.agents.push_back(a);
+    }
+    s.frames.push_back(f);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(PlanningMetrics, AgentsThatEnterLaterCountFromTheFrameTheyAppearIn) {
+  // The plan runs 5 m left of the ground truth, and so does the agent: only the plan hits it.
+  Scene s = scene_with_a_later_agent(3, AgentClass::Pedestrian);
+  for (auto& f : s.frames) {
+    for (auto& a : f.agents) a.pose.y = 5;  // off the ground truth's lane
+  }
+  const std::vector<Point2> plan{{1, 5}, {2, 5}, {3, 5}, {4, 5}};
+  const auto m = evaluate_plan(s, 0, plan);
+  ASSERT_TRUE(m);
+  // Step k (0-based) is frame k + 1: the agent is there from frame 3, so from step 2.
+  EXPECT_EQ(m->collision, (std::vector<char>{0, 0, 1, 1}));
+  EXPECT_EQ(m->collision_moving, (std::vector<char>{0, 0, 1, 1}));
+  EXPECT_EQ(m->collision_static, (std::vector<char>{0, 0, 0, 0}));
+  std::vector<FutureBox> boxes;
+  ground_truth_boxes(s, 0, 1, boxes);
+  EXPECT_TRUE(boxes.empty());
+  ground_truth_boxes(s, 0, 2, boxes);
+  ASSERT_EQ(boxes.size(), 1u);
+  EXPECT_EQ(boxes[0].id, 40);
+}
+
+TEST(PlanningMetrics, ALaterFrameAtAnotherTimeIsNotUsed) {
+  Scene s = scene_with_a_later_agent(1, AgentClass::TrafficCone);
+  for (auto& f : s.frames) {
+    for (auto& a : f.agents) a.pose.y = 5;
+  }
+  s.frames[2].timestamp = 1.3;  // a gap in the recording: frame 2 is not 2 periods after frame 0
+  const auto m = evaluate_plan(s, 0, {{1, 5}, {2, 5}, {3, 5}, {4, 5}});
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->collision, (std::vector<char>{1, 0, 1, 1}));
+  EXPECT_EQ(m->collision_static, m->collision);  // a cone is a static object
+  EXPECT_EQ(m->collision_moving, (std::vector<char>{0, 0, 0, 0}));
+}
+
+TEST(PlanningMetrics, AnAgentPresentNowUsesItsOwnFutureNotTheLaterFrame) {
+  Scene s = scene_with_a_later_agent(1, AgentClass::Car);
+  AgentState now = parked_car(3, 5, 4);
+  now.id = 40;  // the same track, present in frame 0 with a future at y = 5
+  s.frames[0].agents.push_back(now);
+  // The later frames put it at y = 0 on the ground truth; its own future (y = 5) wins.
+  const auto m = evaluate_plan(s, 0, {{1, 5}, {2, 5}, {3, 5}, {4, 5}});
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->gt_collides, (std::vector<char>{0, 0, 0, 0}));
+  EXPECT_EQ(m->collision, (std::vector<char>{1, 1, 1, 1}));
+}
+
+}  // namespace gw::metrics

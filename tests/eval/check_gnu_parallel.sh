@@ -13,7 +13,7 @@ parallel -q gwdebug eval "$scenes" --model "$model" --grid "$grid" --quiet \
   --shard {}/4 --resume out/shard-{} ::: 1 2 3 4 > /dev/null 2>&1
 gwdebug eval merge out/shard-1 out/shard-2 out/shard-3 out/shard-4 --csv out/table.csv > /dev/null
 gwdebug eval "$scenes" --model "$model" --grid "$grid" --quiet --csv single.csv > /dev/null
-if ! diff <(cut -d, -f1-17 single.csv) <(cut -d, -f1-17 out/table.csv); then
+if ! diff <(cut -d, -f1-17,19- single.csv) <(cut -d, -f1-17,19- out/table.csv); then
   echo "error: the merged table of 4 GNU parallel shards differs from one run's"
   exit 1
 fi

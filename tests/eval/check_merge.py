@@ -11,13 +11,7 @@ import shutil
 import subprocess
 import sys
 
-
-def without_column(path, name):
-    with open(path) as f:
-        lines = f.read().splitlines()
-    col = lines[0].split(",").index(name)
-    assert col == len(lines[0].split(",")) - 1, f"{name} is expected last in {path}"
-    return [line.rsplit(",", 1)[0] for line in lines]
+from csv_lines import without_replan_times
 
 
 def same(a, b, what):
@@ -51,11 +45,11 @@ def main():
     expect = f"{units} of {units} units found, 0 missing, 0 duplicated"
     if expect not in merged.stderr:
         sys.exit(f"error: eval merge should say '{expect}', said: {merged.stderr.strip()}")
-    single, merged_table = without_column(p("single.csv"), "replan_ms"), without_column(
-        p("merged.csv"), "replan_ms")
+    single, merged_table = without_replan_times(p("single.csv")), without_replan_times(
+        p("merged.csv"))
     same(single, merged_table, "table (--csv)")
-    same(without_column(p("single_frames.csv"), "replan_ms"),
-         without_column(p("merged_frames.csv"), "replan_ms"), "per-frame file")
+    same(without_replan_times(p("single_frames.csv")),
+         without_replan_times(p("merged_frames.csv")), "per-frame file")
     print(f"{n} shards, {units} units: the merged --csv ({len(single) - 1} rows) and per-frame "
           f"file equal the single run's (replan times aside)")
 

@@ -14,10 +14,7 @@ import subprocess
 import sys
 import time
 
-
-def without_times(path):
-    with open(path) as f:
-        return [line.rsplit(",", 1)[0] for line in f.read().splitlines()]
+from csv_lines import without_replan_times
 
 
 def unit_files(folder):
@@ -76,7 +73,7 @@ def main():
     if not said or int(said.group(1)) != len(done) or int(said.group(2)) != total:
         sys.exit(f"error: the resumed run should skip the {len(done)} finished units of "
                  f"{total}; it said: {again.stderr.strip()}")
-    if without_times(os.path.join(out, "resumed.csv")) != without_times(
+    if without_replan_times(os.path.join(out, "resumed.csv")) != without_replan_times(
             os.path.join(out, "whole.csv")):
         sys.exit("error: the resumed run's per-frame file differs from the uninterrupted run's")
 

@@ -68,12 +68,19 @@ TEST(Report, CsvHasTheDocumentedColumns) {
   r.l2_avg = 3.5;
   r.collision = {0, 0, 0.5, 1, 1, 2};
   r.replan_ms = 1.25;
+  r.collision_moving = {0, 0, 0.5, 0.5, 0.5, 1};
+  r.collision_moving_avg = 2.5 / 6;
+  r.collision_static = {0, 0, 0, 0.5, 0.5, 1};
+  r.collision_static_avg = 2.0 / 6;
   const std::string csv = csv_table({r});
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "method,scenes,frames,l2_1s,l2_2s,l2_3s,l2_4s,l2_5s,l2_6s,l2_avg,col_1s,col_2s,col_3s,"
-            "col_4s,col_5s,col_6s,col_avg,replan_ms");
+            "col_4s,col_5s,col_6s,col_avg,replan_ms,col_moving_1s,col_moving_2s,col_moving_3s,"
+            "col_moving_4s,col_moving_5s,col_moving_6s,col_moving_avg,col_static_1s,col_static_2s,"
+            "col_static_3s,col_static_4s,col_static_5s,col_static_6s,col_static_avg");
   EXPECT_NE(csv.find("tau=5 K=4,2,10,1.0000,2.0000,3.0000,4.0000,5.0000,6.0000,3.5000,0.0000,"
-                     "0.0000,0.5000,1.0000,1.0000,2.0000,0.0000,1.250"),
+                     "0.0000,0.5000,1.0000,1.0000,2.0000,0.0000,1.250,0.0000,0.0000,0.5000,0.5000,"
+                     "0.5000,1.0000,0.4167,0.0000,0.0000,0.0000,0.5000,0.5000,1.0000,0.3333"),
             std::string::npos)
       << csv;
   r.method = "a,b";

@@ -25,6 +25,8 @@ FrameResult scored(const std::string& scene, std::size_t frame, double l2) {
   for (std::size_t h = 0; h < 6; ++h) {
     s.l2[h] = h < 4 ? l2 * static_cast<double>(h + 1) / 3.0 : std::nan("");
     s.collision[h] = h < 4 ? 1.0 / 3.0 : std::nan("");
+    s.collision_moving[h] = h < 4 ? 0.25 : std::nan("");
+    s.collision_static[h] = h < 4 ? 0.125 * static_cast<double>(h) : std::nan("");
   }
   r.scores = s;
   r.partner_id = 42;
@@ -76,7 +78,10 @@ TEST(PerFrameCsv, ReadsBackEveryDoubleExactly) {
   for (std::size_t h = 0; h < 4; ++h) {
     EXPECT_EQ(back[1].scores->l2[h], rows[1].scores->l2[h]);  // bit for bit
     EXPECT_EQ(back[1].scores->collision[h], rows[1].scores->collision[h]);
+    EXPECT_EQ(back[1].scores->collision_moving[h], rows[1].scores->collision_moving[h]);
+    EXPECT_EQ(back[1].scores->collision_static[h], rows[1].scores->collision_static[h]);
   }
+  EXPECT_TRUE(std::isnan(back[1].scores->collision_static[5]));
   EXPECT_TRUE(std::isnan(back[1].scores->l2[5]));
   EXPECT_EQ(back[0].confidence, 0.1 + 0.2);
   EXPECT_EQ(back[0].partner_class, AgentClass::Pedestrian);
@@ -94,7 +99,7 @@ TEST(PerFrameCsv, NamesTheLineAndColumnOfWhatIsWrong) {
   EXPECT_EQ(error_of(""), "f.csv: line 1: empty file, expected the column names");
   EXPECT_NE(error_of("scene,frame\n").find("f.csv: line 1: not a per-frame file"),
             std::string::npos);
-  EXPECT_EQ(error_of(header + "a,0,0\n"), "f.csv: line 2: expected 23 fields, found 3");
+  EXPECT_EQ(error_of(header + "a,0,0\n"), "f.csv: line 2: expected 35 fields, found 3");
   std::string bad = line;
   bad.replace(bad.find(",0,"), 3, ",x,");
   EXPECT_EQ(error_of(header + bad),
@@ -105,6 +110,15 @@ TEST(PerFrameCsv, NamesTheLineAndColumnOfWhatIsWrong) {
   nan_l2.replace(l2, 6, ",nan");
   EXPECT_NE(error_of(header + nan_l2).find("line 2: l2_1s: expected a number, found 'nan"),
             std::string::npos);
+  std::string share = line;
+  share.replace(share.find(",0.25,"), 6, ",1.5,");
+  EXPECT_EQ(error_of(header + share),
+            "f.csv: line 2: col_moving_1s: a fraction of steps in [0, 1], found '1.5'");
+  std::string lone = line;
+  lone.replace(lone.rfind(','), 1, ",0.5");  // a static share at 6 s, where there is no L2
+  EXPECT_EQ(error_of(header + lone),
+            "f.csv: line 2: col_static_6s: a collision share without its L2 (or the other way "
+            "round)");
 }
 
 TEST(RunPlan, ConflictsNameWhatDiffers) {

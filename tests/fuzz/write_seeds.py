@@ -25,6 +25,7 @@ def scene_seeds(out):
     w.add_map_element("lane_centerline", [[-20, 0], [0, 0], [20, 0]])
     w.add_map_element("lane_divider", [[-20, 1.75], [20, 1.75]])
     w.add_map_element("crosswalk", [[5, -3], [7, -3], [7, 3], [5, 3]])
+    w.add_map_element("stop_line", [[4, -1.75], [4, 1.75]])
     for k in range(3):
         agents = [{"id": 7, "class": "car", "size": (4.5, 1.9, 1.5), "pose": (8.0 + k, 3.5, 0.0),
                    "velocity": (2.0, 0.0), "future": [(9.0 + k, 3.5, 0.0), (10.0 + k, 3.5, 0.0)]},
@@ -32,7 +33,8 @@ def scene_seeds(out):
                    "pose": (6.0, -2.0 + k, 1.57), "velocity": (0.0, 1.0), "future": []}]
         w.add_frame(timestamp=0.5 * k, ego_pose=(1.0 * k, 0, 0), ego_velocity=(2, 0),
                     ego_future=[(1.0 * k + 1, 0, 0), (1.0 * k + 2, 0, 0)], agents=agents,
-                    command="left" if k == 2 else "straight")
+                    command="left" if k == 2 else "straight",
+                    signals=[(3, ("red", "yellow", "green")[k]), (0, "unknown")])
     w.write(os.path.join(out, "small.gwscene.json"))
     minimal = {"format": "gwscene", "version": 1, "name": "m", "period": 0.5, "future_steps": 1,
                "ego_size": [4, 2, 1.5], "map": [], "frames": [
@@ -79,9 +81,15 @@ def commonroad_seeds(out):
     lanelets = (f'<lanelet id="1">{_bound("leftBound", 3.5)}{_bound("rightBound", 0)}'
                 '<adjacentLeft ref="2" drivingDir="same"/><laneletType>mainCarriageWay</laneletType>'
                 '<stopLine><point><x>60</x><y>0</y></point><point><x>60</x><y>3.5</y></point>'
-                '</stopLine></lanelet>'
+                '<trafficLightRef ref="50"/></stopLine></lanelet>'
                 f'<lanelet id="2">{_bound("leftBound", 7)}{_bound("rightBound", 3.5)}'
-                '<adjacentRight ref="1" drivingDir="same"/></lanelet>')
+                '<adjacentRight ref="1" drivingDir="same"/><trafficLightRef ref="50"/></lanelet>'
+                '<trafficLight id="50"><cycle><cycleElement><duration>4</duration><color>red'
+                '</color></cycleElement><cycleElement><duration>2</duration><color>redYellow'
+                '</color></cycleElement><cycleElement><duration>5</duration><color>green</color>'
+                '</cycleElement><cycleElement><duration>1</duration><color>inactive</color>'
+                '</cycleElement><timeOffset>2</timeOffset></cycle><active>true</active>'
+                '</trafficLight>')
     states = "".join(f"<state>{_state(10 + 1.2 * t, 5.2, 0.0, t, 12)}</state>" for t in range(1, 16))
     obstacle = ('<dynamicObstacle id="30"><type>car</type><shape><rectangle><length>4.5</length>'
                 f'<width>1.9</width></rectangle></shape><initialState>{_state(10, 5.2, 0.0, 0, 12)}'

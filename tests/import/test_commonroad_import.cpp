@@ -219,4 +219,116 @@ TEST(CommonRoadErrors, AbsurdTimeStepsAndOverflowingIdsAreRefused) {
       << error_of(ids);
 }
 
+namespace {
+
+// A car (obstacle 4, the ego) driving 30 steps of 0.1 s along two lanelets: lanelet 1 has a stop
+// line that refers to light 7, lanelet 2 refers to it itself; light 7 (unless `light` replaces it)
+// is red for 10 steps, green for 10, yellow for 5, offset by 3.
+std::string signal_scenario(const std::string& light = "") {
+  std::string track;
+  for (int t = 1; t <= 30; ++t) {
+    track += "<state><position><point><x>" + std::to_string(t) +
+             "</x><y>0</y></point></position><orientation><exact>0</exact></orientation><time>"
+             "<exact>" +
+             std::to_string(t) +
+             "</exact></time><velocity><exact>10</exact>"
+             "</velocity></state>";
+  }
+  const auto lanelet = [](int id, double y, const std::string& extra) {
+    const auto pt = [](double x, double py) {
+      return "<point><x>" + std::to_string(x) + "</x><y>" + std::to_string(py) + "</y></point>";
+    };
+    return "<lanelet id=\"" + std::to_string(id) + "\"><leftBound>" + pt(0, y + 1.75) +
+           pt(50, y + 1.75) + "</leftBound><rightBound>" + pt(0, y - 1.75) + pt(50, y - 1.75) +
+           "</rightBound>" + extra + "</lanelet>";
+  };
+  const std::string stop =
+      "<stopLine><point><x>40</x><y>1.75</y></point><point><x>40</x><y>-1.75</y></point>"
+      "<lineMarking>solid</lineMarking><trafficLightRef ref=\"7\"/></stopLine>";
+  const std::string default_light =
+      "<trafficLight id=\"7\"><cycle><cycleElement><duration>10</duration><color>red</color>"
+      "</cycleElement><cycleElement><duration>10</duration><color>green</color></cycleElement>"
+      "<cycleElement><duration>5</duration><color>yellow</color></cycleElement>"
+      "<timeOffset>3</timeOffset></cycle><active>true</active></trafficLight>";
+  return "<commonRoad timeStepSize=\"0.1\">" + lanelet(1, 0, stop) +
+         lanelet(2, 3.5, "<trafficLightRef ref=\"7\"/>") + (light.empty() ? default_light : light) +
+         "<dynamicObstacle id=\"4\"><type>car</type><shape><rectangle><length>4</length><width>2"
+         "</width></rectangle></shape><initialState><position><point><x>0</x><y>0</y></point>"
+         "</position><orientation><exact>0</exact></orientation><time><exact>0</exact></time>"
+         "<velocity><exact>10</exact></velocity></initialState><trajectory>" +
+         track + "</trajectory></dynamicObstacle></commonRoad>";
+}
+
+Scene import_signal_scenario(const std::string& light, ImportReport& r) {
+  CommonRoadOptions o;
+  o.ego_obstacle = 4;
+  const std::string xml = signal_scenario(light);
+  return import_commonroad_xml(xml, "signals.xml", o, r);
+}
+
+}  // namespace
+
+TEST(CommonRoadSignals, ALightsCycleBecomesAStateEveryFrameOnTheElementsItControls) {
+  ImportReport r;
+  const Scene s = import_signal_scenario("", r);
+  ASSERT_EQ(s.frames.size(), 7u);  // steps 0, 5, ..., 30
+  std::int64_t stop_line = -1, lane2 = -1;
+  for (const MapElement& m : s.map) {
+    if (m.type == MapElementType::StopLine) stop_line = m.id;
+  }
+  int centre_lines = 0;
+  for (const MapElement& m : s.map) {
+    if (m.type == MapElementType::LaneCenterline && centre_lines++ == 1) lane2 = m.id;
+  }
+  ASSERT_GE(stop_line, 0);
+  ASSERT_GE(lane2, 0);
+  // (step - 3) mod 25: red below 10, green below 20, yellow below 25.
+  const SignalState expected[] = {SignalState::Yellow, SignalState::Red,   SignalState::Red,
+                                  SignalState::Green,  SignalState::Green, SignalState::Yellow,
+                                  SignalState::Red};
+  for (std::size_t k = 0; k < s.frames.size(); ++k) {
+    SCOPED_TRACE("frame " + std::to_string(k));
+    const Frame& f = s.frames[k];
+    ASSERT_EQ(f.signals.size(), 2u);
+    ASSERT_TRUE(f.find_signal(stop_line));
+    ASSERT_TRUE(f.find_signal(lane2));
+    EXPECT_EQ(f.find_signal(stop_line)->state, expected[k]);
+    EXPECT_EQ(f.find_signal(lane2)->state, expected[k]);
+  }
+  bool reported = false;
+  for (const auto& line : r.lines)
+    reported = reported || line.find("1 traffic lights") != line.npos;
+  EXPECT_TRUE(reported);
+}
+
+TEST(CommonRoadSignals, InactiveLightsAndBadCyclesAreNamed) {
+  ImportReport r;
+  const Scene off = import_signal_scenario(
+      "<trafficLight id=\"7\"><cycle><cycleElement><duration>5</duration><color>red</color>"
+      "</cycleElement></cycle><active>false</active></trafficLight>",
+      r);
+  for (const Frame& f : off.frames) EXPECT_TRUE(f.signals.empty());
+  const auto error = [](const std::string& light) {
+    ImportReport ignored;
+    try {
+      import_signal_scenario(light, ignored);
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("<trafficLight id=\"7\"><cycle><cycleElement><duration>5</duration><color>"
+                  "purple</color></cycleElement></cycle></trafficLight>")
+                .find("signals.xml: trafficLight[id=7].cycle.cycleElement[0].color: unknown "
+                      "colour 'purple'"),
+            std::string::npos);
+  EXPECT_NE(error("<trafficLight id=\"7\"><cycle><cycleElement><duration>0</duration><color>"
+                  "red</color></cycleElement></cycle></trafficLight>")
+                .find("cycleElement[0].duration: expected a whole number of time steps"),
+            std::string::npos);
+  EXPECT_NE(error("<trafficLight id=\"7\"><cycle></cycle></trafficLight>")
+                .find("trafficLight[id=7].cycle: expected at least one <cycleElement>"),
+            std::string::npos);
+}
+
 }  // namespace gw::import

@@ -146,6 +146,12 @@ inline void expect_trace_matches(const HeadFixture& fx, std::size_t i, const mod
   expect_matches(p + "motion_prob", d.motion_prob, fx.tensor(p + "motion_prob"), tol);
   expect_matches(p + "motion_traj", d.motion_traj, fx.tensor(p + "motion_traj"), tol);
   expect_matches(p + "q_plan", d.q_plan, fx.tensor(p + "q_plan"), tol);
+  if (fx.has(p + "plan_motion_attn")) {
+    expect_matches(p + "plan_motion_attn", d.plan_motion_attn, fx.tensor(p + "plan_motion_attn"),
+                   tol);
+  } else {
+    EXPECT_EQ(d.plan_motion_attn.size(), 0) << p << "plan_motion_attn without the weights for it";
+  }
   expect_matches(p + "plan_logits", d.plan_logits, fx.tensor(p + "plan_logits"), tol);
   expect_matches(p + "plan_prob", d.plan_prob, fx.tensor(p + "plan_prob"), tol);
   expect_matches(p + "plan_traj", d.plan_traj, fx.tensor(p + "plan_traj"), tol);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "../support/source_dir.hpp"
@@ -52,6 +53,14 @@ TEST_F(HeadParitySmall, SceneFeaturesMatchThePythonFeaturizer) {
   EXPECT_EQ(inputs.command, static_cast<int>(fx->tensor("input.command").at(0)));
   test::expect_matches("map_pts", inputs.map_pts, fx->tensor("input.map_pts"), 1e-6);
   test::expect_matches("map_type", inputs.map_type, fx->tensor("input.map_type"), 0);
+  if (fx->has("input.map_signal")) {  // the committed fixture predates traffic lights
+    test::expect_matches("map_signal", inputs.map_signal, fx->tensor("input.map_signal"), 0);
+    if (a.map_signals) {  // the fixture's frame must show lights, or the path goes untested
+      EXPECT_GT(std::count_if(inputs.map_signal.begin(), inputs.map_signal.end(),
+                              [](int s) { return s > 0; }),
+                0);
+    }
+  }
   EXPECT_EQ(inputs.agent_hist.cols(), a.L * model::kStateDim);
   EXPECT_GT(inputs.agents(), 3);
 }

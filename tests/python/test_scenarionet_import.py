@@ -109,11 +109,39 @@ class SampleScenarios(unittest.TestCase):
             for a in f["agents"]:
                 self.assertIn(str(a["id"]), sc["tracks"])
         types = {m["type"] for m in w.map}
-        self.assertEqual(types, {"lane_centerline", "lane_divider", "road_boundary", "crosswalk"})
+        self.assertEqual(types, {"lane_centerline", "lane_divider", "road_boundary", "crosswalk",
+                                 "stop_line"})
         n_cross = sum(1 for m in sc["map_features"].values() if m["type"] == "CROSSWALK")
         self.assertEqual(sum(m["type"] == "crosswalk" for m in w.map), n_cross)
-        self.assertIn("14 traffic light states", summary[-1])
         self.assertIn("1 map features of type STOP_SIGN", summary[-1])
+
+    def test_waymo_traffic_lights_become_stop_lines_with_a_state_per_frame(self):
+        sc, (w, summary, idx) = self.src[WAYMO], self.out[WAYMO]
+        lights = sc["dynamic_map_states"]
+        self.assertEqual(len(lights), 14)
+        self.assertIn("13 traffic lights", summary[3])
+        self.assertIn("1 traffic lights whose lane is not in the map", summary[-1])
+        stop_lines = {m["id"]: m for m in w.map if m["type"] == "stop_line"}
+        self.assertEqual(len(stop_lines), 13)
+        # Each stop line is centred on its light's stop point, and every frame reports each light
+        # in the state of its source step (none where the light was not seen).
+        centres = [np.mean(np.asarray(m["points"]), 0) for m in stop_lines.values()]
+        expected = {"LANE_STATE_STOP": "red", "LANE_STATE_ARROW_STOP": "red",
+                    "LANE_STATE_CAUTION": "yellow", "LANE_STATE_ARROW_CAUTION": "yellow",
+                    "LANE_STATE_GO": "green", "LANE_STATE_ARROW_GO": "green",
+                    "LANE_STATE_UNKNOWN": "unknown"}
+        matched = 0
+        for light in lights.values():
+            stop = np.asarray(light["stop_point"])[:2]
+            near = [i for i, c in zip(stop_lines, centres) if np.hypot(*(c - stop)) < 1e-6]
+            if not near:
+                continue
+            matched += 1
+            for k, f in enumerate(w.frames):
+                got = {s["map_id"]: s["state"] for s in f.get("signals", [])}
+                raw = light["state"]["object_state"][int(idx[k])]  # None: not seen then
+                self.assertEqual(got.get(near[0]), None if raw is None else expected[raw])
+        self.assertEqual(matched, 13)
 
     def test_nuscenes_ego_size_swap_is_undone(self):
         w, summary, _ = self.out[NUSCENES]

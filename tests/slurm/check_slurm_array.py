@@ -18,6 +18,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "eval"))
+from csv_lines import without_replan_times  # noqa: E402
+
 SKIP = 77
 DAEMONS = ["munged", "slurmctld", "slurmd"]
 CLIENTS = ["sbatch", "sinfo", "scontrol", "scancel"]
@@ -72,11 +75,6 @@ ReturnToService=2
 NodeName={host} NodeAddr=127.0.0.1 CPUs={cpus} State=UNKNOWN
 PartitionName=gwtest Nodes={host} Default=YES MaxTime=30 State=UP
 """
-
-
-def table(path):
-    with open(path) as f:
-        return [line.rsplit(",", 1)[0] for line in f.read().splitlines()]
 
 
 def main():
@@ -150,7 +148,8 @@ def main():
         with open(os.path.join(results, "logs", "merge.log")) as f:
             merge_said = f.read()
         for name, merged in (("single.csv", "table.csv"), ("single_frames.csv", "per_frame.csv")):
-            a, b = table(os.path.join(out, name)), table(os.path.join(results, merged))
+            a = without_replan_times(os.path.join(out, name))
+            b = without_replan_times(os.path.join(results, merged))
             if a != b:
                 sys.exit(f"error: Slurm's merged {merged} differs from the single run's {name}")
         found = merge_said.splitlines()[0]

@@ -50,6 +50,7 @@ inline Scene small_scene() {
     ped.vy = 1.4;
     ped.score = 0.8;
     f.agents = {car, ped};
+    f.signals = {{4, k == 0 ? SignalState::Red : SignalState::Green}};
     s.frames.push_back(f);
   }
   return s;

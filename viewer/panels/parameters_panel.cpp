@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "gw/model/model_summary.hpp"
 #include "panels/panel_common.hpp"
 
 namespace gw::viewer {
@@ -157,6 +158,13 @@ void draw_parameters_panel(debug::Session& s, const ViewState& v, HostLink& h) {
   const auto& d = s.default_settings();
   ImGui::TextDisabled("defaults: tau %.1f m, K %d, S %d, %s", d.tau, d.K, d.S,
                       std::string(model::to_string(d.solver)).c_str());
+  if (ImGui::IsItemHovered()) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32);
+    ImGui::TextUnformatted(model::model_summary(*s.weights()).c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
   if (!v.deterministic && s.plan_source() == debug::PlanSource::Planner && s.has_plan()) {
     ImGui::TextDisabled("round trip %.2f ms (the planner's compute and the protocol)",
                         s.shown_replan_ms());

@@ -64,6 +64,20 @@ Rgba mode_colour(int mode) {
   return kModes[static_cast<std::size_t>(((mode % 8) + 8) % 8)];
 }
 
+Rgba signal_colour(SignalState s) {
+  switch (s) {
+    case SignalState::Red:
+      return palette::kSignalRed;
+    case SignalState::Yellow:
+      return palette::kSignalYellow;
+    case SignalState::Green:
+      return palette::kSignalGreen;
+    case SignalState::Unknown:
+      break;
+  }
+  return palette::kSignalUnknown;
+}
+
 Rgba class_colour(AgentClass c) {
   switch (c) {
     case AgentClass::Car:

@@ -19,6 +19,7 @@ Rgba heat(float v);
 // Attention edges: one hue (palette::kAttention), from faint at 0 to full at 1.
 Rgba attention_colour(float v);
 Rgba class_colour(AgentClass c);
+Rgba signal_colour(SignalState s);
 // Distinct colours for the M modes of a plot (Okabe-Ito order, safe under colour-vision
 // deficiency); repeats after eight.
 Rgba mode_colour(int mode);
@@ -46,6 +47,12 @@ inline constexpr Rgba kBookmark{0.45f, 0.90f, 0.85f, 1};
 // The hue of attention edges: they fade from kBackground towards it with the weight.
 inline constexpr Rgba kAttention{0.70f, 0.0f, 1.0f, 1};
 inline constexpr Rgba kTauCircle{0.25f, 0.85f, 1.0f, 0.6f};
+// Traffic lights, drawn over the stop line or lane they control (and labelled: colour alone is
+// not enough under colour-vision deficiency).
+inline constexpr Rgba kSignalRed{0.95f, 0.12f, 0.12f, 1};
+inline constexpr Rgba kSignalYellow{1.0f, 0.80f, 0.05f, 1};
+inline constexpr Rgba kSignalGreen{0.20f, 0.90f, 0.35f, 1};
+inline constexpr Rgba kSignalUnknown{0.60f, 0.60f, 0.62f, 1};
 }  // namespace palette
 
 }  // namespace gw::viewer

@@ -120,6 +120,32 @@ void SceneRenderer::add_map(const Scene& scene) {
   }
 }
 
+// Each signal of the frame over the element it controls: a stop line in the light's colour, or
+// the last stretch of a lane (where it meets its stop line), with a lamp and its state in words.
+void SceneRenderer::add_signals(const debug::Session& s, std::vector<SceneLabel>& labels) {
+  const Frame& f = s.current_frame();
+  for (const Signal& sig : f.signals) {
+    const auto m = std::find_if(s.scene().map.begin(), s.scene().map.end(),
+                                [&](const MapElement& e) { return e.id == sig.map_id; });
+    if (m == s.scene().map.end() || m->points.size() < 2) continue;
+    std::vector<V2> pts;
+    if (m->type == MapElementType::StopLine) {
+      for (const Point2& p : m->points) pts.push_back(v2(p));
+    } else {
+      pts = {v2(m->points[m->points.size() - 2]), v2(m->points.back())};
+      const V2 along = pts[1] - pts[0];
+      if (along.norm() > 4.0f) pts[0] = pts[1] - along.normalized() * 4.0f;
+    }
+    const Rgba colour = signal_colour(sig.state);
+    ground_.polyline(pts, 0.7f, colour, kMapZ + 0.005f);
+    const V2 lamp = m->type == MapElementType::StopLine ? pts.front() : pts.back();
+    ground_.disc(lamp, 0.9f, palette::kBackground, kOverlayZ, 16);
+    ground_.disc(lamp, 0.65f, colour, kOverlayZ + 0.001f, 16);
+    labels.push_back({Eigen::Vector3f(lamp.x(), lamp.y(), 0.5f), std::string(to_string(sig.state)),
+                      colour, label_priority::kEdge});
+  }
+}
+
 void SceneRenderer::add_history(const debug::Session& s) {
   constexpr int kTrail = 8;
   const Scene& scene = s.scene();
@@ -423,6 +449,7 @@ void SceneRenderer::render(const debug::Session& s, const ViewState& v, int widt
   view_hi_ = v.camera.centre + margin;
   ground_.set_dash_clip(view_lo_, view_hi_);
   add_map(s.scene());
+  add_signals(s, labels);
   if (v.show_history) add_history(s);
   if (v.show_gt_future) add_ground_truth(s);
   if (s.has_plan()) {

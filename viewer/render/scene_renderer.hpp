@@ -49,6 +49,7 @@ class SceneRenderer {
 
  private:
   void add_map(const Scene& scene);
+  void add_signals(const debug::Session& s, std::vector<SceneLabel>& labels);
   void add_history(const debug::Session& s);
   void add_ground_truth(const debug::Session& s);
   void add_ecig_overlay(const debug::Session& s, const ViewState& v,

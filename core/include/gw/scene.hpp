@@ -33,12 +33,18 @@ enum class Command { Left, Straight, Right };
 enum class MapElementType { LaneCenterline, LaneDivider, RoadBoundary, Crosswalk, StopLine };
 inline constexpr int kMapElementTypeCount = 5;
 
+// A traffic light's state as the recording saw it (unknown: a signal whose state was not seen).
+enum class SignalState { Red, Yellow, Green, Unknown };
+inline constexpr int kSignalStateCount = 4;
+
 std::string_view to_string(AgentClass c);
 std::string_view to_string(Command c);
 std::string_view to_string(MapElementType t);
 std::optional<AgentClass> parse_agent_class(std::string_view s);
 std::optional<Command> parse_command(std::string_view s);
 std::optional<MapElementType> parse_map_element_type(std::string_view s);
+std::string_view to_string(SignalState s);
+std::optional<SignalState> parse_signal_state(std::string_view s);
 
 struct Point2 {
   double x = 0, y = 0;
@@ -75,14 +81,23 @@ struct EgoState {
   bool operator==(const EgoState&) const = default;
 };
 
+// The state of the light controlling one stop line or lane (a map element) in one frame.
+struct Signal {
+  std::int64_t map_id = 0;
+  SignalState state = SignalState::Unknown;
+  bool operator==(const Signal&) const = default;
+};
+
 struct Frame {
   double timestamp = 0;  // seconds
   Command command = Command::Straight;
   EgoState ego;
   std::vector<AgentState> agents;
+  std::vector<Signal> signals;  // traffic lights seen this frame; empty where none are
   bool operator==(const Frame&) const = default;
 
   const AgentState* find_agent(std::int64_t id) const;
+  const Signal* find_signal(std::int64_t map_id) const;
 };
 
 struct MapElement {

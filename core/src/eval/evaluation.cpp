@@ -119,7 +119,7 @@ EvalRow evaluate_in_turn(const std::vector<Scene>& scenes, const std::string& me
 }  // namespace
 
 EvalRow summarise(const std::string& method, const std::vector<FrameResult>& results) {
-  std::array<double, 6> l2_sum{}, col_sum{};
+  std::array<double, 6> l2_sum{}, col_sum{}, moving_sum{}, static_sum{};
   std::array<bool, 6> covered{};
   std::set<std::string> scenes;
   std::vector<double> times;
@@ -134,6 +134,8 @@ EvalRow summarise(const std::string& method, const std::vector<FrameResult>& res
       covered[h] = true;
       l2_sum[h] += r.scores->l2[h];
       col_sum[h] += r.scores->collision[h];
+      moving_sum[h] += r.scores->collision_moving[h];
+      static_sum[h] += r.scores->collision_static[h];
     }
   }
   EvalRow row;
@@ -144,8 +146,12 @@ EvalRow summarise(const std::string& method, const std::vector<FrameResult>& res
     const bool some = frames > 0 && covered[h];
     row.l2[h] = some ? l2_sum[h] / frames : std::nan("");
     row.collision[h] = some ? 100.0 * col_sum[h] / frames : std::nan("");
+    row.collision_moving[h] = some ? 100.0 * moving_sum[h] / frames : std::nan("");
+    row.collision_static[h] = some ? 100.0 * static_sum[h] / frames : std::nan("");
     row.l2_avg += row.l2[h] / 6;
     row.collision_avg += row.collision[h] / 6;
+    row.collision_moving_avg += row.collision_moving[h] / 6;
+    row.collision_static_avg += row.collision_static[h] / 6;
   }
   row.replan_ms = median(times);
   return row;

@@ -14,6 +14,10 @@ HorizonScores horizon_scores(const metrics::FramePlanMetrics& m, double period) 
     const auto i = static_cast<std::size_t>(h - 1);
     s.l2[i] = covered ? metrics::l2_up_to(m, steps) : std::nan("");
     s.collision[i] = covered ? metrics::collision_up_to(m, steps) : std::nan("");
+    s.collision_moving[i] =
+        covered ? metrics::share_up_to(m.collision_moving, steps) : std::nan("");
+    s.collision_static[i] =
+        covered ? metrics::share_up_to(m.collision_static, steps) : std::nan("");
   }
   return s;
 }

@@ -37,6 +37,9 @@ std::vector<std::string> columns() {
   for (const char* m :
        {"partner_id", "partner_class", "partner_step", "chosen_mode", "confidence", "replan_ms"})
     c.emplace_back(m);
+  for (const char* m : {"col_moving_", "col_static_"}) {
+    for (int h = 1; h <= 6; ++h) c.push_back(m + std::to_string(h) + "s");
+  }
   return c;
 }
 
@@ -127,6 +130,14 @@ FrameResult parse_result(const LineReader& in) {
     if (std::isfinite(s.collision[h]) && (s.collision[h] < 0 || s.collision[h] > 1))
       in.fail(11 + h, "a fraction of steps in [0, 1], found '" + in.text(11 + h) + "'");
     any = any || std::isfinite(s.l2[h]);
+    for (std::size_t c : {23 + h, 29 + h}) {
+      double& v = c < 29 ? s.collision_moving[h] : s.collision_static[h];
+      v = in.number(c);
+      if (std::isfinite(v) != std::isfinite(s.l2[h]))
+        in.fail(c, "a collision share without its L2 (or the other way round)");
+      if (std::isfinite(v) && (v < 0 || v > 1))
+        in.fail(c, "a fraction of steps in [0, 1], found '" + in.text(c) + "'");
+    }
   }
   if (any) r.scores = s;
   r.partner_id = in.integer(17, -1, 0);
@@ -162,7 +173,15 @@ std::string per_frame_csv(const std::vector<FrameResult>& rows) {
            (partner ? std::string(to_string(r.partner_class)) : std::string()) + "," +
            (r.partner_step >= 0 ? std::to_string(r.partner_step) : std::string()) + "," +
            (r.chosen_mode >= 0 ? std::to_string(r.chosen_mode) : std::string()) + "," +
-           exact(r.confidence) + "," + fixed(r.replan_ms, "%.3f") + "\n";
+           exact(r.confidence) + "," + fixed(r.replan_ms, "%.3f");
+    for (int pass = 0; pass < 2; ++pass) {
+      for (std::size_t h = 0; h < 6; ++h) {
+        out += ",";
+        if (r.scores)
+          out += exact(pass == 0 ? r.scores->collision_moving[h] : r.scores->collision_static[h]);
+      }
+    }
+    out += "\n";
   }
   return out;
 }

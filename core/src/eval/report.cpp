@@ -30,13 +30,22 @@ std::string csv_table(const std::vector<EvalRow>& rows) {
   for (int h = 1; h <= 6; ++h) out << ",l2_" << h << "s";
   out << ",l2_avg";
   for (int h = 1; h <= 6; ++h) out << ",col_" << h << "s";
-  out << ",col_avg,replan_ms\n";
+  out << ",col_avg,replan_ms";
+  for (const char* kind : {"col_moving_", "col_static_"}) {
+    for (int h = 1; h <= 6; ++h) out << "," << kind << h << "s";
+    out << "," << kind << "avg";
+  }
+  out << "\n";
   for (const EvalRow& r : rows) {
     out << csv_field(r.method) << "," << r.scenes << "," << r.frames;
     for (double v : r.l2) out << "," << num(v, 4);
     out << "," << num(r.l2_avg, 4);
     for (double v : r.collision) out << "," << num(v, 4);
-    out << "," << num(r.collision_avg, 4) << "," << num(r.replan_ms, 3) << "\n";
+    out << "," << num(r.collision_avg, 4) << "," << num(r.replan_ms, 3);
+    for (double v : r.collision_moving) out << "," << num(v, 4);
+    out << "," << num(r.collision_moving_avg, 4);
+    for (double v : r.collision_static) out << "," << num(v, 4);
+    out << "," << num(r.collision_static_avg, 4) << "\n";
   }
   return out.str();
 }

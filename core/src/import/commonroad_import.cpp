@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "gw/driving_command.hpp"
@@ -362,17 +363,39 @@ void add_frames(Scene& scene, const EgoTrack& ego, const std::vector<Obstacle>& 
   }
 }
 
+// The map elements each traffic light controls (by light id): the stop line of every lanelet that
+// refers to the light, or its centre line where it has none.
+using ControlledElements = std::map<std::int64_t, std::vector<std::int64_t>>;
+
 // Lanelets: centre-line, and each bound once (a boundary where no lanelet is adjacent); returns
 // how many lanelets there were.
 int add_map(const Reader& rd, const XMLElement* root, Scene& scene,
-            std::map<std::string, int>& map_counts, std::map<std::string, int>& dropped) {
-  std::set<std::string> seen;
-  auto add = [&](MapElementType type, std::vector<Point2> pts) {
-    if (type != MapElementType::Crosswalk && type != MapElementType::LaneCenterline &&
-        !seen.insert(line_key(pts)).second)
-      return;
-    scene.map.push_back({static_cast<std::int64_t>(scene.map.size()), type, std::move(pts)});
+            std::map<std::string, int>& map_counts, ControlledElements& controlled) {
+  std::map<std::string, std::int64_t> seen;
+  auto add = [&](MapElementType type, std::vector<Point2> pts) -> std::int64_t {
+    const bool shared = type != MapElementType::Crosswalk && type != MapElementType::LaneCenterline;
+    if (shared) {
+      const auto it = seen.find(line_key(pts));
+      if (it != seen.end()) return it->second;
+    }
+    const auto id = static_cast<std::int64_t>(scene.map.size());
+    if (shared) seen.emplace(line_key(pts), id);
+    scene.map.push_back({id, type, std::move(pts)});
     ++map_counts[std::string(to_string(type))];
+    return id;
+  };
+  auto light_refs = [&](const XMLElement* e, const std::string& field) {
+    std::vector<std::int64_t> refs;
+    for (const XMLElement* r = e ? e->FirstChildElement("trafficLightRef") : nullptr; r;
+         r = r->NextSiblingElement("trafficLightRef")) {
+      const char* text = r->Attribute("ref");
+      char* end = nullptr;
+      const long long v = text ? std::strtoll(text, &end, 10) : 0;
+      if (!text || end == text || *end != '\0')
+        rd.fail(field + ".trafficLightRef.ref", "expected an integer attribute");
+      refs.push_back(v);
+    }
+    return refs;
   };
   int lanelets = 0;
   for (const XMLElement* l = root->FirstChildElement("lanelet"); l;
@@ -387,7 +410,9 @@ int add_map(const Reader& rd, const XMLElement* root, Scene& scene,
       add(MapElementType::Crosswalk, poly);
       continue;
     }
-    add(MapElementType::LaneCenterline, centre_line(left, right));
+    const std::int64_t centre = add(MapElementType::LaneCenterline, centre_line(left, right));
+    std::vector<std::int64_t> lights = light_refs(l, field);
+    std::int64_t controlled_element = centre;
     add(l->FirstChildElement("adjacentLeft") ? MapElementType::LaneDivider
                                              : MapElementType::RoadBoundary,
         left);
@@ -399,15 +424,105 @@ int add_map(const Reader& rd, const XMLElement* root, Scene& scene,
       for (const XMLElement* p = stop->FirstChildElement("point"); p;
            p = p->NextSiblingElement("point"))
         pts.push_back(rd.point(p, field + ".stopLine.point"));
-      if (pts.size() >= 2) add(MapElementType::StopLine, pts);
+      if (pts.size() >= 2) controlled_element = add(MapElementType::StopLine, pts);
+      for (std::int64_t ref : light_refs(stop, field + ".stopLine")) lights.push_back(ref);
     }
+    for (std::int64_t light : lights) {
+      auto& elements = controlled[light];
+      if (std::find(elements.begin(), elements.end(), controlled_element) == elements.end())
+        elements.push_back(controlled_element);
+    }
+  }
+  return lanelets;
+}
+
+// One traffic light's cycle: (duration in time steps, state) in order, and its offset.
+struct LightCycle {
+  std::vector<std::pair<long, std::optional<SignalState>>> phases;
+  long offset = 0, total = 0;
+  // commonroad-io's rule: the phase at (step - offset) modulo the cycle.
+  std::optional<SignalState> at(long step) const {
+    long t = ((step - offset) % total + total) % total;
+    for (const auto& [duration, state] : phases) {
+      if (t < duration) return state;
+      t -= duration;
+    }
+    return std::nullopt;
+  }
+};
+
+LightCycle read_cycle(const Reader& rd, const XMLElement* light, const std::string& field) {
+  LightCycle c;
+  const XMLElement* cycle = rd.child(light, "cycle", field);
+  int i = 0;
+  for (const XMLElement* e = cycle->FirstChildElement("cycleElement"); e;
+       e = e->NextSiblingElement("cycleElement"), ++i) {
+    const std::string f = field + ".cycle.cycleElement[" + std::to_string(i) + "]";
+    const double d = rd.number(rd.child(e, "duration", f), f + ".duration");
+    if (!(d >= 1 && d <= kMaxTimeStep) || std::abs(d - std::round(d)) > 1e-6)
+      rd.fail(f + ".duration", "expected a whole number of time steps in [1, 1e7]");
+    const XMLElement* colour = rd.child(e, "color", f);
+    const std::string name = colour->GetText() ? colour->GetText() : "";
+    std::optional<SignalState> state;
+    if (name == "red" || name == "redYellow") {
+      state = SignalState::Red;  // red-yellow: still stop, green is next
+    } else if (name == "yellow") {
+      state = SignalState::Yellow;
+    } else if (name == "green") {
+      state = SignalState::Green;
+    } else if (name != "inactive") {
+      rd.fail(f + ".color", "unknown colour '" + printable(name, 40) +
+                                "' (expected red, redYellow, yellow, green or inactive)");
+    }
+    c.phases.push_back({std::lround(d), state});
+    c.total += std::lround(d);
+  }
+  if (c.phases.empty()) rd.fail(field + ".cycle", "expected at least one <cycleElement>");
+  if (const XMLElement* off = cycle->FirstChildElement("timeOffset")) {
+    const double v = rd.number(off, field + ".cycle.timeOffset");
+    if (!(std::abs(v) <= kMaxTimeStep) || std::abs(v - std::round(v)) > 1e-6)
+      rd.fail(field + ".cycle.timeOffset", "expected a whole number of time steps");
+    c.offset = std::lround(v);
+  }
+  return c;
+}
+
+// Each active traffic light's state at every frame, on the elements it controls; returns how many
+// lights were imported.
+int add_signals(const Reader& rd, const XMLElement* root, Scene& scene, long first_step, double dt,
+                const ControlledElements& controlled, std::map<std::string, int>& dropped) {
+  int imported = 0;
+  for (const XMLElement* l = root->FirstChildElement("trafficLight"); l;
+       l = l->NextSiblingElement("trafficLight")) {
+    const std::int64_t id = rd.id(l, "trafficLight");
+    const std::string field = "trafficLight[id=" + std::to_string(id) + "]";
+    const XMLElement* active = l->FirstChildElement("active");
+    if (active && active->GetText() && std::string(active->GetText()) == "false") {
+      ++dropped["inactive traffic lights"];
+      continue;
+    }
+    const auto it = controlled.find(id);
+    if (it == controlled.end()) {
+      ++dropped["traffic lights no lanelet refers to"];
+      continue;
+    }
+    const LightCycle cycle = read_cycle(rd, l, field);
+    for (Frame& f : scene.frames) {
+      const long step = first_step + std::lround(f.timestamp / dt);
+      const auto state = cycle.at(step);
+      if (!state) continue;
+      for (std::int64_t element : it->second) {
+        if (!f.find_signal(element)) f.signals.push_back({element, *state});
+      }
+    }
+    ++imported;
   }
   for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
-    if (tag == "trafficSign" || tag == "trafficLight" || tag == "intersection")
+    if (tag == "trafficSign" || tag == "intersection")
       ++dropped[tag + " elements (not in the scene format)"];
   }
-  return lanelets;
+  return imported;
 }
 
 }  // namespace
@@ -447,7 +562,10 @@ Scene import_commonroad_xml(std::string_view xml, const std::string& path,
   scene.ego_size = ego.size;
   std::set<std::int64_t> used;
   add_frames(scene, ego, obstacles, stride, dt, o, dropped, per_class, used);
-  const int lanelets = add_map(rd, root, scene, map_counts, dropped);
+  ControlledElements controlled;
+  const int lanelets = add_map(rd, root, scene, map_counts, controlled);
+  const int lights =
+      add_signals(rd, root, scene, ego.track.begin()->first, dt, controlled, dropped);
 
   nlohmann::ordered_json prov;
   prov["importer"] = "gwdebug import (CommonRoad)";
@@ -474,6 +592,11 @@ Scene import_commonroad_xml(std::string_view xml, const std::string& path,
                          " obstacles: " + join_counts(per_class));
   report.lines.push_back("  " + std::to_string(scene.map.size()) + " map elements from " +
                          std::to_string(lanelets) + " lanelets: " + join_counts(map_counts));
+  if (lights > 0) {
+    report.lines.push_back("  " + std::to_string(lights) +
+                           " traffic lights, their cycles as per-frame states on the stop lines "
+                           "(or lanes) that refer to them");
+  }
   report.lines.push_back("  dropped: " +
                          (dropped.empty() ? std::string("nothing") : join_counts(dropped)));
   return scene;

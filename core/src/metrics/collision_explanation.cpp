@@ -12,17 +12,16 @@ std::vector<PlanCollision> explain_collisions(const Scene& scene, std::size_t fr
   std::vector<PlanCollision> out;
   const auto m = evaluate_plan(scene, frame, plan);
   if (!m) return out;
-  const Frame& f = scene.frames.at(frame);
   const std::vector<OrientedBox> ego = planned_ego_boxes(scene, frame, plan);
+  std::vector<FutureBox> boxes;
   for (std::size_t k = 0; k < ego.size(); ++k) {
     const std::size_t first = out.size();
-    for (const AgentState& a : f.agents) {
-      if (k >= a.future.size()) continue;
-      const OrientedBox box = box_of(a.future[k], a.size);
-      const double depth = overlap_depth(ego[k], box);
+    ground_truth_boxes(scene, frame, k, boxes);
+    for (const FutureBox& b : boxes) {
+      const double depth = overlap_depth(ego[k], b.box);
       if (depth < 0) continue;
-      out.push_back({static_cast<int>(k), static_cast<double>(k + 1) * scene.period, a.id, a.cls,
-                     depth, !m->gt_collides[k], ego[k], box});
+      out.push_back({static_cast<int>(k), static_cast<double>(k + 1) * scene.period, b.id, b.cls,
+                     depth, !m->gt_collides[k], ego[k], b.box});
     }
     std::stable_sort(
         out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),

@@ -38,15 +38,49 @@ std::vector<OrientedBox> ego_boxes(const Pose& start, const std::vector<Point2>&
   return boxes;
 }
 
-bool overlaps_any_agent(const Frame& f, std::size_t step, const OrientedBox& ego) {
-  for (const AgentState& a : f.agents) {
-    if (step >= a.future.size()) continue;
-    if (boxes_overlap(ego, box_of(a.future[step], a.size))) return true;
+// The scene's frame `step` + 1 periods after `frame`, if it has one (timestamps within 10 % of a
+// period, as the format's validation allows).
+const Frame* frame_at_step(const Scene& scene, std::size_t frame, std::size_t step) {
+  const std::size_t later = frame + step + 1;
+  if (later >= scene.frames.size()) return nullptr;
+  const double want = scene.frames[frame].timestamp + static_cast<double>(step + 1) * scene.period;
+  const Frame& f = scene.frames[later];
+  return std::fabs(f.timestamp - want) <= 0.1 * scene.period ? &f : nullptr;
+}
+
+bool is_static(AgentClass c) {
+  return c == AgentClass::Barrier || c == AgentClass::TrafficCone || c == AgentClass::Other;
+}
+
+struct Overlaps {
+  bool any = false, moving = false, fixed = false;
+};
+
+Overlaps overlaps(const std::vector<FutureBox>& boxes, const OrientedBox& ego) {
+  Overlaps o;
+  for (const FutureBox& b : boxes) {
+    if (!boxes_overlap(ego, b.box)) continue;
+    o.any = true;
+    (is_static(b.cls) ? o.fixed : o.moving) = true;
   }
-  return false;
+  return o;
 }
 
 }  // namespace
+
+void ground_truth_boxes(const Scene& scene, std::size_t frame, std::size_t step,
+                        std::vector<FutureBox>& out) {
+  out.clear();
+  const Frame& f = scene.frames.at(frame);
+  for (const AgentState& a : f.agents) {
+    if (step < a.future.size()) out.push_back({a.id, a.cls, box_of(a.future[step], a.size)});
+  }
+  const Frame* later = frame_at_step(scene, frame, step);
+  if (!later) return;
+  for (const AgentState& a : later->agents) {
+    if (!f.find_agent(a.id)) out.push_back({a.id, a.cls, box_of(a.pose, a.size)});
+  }
+}
 
 std::optional<FramePlanMetrics> evaluate_plan(const Scene& scene, std::size_t frame,
                                               const std::vector<Point2>& plan) {
@@ -60,11 +94,16 @@ std::optional<FramePlanMetrics> evaluate_plan(const Scene& scene, std::size_t fr
   const auto planned_boxes = ego_boxes(f.ego.pose, planned);
   const auto truth_boxes = ego_boxes(f.ego.pose, truth);
   FramePlanMetrics m;
+  std::vector<FutureBox> boxes;
   for (std::size_t k = 0; k < plan.size(); ++k) {
     m.l2.push_back(std::hypot(planned[k].x - truth[k].x, planned[k].y - truth[k].y));
-    const bool gt = overlaps_any_agent(f, k, truth_boxes[k]);
+    ground_truth_boxes(scene, frame, k, boxes);
+    const bool gt = overlaps(boxes, truth_boxes[k]).any;
+    const Overlaps hit = gt ? Overlaps{} : overlaps(boxes, planned_boxes[k]);
     m.gt_collides.push_back(gt);
-    m.collision.push_back(!gt && overlaps_any_agent(f, k, planned_boxes[k]));
+    m.collision.push_back(hit.any);
+    m.collision_moving.push_back(hit.moving);
+    m.collision_static.push_back(hit.fixed);
   }
   return m;
 }
@@ -97,9 +136,13 @@ double l2_up_to(const FramePlanMetrics& m, int steps) {
 }
 
 double collision_up_to(const FramePlanMetrics& m, int steps) {
-  const int n = std::min<int>(steps, static_cast<int>(m.collision.size()));
+  return share_up_to(m.collision, steps);
+}
+
+double share_up_to(const std::vector<char>& per_step, int steps) {
+  const int n = std::min<int>(steps, static_cast<int>(per_step.size()));
   double sum = 0;
-  for (int k = 0; k < n; ++k) sum += m.collision[static_cast<std::size_t>(k)];
+  for (int k = 0; k < n; ++k) sum += per_step[static_cast<std::size_t>(k)];
   return n > 0 ? sum / n : 0.0;
 }
 

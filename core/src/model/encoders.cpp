@@ -44,14 +44,16 @@ void Encoders::run(const ModelInputs& in, EncodedFrame& out) {
   out.q_motion_is_f_plus_mode = true;
 
   const int P = in.map_elements(), Pp = a.map_points;
-  nn::ensure(points_, P * Pp, 2 + kNumMapTypes);
+  nn::ensure(points_, P * Pp, a.map_input_width());
   points_.setZero();
   for (int p = 0; p < P; ++p) {
+    const int signal = a.map_signals ? in.map_signal[static_cast<std::size_t>(p)] : 0;
     for (int j = 0; j < Pp; ++j) {
       const int r = p * Pp + j;
       points_(r, 0) = in.map_pts(p, 2 * j) * kInvPosScale;
       points_(r, 1) = in.map_pts(p, 2 * j + 1) * kInvPosScale;
       points_(r, 2 + in.map_type[static_cast<std::size_t>(p)]) = 1.0f;
+      if (signal > 0) points_(r, 2 + kNumMapTypes + signal - 1) = 1.0f;
     }
   }
   w_->map_encoder.forward(points_, hidden_, point_features_);

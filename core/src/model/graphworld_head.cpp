@@ -477,12 +477,19 @@ void GraphWorldHead::ego_plans(const nn::Mat& wstate, const ModelInputs& in, con
 
   // Ego plans from Q'_plan = Q~_ego + w_ego.
   out.q_plan = tr.q_ego_tilde.rowwise() + wstate.row(N);
+  if (a.plan_attends_motion) plan_attends_motion(wstate, N, out);
   w.plan_head.forward(out.q_plan, ws.plan_hidden, ws.plan_out);
-  ws.plan_logits = ws.plan_out.col(0).transpose();
+  if (a.plan_score_head) {
+    w.plan_score.forward(out.q_plan, ws.plan_hidden, ws.plan_score_out);
+    ws.plan_logits = ws.plan_score_out.col(0).transpose();
+  } else {
+    ws.plan_logits = ws.plan_out.col(0).transpose();
+  }
   out.plan_logits = ws.plan_logits.row(0);
   nn::softmax_rows(ws.plan_logits);
   out.plan_prob = ws.plan_logits.row(0);
   out.plan_traj = kTrajScale * ws.plan_out.rightCols(2 * T);
+  if (a.plan_anchors) out.plan_traj += w.plan_anchors;
   if (prior) {
     for (int k = 0; k < T; ++k) {
       const float t = a.step_seconds * static_cast<float>(k + 1);
@@ -493,6 +500,41 @@ void GraphWorldHead::ego_plans(const nn::Mat& wstate, const ModelInputs& in, con
   Eigen::Index best = 0;
   out.plan_prob.maxCoeff(&best);
   out.chosen_mode = static_cast<int>(best);
+}
+
+// Q_plan <- LN(Q_plan + CrossAttn(Q_plan, [α ⊙ Q'_motion of the selected agents; w_ego])). Only
+// the selected agents' modes are keys (the reference masks the others out); the weights are then
+// spread to the reference's layout, one column per (agent, mode) and one for w_ego.
+void GraphWorldHead::plan_attends_motion(const nn::Mat& wstate, int N, Decoded& out) {
+  const ModelWeights& w = *w_;
+  Workspace& ws = ws_;
+  const Architecture& a = w.config.arch;
+  const int M = a.M, C = a.C;
+  int agents = 0;
+  for (int r : ws.active_rows) agents += r < N ? 1 : 0;
+  nn::ensure(ws.plan_keys, agents * M + 1, C);
+  int k = 0;
+  for (int r : ws.active_rows) {
+    if (r >= N) continue;
+    for (int m = 0; m < M; ++m)
+      ws.plan_keys.row(k * M + m) = out.alpha(r, m) * out.q_motion_prime.row(r * M + m);
+    ++k;
+  }
+  ws.plan_keys.row(agents * M) = wstate.row(N);
+  ws.plan_key_valid.assign(at(agents * M + 1), 1);
+  w.plan_motion_attn.forward(out.q_plan, ws.plan_keys, ws.plan_key_valid, ws.plan_attn,
+                             ws.plan_attn_out, &ws.plan_attn_weights);
+  out.q_plan += ws.plan_attn_out;
+  w.plan_motion_norm.forward_inplace(out.q_plan);
+  nn::ensure(out.plan_motion_attn, ws.plan_attn_weights.rows(), N * M + 1);
+  out.plan_motion_attn.setZero();
+  k = 0;
+  for (int r : ws.active_rows) {
+    if (r >= N) continue;
+    out.plan_motion_attn.middleCols(r * M, M) = ws.plan_attn_weights.middleCols(k * M, M);
+    ++k;
+  }
+  out.plan_motion_attn.col(N * M) = ws.plan_attn_weights.col(agents * M);
 }
 
 // Q'_motion = LN(Q_motion + phi_c(W_n)) for every (agent, mode) pair, then Z = Q' Sᵀ.

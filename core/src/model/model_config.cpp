@@ -158,6 +158,10 @@ ModelConfig parse_model_config(const std::string& text, const std::string& file)
   c.arch.wscp = r.flag("wscp");
   c.arch.velocity_prior = r.flag("velocity_prior");
   c.arch.step_seconds = r.number("step_seconds");
+  c.arch.plan_anchors = r.flag("plan_anchors");
+  c.arch.plan_attends_motion = r.flag("plan_attends_motion");
+  c.arch.map_signals = r.flag("map_signals");
+  c.arch.plan_score_head = r.flag("plan_score_head");
   c.defaults.K = r.integer("K");
   c.defaults.tau = r.number("tau");
   c.defaults.S = r.integer("S");

@@ -119,6 +119,8 @@ ModelInputs build_model_inputs(const Scene& scene, std::size_t k, const Architec
     }
     in.map_type.push_back(kept[static_cast<std::size_t>(p)].type);
     in.map_ids.push_back(kept[static_cast<std::size_t>(p)].id);
+    const Signal* sig = frame.find_signal(kept[static_cast<std::size_t>(p)].id);
+    in.map_signal.push_back(sig ? 1 + static_cast<int>(sig->state) : 0);
   }
   return in;
 }

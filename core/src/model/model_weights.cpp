@@ -22,6 +22,13 @@ class ParameterReader {
     t.copy_to(std::span<float>(m.data(), static_cast<std::size_t>(m.size())));
     return m;
   }
+  // A [a, b, c] tensor as an [a, b * c] matrix (row-major, like the file).
+  nn::Mat tensor3(const std::string& name, int a, int b, int c) {
+    const TensorView& t = take(name, {a, b, c});
+    nn::Mat m(a, b * c);
+    t.copy_to(std::span<float>(m.data(), static_cast<std::size_t>(m.size())));
+    return m;
+  }
   nn::Vec vector(const std::string& name, int n) {
     const TensorView& t = take(name, {n});
     nn::Vec v(n);
@@ -128,7 +135,7 @@ std::shared_ptr<const ModelWeights> ModelWeights::from_file(const SafeTensorsFil
   w->agent_encoder = r.mlp("encoders.agent_encoder", L * kStateDim + kNumClasses + 2, C, C);
   w->ego_encoder = r.mlp("encoders.ego_encoder", L * kStateDim, C, C);
   w->command_embedding = r.matrix("encoders.command_embedding.weight", kNumCommands, C);
-  w->map_encoder = r.mlp("encoders.map_encoder", 2 + kNumMapTypes, C, C);
+  w->map_encoder = r.mlp("encoders.map_encoder", a.map_input_width(), C, C);
   w->nbr_self_attn = r.attention("ecig.nbr_self_attn", C, a.heads);
   w->nbr_self_norm = r.layer_norm("ecig.nbr_self_norm", C);
   w->cross_attn = r.attention("ecig.cross_attn", C, a.heads);
@@ -151,6 +158,12 @@ std::shared_ptr<const ModelWeights> ModelWeights::from_file(const SafeTensorsFil
   w->f_imp = r.mlp("wscp.f_imp", 2 * C, C, 1);
   w->motion_head = r.mlp("heads.motion", C, C, 1 + 2 * T);
   w->plan_head = r.mlp("heads.plan", C, C, 1 + 2 * T);
+  if (a.plan_score_head) w->plan_score = r.mlp("heads.plan_score", C, C, 1);
+  if (a.plan_anchors) w->plan_anchors = r.tensor3("heads.plan_anchors", a.M_ego, T, 2);
+  if (a.plan_attends_motion) {
+    w->plan_motion_attn = r.attention("heads.plan_motion_attn", C, a.heads);
+    w->plan_motion_norm = r.layer_norm("heads.plan_motion_norm", C);
+  }
   r.check_nothing_left();
   return w;
 }

@@ -185,6 +185,8 @@ std::string plan_request(std::uint64_t id, const Scene& scene, std::size_t frame
   add_mat(w, "inputs.map_pts", {P, in.map_pts.cols() / 2, 2}, in.map_pts);
   std::vector<float> types(in.map_type.begin(), in.map_type.end());
   w.add("inputs.map_type", DType::F32, {P}, types);
+  std::vector<float> signals(in.map_signal.begin(), in.map_signal.end());
+  w.add("inputs.map_signal", DType::F32, {P}, signals);
   for (const std::string_view name :
        {tensor_names::kInstanceFeatures, tensor_names::kEgoFeature, tensor_names::kMotionQueries,
         tensor_names::kPlanningQueries, tensor_names::kMapEmbedding}) {

@@ -21,6 +21,9 @@ struct EvalRow {
   int scenes = 0, frames = 0;
   std::array<double, 6> l2{}, collision{};  // metres; percent
   double l2_avg = 0, collision_avg = 0;     // mean over the six horizons
+  // The collision columns split by what was hit (metrics::FramePlanMetrics); percent.
+  std::array<double, 6> collision_moving{}, collision_static{};
+  double collision_moving_avg = 0, collision_static_avg = 0;
   double replan_ms = 0;  // median over frames of the head's replan (neighbour selection to decode;
                          // scene features and encoders excluded); 0 for baselines without a model
 };

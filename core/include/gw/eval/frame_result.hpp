@@ -16,6 +16,8 @@ namespace gw::eval {
 // (metrics::l2_up_to, collision_up_to as a fraction of steps); NaN past the end of the plan.
 struct HorizonScores {
   std::array<double, 6> l2{}, collision{};
+  // collision split by what was hit: moving road users, static objects (a step can be both).
+  std::array<double, 6> collision_moving{}, collision_static{};
 };
 
 // One scene frame of one evaluated method or grid point: what a row of the aggregate table is

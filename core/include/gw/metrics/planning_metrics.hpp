@@ -20,7 +20,23 @@ struct FramePlanMetrics {
   std::vector<double> l2;         // metres between planned and ground-truth ego position
   std::vector<char> collision;    // planned ego box overlaps another agent's ground-truth box
   std::vector<char> gt_collides;  // the ground-truth ego box itself overlaps there (not counted)
+  // The counted collisions split by what was hit: a vehicle, cyclist or pedestrian, or a static
+  // object (barrier, traffic cone, other). A step can count in both.
+  std::vector<char> collision_moving, collision_static;
 };
+
+// An agent's ground-truth box one future step ahead of a frame.
+struct FutureBox {
+  std::int64_t id = 0;
+  AgentClass cls = AgentClass::Other;
+  OrientedBox box;
+};
+
+// The ground-truth boxes `step` + 1 periods after `frame` (SparseDrive's rule: every box present at
+// that time): the futures of the frame's agents, then the agents of the scene's frame at that time,
+// where the recording has it, that are not in `frame` (they enter later). Into `out`, replaced.
+void ground_truth_boxes(const Scene& scene, std::size_t frame, std::size_t step,
+                        std::vector<FutureBox>& out);
 
 // Evaluates a plan given in the frame's ego coordinates (x forward, y left), one point per future
 // step. Empty when the frame's ground-truth ego future is shorter than the plan.
@@ -54,6 +70,7 @@ class HorizonAccumulator {
 
 // Value at horizon h of a single frame, for per-frame curves.
 double l2_up_to(const FramePlanMetrics& m, int steps);
-double collision_up_to(const FramePlanMetrics& m, int steps);  // fraction of steps in [0, 1]
+double collision_up_to(const FramePlanMetrics& m, int steps);      // fraction of steps in [0, 1]
+double share_up_to(const std::vector<char>& per_step, int steps);  // the same for any flag
 
 }  // namespace gw::metrics

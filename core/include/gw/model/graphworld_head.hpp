@@ -43,6 +43,7 @@ class GraphWorldHead {
   void importance(const EncodedFrame& enc, int N, Eigen::Index agents_active, Decoded& out);
   void motion_head(const ModelInputs& in, int N, Decoded& out);
   void ego_plans(const nn::Mat& w, const ModelInputs& in, const Trace& tr, int N, Decoded& out);
+  void plan_attends_motion(const nn::Mat& w, int N, Decoded& out);
   // Q'_motion and the stacked first-layer product Z = Q' Sᵀ (into the workspace's fused).
   void first_layers_dense(const EncodedFrame& enc, int N, nn::Mat& q_prime);
   void first_layers_factored(const EncodedFrame& enc, int N, nn::Mat& q_prime);
@@ -60,7 +61,9 @@ class GraphWorldHead {
   nn::Vec stacked_beta_, modes_sq_;
   // Buffers kept between replans; each has one use so that shapes stay fixed.
   struct Workspace {
-    nn::MultiheadAttention::Scratch self_attn, cross_attn, int_attn;
+    nn::MultiheadAttention::Scratch self_attn, cross_attn, int_attn, plan_attn;
+    nn::Mat plan_keys, plan_attn_out, plan_attn_weights, plan_score_out;
+    std::vector<char> plan_key_valid;
     nn::Mat self_out, cross_out, int_out;
     nn::Mat rel_hidden, phi_a_hidden, phi_e_hidden, tgt_hidden;
     nn::Mat state, state_next, gru_in, gru_gi, gru_gh, ego_scaled, ego_h, nbr_rows, nbr_scaled,

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "gw/model/model_schema.hpp"  // generated from python/graphworld/model_schema.json
+#include "gw/scene.hpp"
 
 namespace gw::model {
 
@@ -14,6 +15,8 @@ inline constexpr int kStateDim = schema::kStateDim;
 inline constexpr int kNumClasses = schema::kNumClasses;
 inline constexpr int kNumMapTypes = schema::kNumMapTypes;
 inline constexpr int kNumCommands = schema::kNumCommands;
+inline constexpr int kNumSignalStates = schema::kNumSignalStates;
+static_assert(kNumSignalStates == kSignalStateCount, "the schema and gw::SignalState disagree");
 // Input and output scales of the reference, applied as a float multiply by the inverse.
 inline constexpr float kInvPosScale = static_cast<float>(1.0 / schema::kPosScale);
 inline constexpr float kInvVelScale = static_cast<float>(1.0 / schema::kVelScale);
@@ -61,6 +64,15 @@ struct Architecture {
   // state (ego and agents), one point per step_seconds.
   bool velocity_prior = schema::defaults::velocity_prior;
   float step_seconds = schema::defaults::step_seconds;
+  // Plan selection: plans are offsets from fixed anchors (heads.plan_anchors), and the planning
+  // queries attend to the alpha-weighted motion queries (heads.plan_motion_attn).
+  bool plan_anchors = schema::defaults::plan_anchors;
+  bool plan_attends_motion = schema::defaults::plan_attends_motion;
+  // The plan confidences come from their own MLP (heads.plan_score), not heads.plan's column 0.
+  bool plan_score_head = schema::defaults::plan_score_head;
+  // Map points also carry their element's one-hot traffic-light state (kNumSignalStates inputs).
+  bool map_signals = schema::defaults::map_signals;
+  int map_input_width() const { return 2 + kNumMapTypes + (map_signals ? kNumSignalStates : 0); }
 };
 
 // Changeable between replans without reloading.

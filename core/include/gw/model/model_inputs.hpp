@@ -21,6 +21,7 @@ struct ModelInputs {
   nn::Mat map_pts;                      // [P, map_points * 2]
   std::vector<int> map_type;            // [P]
   std::vector<std::int64_t> map_ids;    // [P] scene map element id of row p
+  std::vector<int> map_signal;          // [P] 0: no signal, else 1 + SignalState
 
   int agents() const { return static_cast<int>(agent_ids.size()); }
   int map_elements() const { return static_cast<int>(map_type.size()); }

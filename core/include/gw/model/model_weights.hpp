@@ -42,6 +42,10 @@ struct ModelWeights {
   nn::Mlp f_imp;
   // heads.*
   nn::Mlp motion_head, plan_head;
+  nn::Mat plan_anchors;                     // heads.plan_anchors [M_ego, T, 2] as [M_ego, 2T]
+  nn::MultiheadAttention plan_motion_attn;  // heads.plan_motion_attn
+  nn::LayerNorm plan_motion_norm;           // heads.plan_motion_norm
+  nn::Mlp plan_score;                       // heads.plan_score
 
   // Loads and checks a weight file: format tag, configuration, then every tensor's name, shape
   // and dtype, and no tensor left over. Throws LoadError naming the first mismatch.

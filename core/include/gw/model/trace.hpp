@@ -14,11 +14,14 @@ struct Decoded {
   nn::Mat motion_logits;   // [N, M]
   nn::Mat motion_prob;     // [N, M] softmax over modes
   nn::Mat motion_traj;     // [N * M, T * 2] ego-frame x, y per step
-  nn::Mat q_plan;          // [M_ego, C] Q~_ego + w_ego
-  nn::Vec plan_logits;     // [M_ego]
-  nn::Vec plan_prob;       // [M_ego]
-  nn::Mat plan_traj;       // [M_ego, T * 2] ego frame
-  int chosen_mode = 0;     // argmax plan_prob
+  nn::Mat q_plan;          // [M_ego, C] Q~_ego + w_ego (then attending to alpha ⊙ Q'_motion)
+  // With plan_attends_motion: [heads * M_ego, N * M + 1], row h * M_ego + q, column n * M + m for
+  // agent n's mode m (zero for unselected agents), the last column w_ego. Else empty.
+  nn::Mat plan_motion_attn;
+  nn::Vec plan_logits;  // [M_ego]
+  nn::Vec plan_prob;    // [M_ego]
+  nn::Mat plan_traj;    // [M_ego, T * 2] ego frame
+  int chosen_mode = 0;  // argmax plan_prob
 };
 
 struct StageTimes {
