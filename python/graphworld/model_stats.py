@@ -37,7 +37,8 @@ def folder_stats(model, folder, max_agents, batch=64):
         for i in range(0, n, batch):
             x = batch_inputs(data, np.arange(i, min(i + batch, n)))
             stats.add(model(x), x)
-    return {"scenes": len(paths), "frames": n, **stats.summary()}
+    return {"scenes": len(paths), "frames": n, "ecig": model.cfg.ecig, "wscp": model.cfg.wscp,
+            **stats.summary()}
 
 
 def markdown_table(rows):
@@ -46,9 +47,12 @@ def markdown_table(rows):
            "| confidence entropy | alpha ~ mode | ECIG fallback |",
            "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for name, r in rows.items():
+        # Without WSCP every alpha is 1; without ECIG there is no radius to fall back from.
+        alpha = f"{r['alpha_mode_r2']:.2f}" if r["wscp"] else "–"
+        fallback = f"{r['fallback_rate']:.1%}" if r["ecig"] else "–"
         out.append(f"| {name} | {r['frames']} | {r['l2_6s']:.2f} | {r['best_l2_6s']:.2f} | "
                    f"{r['chosen_over_best_6s']:.2f} | {r['cv_l2_6s']:.2f} | {r['plan_entropy']:.2f} | "
-                   f"{r['alpha_mode_r2']:.2f} | {r['fallback_rate']:.1%} |")
+                   f"{alpha} | {fallback} |")
     return "\n".join(out)
 
 

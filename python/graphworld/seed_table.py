@@ -85,8 +85,10 @@ def table(groups, baseline, title):
         beats = []
         for k, label in METRICS[:2]:
             worst = max(float(r[k]) for r in groups["full"].values())
-            beats.append(f"{label}: every full-model seed {'beats' if worst < float(baseline[k]) else 'does not beat'} "
-                         f"constant velocity ({worst:.2f} vs {float(baseline[k]):.2f} at worst)")
+            verdict = "every full-model seed beats" if worst < float(baseline[k]) else \
+                "not every full-model seed beats"
+            beats.append(f"{label}: {verdict} constant velocity ({worst:.2f} vs "
+                         f"{float(baseline[k]):.2f} at worst)")
         out += ["- " + "; ".join(beats), ""]
     return "\n".join(out)
 

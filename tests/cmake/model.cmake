@@ -41,7 +41,7 @@ set(GW_DEMO_MODEL ${PROJECT_SOURCE_DIR}/assets/models/graphworld-demo.safetensor
 if(EXISTS ${GW_DEMO_MODEL})
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/head_demo)
   gw_reference_fixture(demo_model ${dir} --size small --weights ${GW_DEMO_MODEL}
-                       --scene ${BUILTIN}/highway_cut_in.gwscene.json --frame 24)
+                       --scene ${BUILTIN}/urban_stop_and_go.gwscene.json --frame 12)
   add_test(NAME cpp_matches_reference_demo_model COMMAND gwmodel_tests --gtest_filter=HeadParitySmall.*)
   set_tests_properties(cpp_matches_reference_demo_model PROPERTIES FIXTURES_REQUIRED head_demo_model
                        ENVIRONMENT GW_HEAD_SMALL_DIR=${dir})

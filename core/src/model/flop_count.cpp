@@ -40,6 +40,9 @@ double replan_flops(const Architecture& a, const InferenceSettings& s, int agent
   f += gemm(R - 1, C, C) + gemm(1, C, C) + gemm(N * M, C, 1);  // W_i, f_ego parts of f_imp; out
   f += gemm(N * M, C, 1 + 2 * T);                              // motion head's second layer
   f += gemm(Me, C, C) + gemm(Me, C, 1 + 2 * T);                // plan head
+  // The planning queries over the selected agents' alpha-weighted modes and w_ego.
+  if (a.plan_attends_motion) f += attention(Me, (R - 1) * M + 1, C);
+  if (a.plan_score_head) f += gemm(Me, C, C) + gemm(Me, C, 1);
   return f;
 }
 
