@@ -147,6 +147,12 @@ def _cache_key(paths, cfg, max_agents):
     return h.hexdigest()[:20]
 
 
+def default_cache_dir():
+    """Where featurised corpora are kept: $XDG_CACHE_HOME (or ~/.cache), then gwdebug/features."""
+    return os.path.join(os.environ.get("XDG_CACHE_HOME") or os.path.expanduser("~/.cache"),
+                        "gwdebug", "features")
+
+
 def cached_dataset(paths, cfg, max_agents, cache_dir, jobs=2):
     """build_dataset, featurised once: the arrays are kept in cache_dir/KEY.npz and read back while
     the scenes, the shapes and the featuriser are unchanged."""

@@ -11,14 +11,13 @@ variance that the mode index explains (1 = alpha is a constant per mode) and the
 
 import argparse
 import json
-import os
 import sys
 
 import numpy as np
 import torch
 
 
-from .dataset import cached_dataset, scene_files
+from .dataset import cached_dataset, default_cache_dir, scene_files
 from .export import load_weights
 from .train import batch_inputs
 from .validation import PlanStats
@@ -28,9 +27,7 @@ def folder_stats(model, folder, max_agents, batch=64):
     paths = scene_files(folder)
     if not paths:
         raise SystemExit(f"error: {folder}: no .gwscene.json files")
-    cache = os.path.join(os.environ.get("XDG_CACHE_HOME") or os.path.expanduser("~/.cache"),
-                         "gwdebug", "features")
-    data, _ = cached_dataset(paths, model.cfg, max_agents, cache)
+    data, _ = cached_dataset(paths, model.cfg, max_agents, default_cache_dir())
     stats = PlanStats(model.cfg)
     n = len(data["command"])
     with torch.no_grad():

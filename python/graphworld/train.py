@@ -26,7 +26,7 @@ import torch
 
 from .config import GraphWorldConfig
 from .anchors import plan_anchors
-from .dataset import INPUT_KEYS, cached_dataset, row_match, scene_files
+from .dataset import INPUT_KEYS, cached_dataset, default_cache_dir, row_match, scene_files
 from .export import save_weights
 from .future_target import future_world_target
 from .losses import (flow_matching_loss, importance_loss, motion_loss, planning_loss,
@@ -166,8 +166,7 @@ def main(argv=None):
     n_val = max(1, int(round(a.val_fraction * len(paths))))
     val_paths = [paths[i] for i in sorted(order[:n_val])]
     train_paths = [paths[i] for i in sorted(order[n_val:])]
-    cache = a.cache or os.path.join(os.environ.get("XDG_CACHE_HOME") or os.path.expanduser("~/.cache"),
-                                    "gwdebug", "features")
+    cache = a.cache or default_cache_dir()
     data, nxt = cached_dataset(train_paths, cfg, a.max_agents, cache)
     vdata, _ = cached_dataset(val_paths, cfg, a.max_agents, cache)
     if a.featurise_only:

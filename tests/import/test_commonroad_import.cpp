@@ -329,6 +329,26 @@ TEST(CommonRoadSignals, InactiveLightsAndBadCyclesAreNamed) {
   EXPECT_NE(error("<trafficLight id=\"7\"><cycle></cycle></trafficLight>")
                 .find("trafficLight[id=7].cycle: expected at least one <cycleElement>"),
             std::string::npos);
+  EXPECT_NE(error("<trafficLight id=\"7\"><cycle><cycleElement><duration>5</duration><color>"
+                  "red</color></cycleElement><timeOffset>2.5</timeOffset></cycle></trafficLight>")
+                .find("trafficLight[id=7].cycle.timeOffset: expected a whole number of time steps"),
+            std::string::npos);
+  ImportReport r2;
+  CommonRoadOptions o;
+  o.ego_obstacle = 4;
+  std::string bad_ref = signal_scenario();
+  const std::string lane_ref = "<trafficLightRef ref=\"7\"/></lanelet>";
+  bad_ref.replace(bad_ref.find(lane_ref), lane_ref.size(),
+                  "<trafficLightRef ref=\"x\"/></lanelet>");
+  try {
+    import_commonroad_xml(bad_ref, "signals.xml", o, r2);
+    ADD_FAILURE() << "a non-integer trafficLightRef was accepted";
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "signals.xml: lanelet[id=2].trafficLightRef.ref: expected an integer attribute"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace gw::import
