@@ -26,6 +26,7 @@ add_library(gwcore STATIC
   src/model/model_config.cpp
   src/model/model_inputs.cpp
   src/model/model_weights.cpp
+  src/model/plan_attention.cpp
   src/model/model_summary.cpp
   src/model/neighbour_selection.cpp
   src/model/flop_count.cpp

@@ -1,4 +1,6 @@
 add_library(gwscenegen STATIC
+  generator/clutter.cpp
+  generator/detection_noise.cpp
   generator/map_builder.cpp
   generator/path.cpp
   generator/recorder.cpp

@@ -59,6 +59,10 @@ PYTHONPATH=python /usr/bin/python3 -m graphworld.model_stats --table "$real" \
 "$gwdebug" eval "$heldout" --model "$full" --grid "tau=10,20,30,40 K=4,8,16" --horizons 2,4,6 \
   --jobs 2 --quiet --csv "$out/neighbours_heldout.csv" \
   --title "Neighbour selection at inference (held-out set, radius strategy)" --markdown "$t/neighbours.md" > /dev/null
+"$gwdebug" eval "$heldout" --model "$full" --grid "K=4,8 static=keep,ignore" --horizons 2,4,6 \
+  --jobs 2 --quiet --csv "$out/static_heldout.csv" \
+  --title "Static clutter at inference (held-out set, tau 30 m): ignore-static leaves cones, barriers and other objects out of ECIG" \
+  --markdown "$t/static.md" > /dev/null
 "$gwdebug" eval "$heldout" --model "$full" --grid "S=1,2,4 solver=euler,heun" --horizons 2,4,6 \
   --jobs 1 --quiet --csv "$out/flow_steps_heldout.csv" \
   --title "Flow steps and solver (held-out set; replan time: one thread, median per frame)" --markdown "$t/flow.md" > /dev/null
@@ -69,7 +73,7 @@ PYTHONPATH=python /usr/bin/python3 -m graphworld.model_stats --table "$real" \
   for f in "${tables[@]}"; do echo; cat "$f"; done
   echo; echo "**Inside the models (held-out set)**"; echo; cat "$t/stats.md"
   echo; echo "**Inside the full model (real recordings)**"; echo; cat "$t/stats_real.md"
-  for f in neighbours flow; do echo; cat "$t/$f.md"; done
+  for f in neighbours static flow; do echo; cat "$t/$f.md"; done
   echo
   echo "<!-- tables:end -->"
 } > "$t/tables.md"

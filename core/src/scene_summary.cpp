@@ -1,5 +1,6 @@
 #include "gw/scene_summary.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -56,6 +57,23 @@ std::string summarize_scene(const Scene& s) {
       out << " " << to_string(static_cast<AgentClass>(c)) << " " << tracks[c].size();
   }
   out << "\n";
+  std::size_t agent_states = 0, scored = 0, low = 0;
+  double lowest = 1, highest = 0;
+  for (const auto& f : s.frames) {
+    for (const auto& a : f.agents) {
+      ++agent_states;
+      if (!a.score) continue;
+      ++scored;
+      low += *a.score < 0.5;
+      lowest = std::min(lowest, *a.score);
+      highest = std::max(highest, *a.score);
+    }
+  }
+  if (scored > 0) {
+    out << "scores     " << scored << " of " << agent_states
+        << " agent states are detections with a score (" << fixed(lowest, 2) << " to "
+        << fixed(highest, 2) << "), " << low << " below 0.5\n";
+  }
   out << "ego        drives " << fixed(ego_distance, 1) << " m, size "
       << fixed(s.ego_size.length, 2) << " x " << fixed(s.ego_size.width, 2) << " m\n";
   std::map<std::string_view, int> commands;

@@ -3,22 +3,13 @@
 #include <cmath>
 #include <map>
 
+#include "detection_noise.hpp"
 #include "gw/driving_command.hpp"
+#include "quantize.hpp"
 
 namespace gw::gen {
 
 namespace {
-
-// Dividing by the exact inverse gives the double nearest to the decimal value, so the JSON
-// holds short numbers such as 18.243 rather than 18.243000000000002.
-double quantize(double v, double step) {
-  const double inv = std::round(1.0 / step);
-  return std::round(v * inv) / inv + 0.0;
-}
-
-Pose quantize(const Pose& p) {
-  return {quantize(p.x, 1e-3), quantize(p.y, 1e-3), quantize(p.yaw, 1e-4)};
-}
 
 struct Sample {
   std::vector<AgentSnapshot> agents;
@@ -104,6 +95,7 @@ Scene record_scene(Simulation& sim, const RecordingSpec& spec, std::vector<MapEl
       f.signals.push_back({head.stop_line_id, head.state_at(k * spec.period)});
     scene.frames.push_back(std::move(f));
   }
+  if (spec.detections) apply_detection_noise(scene, *spec.detections);
   return scene;
 }
 

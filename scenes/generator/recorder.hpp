@@ -1,8 +1,10 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "detection_noise.hpp"
 #include "gw/scene.hpp"
 #include "traffic.hpp"
 
@@ -20,6 +22,7 @@ struct RecordingSpec {
   int future_steps = 12;
   double perception_range = 60.0;  // agents farther than this from the ego are not in a frame
   BoxSize ego_size{4.084, 1.85, 1.56};
+  std::optional<DetectionNoise> detections;  // none: the agents are exact labels
 };
 
 // Runs a simulation from t = -warmup to the end of the last frame's future, snapshots it every

@@ -67,17 +67,26 @@ Vehicle make_ego(int path, double s, double d, double v, double v0) {
   return e;
 }
 
-Vehicle make_parked(Rng& rng, Ids& ids, int path, double s, double d) {
+Vehicle make_static_object(std::int64_t id, AgentClass cls, BoxSize size, int path, double s,
+                           double d) {
   Vehicle v;
-  v.id = ids.take();
-  v.cls = rng.chance(0.9) ? AgentClass::Car : AgentClass::Truck;
-  v.size = v.cls == AgentClass::Car ? sample_size(AgentClass::Car, rng) : BoxSize{6.0, 2.2, 2.6};
+  v.id = id;
+  v.cls = cls;
+  v.size = size;
   v.path = path;
   v.s = s;
   v.d = d;
   v.parked = true;
   v.idm.v0 = 0;
   return v;
+}
+
+Vehicle make_parked(Rng& rng, Ids& ids, int path, double s, double d) {
+  const std::int64_t id = ids.take();
+  const AgentClass cls = rng.chance(0.9) ? AgentClass::Car : AgentClass::Truck;
+  const BoxSize size =
+      cls == AgentClass::Car ? sample_size(AgentClass::Car, rng) : BoxSize{6.0, 2.2, 2.6};
+  return make_static_object(id, cls, size, path, s, d);
 }
 
 void populate_lane(Simulation& sim, Rng& rng, Ids& ids, const LanePopulation& spec) {

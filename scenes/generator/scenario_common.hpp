@@ -33,6 +33,9 @@ AgentClass sample_vehicle_class(Rng& rng, double truck_share);
 
 Vehicle make_vehicle(Rng& rng, Ids& ids, AgentClass cls, int path, double s, double d, double v0);
 Vehicle make_ego(int path, double s, double d, double v, double v0);
+// A vehicle or object that stands still where it is put (the traffic drives around or past it).
+Vehicle make_static_object(std::int64_t id, AgentClass cls, BoxSize size, int path, double s,
+                           double d);
 Vehicle make_parked(Rng& rng, Ids& ids, int path, double s, double d);
 
 struct LanePopulation {

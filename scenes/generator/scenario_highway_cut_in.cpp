@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "clutter.hpp"
 #include "scenarios.hpp"
 
 namespace gw::gen {
@@ -95,6 +96,13 @@ Scene build_highway_cut_in(const ScenarioRequest& r) {
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;
+  if (r.randomized)
+    add_corpus_clutter(sim, rng, ids,
+                       {.s_from = ego_s - 50,
+                        .s_to = ego_s + 500,
+                        .right_kerb = -lane_w / 2,
+                        .left_kerb = 2.5 * lane_w},
+                       spec, k);
   spec.provenance = provenance("highway_cut_in", r.seed, r.randomized, k);
   return record_scene(sim, spec, map.take());
 }

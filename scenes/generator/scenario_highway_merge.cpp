@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "clutter.hpp"
 #include "scenarios.hpp"
 
 namespace gw::gen {
@@ -71,6 +72,13 @@ Scene build_highway_merge(const ScenarioRequest& r) {
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;
+  if (r.randomized)
+    add_corpus_clutter(sim, rng, ids,
+                       {.s_from = s_merge_main - 280 + k["ego_start"],
+                        .s_to = s_merge_main + 400,
+                        .left_kerb = 1.5 * lane_w,
+                        .parked_rows = false},
+                       spec, k);
   spec.provenance = provenance("highway_merge", r.seed, r.randomized, k);
   return record_scene(sim, spec, map.take());
 }

@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "clutter.hpp"
 #include "scenarios.hpp"
 
 namespace gw::gen {
@@ -68,6 +69,13 @@ Scene build_overtake_slow_vehicle(const ScenarioRequest& r) {
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;
+  if (r.randomized)
+    add_corpus_clutter(sim, rng, ids,
+                       {.s_from = ego_s - 20,
+                        .s_to = ego_s + 450,
+                        .right_kerb = -lane_w / 2,
+                        .left_kerb = 1.5 * lane_w},
+                       spec, k);
   spec.provenance = provenance("overtake_slow_vehicle", r.seed, r.randomized, k);
   return record_scene(sim, spec, map.take());
 }

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "clutter.hpp"
 #include "scenarios.hpp"
 
 namespace gw::gen {
@@ -77,6 +78,14 @@ Scene build_pedestrian_crossing(const ScenarioRequest& r) {
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;
+  if (r.randomized)
+    add_corpus_clutter(sim, rng, ids,
+                       {.s_from = 50 - x0,
+                        .s_to = 260 - x0,
+                        .right_kerb = -lane_w / 2,
+                        .left_kerb = 1.5 * lane_w,
+                        .pavement = true},
+                       spec, k);
   spec.provenance = provenance("pedestrian_crossing", r.seed, r.randomized, k);
   return record_scene(sim, spec, map.take());
 }

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "clutter.hpp"
 #include "scenarios.hpp"
 
 namespace gw::gen {
@@ -137,6 +138,14 @@ Scene build_unprotected_left_turn(const ScenarioRequest& r) {
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;
+  if (r.randomized)
+    add_corpus_clutter(sim, rng, ids,
+                       {.s_from = 0,
+                        .s_to = s_stop - 15,
+                        .right_kerb = -1.75,
+                        .left_kerb = 5.25,
+                        .pavement = true},
+                       spec, k);
   spec.provenance = provenance("unprotected_left_turn", r.seed, r.randomized, k);
   return record_scene(sim, spec, map.take());
 }

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "clutter.hpp"
 #include "scenarios.hpp"
 
 namespace gw::gen {
@@ -109,6 +110,16 @@ Scene build_urban_stop_and_go(const ScenarioRequest& r) {
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;
+  if (r.randomized)
+    add_corpus_clutter(sim, rng, ids,
+                       {.s_from = ego_s - 30,
+                        .s_to = ego_s + 180,
+                        .right_kerb = -(lane_w / 2 + parking),
+                        .left_kerb = 1.5 * lane_w + parking,
+                        .parked_rows = false,
+                        .works_zone = false,
+                        .pavement = true},
+                       spec, k);
   spec.provenance = provenance("urban_stop_and_go", r.seed, r.randomized, k);
   return record_scene(sim, spec, map.take());
 }

@@ -29,14 +29,17 @@ def main():
     r = subprocess.run([gwdebug, "info", demo], capture_output=True, text=True)
     lines = r.stdout.splitlines()
     epochs = [l for l in lines if l.startswith("      1 ") or l.startswith("      2 ")]
-    if r.returncode != 0 or "lr               0.002" not in r.stdout or len(epochs) != 7:
-        sys.exit(f"error: the demo model's history (7 epochs, lr) is not printed:\n{r.stdout}")
+    # As many history lines as the metadata says it trained epochs (stage I + stage II).
+    counts = dict(l.split()[:2] for l in lines if l.strip().startswith("epochs_stage"))
+    expected = sum(int(counts.get(f"epochs_stage{k}", -100)) for k in (1, 2))
+    if r.returncode != 0 or "lr               0.002" not in r.stdout or len(epochs) != expected:
+        sys.exit(f"error: the demo model's history ({expected} epochs, lr) is not printed:\n{r.stdout}")
     bad = os.path.join(out, "bad_history.safetensors")
     with_metadata(small, bad, history="[{\"stage\": 1,")
     r = subprocess.run([gwdebug, "info", bad], capture_output=True, text=True)
     if r.returncode != 0 or "history    unreadable (history: " not in r.stdout:
         sys.exit(f"error: an unreadable history should be one line, exit 0: {r.stdout}{r.stderr}")
-    print("history printed (7 epochs); an unreadable one is said in a line")
+    print(f"history printed ({expected} epochs); an unreadable one is said in a line")
 
 
 if __name__ == "__main__":

@@ -110,6 +110,13 @@ gw_snapshot_cli_test(snapshot_recorded_only SMOKE 0 "wrote .*recorded_only.png"
                      --snapshot ${GW_RECORDED_DIR}/recorded_only.png)
 set_tests_properties(cli_snapshot_recorded_only PROPERTIES FIXTURES_REQUIRED recorded_scene)
 
+# A generated corpus scene with clutter (a works zone beside the ego, pavement pedestrians,
+# detection noise and false positives) for the clutter golden.
+add_test(NAME generator_writes_clutter_scene
+         COMMAND $<TARGET_FILE:gwdebug> generate corpus -o ${CMAKE_CURRENT_BINARY_DIR}/clutter
+                 --count 1 --seed 7016)
+set_tests_properties(generator_writes_clutter_scene PROPERTIES FIXTURES_SETUP clutter_scene)
+
 # The per-frame results the failure finder's goldens (results_*) and window test open.
 set(GW_RESULTS_CSV ${CMAKE_CURRENT_BINARY_DIR}/builtin_per_frame.csv)
 add_test(NAME eval_writes_builtin_per_frame

@@ -32,7 +32,7 @@ target_link_libraries(gwcore_tests PRIVATE tinyxml2::tinyxml2)
 # core/CMakeLists.txt).
 target_compile_options(gwcore_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized>)
 
-gw_add_gtest(gwscenes_tests scenes/test_generator.cpp)
+gw_add_gtest(gwscenes_tests scenes/test_generator.cpp scenes/test_clutter.cpp)
 
 gw_add_gtest(gwmodel_tests
   model/test_head_parity.cpp
@@ -42,6 +42,7 @@ gw_add_gtest(gwmodel_tests
   model/test_recorded_features.cpp
   model/test_session.cpp
   model/test_failure_rankings.cpp
+  model/test_plan_attention.cpp
 )
 
 gw_add_gtest(gwviewer_tests viewer/test_mesh_library.cpp viewer/test_persistent_state.cpp

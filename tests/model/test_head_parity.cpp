@@ -9,6 +9,7 @@
 #include "../support/source_dir.hpp"
 #include "gw/model/encoders.hpp"
 #include "gw/model/model_inputs.hpp"
+#include "gw/model/plan_attention.hpp"
 #include "gw/scene_io.hpp"
 #include "head_fixture.hpp"
 
@@ -99,6 +100,12 @@ TEST_F(HeadParitySmall, EveryCaseAndProbeMatches) {
       model::Trace tr;
       head.replan(inputs, enc, s, tr);
       test::expect_trace_matches(*fx, i, tr, kTolerance);
+      // The plans attend to the selected neighbours' modes and W_ego only: per slot, all of it.
+      const nn::Mat by_slot =
+          model::plan_attention_by_slot(tr.decoded.plan_motion_attn, weights->config.arch.heads, -1,
+                                        tr.selection, inputs.agents());
+      for (Eigen::Index q = 0; q < by_slot.rows(); ++q)
+        EXPECT_NEAR(by_slot.row(q).sum(), 1.0, kTolerance) << "plan query " << q;
       for (std::size_t j = 0; j < fx->probe_times.size(); ++j) {
         nn::Mat w_t;
         model::Decoded d;

@@ -115,6 +115,33 @@ class SampleScenarios(unittest.TestCase):
         self.assertEqual(sum(m["type"] == "crosswalk" for m in w.map), n_cross)
         self.assertIn("1 map features of type STOP_SIGN", summary[-1])
 
+    def test_each_unusable_traffic_light_is_dropped_and_counted_by_its_reason(self):
+        import copy
+        sc = copy.deepcopy(self.src[WAYMO])
+        lights = sc["dynamic_map_states"]
+        imported = {tuple(np.round(np.mean(np.asarray(m["points"]), 0), 3))
+                    for m in self.out[WAYMO][0].map if m["type"] == "stop_line"}
+        usable = [k for k, v in lights.items()
+                  if tuple(np.round(np.asarray(v["stop_point"][:2], float), 3)) in imported][:4]
+        self.assertEqual(len(usable), 4)
+        lights[usable[0]] = "not a record"
+        lights[usable[1]]["stop_point"] = [float("nan"), 0.0, 0.0]
+        lights[usable[2]]["stop_point"] = np.asarray(lights[usable[2]]["stop_point"]) + 5000.0
+        lights[usable[3]]["state"] = {"object_state": "LANE_STATE_STOP"}
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "broken_lights.pkl")
+            with open(path, "wb") as f:
+                pickle.dump(sc, f)
+            _, summary, _ = convert(path)
+        text = "\n".join(summary)
+        self.assertIn("9 traffic lights", summary[3])
+        for reason in ("1 traffic lights that are not records",
+                       "1 traffic lights without a stop point",
+                       "1 traffic lights whose lane is not in the map",
+                       "1 traffic lights without per-step states"):
+            self.assertIn(reason, text)
+        self.assertRegex(text, r"1 traffic lights farther than \d+ m from the ego")
+
     def test_waymo_traffic_lights_become_stop_lines_with_a_state_per_frame(self):
         sc, (w, summary, idx) = self.src[WAYMO], self.out[WAYMO]
         lights = sc["dynamic_map_states"]

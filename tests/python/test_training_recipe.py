@@ -207,5 +207,32 @@ class FeatureCache(unittest.TestCase):
                 np.testing.assert_array_equal(a[k], b[k])
 
 
+class CommandLineErrors(unittest.TestCase):
+    """One line naming the option, a non-zero exit, before any work."""
+
+    def run_module(self, module, *args):
+        import subprocess
+        env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python"))
+        return subprocess.run([sys.executable, "-m", module, *args], capture_output=True,
+                              text=True, env=env)
+
+    def test_a_flow_target_beyond_the_horizon(self):
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            r = self.run_module("graphworld.train", "--corpus", os.path.join(ROOT, "scenes", "builtin"),
+                                "--out", os.path.join(d, "w.safetensors"), "--target-seconds", "7")
+            self.assertNotEqual(r.returncode, 0)
+            self.assertEqual(r.stderr.strip(),
+                             "error: --target-seconds 7.0: beyond the 12-step horizon")
+            self.assertEqual(os.listdir(d), [])
+
+    def test_a_table_model_without_a_name(self):
+        r = self.run_module("graphworld.model_stats", "--table",
+                            os.path.join(ROOT, "scenes", "builtin"), "weights.safetensors")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertEqual(r.stderr.strip(),
+                         "error: --table: expected NAME=WEIGHTS, found 'weights.safetensors'")
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gw/model/plan_attention.hpp"
 #include "panels/panel_common.hpp"
 #include "theme.hpp"
 
@@ -98,6 +99,29 @@ int heatmap(const char* id, const std::vector<std::vector<float>>& values,
   return hovered_row;
 }
 
+// With plan_attends_motion: each plan query over the neighbours' alpha-weighted motion modes and
+// W_ego, at the shown flow time.
+void plan_motion_heatmap(const debug::Session& s, const ViewState& v, std::vector<std::string> cols,
+                         std::vector<char> valid) {
+  const nn::Mat by_slot =
+      model::plan_attention_by_slot(s.decoded_at_flow_t().plan_motion_attn, s.heads(),
+                                    v.attention_head, s.trace().selection, s.inputs().agents());
+  if (by_slot.size() == 0) return;
+  const auto& sel = s.trace().selection;
+  for (std::size_t j = 0; j < valid.size(); ++j) valid[j] = valid[j] && sel.index[j] >= 0;
+  cols.push_back("W_ego");
+  valid.push_back(1);
+  std::vector<std::string> rows;
+  std::vector<std::vector<float>> values;
+  for (Eigen::Index q = 0; q < by_slot.rows(); ++q) {
+    rows.push_back(numbered("q", static_cast<int>(q)));
+    values.emplace_back(by_slot.row(q).begin(), by_slot.row(q).end());
+  }
+  ImGui::Spacing();
+  ImGui::TextDisabled("plans -> neighbours' alpha-weighted modes, W_ego");
+  heatmap("plan_motion", values, rows, cols, valid, v.attention_query);
+}
+
 }  // namespace
 
 void draw_attention_panel(debug::Session& s, ViewState& v) {
@@ -180,6 +204,7 @@ void draw_attention_panel(debug::Session& s, ViewState& v) {
   ImGui::Spacing();
   ImGui::TextDisabled("c_int: world state s_t -> queries and neighbours");
   heatmap("cint", int_values, int_rows, int_cols, int_valid, -1);
+  plan_motion_heatmap(s, v, cols, valid);
 }
 
 }  // namespace gw::viewer

@@ -229,6 +229,9 @@ void draw_inspector_panel(debug::Session& s, ViewState& v, HostLink& h) {
               std::string(to_string(a->cls)).c_str(), a->size.length, a->size.width);
   ImGui::Text("speed %.1f m/s, %.1f m from the ego", std::hypot(a->vx, a->vy),
               std::hypot(a->pose.x - e.x, a->pose.y - e.y));
+  if (a->score) {
+    ImGui::Text("detection score %.2f%s", *a->score, a->future.empty() ? ", no future" : "");
+  }
   if (s.has_plan()) {
     const AgentRole role = agent_role(s, a->id);
     const Rgba col = role == AgentRole::Neighbour   ? palette::kSelected
