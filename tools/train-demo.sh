@@ -3,7 +3,7 @@
 # trains the demo model: by default the full model with seed 7 into
 # assets/models/graphworld-demo.safetensors. With --all, every module configuration (full, no_ecig,
 # no_wscp, neither) with every seed of --seeds into assets/models/runs/VARIANT-sSEED.safetensors,
-# two trainings at a time on one thread each (about 10 minutes per pair on 2 cores; the budget is
+# two trainings at a time on one thread each (about 10 minutes per pair on 2 cores, 40 for all eight; the budget is
 # 30 minutes per model); the full model of the first seed is also copied to the default path.
 # Usage: tools/train-demo.sh [--all] [--seeds "7 8"] [--count N] [--jobs J] [-- TRAIN_ARGS...]
 set -euo pipefail

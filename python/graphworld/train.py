@@ -44,7 +44,7 @@ def parse_args(argv):
     p.add_argument("--out", required=True, help="weights file to write (.safetensors)")
     p.add_argument("--variant", choices=sorted(VARIANTS), default="full")
     p.add_argument("--seed", type=int, default=7)
-    p.add_argument("--epochs1", type=int, default=6, help="stage I epochs")
+    p.add_argument("--epochs1", type=int, default=8, help="stage I epochs")
     p.add_argument("--epochs2", type=int, default=1, help="stage II epochs")
     p.add_argument("--batch", type=int, default=64)
     p.add_argument("--lr", type=float, default=2e-3)
