@@ -21,6 +21,11 @@ double half_extent(const OrientedBox& b, double ax, double ay) {
 }  // namespace
 
 bool boxes_overlap(const OrientedBox& a, const OrientedBox& b) {
+  // Boxes farther apart than their half diagonals cannot touch: most pairs, without the
+  // trigonometry.
+  const double reach = 0.5 * (std::hypot(a.length, a.width) + std::hypot(b.length, b.width));
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  if (dx * dx + dy * dy > reach * reach) return false;
   return overlap_depth(a, b) >= 0;
 }
 

@@ -28,6 +28,12 @@ enum class AgentClass {
 };
 inline constexpr int kAgentClassCount = 11;
 
+// barrier, traffic_cone and other: objects that do not move (the metric's static collisions, what
+// ignore-static leaves out of ECIG).
+inline bool is_static_class(AgentClass c) {
+  return c == AgentClass::Barrier || c == AgentClass::TrafficCone || c == AgentClass::Other;
+}
+
 enum class Command { Left, Straight, Right };
 
 enum class MapElementType { LaneCenterline, LaneDivider, RoadBoundary, Crosswalk, StopLine };

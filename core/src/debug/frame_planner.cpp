@@ -159,8 +159,7 @@ AgentFrameRole agent_frame_role(const FrameStats& st, const AgentState* agent, i
   if (!st.roles_from_rules) return AgentFrameRole::NotNeighbour;
   if (std::find(st.trimmed_rows.begin(), st.trimmed_rows.end(), row) != st.trimmed_rows.end())
     return AgentFrameRole::Trimmed;
-  if (settings.excluded.count(agent->id) ||
-      (settings.ignore_static && model::is_static_class(static_cast<int>(agent->cls))))
+  if (settings.excluded.count(agent->id) || (settings.ignore_static && is_static_class(agent->cls)))
     return AgentFrameRole::Excluded;
   return settings.strategy == model::NeighbourStrategy::Radius ? AgentFrameRole::OutsideTau
                                                                : AgentFrameRole::NotNeighbour;

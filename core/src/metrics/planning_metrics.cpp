@@ -48,10 +48,6 @@ const Frame* frame_at_step(const Scene& scene, std::size_t frame, std::size_t st
   return std::fabs(f.timestamp - want) <= 0.1 * scene.period ? &f : nullptr;
 }
 
-bool is_static(AgentClass c) {
-  return c == AgentClass::Barrier || c == AgentClass::TrafficCone || c == AgentClass::Other;
-}
-
 struct Overlaps {
   bool any = false, moving = false, fixed = false;
 };
@@ -61,15 +57,22 @@ Overlaps overlaps(const std::vector<FutureBox>& boxes, const OrientedBox& ego) {
   for (const FutureBox& b : boxes) {
     if (!boxes_overlap(ego, b.box)) continue;
     o.any = true;
-    (is_static(b.cls) ? o.fixed : o.moving) = true;
+    (is_static_class(b.cls) ? o.fixed : o.moving) = true;
   }
   return o;
 }
 
-}  // namespace
+// The frame's track ids, sorted: which agents of a later frame enter after it.
+std::vector<std::int64_t> sorted_ids(const Frame& f) {
+  std::vector<std::int64_t> ids;
+  ids.reserve(f.agents.size());
+  for (const AgentState& a : f.agents) ids.push_back(a.id);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
 
 void ground_truth_boxes(const Scene& scene, std::size_t frame, std::size_t step,
-                        std::vector<FutureBox>& out) {
+                        const std::vector<std::int64_t>& present, std::vector<FutureBox>& out) {
   out.clear();
   const Frame& f = scene.frames.at(frame);
   for (const AgentState& a : f.agents) {
@@ -78,8 +81,16 @@ void ground_truth_boxes(const Scene& scene, std::size_t frame, std::size_t step,
   const Frame* later = frame_at_step(scene, frame, step);
   if (!later) return;
   for (const AgentState& a : later->agents) {
-    if (!f.find_agent(a.id)) out.push_back({a.id, a.cls, box_of(a.pose, a.size)});
+    if (!std::binary_search(present.begin(), present.end(), a.id))
+      out.push_back({a.id, a.cls, box_of(a.pose, a.size)});
   }
+}
+
+}  // namespace
+
+void ground_truth_boxes(const Scene& scene, std::size_t frame, std::size_t step,
+                        std::vector<FutureBox>& out) {
+  ground_truth_boxes(scene, frame, step, sorted_ids(scene.frames.at(frame)), out);
 }
 
 std::optional<FramePlanMetrics> evaluate_plan(const Scene& scene, std::size_t frame,
@@ -94,10 +105,11 @@ std::optional<FramePlanMetrics> evaluate_plan(const Scene& scene, std::size_t fr
   const auto planned_boxes = ego_boxes(f.ego.pose, planned);
   const auto truth_boxes = ego_boxes(f.ego.pose, truth);
   FramePlanMetrics m;
+  const std::vector<std::int64_t> present = sorted_ids(f);
   std::vector<FutureBox> boxes;
   for (std::size_t k = 0; k < plan.size(); ++k) {
     m.l2.push_back(std::hypot(planned[k].x - truth[k].x, planned[k].y - truth[k].y));
-    ground_truth_boxes(scene, frame, k, boxes);
+    ground_truth_boxes(scene, frame, k, present, boxes);
     const bool gt = overlaps(boxes, truth_boxes[k]).any;
     const Overlaps hit = gt ? Overlaps{} : overlaps(boxes, planned_boxes[k]);
     m.gt_collides.push_back(gt);

@@ -30,8 +30,7 @@ struct NeighbourSelection {
 // first with ties by row, at most K. Padded slots are masked out of attention.
 // barrier, traffic_cone and other: what InferenceSettings::ignore_static leaves out.
 inline bool is_static_class(int agent_class) {
-  const auto c = static_cast<AgentClass>(agent_class);
-  return c == AgentClass::Barrier || c == AgentClass::TrafficCone || c == AgentClass::Other;
+  return gw::is_static_class(static_cast<AgentClass>(agent_class));
 }
 
 void select_neighbours(const ModelInputs& in, const InferenceSettings& s, NeighbourSelection& out);
