@@ -11,6 +11,7 @@
 
 #include "bench_planner.hpp"
 #include "commands.hpp"
+#include "gw/debug/frame_planner.hpp"
 #include "gw/median.hpp"
 #include "gw/model/encoders.hpp"
 #include "gw/model/flop_count.hpp"
@@ -127,10 +128,7 @@ int run_bench(const BenchOptions& o) {
       "scene %s, frame %zu: %d agents, %d selected neighbours, %d thread(s), features from %s\n",
       scene.name.c_str(), k, in.agents(), rows - 1, o.threads,
       recorded ? "recorded tensors" : "encoders");
-  std::printf("settings: K=%d tau=%.1f S=%d solver=%s strategy=%s graph=%s\n", s.K, s.tau, s.S,
-              std::string(model::to_string(s.solver)).c_str(),
-              std::string(model::to_string(s.strategy)).c_str(),
-              std::string(model::to_string(s.graph)).c_str());
+  std::printf("settings: %s\n", debug::describe_settings(s).c_str());
   std::printf("median over %d replans (after %d warm-up):\n", o.repeat, o.warmup);
   std::printf("  neighbour selection  %8.3f ms\n", median(sel));
   std::printf("  ECIG attention       %8.3f ms\n", median(ecig));

@@ -18,6 +18,9 @@ void InferenceOptions::add_to(CLI::App& cmd) {
       ->delimiter(',');
   cmd.add_flag("--ignore-static", ignore_static,
                "Keep barriers, traffic cones and 'other' agents out of the K neighbours");
+  cmd.add_option("--min-score", min_score,
+                 "Keep detections scoring below this out of the K neighbours (0 keeps all)")
+      ->check(CLI::Range(0.0, 1.0));
 }
 
 model::InferenceSettings InferenceOptions::resolve(const model::InferenceSettings& defaults) const {
@@ -30,6 +33,7 @@ model::InferenceSettings InferenceOptions::resolve(const model::InferenceSetting
   if (graph) s.graph = *model::parse_graph(*graph);
   s.excluded.insert(exclude.begin(), exclude.end());
   if (ignore_static) s.ignore_static = true;
+  if (min_score) s.min_score = *min_score;
   if (auto p = s.problem(); !p.empty()) throw UsageError(p);
   return s;
 }

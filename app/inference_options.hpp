@@ -21,6 +21,7 @@ struct InferenceOptions {
   std::optional<std::string> solver, strategy, graph;
   std::vector<std::int64_t> exclude;
   bool ignore_static = false;
+  std::optional<float> min_score;
 
   void add_to(CLI::App& cmd);
   // Applies the options over `defaults`; throws UsageError on a bad combination.

@@ -59,9 +59,9 @@ PYTHONPATH=python /usr/bin/python3 -m graphworld.model_stats --table "$real" \
 "$gwdebug" eval "$heldout" --model "$full" --grid "tau=10,20,30,40 K=4,8,16" --horizons 2,4,6 \
   --jobs 2 --quiet --csv "$out/neighbours_heldout.csv" \
   --title "Neighbour selection at inference (held-out set, radius strategy)" --markdown "$t/neighbours.md" > /dev/null
-"$gwdebug" eval "$heldout" --model "$full" --grid "K=4,8 static=keep,ignore" --horizons 2,4,6 \
+"$gwdebug" eval "$heldout" --model "$full" --grid "K=4,8 static=keep,ignore min_score=0,0.5" --horizons 2,4,6 \
   --jobs 2 --quiet --csv "$out/static_heldout.csv" \
-  --title "Static clutter at inference (held-out set, tau 30 m): ignore-static leaves cones, barriers and other objects out of ECIG" \
+  --title "Clutter at inference (held-out set, tau 30 m): ignore-static leaves cones, barriers and other objects out of ECIG, min_score detections scoring below it" \
   --markdown "$t/static.md" > /dev/null
 "$gwdebug" eval "$heldout" --model "$full" --grid "S=1,2,4 solver=euler,heun" --horizons 2,4,6 \
   --jobs 1 --quiet --csv "$out/flow_steps_heldout.csv" \

@@ -48,7 +48,8 @@ std::string to_json(const ViewState& v, const std::string& model_path,
                        {"solver", std::string(model::to_string(s->solver))},
                        {"strategy", std::string(model::to_string(s->strategy))},
                        {"graph", std::string(model::to_string(s->graph))},
-                       {"ignore_static", s->ignore_static}};
+                       {"ignore_static", s->ignore_static},
+                       {"min_score", s->min_score}};
   }
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
@@ -136,6 +137,7 @@ PersistentState from_json(const std::string& text) {
     s.tau = get(p, "tau", s.tau);
     s.S = get(p, "S", s.S);
     s.ignore_static = get(p, "ignore_static", false);
+    s.min_score = get(p, "min_score", 0.0f);
     const auto solver = model::parse_solver(get(p, "solver", std::string()));
     const auto strategy = model::parse_strategy(get(p, "strategy", std::string()));
     const auto graph = model::parse_graph(get(p, "graph", std::string()));

@@ -4,9 +4,11 @@
   /usr/bin/python3 -m graphworld.model_stats --table SCENES_DIR NAME=WEIGHTS ... [--json OUT]
 
 Per folder: frames, the chosen plan's L2 at 1/3/6 s against the best of the M_ego plans and
-constant velocity, the normalised entropy of the plan confidences (1 = uniform), the share of alpha's
-variance that the mode index explains (1 = alpha is a constant per mode) and the ECIG fallback rate
-(frames with agents but none within tau). Every agent of a frame is seen, as in the debugger.
+constant velocity; how often the chosen plan is the best, the best single plan index, and best of M
+once the other plans are pulled to 15 % of their spread around the chosen one; the normalised entropy
+of the plan confidences (1 = uniform), the share of alpha's variance that the mode index explains
+(1 = alpha is a constant per mode) and the ECIG fallback rate (frames with agents but none within
+tau). Every agent of a frame is seen, as in the debugger.
 """
 
 import argparse
@@ -40,21 +42,29 @@ def folder_stats(model, folder, max_agents, batch=64):
 
 def markdown_table(rows):
     """rows: {name: stats} -> a Markdown table, one model per line."""
-    out = ["| model | frames | L2@6s chosen (m) | best of M (m) | chosen / best | constant velocity (m) "
+    out = ["| model | frames | L2@6s chosen (m) | best of M (m) | chosen / best | at 1 s | picks the best "
+           "| one fixed plan (m) | chosen / best, spread x0.15 | constant velocity (m) "
            "| confidence entropy | alpha ~ mode | ECIG fallback |",
-           "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+           "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for name, r in rows.items():
         # Without WSCP every alpha is 1; without ECIG there is no radius to fall back from.
         alpha = f"{r['alpha_mode_r2']:.2f}" if r["wscp"] else "–"
         fallback = f"{r['fallback_rate']:.1%}" if r["ecig"] else "–"
         out.append(f"| {name} | {r['frames']} | {r['l2_6s']:.2f} | {r['best_l2_6s']:.2f} | "
-                   f"{r['chosen_over_best_6s']:.2f} | {r['cv_l2_6s']:.2f} | {r['plan_entropy']:.2f} | "
+                   f"{r['chosen_over_best_6s']:.2f} | {r['chosen_over_best_1s']:.2f} | "
+                   f"{r['picks_best_6s']:.0%} | {r['fixed_mode_l2_6s']:.2f} | "
+                   f"{r['chosen_over_shrunk_6s']:.2f} | "
+                   f"{r['cv_l2_6s']:.2f} | {r['plan_entropy']:.2f} | "
                    f"{alpha} | {fallback} |")
     return "\n".join(out)
 
 
 def with_ratio(r):
-    r["chosen_over_best_6s"] = r["l2_6s"] / r["best_l2_6s"] if r["best_l2_6s"] > 0 else float("nan")
+    def ratio(a, b):
+        return r[a] / r[b] if r.get(b, 0) > 0 else float("nan")
+    r["chosen_over_best_6s"] = ratio("l2_6s", "best_l2_6s")
+    r["chosen_over_best_1s"] = ratio("l2_1s", "best_l2_1s")
+    r["chosen_over_shrunk_6s"] = ratio("l2_6s", "best_l2_6s_shrunk")
     return r
 
 

@@ -8,6 +8,9 @@ import numpy as np
 import torch
 
 
+SHRUNK_SPREAD = 0.15
+
+
 class PlanStats:
     """Accumulates per-frame statistics over batches; summary() gives the means."""
 
@@ -17,6 +20,7 @@ class PlanStats:
         self.entropy = []
         self.alpha, self.alpha_mode = [], []
         self.fallback = []
+        self.per_mode_6s = []
 
     def _add(self, key, values):
         self.errs.setdefault(key, []).extend(values)
@@ -40,6 +44,9 @@ class PlanStats:
             per_mode = (out["plan_traj"][ok, :, :n] - gt[:, None]).norm(dim=-1).mean(-1)
             self._add(f"best_l2_{sec}s", per_mode.min(-1).values.tolist())
             self._add(f"cv_l2_{sec}s", (cv_all[ok, :n] - gt).norm(dim=-1).mean(-1).tolist())
+            if sec == 6:
+                self._add_selection(out["plan_traj"][ok, :, :n], out["chosen_mode"][ok], gt,
+                                    per_mode)
         p = out["plan_prob"].clamp(min=1e-12)
         if cfg.M_ego > 1:
             self.entropy.extend((-(p * p.log()).sum(-1) / math.log(cfg.M_ego)).tolist())
@@ -53,8 +60,23 @@ class PlanStats:
         has_agents = x["agent_valid"].any(1)
         self.fallback.extend(((within.sum(1) == 0) & has_agents)[has_agents].tolist())
 
+    def _add_selection(self, plans, chosen, gt, per_mode):
+        """How good the choice among the plans is, and how much of chosen / best-of-M is the plans'
+        spread: best of M again after the other plans are pulled to 15 % of their distance from the
+        chosen one (the chosen plan, and so its L2, stays the same)."""
+        rows = torch.arange(len(chosen))
+        self._add("picks_best_6s", (per_mode.argmin(-1) == chosen).float().tolist())
+        self.per_mode_6s.append(per_mode)
+        kept = plans[rows, chosen][:, None]
+        shrunk = kept + SHRUNK_SPREAD * (plans - kept)
+        shrunk_err = (shrunk - gt[:, None]).norm(dim=-1).mean(-1)
+        self._add("best_l2_6s_shrunk", shrunk_err.min(-1).values.tolist())
+
     def summary(self):
         out = {k: float(np.mean(v)) if v else math.nan for k, v in self.errs.items()}
+        # Always taking the same plan index: the best index over the whole set.
+        out["fixed_mode_l2_6s"] = (float(torch.cat(self.per_mode_6s).mean(0).min())
+                                   if self.per_mode_6s else math.nan)
         out["plan_entropy"] = float(np.mean(self.entropy)) if self.entropy else math.nan
         out["alpha_mode_r2"] = alpha_variance_explained_by_mode(
             np.concatenate(self.alpha) if self.alpha else np.zeros(0),

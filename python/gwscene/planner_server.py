@@ -34,9 +34,10 @@ STATIC_CLASSES = ("barrier", "traffic_cone", "other")
 class PlanRequest:
     """One frame to plan. inputs: agent_hist [N, L, 7] (x, y, cos, sin, vx, vy, valid per history
     step, current ego frame), agent_class [N] (index into CLASS_NAMES), agent_size [N, 2],
-    ego_hist [L, 7], map_pts [P, points, 2], map_type [P]. features: the scene's recorded encoder
-    tensors for the frame, if it has them. settings: tau, K, S, solver, strategy, graph,
-    excluded (set of track ids), ignore_static, flow_t."""
+    agent_score [N] (detection score, 1 without one), ego_hist [L, 7], map_pts [P, points, 2],
+    map_type [P]. features: the scene's recorded encoder tensors for the frame, if it has them.
+    settings: tau, K, S, solver, strategy, graph, excluded (set of track ids), ignore_static,
+    min_score, flow_t."""
 
     def __init__(self, tensors, meta):
         self.id = meta.get("gw.id", "")
@@ -53,6 +54,7 @@ class PlanRequest:
             "strategy": meta.get("strategy", "radius"), "graph": meta.get("graph", "star"),
             "excluded": {int(v) for v in excluded.split(",")} if excluded else set(),
             "ignore_static": meta.get("ignore_static", "0") == "1",
+            "min_score": float(meta.get("min_score", "0")),
             "flow_t": float(meta.get("flow_t", "1")),
         }
         self.inputs = {k[len("inputs."):]: v for k, v in tensors.items() if k.startswith("inputs.")}
@@ -66,11 +68,14 @@ class PlanRequest:
         self.wanted = set(want.split(",")) if want else None
 
     def excluded_mask(self):
-        """[N] bool: agents the settings leave out (excluded ids, static classes when asked)."""
+        """[N] bool: agents the settings leave out (excluded ids, static classes when asked,
+        detections scoring below min_score)."""
         excluded = np.array([i in self.settings["excluded"] for i in self.agent_ids], dtype=bool)
         if self.settings["ignore_static"]:
             static = [CLASS_NAMES.index(c) for c in STATIC_CLASSES]
             excluded |= np.isin(self.inputs["agent_class"], static)
+        if self.settings["min_score"] > 0 and "agent_score" in self.inputs:
+            excluded |= self.inputs["agent_score"] < self.settings["min_score"]
         return excluded
 
 

@@ -26,6 +26,7 @@ TEST(Bookmarks, RoundTripAndMissingFile) {
   a.settings.solver = model::Solver::Heun;
   a.settings.excluded = {7, 9};
   a.settings.ignore_static = true;
+  a.settings.min_score = 0.25f;
   Bookmark b;
   b.frame = 3;
   save_bookmarks(path, {a, b});
@@ -58,6 +59,10 @@ TEST(Bookmarks, MalformedFilesNameTheField) {
       "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
       "excluded": []}}]})",
                "K must be");
+  expect_error(R"({"bookmarks": [{"frame": 1, "flow_t": 1, "note": "", "parameters": {"K": 4,
+      "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
+      "excluded": [], "min_score": 2}}]})",
+               "bookmarks[0]: min score must be in [0, 1]");
 }
 
 TEST(Bookmarks, AnUnreadableFileIsKeptBeforeNewBookmarksReplaceIt) {

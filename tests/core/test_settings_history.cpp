@@ -50,6 +50,11 @@ TEST(SettingsHistory, ExclusionsAreDescribedByAgent) {
   b = a;
   b.ignore_static = true;
   EXPECT_EQ(describe_change(a, b), "ignore static classes");
+  b = a;
+  b.min_score = 0.3f;
+  EXPECT_EQ(describe_change(a, b), "min score 0.00 -> 0.30");
+  b.K = 3;
+  EXPECT_EQ(describe_changes(a, b), "K 8 -> 3, min score 0.00 -> 0.30");
   EXPECT_EQ(describe_change(a, a), "");
 }
 

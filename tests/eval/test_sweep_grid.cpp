@@ -73,6 +73,25 @@ TEST(SweepGrid, DescribedSettingsReadBack) {
   base.ignore_static = true;
   EXPECT_EQ(described_settings(debug::describe_settings(s), base), s);
   EXPECT_THROW(described_settings("K=x", base), std::invalid_argument);
+  s.min_score = 0.35f;
+  EXPECT_NE(debug::describe_settings(s).find(" min_score=0.35"), std::string::npos);
+  EXPECT_EQ(described_settings(debug::describe_settings(s), base), s);
+  base.min_score = 0.6f;
+  s.min_score = 0;
+  EXPECT_EQ(described_settings(debug::describe_settings(s), base), s);
+}
+
+TEST(SweepGrid, MinScoreIsAKeyInZeroToOne) {
+  const auto points = expand_grid("min_score=0,0.3", {});
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[1].label, "min_score=0.3");
+  EXPECT_FLOAT_EQ(points[1].settings.min_score, 0.3f);
+  try {
+    expand_grid("min_score=1.5", {});
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "grid: min_score=1.5: min score must be in [0, 1]");
+  }
 }
 
 }  // namespace gw::eval

@@ -112,6 +112,28 @@ TEST(NeighbourSelection, IgnoreStaticLeavesBarriersConesAndOtherOut) {
   EXPECT_EQ(sel.candidates, (std::vector<int>{1, 4}));
 }
 
+// Short-lived false positives score 0.05-0.4 in the generated corpus; a minimum score keeps them
+// out. A score equal to the minimum stays in, and inputs without scores count as 1.
+TEST(NeighbourSelection, MinScoreLeavesLowScoringDetectionsOut) {
+  auto in = agents_at({{1, 0}, {2, 0}, {3, 0}, {4, 0}});
+  InferenceSettings s = with(3, 10);
+  NeighbourSelection sel;
+  s.min_score = 0.5f;
+  select_neighbours(in, s, sel);
+  EXPECT_EQ(sel.index, (std::vector<int>{0, 1, 2}));
+  in.agent_score = {0.2f, 0.9f, 0.5f, 0.49f};
+  select_neighbours(in, s, sel);
+  EXPECT_EQ(sel.index, (std::vector<int>{1, 2, -1}));
+  EXPECT_EQ(sel.candidates, (std::vector<int>{1, 2}));
+  s.min_score = 0;
+  select_neighbours(in, s, sel);
+  EXPECT_EQ(sel.index, (std::vector<int>{0, 1, 2}));
+  // Every detection too weak: the nearest usable agent is searched among the kept ones only.
+  s.min_score = 0.95f;
+  select_neighbours(in, s, sel);
+  EXPECT_EQ(sel.fallback, NeighbourSelection::Fallback::EgoSelf);
+}
+
 TEST(NeighbourSelection, NoAgentsAtAllMeansTheEgoAttendsToItself) {
   const auto in = agents_at({});
   NeighbourSelection sel;

@@ -88,6 +88,33 @@ TEST(ReferencePlanner, MatchesTheCppHeadTo1e5) {
   std::printf("largest relative difference over %zu cases: %.3g\n", cases().size(), worst);
 }
 
+// A minimum detection score reaches the planner with the agents' scores (inputs.agent_score), and
+// both leave the same weak detections out of ECIG.
+TEST(ReferencePlanner, MinScoreLeavesTheSameDetectionsOut) {
+  const std::string weights = test::source_dir() + "/assets/models/graphworld-demo.safetensors";
+  planner::ExternalPlanner external(test::reference_planner(weights));
+  debug::FramePlanner head(model::ModelWeights::load(weights));
+  Scene scene = load_scene(test::source_dir() + "/scenes/builtin/urban_stop_and_go.gwscene.json");
+  const std::size_t frame = 31;
+  auto& agents = scene.frames[frame].agents;
+  ASSERT_GE(agents.size(), 4u);
+  for (std::size_t i = 0; i < agents.size(); ++i) agents[i].score = i % 2 ? 0.9 : 0.2;
+  model::InferenceSettings s;
+  s.tau = 40;
+  s.min_score = 0.5f;
+  head.plan(scene, frame, s);
+  external.plan(scene, frame, s);
+  const model::Trace& a = external.trace();
+  const model::Trace& b = head.trace();
+  EXPECT_EQ(a.selection.index, b.selection.index);
+  for (const int row : b.selection.index) {
+    if (row < 0) continue;
+    EXPECT_EQ(row % 2, 1) << "row " << row << " scores 0.2";
+  }
+  EXPECT_LE(relative_error(a.decoded.plan_traj, b.decoded.plan_traj), kTolerance);
+  EXPECT_LE(relative_error(a.decoded.alpha, b.decoded.alpha), kTolerance);
+}
+
 // The flow-time slider through the planner: at t = 0.3 and 0.7 the reference answers with the
 // plan decoded from W(t), and it equals the C++ head's probe at the same t.
 TEST(ReferencePlanner, FlowTimeProbeMatchesTheCppHead) {

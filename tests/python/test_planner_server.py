@@ -19,8 +19,9 @@ def request(id, N=3, want=None, **settings):
         meta["want"] = want
     meta.update({k: str(v) for k, v in settings.items()})
     classes = np.array([0, 9, 7][:N], np.float32)  # car, traffic_cone, pedestrian
+    scores = np.array([0.3, 1.0, 0.9][:N], np.float32)
     return encode_safetensors({"inputs.agent_hist": np.zeros((N, 4, 7), np.float32),
-                               "inputs.agent_class": classes,
+                               "inputs.agent_class": classes, "inputs.agent_score": scores,
                                "inputs.ego_hist": np.zeros((4, 7), np.float32)}, meta)
 
 
@@ -66,6 +67,12 @@ class PlannerServer(unittest.TestCase):
         self.assertEqual(seen["ids"], [10, 11, 12])
         self.assertEqual(seen["mask"], [False, True, False])  # #11 excluded, and a cone at that
         self.assertEqual(seen["cls"], np.int64)
+
+    def test_a_minimum_score_leaves_weak_detections_out(self):
+        seen = []
+        run(lambda r: seen.append(r.excluded_mask().tolist()) or {"plan_traj": np.ones((2, 12, 2))},
+            request(1, min_score="0.5"), request(2, min_score="0.3"), request(3))
+        self.assertEqual(seen, [[True, True, False], [False, True, False], [False, True, False]])
 
     def test_outputs_the_debugger_does_not_want_are_not_sent(self):
         def plan(r):

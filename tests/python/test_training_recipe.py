@@ -21,7 +21,7 @@ from graphworld.future_target import future_histories, future_world_target  # no
 from graphworld.losses import importance_loss, interaction_targets, soft_classification  # noqa: E402
 from graphworld.model import GraphWorldHead  # noqa: E402
 from graphworld.train import batch_inputs, losses_for, total  # noqa: E402
-from graphworld.validation import alpha_variance_explained_by_mode  # noqa: E402
+from graphworld.validation import PlanStats, alpha_variance_explained_by_mode  # noqa: E402
 
 
 def scene(name):
@@ -191,6 +191,32 @@ class Statistics(unittest.TestCase):
         r2 = alpha_variance_explained_by_mode(noise, np.tile(np.arange(3), 1000))
         self.assertLess(r2, 0.01)
         self.assertTrue(math.isnan(alpha_variance_explained_by_mode(np.ones(6), mode[:6])))
+
+    def test_plan_selection_statistics(self):
+        # Two frames, three plans at constant lateral offsets 1, 2 and 0 m from a ground truth at
+        # the origin; frame 0 chooses plan 0 (1 m off), frame 1 the best one, plan 2.
+        from types import SimpleNamespace
+        cfg = SimpleNamespace(T=12, step_seconds=0.5, M_ego=3, M=2, tau=10.0)
+        plans = torch.zeros(2, 3, 12, 2)
+        plans[:, 0, :, 1], plans[:, 1, :, 1] = 1.0, 2.0
+        out = {"plan_traj": plans, "chosen_mode": torch.tensor([0, 2]),
+               "plan_prob": torch.full((2, 3), 1 / 3),
+               "row_mask": torch.zeros(2, 1, dtype=torch.bool),
+               "alpha": torch.zeros(2, 1, 2), "nbr_mask": torch.zeros(2, 1, dtype=torch.bool),
+               "nbr_idx": torch.zeros(2, 1, dtype=torch.long), "nbr_dist": torch.zeros(2, 1)}
+        x = {"ego_hist": torch.zeros(2, 4, 7), "gt_ego": torch.zeros(2, 12, 2),
+             "gt_ego_valid": torch.ones(2, 12, dtype=torch.bool),
+             "agent_valid": torch.zeros(2, 1, dtype=torch.bool)}
+        stats = PlanStats(cfg)
+        stats.add(out, x)
+        r = stats.summary()
+        self.assertAlmostEqual(r["l2_6s"], 0.5)
+        self.assertAlmostEqual(r["best_l2_6s"], 0.0)
+        self.assertAlmostEqual(r["picks_best_6s"], 0.5)
+        self.assertAlmostEqual(r["fixed_mode_l2_6s"], 0.0)  # plan 2 every time
+        # Frame 0's other plans pulled to 15 %: 1 + 0.15 * (0 - 1) = 0.85 m; frame 1 stays at 0.
+        self.assertAlmostEqual(r["best_l2_6s_shrunk"], 0.425, places=6)
+        self.assertAlmostEqual(r["plan_entropy"], 1.0, places=6)
 
 
 class FeatureCache(unittest.TestCase):

@@ -21,6 +21,7 @@ TEST(PersistentState, RoundTripsViewChoicesAndParameters) {
   s.solver = model::Solver::Heun;
   s.strategy = model::NeighbourStrategy::Nearest;
   s.graph = model::GraphStructure::Full;
+  s.min_score = 0.4f;
   const PersistentState back = from_json(to_json(v, "/models/w.safetensors", &s));
   EXPECT_EQ(back.view.camera.mode, Camera::Mode::Chase);
   EXPECT_FLOAT_EQ(back.view.camera.pixels_per_metre, 14.5f);

@@ -21,6 +21,11 @@ std::string selection_reason(const debug::Session& s, std::int64_t id) {
       model::is_static_class(s.inputs().agent_class[static_cast<std::size_t>(row)])) {
     return "ignored: a static class (ignore static is on in Parameters)";
   }
+  if (model::below_min_score(s.inputs().agent_score[static_cast<std::size_t>(row)], set)) {
+    std::snprintf(buf, sizeof buf, "ignored: detection score %.2f is below min score %.2f",
+                  s.inputs().agent_score[static_cast<std::size_t>(row)], set.min_score);
+    return buf;
+  }
   const auto& sel = s.trace().selection;
   const float d = sel.distance[static_cast<std::size_t>(row)];
   const auto slot = std::find(sel.index.begin(), sel.index.end(), row);

@@ -106,7 +106,12 @@ std::string describe_settings_short(const model::InferenceSettings& s) {
                 s.S, std::string(model::to_string(s.solver)).c_str(),
                 s.excluded.empty() ? "" : (numbered(" -", s.excluded.size())).c_str(),
                 s.ignore_static ? " no-static" : "");
-  return buf;
+  std::string out = buf;
+  if (s.min_score > 0) {
+    std::snprintf(buf, sizeof buf, " score>=%.2f", s.min_score);
+    out += buf;
+  }
+  return out;
 }
 
 std::string describe_shown_plan(const debug::Session& s, bool defaults) {

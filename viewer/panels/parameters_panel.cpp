@@ -1,5 +1,6 @@
 #include "panels/parameters_panel.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -68,6 +69,12 @@ void ecig_section(debug::Session& s, HostLink& h) {
   {
     AcceptedBy a(s, "exclusions");
     ImGui::Checkbox("ignore static (barrier, cone, other)", &next.ignore_static);
+    if (ImGui::SliderFloat("min score", &next.min_score, 0.0f, 1.0f, "%.2f"))
+      next.min_score = std::round(next.min_score * 100.0f) / 100.0f;
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "Detections scoring below this take no neighbour slot (0 keeps all;\n"
+          "agents without a score count as 1)");
     a.explain(s);
   }
   apply_settings(s, h, next);

@@ -56,8 +56,12 @@ std::vector<AgentRole> agent_roles(const debug::Session& s) {
       if (row >= 0 && row < n) roles[static_cast<std::size_t>(row)] = AgentRole::Neighbour;
     }
   }
+  // Weak detections the minimum score leaves out are excluded too; static classes that ignore
+  // static leaves out are not marked: they are drawn as clutter already.
   for (std::size_t i = 0; i < f.agents.size(); ++i) {
-    if (s.settings().excluded.count(f.agents[i].id)) roles[i] = AgentRole::Excluded;
+    if (s.settings().excluded.count(f.agents[i].id) ||
+        model::below_min_score(f.agents[i], s.settings()))
+      roles[i] = AgentRole::Excluded;
   }
   return roles;
 }

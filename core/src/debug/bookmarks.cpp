@@ -53,6 +53,7 @@ std::vector<Bookmark> parse_bookmarks(std::string_view text, const std::string& 
       m.settings.graph = *graph;
       for (const json& id : p.at("excluded")) m.settings.excluded.insert(id.get<std::int64_t>());
       if (p.contains("ignore_static")) m.settings.ignore_static = p.at("ignore_static").get<bool>();
+      if (p.contains("min_score")) m.settings.min_score = p.at("min_score").get<float>();
       if (const std::string problem = m.settings.problem(); !problem.empty()) {
         throw std::invalid_argument(problem);
       }
@@ -80,6 +81,7 @@ void save_bookmarks(const std::string& path, const std::vector<Bookmark>& marks)
                       {"strategy", std::string(model::to_string(m.settings.strategy))},
                       {"graph", std::string(model::to_string(m.settings.graph))},
                       {"ignore_static", m.settings.ignore_static},
+                      {"min_score", m.settings.min_score},
                       {"excluded", m.settings.excluded}}}});
   }
   write_file_atomically(path, json{{"version", 1}, {"bookmarks", list}}.dump(

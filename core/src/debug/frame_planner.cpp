@@ -62,7 +62,13 @@ std::string describe_settings(const model::InferenceSettings& s) {
                 s.S, std::string(model::to_string(s.solver)).c_str(),
                 std::string(model::to_string(s.strategy)).c_str(),
                 std::string(model::to_string(s.graph)).c_str());
-  return s.ignore_static ? std::string(buf) + " ignore_static" : std::string(buf);
+  std::string out = buf;
+  if (s.ignore_static) out += " ignore_static";
+  if (s.min_score > 0) {
+    std::snprintf(buf, sizeof buf, " min_score=%.2f", s.min_score);
+    out += buf;
+  }
+  return out;
 }
 
 std::vector<Point2> plan_points(const model::Decoded& d, int mode) {
@@ -159,7 +165,9 @@ AgentFrameRole agent_frame_role(const FrameStats& st, const AgentState* agent, i
   if (!st.roles_from_rules) return AgentFrameRole::NotNeighbour;
   if (std::find(st.trimmed_rows.begin(), st.trimmed_rows.end(), row) != st.trimmed_rows.end())
     return AgentFrameRole::Trimmed;
-  if (settings.excluded.count(agent->id) || (settings.ignore_static && is_static_class(agent->cls)))
+  if (settings.excluded.count(agent->id) ||
+      (settings.ignore_static && is_static_class(agent->cls)) ||
+      model::below_min_score(*agent, settings))
     return AgentFrameRole::Excluded;
   return settings.strategy == model::NeighbourStrategy::Radius ? AgentFrameRole::OutsideTau
                                                                : AgentFrameRole::NotNeighbour;

@@ -60,7 +60,7 @@ void SettingsHistory::clear() {
 std::string describe_changes(model::InferenceSettings from, const model::InferenceSettings& to) {
   std::string out;
   // describe_change names the first difference; take it over and look again.
-  for (int field = 0; field < 8 && !(from == to); ++field) {
+  for (int field = 0; field < 9 && !(from == to); ++field) {
     out += (out.empty() ? "" : ", ") + describe_change(from, to);
     if (from.K != to.K) {
       from.K = to.K;
@@ -76,6 +76,8 @@ std::string describe_changes(model::InferenceSettings from, const model::Inferen
       from.graph = to.graph;
     } else if (from.ignore_static != to.ignore_static) {
       from.ignore_static = to.ignore_static;
+    } else if (from.min_score != to.min_score) {
+      from.min_score = to.min_score;
     } else {
       from.excluded = to.excluded;
     }
@@ -100,6 +102,8 @@ std::string describe_change(const model::InferenceSettings& a, const model::Infe
     std::snprintf(buf, sizeof buf, "graph %s", std::string(model::to_string(b.graph)).c_str());
   } else if (a.ignore_static != b.ignore_static) {
     std::snprintf(buf, sizeof buf, "%s static classes", b.ignore_static ? "ignore" : "keep");
+  } else if (a.min_score != b.min_score) {
+    std::snprintf(buf, sizeof buf, "min score %.2f -> %.2f", a.min_score, b.min_score);
   } else if (a.excluded != b.excluded) {
     // One id in one set and not the other says it best; several become a count.
     std::vector<std::int64_t> added, removed;

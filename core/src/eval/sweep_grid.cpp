@@ -77,8 +77,11 @@ Setter setter_for(const std::string& key) {
       s.ignore_static = v == "ignore";
     };
   }
+  if (key == "min_score") {
+    return [key](auto& s, const std::string& v) { s.min_score = parse_float(key, v); };
+  }
   throw std::invalid_argument("grid: unknown key '" + key +
-                              "' (expected tau, K, S, solver, strategy, graph, static)");
+                              "' (expected tau, K, S, solver, strategy, graph, static, min_score)");
 }
 
 }  // namespace
@@ -136,6 +139,7 @@ model::InferenceSettings described_settings(const std::string& text,
   } else {
     grid += " static=keep";
   }
+  if (grid.find("min_score=") == std::string::npos) grid += " min_score=0";
   const std::vector<SweepPoint> points = expand_grid(grid, base);
   if (points.size() != 1) throw std::invalid_argument("settings: one value per key expected");
   return points.front().settings;

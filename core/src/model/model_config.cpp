@@ -136,6 +136,7 @@ std::string InferenceSettings::problem() const {
   if (K < 1 || K > 256) return "K must be in [1, 256]";
   if (!(tau > 0 && tau <= 200)) return "tau must be in (0, 200] m";
   if (S < 1 || S > 64) return "steps must be in [1, 64]";
+  if (!(min_score >= 0 && min_score <= 1)) return "min score must be in [0, 1]";
   return "";
 }
 

@@ -81,6 +81,7 @@ ModelInputs build_model_inputs(const Scene& scene, std::size_t k, const Architec
     const AgentState& a = frame.agents[static_cast<std::size_t>(i)];
     in.agent_ids.push_back(a.id);
     in.agent_class.push_back(static_cast<int>(a.cls));
+    in.agent_score.push_back(static_cast<float>(a.score.value_or(1.0)));
     in.agent_size(i, 0) = static_cast<float>(a.size.length);
     in.agent_size(i, 1) = static_cast<float>(a.size.width);
   }

@@ -22,6 +22,9 @@ void select_neighbours(const ModelInputs& in, const InferenceSettings& s, Neighb
     if (s.ignore_static && static_cast<std::size_t>(i) < in.agent_class.size() &&
         is_static_class(in.agent_class[static_cast<std::size_t>(i)]))
       continue;
+    if (static_cast<std::size_t>(i) < in.agent_score.size() &&
+        below_min_score(in.agent_score[static_cast<std::size_t>(i)], s))
+      continue;
     if (nearest_usable < 0 || d < out.distance[static_cast<std::size_t>(nearest_usable)])
       nearest_usable = i;
     if (s.strategy == NeighbourStrategy::Nearest || d < s.tau) out.candidates.push_back(i);

@@ -171,6 +171,7 @@ std::string plan_request(std::uint64_t id, const Scene& scene, std::size_t frame
   w.set_metadata("excluded",
                  join_ids(std::vector<std::int64_t>(s.excluded.begin(), s.excluded.end())));
   w.set_metadata("ignore_static", s.ignore_static ? "1" : "0");
+  w.set_metadata("min_score", format_float(s.min_score));
   w.set_metadata("flow_t", format_float(flow_t));
   std::string wanted;
   for (const std::string& o : want) wanted += (wanted.empty() ? "" : ",") + o;
@@ -180,6 +181,7 @@ std::string plan_request(std::uint64_t id, const Scene& scene, std::size_t frame
   add_mat(w, "inputs.agent_hist", {N, L, model::kStateDim}, in.agent_hist);
   std::vector<float> cls(in.agent_class.begin(), in.agent_class.end());
   w.add("inputs.agent_class", DType::F32, {N}, cls);
+  w.add("inputs.agent_score", DType::F32, {N}, in.agent_score);
   add_mat(w, "inputs.agent_size", {N, 2}, in.agent_size);
   add_mat(w, "inputs.ego_hist", {L, model::kStateDim}, in.ego_hist);
   add_mat(w, "inputs.map_pts", {P, in.map_pts.cols() / 2, 2}, in.map_pts);

@@ -21,7 +21,8 @@ std::vector<SweepPoint> expand_grid(const std::string& grid, const model::Infere
 
 // The settings a per-frame result was planned with, from its `settings` text
 // (debug::describe_settings: "K=8 tau=10.0 S=2 solver=euler strategy=radius graph=star
-// [ignore_static]") on top of `base`. Throws std::invalid_argument as expand_grid does.
+// [ignore_static] [min_score=0.30]") on top of `base`. Throws std::invalid_argument as expand_grid
+// does.
 model::InferenceSettings described_settings(const std::string& text,
                                             const model::InferenceSettings& base);
 

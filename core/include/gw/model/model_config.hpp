@@ -87,6 +87,9 @@ struct InferenceSettings {
   // Static clutter (barrier, traffic_cone, other) never takes a neighbour slot: on real scenes it
   // can fill most of K. Not a weight-file default: models are trained with every class.
   bool ignore_static = false;
+  // Detections scoring below this never take a neighbour slot (agents without a score count as
+  // 1). 0 keeps every detection, as the models are trained.
+  float min_score = 0.0f;
 
   bool operator==(const InferenceSettings&) const = default;
   // Empty when valid, else what is wrong ("K must be in [1, 256]").

@@ -15,6 +15,7 @@ struct ModelInputs {
   std::vector<std::int64_t> agent_ids;  // track id of row i
   nn::Mat agent_hist;                   // [N, L * 7]: history step l at columns 7l..7l+6
   std::vector<int> agent_class;         // [N]
+  std::vector<float> agent_score;       // [N] detection score, 1 without one; selection only
   nn::Mat agent_size;                   // [N, 2]: length, width
   nn::Mat ego_hist;                     // [L, 7]
   int command = 1;                      // 0 left, 1 straight, 2 right

@@ -33,6 +33,14 @@ inline bool is_static_class(int agent_class) {
   return gw::is_static_class(static_cast<AgentClass>(agent_class));
 }
 
+// A detection InferenceSettings::min_score leaves out; an agent without a score counts as 1.
+inline bool below_min_score(float score, const InferenceSettings& s) {
+  return s.min_score > 0 && score < s.min_score;
+}
+inline bool below_min_score(const AgentState& a, const InferenceSettings& s) {
+  return below_min_score(static_cast<float>(a.score.value_or(1.0)), s);
+}
+
 void select_neighbours(const ModelInputs& in, const InferenceSettings& s, NeighbourSelection& out);
 
 }  // namespace gw::model
