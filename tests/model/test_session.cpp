@@ -139,6 +139,32 @@ TEST(Session, CollisionsAreExplainedWhereTheMetricCountsThem) {
             std::string::npos);
 }
 
+// A trimmed collision partner: the line says who held the slots. With K = 1 at frame 31, car #14
+// (3.6 m) takes the one slot from car #56 (3.7 m), which the plan hits; scored as a weak
+// detection, #14 is named as such.
+TEST(Session, ATrimmedPartnerSaysWhoHeldTheSlots) {
+  Session s;
+  s.set_series_in_background(false);
+  auto scene = std::make_shared<Scene>(
+      load_scene(GW_SOURCE_DIR + "/scenes/builtin/urban_stop_and_go.gwscene.json"));
+  for (AgentState& a : scene->frames[31].agents) {
+    if (a.id == 14) a.score = 0.2;
+  }
+  s.set_scene(scene);
+  s.open_model(GW_SOURCE_DIR + "/tests/fixtures/head_small/weights.safetensors");
+  model::InferenceSettings k1 = s.settings();
+  k1.K = 1;
+  s.set_settings(k1);
+  s.set_frame(31);
+  s.update();
+  ASSERT_EQ(s.trace().selection.selected(), 1);
+  const std::string line = s.plan_explanation();
+  EXPECT_NE(line.find("#56 was within tau but trimmed by K (its 1 slot went to nearer agents, 1 "
+                      "detection scoring below 0.5 (lowest 0.20))"),
+            std::string::npos)
+      << line;
+}
+
 // The split view's right side: while shown, the other plan answers every shown-plan accessor and
 // the defaults' settings; afterwards the session is as it was, and nothing was replanned.
 TEST(Session, ShowOtherAnswersForTheOtherPlanAndRestores) {

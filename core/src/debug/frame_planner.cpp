@@ -80,6 +80,43 @@ std::vector<Point2> plan_points(const model::Decoded& d, int mode) {
   return pts;
 }
 
+namespace {
+
+// Who held the K slots a trimmed collision partner did not get: on perception output they are
+// often cones, barriers or weak false positives, which ignore static and min score free.
+std::string slot_owners(const Frame& f, const model::NeighbourSelection& sel) {
+  constexpr double kWeakScore = 0.5;
+  int taken = 0, statics = 0, weak = 0;
+  double lowest = 1;
+  for (const int row : sel.index) {
+    if (row < 0 || static_cast<std::size_t>(row) >= f.agents.size()) continue;
+    const AgentState& a = f.agents[static_cast<std::size_t>(row)];
+    ++taken;
+    if (is_static_class(a.cls)) {
+      ++statics;
+    } else if (a.score && *a.score < kWeakScore) {
+      ++weak;
+      lowest = std::min(lowest, *a.score);
+    }
+  }
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "its %d slot%s went to nearer agents", taken,
+                taken == 1 ? "" : "s");
+  std::string out = buf;
+  if (statics > 0) {
+    std::snprintf(buf, sizeof buf, ", %d of them static objects", statics);
+    out += buf;
+  }
+  if (weak > 0) {
+    std::snprintf(buf, sizeof buf, ", %d detection%s scoring below %.1f (lowest %.2f)", weak,
+                  weak == 1 ? "" : "s", kWeakScore, lowest);
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string explain_frame(const Scene& scene, std::size_t frame, const model::Trace& tr,
                           const std::vector<metrics::PlanCollision>& hits) {
   std::string line = metrics::describe_first_collision(hits);
@@ -111,10 +148,10 @@ std::string explain_frame(const Scene& scene, std::size_t frame, const model::Tr
     line += "; " + who + " was a neighbour";
   } else if (!sel.from_rules) {
     line += "; " + who + " was not among its neighbours (it never saw it)";
+  } else if (in(sel.candidates)) {
+    line += "; " + who + " was within tau but trimmed by K (" + slot_owners(f, sel) + ")";
   } else {
-    line += "; " + who +
-            (in(sel.candidates) ? " was within tau but trimmed by K"
-                                : " was outside tau (the model never saw it)");
+    line += "; " + who + " was outside tau (the model never saw it)";
   }
   const nn::Mat& traj = tr.decoded.motion_traj;
   const int M = static_cast<int>(tr.decoded.motion_prob.cols());
