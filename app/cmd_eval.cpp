@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "gw/debug/recorded_plan.hpp"
 #include "gw/eval/evaluation.hpp"
+#include "gw/eval/partner_roles.hpp"
 #include "gw/eval/per_frame_csv.hpp"
 #include "gw/eval/report.hpp"
 #include "gw/eval/run_merge.hpp"
@@ -309,7 +310,8 @@ int run_eval(const EvalOptions& o) {
           : std::to_string(all_scenes.size()) + " scenes, " + std::to_string(frames) +
                 " frames with a ground-truth future; " + std::to_string(rows.front().frames) +
                 " with the complete one the metrics need.\n";
-  o.out.write(preface, rows, per_frame, footer);
+  const std::string roles = shard_count > 1 ? "" : eval::partner_role_summary(per_frame);
+  o.out.write(preface, rows, per_frame, footer + (roles.empty() ? "" : "\n" + roles));
   return 0;
 }
 
@@ -342,11 +344,13 @@ int run_merge(const MergeOptions& o) {
                                   ? ""
                                   : "Partial: " + std::to_string(m.missing.size()) + " of " +
                                         std::to_string(expected) + " units missing.\n\n";
+  const std::string roles = eval::partner_role_summary(m.per_frame);
   o.out.write(preface, m.rows, m.per_frame,
               "Merged from " + std::to_string(o.dirs.size()) +
                   " folders: " + std::to_string(m.found) + " units over " +
                   std::to_string(m.plan.scenes.size()) + " scenes; " + std::to_string(frames) +
-                  " frames with the complete future the metrics need.\n");
+                  " frames with the complete future the metrics need.\n" +
+                  (roles.empty() ? "" : "\n" + roles));
   return 0;
 }
 

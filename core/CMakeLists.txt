@@ -52,6 +52,7 @@ add_library(gwcore STATIC
   src/check/snapshot_suite.cpp
   src/eval/evaluation.cpp
   src/eval/frame_result.cpp
+  src/eval/partner_roles.cpp
   src/eval/per_frame_csv.cpp
   src/eval/run_merge.cpp
   src/eval/run_store.cpp

@@ -13,6 +13,7 @@ tau). Every agent of a frame is seen, as in the debugger.
 
 import argparse
 import json
+import math
 import sys
 
 import numpy as np
@@ -52,7 +53,7 @@ def markdown_table(rows):
         fallback = f"{r['fallback_rate']:.1%}" if r["ecig"] else "–"
         out.append(f"| {name} | {r['frames']} | {r['l2_6s']:.2f} | {r['best_l2_6s']:.2f} | "
                    f"{r['chosen_over_best_6s']:.2f} | {r['chosen_over_best_1s']:.2f} | "
-                   f"{r['picks_best_6s']:.0%} | {r['fixed_mode_l2_6s']:.2f} | "
+                   f"{r.get('picks_best_6s', math.nan):.0%} | {r['fixed_mode_l2_6s']:.2f} | "
                    f"{r['chosen_over_shrunk_6s']:.2f} | "
                    f"{r['cv_l2_6s']:.2f} | {r['plan_entropy']:.2f} | "
                    f"{alpha} | {fallback} |")

@@ -43,6 +43,7 @@ gw_add_gtest(gwmodel_tests
   model/test_session.cpp
   model/test_failure_rankings.cpp
   model/test_plan_attention.cpp
+  model/test_partner_roles.cpp
 )
 
 gw_add_gtest(gwviewer_tests viewer/test_mesh_library.cpp viewer/test_persistent_state.cpp

@@ -99,7 +99,7 @@ TEST(PerFrameCsv, NamesTheLineAndColumnOfWhatIsWrong) {
   EXPECT_EQ(error_of(""), "f.csv: line 1: empty file, expected the column names");
   EXPECT_NE(error_of("scene,frame\n").find("f.csv: line 1: not a per-frame file"),
             std::string::npos);
-  EXPECT_EQ(error_of(header + "a,0,0\n"), "f.csv: line 2: expected 35 fields, found 3");
+  EXPECT_EQ(error_of(header + "a,0,0\n"), "f.csv: line 2: expected 36 fields, found 3");
   std::string bad = line;
   bad.replace(bad.find(",0,"), 3, ",x,");
   EXPECT_EQ(error_of(header + bad),
@@ -115,7 +115,8 @@ TEST(PerFrameCsv, NamesTheLineAndColumnOfWhatIsWrong) {
   EXPECT_EQ(error_of(header + share),
             "f.csv: line 2: col_moving_1s: a fraction of steps in [0, 1], found '1.5'");
   std::string lone = line;
-  lone.replace(lone.rfind(','), 1, ",0.5");  // a static share at 6 s, where there is no L2
+  // A static share at 6 s, where there is no L2 (the field before partner_role).
+  lone.replace(lone.rfind(',', lone.rfind(',') - 1), 1, ",0.5");
   EXPECT_EQ(error_of(header + lone),
             "f.csv: line 2: col_static_6s: a collision share without its L2 (or the other way "
             "round)");

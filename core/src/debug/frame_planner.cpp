@@ -194,6 +194,20 @@ std::string_view to_string(AgentFrameRole r) {
   }
 }
 
+namespace {
+
+// Not a candidate: left out by the settings, else beyond tau (the radius strategy).
+AgentFrameRole role_outside_the_candidates(const AgentState& agent,
+                                           const model::InferenceSettings& settings) {
+  if (settings.excluded.count(agent.id) || (settings.ignore_static && is_static_class(agent.cls)) ||
+      model::below_min_score(agent, settings))
+    return AgentFrameRole::Excluded;
+  return settings.strategy == model::NeighbourStrategy::Radius ? AgentFrameRole::OutsideTau
+                                                               : AgentFrameRole::NotNeighbour;
+}
+
+}  // namespace
+
 AgentFrameRole agent_frame_role(const FrameStats& st, const AgentState* agent, int row,
                                 const model::InferenceSettings& settings) {
   if (!agent || row < 0) return AgentFrameRole::Absent;
@@ -202,12 +216,21 @@ AgentFrameRole agent_frame_role(const FrameStats& st, const AgentState* agent, i
   if (!st.roles_from_rules) return AgentFrameRole::NotNeighbour;
   if (std::find(st.trimmed_rows.begin(), st.trimmed_rows.end(), row) != st.trimmed_rows.end())
     return AgentFrameRole::Trimmed;
-  if (settings.excluded.count(agent->id) ||
-      (settings.ignore_static && is_static_class(agent->cls)) ||
-      model::below_min_score(*agent, settings))
-    return AgentFrameRole::Excluded;
-  return settings.strategy == model::NeighbourStrategy::Radius ? AgentFrameRole::OutsideTau
-                                                               : AgentFrameRole::NotNeighbour;
+  return role_outside_the_candidates(*agent, settings);
+}
+
+std::optional<AgentFrameRole> selection_role(const model::NeighbourSelection& sel,
+                                             const AgentState* agent, int row,
+                                             const model::InferenceSettings& settings) {
+  if (!agent || row < 0) return AgentFrameRole::Absent;
+  if (sel.index.empty()) return std::nullopt;
+  const auto in = [&](const std::vector<int>& v) {
+    return std::find(v.begin(), v.end(), row) != v.end();
+  };
+  if (in(sel.index)) return AgentFrameRole::Neighbour;
+  if (!sel.from_rules) return AgentFrameRole::NotNeighbour;
+  if (in(sel.candidates)) return AgentFrameRole::Trimmed;
+  return role_outside_the_candidates(*agent, settings);
 }
 
 FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& tr, int heads) {

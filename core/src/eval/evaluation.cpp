@@ -229,6 +229,7 @@ EvalRow evaluate_backend(const std::vector<Scene>& scenes, const BackendFactory&
                                      bad + ") with " + described);
           }
           score(r, s, k, debug::plan_points(d, d.chosen_mode));
+          if (r.partner_id >= 0) note_partner_role(r, s.frames[k], planner->trace(), settings);
           r.chosen_mode = d.chosen_mode;
           r.confidence = d.plan_prob(d.chosen_mode);
           // The head's replan (features excluded), or a planner's round trip.

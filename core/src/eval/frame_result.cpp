@@ -33,4 +33,18 @@ void note_partner(FrameResult& r, const Scene& scene, std::size_t frame,
   }
 }
 
+void note_partner_role(FrameResult& r, const Frame& f, const model::Trace& trace,
+                       const model::InferenceSettings& settings) {
+  const AgentState* agent = nullptr;
+  int row = -1;
+  for (std::size_t i = 0; i < f.agents.size() && !agent; ++i) {
+    if (f.agents[i].id == r.partner_id) {
+      agent = &f.agents[i];
+      row = static_cast<int>(i);
+    }
+  }
+  // Not in the frame: an agent that enters later (the metric counts those too).
+  r.partner_role = debug::selection_role(trace.selection, agent, row, settings);
+}
+
 }  // namespace gw::eval

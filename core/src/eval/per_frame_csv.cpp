@@ -1,10 +1,12 @@
 #include "gw/eval/per_frame_csv.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <climits>
 #include <cmath>
 #include <cstdio>
 #include <string_view>
+#include <utility>
 
 #include "gw/eval/report.hpp"
 #include "gw/input_file.hpp"
@@ -40,7 +42,26 @@ std::vector<std::string> columns() {
   for (const char* m : {"col_moving_", "col_static_"}) {
     for (int h = 1; h <= 6; ++h) c.push_back(m + std::to_string(h) + "s");
   }
+  c.emplace_back("partner_role");
   return c;
+}
+
+// Files written before the partner_role column read as before, without it.
+constexpr std::size_t kColumnsWithoutRole = 35;
+
+constexpr std::pair<debug::AgentFrameRole, std::string_view> kRoleTokens[] = {
+    {debug::AgentFrameRole::Neighbour, "neighbour"},
+    {debug::AgentFrameRole::Trimmed, "trimmed"},
+    {debug::AgentFrameRole::OutsideTau, "outside_tau"},
+    {debug::AgentFrameRole::Excluded, "excluded"},
+    {debug::AgentFrameRole::NotNeighbour, "not_neighbour"},
+    {debug::AgentFrameRole::Absent, "entered_later"}};
+
+std::string_view role_token(const std::optional<debug::AgentFrameRole>& r) {
+  for (const auto& [role, token] : kRoleTokens) {
+    if (r == role) return token;
+  }
+  return "";
 }
 
 // The fields of one CSV line (RFC 4180 quoting); false when a quote is left open.
@@ -76,6 +97,7 @@ class LineReader {
       : source_(source), line_(line), names_(names), fields_(fields) {}
 
   const std::string& text(std::size_t c) const { return fields_[c]; }
+  std::size_t columns() const { return fields_.size(); }
 
   // NaN for an empty field.
   double number(std::size_t c) const {
@@ -150,6 +172,23 @@ FrameResult parse_result(const LineReader& in) {
   r.chosen_mode = static_cast<int>(in.integer(20, -1, 0));
   r.confidence = in.number(21);
   r.replan_ms = in.number(22);
+  if (in.columns() > kColumnsWithoutRole && !in.text(kColumnsWithoutRole).empty()) {
+    const std::string& t = in.text(kColumnsWithoutRole);
+    bool known = false;
+    for (const auto& [role, token] : kRoleTokens) {
+      if (t == token) {
+        r.partner_role = role;
+        known = true;
+      }
+    }
+    if (!known) {
+      in.fail(kColumnsWithoutRole,
+              "expected neighbour, trimmed, outside_tau, excluded, not_neighbour or entered_later, "
+              "found '" +
+                  t + "'");
+    }
+    if (r.partner_id < 0) in.fail(kColumnsWithoutRole, "a partner role without a partner_id");
+  }
   return r;
 }
 
@@ -181,13 +220,15 @@ std::string per_frame_csv(const std::vector<FrameResult>& rows) {
           out += exact(pass == 0 ? r.scores->collision_moving[h] : r.scores->collision_static[h]);
       }
     }
+    out += ",";
+    out += role_token(r.partner_role);
     out += "\n";
   }
   return out;
 }
 
 std::vector<FrameResult> read_per_frame_csv(const std::string& text, const std::string& source) {
-  const std::vector<std::string> names = columns();
+  std::vector<std::string> names = columns();
   std::vector<FrameResult> rows;
   std::vector<std::string> fields;
   std::size_t line_no = 0, begin = 0;
@@ -201,6 +242,9 @@ std::vector<FrameResult> read_per_frame_csv(const std::string& text, const std::
     if (!split_line(line, fields))
       throw LoadError(source, "line " + std::to_string(line_no), "a quoted field is not closed");
     if (line_no == 1) {
+      const bool without_role = fields.size() == kColumnsWithoutRole &&
+                                std::equal(fields.begin(), fields.end(), names.begin());
+      if (without_role) names.resize(kColumnsWithoutRole);
       if (fields != names) {
         throw LoadError(source, "line 1",
                         "not a per-frame file of gwdebug eval --per-frame (expected the columns "

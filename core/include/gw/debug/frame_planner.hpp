@@ -87,6 +87,11 @@ std::string_view to_string(AgentFrameRole r);
 // with. NotNeighbour: a recording's or a planner's slots, whose rules are not known.
 AgentFrameRole agent_frame_role(const FrameStats& st, const AgentState* agent, int row,
                                 const model::InferenceSettings& settings);
+// The same from a plan's own selection (agent, row: -1 when not in the frame); nullopt when the
+// selection is not known (a planner that reports no slots).
+std::optional<AgentFrameRole> selection_role(const model::NeighbourSelection& sel,
+                                             const AgentState* agent, int row,
+                                             const model::InferenceSettings& settings);
 
 // The explanation line above for one frame's trace and the collisions of its chosen plan
 // (metrics::explain_collisions); "" when none counts.

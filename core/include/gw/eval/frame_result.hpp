@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gw/debug/frame_planner.hpp"
 #include "gw/metrics/planning_metrics.hpp"
 #include "gw/scene.hpp"
 
@@ -34,6 +35,9 @@ struct FrameResult {
   std::int64_t partner_id = -1;
   AgentClass partner_class = AgentClass::Other;
   int partner_step = -1;
+  // What the partner was to ECIG at that frame (Absent: it entered later); nullopt for a
+  // baseline or a planner that does not report its neighbours.
+  std::optional<debug::AgentFrameRole> partner_role;
   int chosen_mode = -1;  // -1: a baseline without modes
   double confidence = std::numeric_limits<double>::quiet_NaN();
   double replan_ms = std::numeric_limits<double>::quiet_NaN();
@@ -45,5 +49,8 @@ HorizonScores horizon_scores(const metrics::FramePlanMetrics& m, double period);
 // The chosen plan's collision partner into `r` (metrics::explain_collisions).
 void note_partner(FrameResult& r, const Scene& scene, std::size_t frame,
                   const std::vector<Point2>& plan);
+// What that partner was to the plan's ECIG (r.partner_role), from the plan's trace.
+void note_partner_role(FrameResult& r, const Frame& f, const model::Trace& trace,
+                       const model::InferenceSettings& settings);
 
 }  // namespace gw::eval
