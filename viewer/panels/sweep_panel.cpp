@@ -260,10 +260,13 @@ void SweepPanel::draw_result(debug::Session& s, ViewState& v, HostLink& h, const
   ImGui::EndChild();
 
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  // No clock in a snapshot: its picture must not depend on the machine's load.
+  char took[32] = "";
+  if (!v.deterministic) std::snprintf(took, sizeof took, " in %.1f s", r.seconds);
   ImGui::TextWrapped(
-      "%zu cells over %s in %.1f s; best (dot) %s: %.2f; outlined: the current "
+      "%zu cells over %s%s; best (dot) %s: %.2f; outlined: the current "
       "settings",
-      r.rows.size(), k.scope.c_str(), r.seconds,
+      r.rows.size(), k.scope.c_str(), took,
       best >= 0 ? r.points[static_cast<std::size_t>(best)].label.c_str() : "-",
       best >= 0 ? values[static_cast<std::size_t>(best)] : NAN);
   ImGui::PopStyleColor();
@@ -342,8 +345,8 @@ void SweepPanel::draw(debug::Session& s, ViewState& v, HostLink& h) {
         } catch (const std::exception& e) {
           h.status = std::string("error: the sweep is not kept: ") + e.what();
         }
-        h.status = "sweep: " + std::to_string(r->rows.size()) + " cells in " +
-                   std::to_string(r->seconds).substr(0, 4) + " s";
+        h.status = "sweep: " + std::to_string(r->rows.size()) + " cells";
+        if (!v.deterministic) h.status += " in " + std::to_string(r->seconds).substr(0, 4) + " s";
       }
       run_.reset();
     }
