@@ -59,10 +59,15 @@ TEST(Bookmarks, MalformedFilesNameTheField) {
       "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
       "excluded": []}}]})",
                "K must be");
-  expect_error(R"({"bookmarks": [{"frame": 1, "flow_t": 1, "note": "", "parameters": {"K": 4,
-      "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
-      "excluded": [], "min_score": 2}}]})",
-               "bookmarks[0]: min score must be in [0, 1]");
+  std::ofstream(path) << R"({"bookmarks": [{"frame": 1, "flow_t": 1, "note": "", "parameters":
+      {"K": 4, "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
+      "excluded": [], "min_score": 2}}]})";
+  try {
+    load_bookmarks(path);
+    ADD_FAILURE() << "no error for min_score 2";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": bookmarks[0]: min score must be in [0, 1]");
+  }
 }
 
 TEST(Bookmarks, AnUnreadableFileIsKeptBeforeNewBookmarksReplaceIt) {

@@ -24,7 +24,7 @@ FrameStats stats_with_k(int K) {
   model::InferenceSettings s = planner.weights().config.defaults;
   s.K = K;
   planner.plan(scene, 31, s);
-  return frame_stats(scene, 31, planner.trace(), planner.weights().config.arch.heads);
+  return frame_stats(scene, 31, planner.trace(), planner.weights().config.arch.heads, s);
 }
 
 TEST(FailureRankings, ACollisionWithANeighbourIsNotUnseen) {
@@ -50,11 +50,11 @@ TEST(FailureRankings, AttentionOnAStaticAgentIsFound) {
   FramePlanner planner(model::ModelWeights::load(GW_SOURCE_DIR + kSmall));
   const model::InferenceSettings s = planner.weights().config.defaults;
   planner.plan(scene, 31, s);
-  EXPECT_EQ(frame_stats(scene, 31, planner.trace(), 2).static_attention_agent, -1);  // all cars
+  EXPECT_EQ(frame_stats(scene, 31, planner.trace(), 2, s).static_attention_agent, -1);  // all cars
   // The same trace with its first neighbour relabelled a traffic cone.
   const int row = planner.trace().selection.index.at(0);
   scene.frames[31].agents[static_cast<std::size_t>(row)].cls = AgentClass::TrafficCone;
-  const FrameStats st = frame_stats(scene, 31, planner.trace(), 2);
+  const FrameStats st = frame_stats(scene, 31, planner.trace(), 2, s);
   EXPECT_EQ(st.static_attention_agent, scene.frames[31].agents[static_cast<std::size_t>(row)].id);
   const nn::Mat mean = planner.trace().ecig_attn_mean(2);
   EXPECT_NEAR(st.static_attention, mean.col(0).mean(), 1e-6);
@@ -77,7 +77,7 @@ TEST(AgentFrameRoles, FollowTheSelectionRules) {
   FramePlanner planner(model::ModelWeights::load(GW_SOURCE_DIR + kSmall));
   auto role_with = [&](const model::InferenceSettings& s) {
     planner.plan(scene, 31, s);
-    return agent_frame_role(frame_stats(scene, 31, planner.trace(), 2), a, row, s);
+    return agent_frame_role(frame_stats(scene, 31, planner.trace(), 2, s), a, row, s);
   };
   model::InferenceSettings s = planner.weights().config.defaults;
   s.K = 3;

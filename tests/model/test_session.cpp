@@ -113,7 +113,8 @@ TEST(Session, CollisionsAreExplainedWhereTheMetricCountsThem) {
     s.set_frame(k);
     s.update();
     const auto& m = s.plan_metrics();
-    const std::string line = explain_frame(s.scene(), k, s.trace(), s.plan_collisions());
+    const std::string line =
+        explain_frame(s.scene(), k, s.trace(), s.plan_collisions(), s.settings());
     EXPECT_EQ(s.plan_explanation(), line);
     bool any = false;
     if (m) {
@@ -131,9 +132,10 @@ TEST(Session, CollisionsAreExplainedWhereTheMetricCountsThem) {
   EXPECT_GT(explained, 0);
   s.set_frame(31);
   s.update();
-  EXPECT_EQ(explain_frame(s.scene(), 31, s.trace(), s.plan_collisions()).substr(0, 61),
-            "collides with car #56 at 0.5 s (1.2 m deep); #56 was a neighb");
-  EXPECT_NE(explain_frame(s.scene(), 31, s.trace(), s.plan_collisions())
+  EXPECT_EQ(
+      explain_frame(s.scene(), 31, s.trace(), s.plan_collisions(), s.settings()).substr(0, 61),
+      "collides with car #56 at 0.5 s (1.2 m deep); #56 was a neighb");
+  EXPECT_NE(explain_frame(s.scene(), 31, s.trace(), s.plan_collisions(), s.settings())
                 .find("predicted to move 4.1 m by then, moved "
                       "0.0 m"),
             std::string::npos);
@@ -163,6 +165,35 @@ TEST(Session, ATrimmedPartnerSaysWhoHeldTheSlots) {
                       "detection scoring below 0.5 (lowest 0.20))"),
             std::string::npos)
       << line;
+}
+
+// A partner the settings left out says which setting did, not "outside tau".
+TEST(Session, APartnerLeftOutSaysWhichSettingDidIt) {
+  Session s;
+  s.set_series_in_background(false);
+  auto scene = std::make_shared<Scene>(
+      load_scene(GW_SOURCE_DIR + "/scenes/builtin/urban_stop_and_go.gwscene.json"));
+  for (AgentState& a : scene->frames[31].agents) {
+    if (a.id == 56) a.score = 0.2;
+  }
+  s.set_scene(scene);
+  s.open_model(GW_SOURCE_DIR + "/tests/fixtures/head_small/weights.safetensors");
+  s.set_frame(31);
+  model::InferenceSettings weak = s.settings();
+  weak.min_score = 0.5f;
+  s.set_settings(weak);
+  s.update();
+  EXPECT_NE(s.plan_explanation().find("#56 was left out: detection score 0.20 below min score "
+                                      "0.50 (the model never saw it)"),
+            std::string::npos)
+      << s.plan_explanation();
+  model::InferenceSettings mine = s.default_settings();
+  mine.excluded = {56};
+  s.set_settings(mine);
+  s.update();
+  EXPECT_NE(s.plan_explanation().find("#56 was excluded by you (the model never saw it)"),
+            std::string::npos)
+      << s.plan_explanation();
 }
 
 // The split view's right side: while shown, the other plan answers every shown-plan accessor and

@@ -53,6 +53,10 @@ TEST(PersistentState, StaleOrBrokenFilesGiveDefaults) {
       R"({"parameters": {"K": 4, "tau": 8, "S": 2, "solver": "rk4", "strategy": "radius",
                          "graph": "star"}})");
   EXPECT_FALSE(unknown_solver.settings);
+  const PersistentState weak = from_json(
+      R"({"parameters": {"K": 4, "tau": 8, "S": 2, "solver": "euler", "strategy": "radius",
+                         "graph": "star", "min_score": 7}})");
+  EXPECT_FALSE(weak.settings);  // a min score beyond 1 is invalid
 }
 
 TEST(PersistentState, HiddenPanelsAreRemembered) {

@@ -115,10 +115,21 @@ std::string slot_owners(const Frame& f, const model::NeighbourSelection& sel) {
   return out;
 }
 
+// Which setting left a partner out of ECIG.
+std::string exclusion_reason(const AgentState& a, const model::InferenceSettings& s) {
+  if (s.excluded.count(a.id)) return "excluded by you";
+  if (s.ignore_static && is_static_class(a.cls)) return "left out as static (ignore static)";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "left out: detection score %.2f below min score %.2f",
+                a.score.value_or(1.0), static_cast<double>(s.min_score));
+  return buf;
+}
+
 }  // namespace
 
 std::string explain_frame(const Scene& scene, std::size_t frame, const model::Trace& tr,
-                          const std::vector<metrics::PlanCollision>& hits) {
+                          const std::vector<metrics::PlanCollision>& hits,
+                          const model::InferenceSettings& settings) {
   std::string line = metrics::describe_first_collision(hits);
   if (line.empty()) return line;
   const metrics::PlanCollision* c = nullptr;
@@ -134,29 +145,33 @@ std::string explain_frame(const Scene& scene, std::size_t frame, const model::Tr
     if (f.agents[i].id == c->agent_id) row = static_cast<int>(i);
   }
   if (row < 0) return line;
-  const auto& sel = tr.selection;
-  const auto in = [&](const std::vector<int>& v) {
-    return std::find(v.begin(), v.end(), row) != v.end();
-  };
+  const AgentState& a = f.agents[static_cast<std::size_t>(row)];
   // Not "#" + std::to_string(...): GCC 12 warns falsely on that (-Wstringop-overflow).
   std::string who = std::to_string(c->agent_id);
   who.insert(who.begin(), '#');
-  // A recording or an external planner may not say which agents it attended to.
-  if (sel.index.empty()) {
-    line += "; " + who;
-  } else if (in(sel.index)) {
-    line += "; " + who + " was a neighbour";
-  } else if (!sel.from_rules) {
-    line += "; " + who + " was not among its neighbours (it never saw it)";
-  } else if (in(sel.candidates)) {
-    line += "; " + who + " was within tau but trimmed by K (" + slot_owners(f, sel) + ")";
-  } else {
-    line += "; " + who + " was outside tau (the model never saw it)";
+  line += "; " + who;
+  // A recording or an external planner may not say which agents it attended to (no role).
+  if (const auto role = selection_role(tr.selection, &a, row, settings)) {
+    switch (*role) {
+      case AgentFrameRole::Neighbour:
+        line += " was a neighbour";
+        break;
+      case AgentFrameRole::Trimmed:
+        line += " was within tau but trimmed by K (" + slot_owners(f, tr.selection) + ")";
+        break;
+      case AgentFrameRole::OutsideTau:
+        line += " was outside tau (the model never saw it)";
+        break;
+      case AgentFrameRole::Excluded:
+        line += " was " + exclusion_reason(a, settings) + " (the model never saw it)";
+        break;
+      default:
+        line += " was not among its neighbours (it never saw it)";
+    }
   }
   const nn::Mat& traj = tr.decoded.motion_traj;
   const int M = static_cast<int>(tr.decoded.motion_prob.cols());
   const Eigen::Index col = 2 * static_cast<Eigen::Index>(c->step);
-  const AgentState& a = f.agents[static_cast<std::size_t>(row)];
   if (M > 0 && col + 1 < traj.cols() && static_cast<std::size_t>(c->step) < a.future.size() &&
       (row + 1) * M <= traj.rows()) {
     Eigen::Index best = 0;
@@ -233,11 +248,12 @@ std::optional<AgentFrameRole> selection_role(const model::NeighbourSelection& se
   return role_outside_the_candidates(*agent, settings);
 }
 
-FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& tr, int heads) {
+FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& tr, int heads,
+                       const model::InferenceSettings& settings) {
   FrameStats st;
   const auto hits =
       metrics::explain_collisions(scene, frame, plan_points(tr.decoded, tr.decoded.chosen_mode));
-  st.explanation = explain_frame(scene, frame, tr, hits);
+  st.explanation = explain_frame(scene, frame, tr, hits, settings);
   const Frame& f = scene.frames.at(frame);
   if (!tr.selection.index.empty()) {
     for (const auto& h : hits) {

@@ -66,7 +66,7 @@ void FrameSeries::run(std::shared_ptr<const Scene> scene, Backend make, model::I
       planner->plan(*scene, k, s);
       const model::Trace& tr = planner->trace();
       if (const auto M_ego = tr.decoded.plan_traj.rows(); M_ego > 0)
-        st = frame_stats(*scene, k, tr, static_cast<int>(tr.ecig_attn.rows() / M_ego));
+        st = frame_stats(*scene, k, tr, static_cast<int>(tr.ecig_attn.rows() / M_ego), s);
       std::lock_guard lock(mutex_);
       if (!current()) break;
       stats_[k] = std::move(st);

@@ -231,7 +231,7 @@ void Session::show(const model::Trace* trace, const model::ModelInputs* inputs, 
   }
   metrics_ = metrics::evaluate_plan(*scene_, frame_, plan);
   collisions_ = metrics::explain_collisions(*scene_, frame_, plan);
-  explanation_ = explain_frame(*scene_, frame_, *trace, collisions_);
+  explanation_ = explain_frame(*scene_, frame_, *trace, collisions_, settings_);
 }
 
 void Session::interpolate_w() {
@@ -297,7 +297,7 @@ std::unique_ptr<Session::OtherPlanShown> Session::show_other(std::optional<PlanS
     if (plan_problem_.empty()) {
       metrics_ = metrics::evaluate_plan(*scene_, frame_, plan);
       collisions_ = metrics::explain_collisions(*scene_, frame_, plan);
-      explanation_ = explain_frame(*scene_, frame_, *shown_trace_, collisions_);
+      explanation_ = explain_frame(*scene_, frame_, *shown_trace_, collisions_, settings_);
     }
     decoded_t_ = d;
     interpolate_w();

@@ -93,11 +93,13 @@ std::optional<AgentFrameRole> selection_role(const model::NeighbourSelection& se
                                              const AgentState* agent, int row,
                                              const model::InferenceSettings& settings);
 
-// The explanation line above for one frame's trace and the collisions of its chosen plan
-// (metrics::explain_collisions); "" when none counts.
+// The explanation line above for one frame's trace, planned with `settings`, and the collisions
+// of its chosen plan (metrics::explain_collisions); "" when none counts.
 std::string explain_frame(const Scene& scene, std::size_t frame, const model::Trace& trace,
-                          const std::vector<metrics::PlanCollision>& hits);
+                          const std::vector<metrics::PlanCollision>& hits,
+                          const model::InferenceSettings& settings);
 
-FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& trace, int heads);
+FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& trace, int heads,
+                       const model::InferenceSettings& settings);
 
 }  // namespace gw::debug
