@@ -2,6 +2,7 @@
 #include <atomic>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -11,6 +12,7 @@
 #include "commands.hpp"
 #include "gw/scene_io.hpp"
 #include "scenarios.hpp"
+#include "usage_error.hpp"
 
 namespace gw::app {
 
@@ -82,9 +84,21 @@ Action add_generate_command(CLI::App& app) {
   cmd->add_option("-o,--out", o->out_dir, "Output directory (created if missing)")->required();
   cmd->add_option("--only", o->only, "builtin: generate only the scene of this name");
   cmd->add_option("--count", o->count, "corpus: number of scenes")->check(CLI::Range(1, 1000000));
-  cmd->add_option("--seed", o->seed, "corpus: seed of the first scene (scene i uses seed + i)");
+  cmd->add_option("--seed", o->seed, "corpus: seed of the first scene (scene i uses seed + i)")
+      ->check(CLI::Validator(
+          [](std::string& v) {  // CLI11 itself would read -1 as 2^64 - 1
+            return v.rfind('-', 0) == 0 ? "a seed is 0 to 18446744073709551615, not " + v
+                                        : std::string();
+          },
+          ""));
   cmd->add_option("-j,--jobs", o->jobs, "corpus: worker threads")->check(CLI::Range(1, 64));
   return [o]() {
+    const std::uint64_t last_offset = static_cast<std::uint64_t>(o->count - 1);
+    if (o->what == "corpus" && o->seed > std::numeric_limits<std::uint64_t>::max() - last_offset) {
+      throw UsageError("--seed", std::to_string(o->seed) + " + --count " +
+                                     std::to_string(o->count) +
+                                     " - 1 passes the largest seed, 18446744073709551615");
+    }
     std::error_code ec;
     std::filesystem::create_directories(o->out_dir, ec);
     if (ec) {

@@ -196,4 +196,45 @@ TEST(PlanningMetrics, AnAgentPresentNowUsesItsOwnFutureNotTheLaterFrame) {
   EXPECT_EQ(m->collision, (std::vector<char>{1, 1, 1, 1}));
 }
 
+// A detector's recording: every later agent has a score. One that is labelled nowhere (no future
+// in its frame or the frame before) is a false positive, not a box.
+TEST(PlanningMetrics, AFalsePositiveDetectionEnteringLaterIsNoBox) {
+  Scene s = scene_with_a_later_agent(2, AgentClass::Car);
+  for (auto& f : s.frames) {
+    for (auto& a : f.agents) {
+      a.pose.y = 5;
+      a.score = 0.3;
+    }
+  }
+  const auto m = evaluate_plan(s, 0, {{1, 5}, {2, 5}, {3, 5}, {4, 5}});
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->collision, (std::vector<char>{0, 0, 0, 0}));
+  std::vector<FutureBox> boxes;
+  ground_truth_boxes(s, 0, 2, boxes);
+  EXPECT_TRUE(boxes.empty());
+}
+
+TEST(PlanningMetrics, ALabelledDetectionEnteringLaterIsTakenFromItsLabel) {
+  Scene s = scene_with_a_later_agent(2, AgentClass::Car);
+  for (std::size_t k = 2; k < s.frames.size(); ++k) {
+    AgentState& a = s.frames[k].agents.at(0);
+    a.score = 0.9;
+    a.pose.y = 5.4;  // the detection, jittered
+    for (std::size_t j = k + 1; j < s.frames.size(); ++j) a.future.push_back({3, 5, 0});
+  }
+  std::vector<FutureBox> boxes;
+  // Step 1 is frame 2, where the track starts: its own detection, labelled there.
+  ground_truth_boxes(s, 0, 1, boxes);
+  ASSERT_EQ(boxes.size(), 1u);
+  EXPECT_DOUBLE_EQ(boxes[0].box.y, 5.4);
+  // Steps 2 and 3: the label frame 2 and 3 give for that time, not the detection.
+  for (std::size_t step : {2u, 3u}) {
+    ground_truth_boxes(s, 0, step, boxes);
+    ASSERT_EQ(boxes.size(), 1u) << step;
+    EXPECT_DOUBLE_EQ(boxes[0].box.y, 5.0) << step;
+  }
+  // The last frame has no future at all, yet the track is labelled the frame before.
+  ASSERT_TRUE(s.frames.back().agents.at(0).future.empty());
+}
+
 }  // namespace gw::metrics

@@ -59,10 +59,11 @@ TEST(PartnerRoles, TheSummaryCountsRolesPerMethodAndSaysWhatIsUnknown) {
                                          hit("GraphWorld", 9, AgentFrameRole::Absent),
                                          hit("GraphWorld", -1, std::nullopt),
                                          hit("GraphWorld", 5, std::nullopt)};
-  EXPECT_EQ(partner_role_summary(results),
-            "What ECIG made of the agent each colliding plan hit first:\n"
-            "GraphWorld: 5 colliding frames; the partner was a neighbour in 1, trimmed by K in 2, "
-            "not yet in the frame in 1, unknown in 1\n");
+  EXPECT_EQ(
+      partner_role_summary(results),
+      "What ECIG made of the agent each colliding plan hit first:\n"
+      "- GraphWorld: 5 colliding frames; the partner was a neighbour in 1, trimmed by K in 2, "
+      "not yet in the frame in 1, unknown in 1\n");
   EXPECT_EQ(partner_role_summary({hit("constant velocity", 3, std::nullopt)}), "");
 }
 

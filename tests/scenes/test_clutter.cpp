@@ -6,6 +6,7 @@
 
 #include "../support/test_support.hpp"
 #include "detection_noise.hpp"
+#include "gw/metrics/planning_metrics.hpp"
 #include "gw/oriented_box.hpp"
 #include "gw/scene_io.hpp"
 #include "gw/scene_summary.hpp"
@@ -50,6 +51,11 @@ TEST(ClutterCorpus, FirstSeedsHaveEveryKindOfClutterAndTheEgoNeverTouchesIt) {
         }
       }
       if (f.agents.size() >= 30) kinds.insert("30+ agents in a frame");
+      // Nor does the metric's ground truth: a false positive entering later is no box.
+      if (const auto m = metrics::evaluate_plan(s, k, metrics::constant_velocity_plan(s, k))) {
+        for (std::size_t step = 0; step < m->gt_collides.size(); ++step)
+          EXPECT_FALSE(m->gt_collides[step]) << s.name << " frame " << k << " step " << step + 1;
+      }
     }
     for (const auto& kind : kinds) ++scenes_with[kind];
   }

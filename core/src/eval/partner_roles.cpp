@@ -41,7 +41,7 @@ std::string partner_role_summary(const std::vector<FrameResult>& results) {
       first = false;
     }
     if (known < colliding) line += ", unknown in " + std::to_string(colliding - known);
-    out += line + "\n";
+    out += "- " + line + "\n";  // a list item: one line per method in Markdown too
   }
   return out.empty() ? out : "What ECIG made of the agent each colliding plan hit first:\n" + out;
 }

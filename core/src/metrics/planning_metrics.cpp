@@ -62,6 +62,22 @@ Overlaps overlaps(const std::vector<FutureBox>& boxes, const OrientedBox& ego) {
   return o;
 }
 
+// The ground-truth box of an agent that entered after the current frame, as the later frame shows
+// it. An annotation (no score) is ground truth as it stands. A detection is not: the box is its
+// label, the first future pose of the same track one frame earlier where that frame has it, else
+// the detection itself when it is labelled in this frame; a detection labelled in neither (a
+// false positive) is no box at all.
+std::optional<OrientedBox> entrant_box(const AgentState& a, const Frame* before) {
+  if (!a.score) return box_of(a.pose, a.size);
+  if (before) {
+    for (const AgentState& b : before->agents) {
+      if (b.id == a.id && !b.future.empty()) return box_of(b.future.front(), b.size);
+    }
+  }
+  if (!a.future.empty()) return box_of(a.pose, a.size);
+  return std::nullopt;
+}
+
 // The frame's track ids, sorted: which agents of a later frame enter after it.
 std::vector<std::int64_t> sorted_ids(const Frame& f) {
   std::vector<std::int64_t> ids;
@@ -80,9 +96,10 @@ void ground_truth_boxes(const Scene& scene, std::size_t frame, std::size_t step,
   }
   const Frame* later = frame_at_step(scene, frame, step);
   if (!later) return;
+  const Frame* before = step == 0 ? nullptr : frame_at_step(scene, frame, step - 1);
   for (const AgentState& a : later->agents) {
-    if (!std::binary_search(present.begin(), present.end(), a.id))
-      out.push_back({a.id, a.cls, box_of(a.pose, a.size)});
+    if (std::binary_search(present.begin(), present.end(), a.id)) continue;
+    if (auto box = entrant_box(a, before)) out.push_back({a.id, a.cls, *box});
   }
 }
 
