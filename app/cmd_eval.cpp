@@ -310,8 +310,17 @@ int run_eval(const EvalOptions& o) {
           : std::to_string(all_scenes.size()) + " scenes, " + std::to_string(frames) +
                 " frames with a ground-truth future; " + std::to_string(rows.front().frames) +
                 " with the complete one the metrics need.\n";
+  std::string truth;
+  if (shard_count <= 1) {
+    const eval::GroundTruthOverlaps g = eval::ground_truth_overlaps(all_scenes);
+    truth = "The ground-truth ego itself overlaps an agent's box at " +
+            std::to_string(g.steps_overlapping) + " of " + std::to_string(g.steps) +
+            " future steps (in " + std::to_string(g.frames_overlapping) + " of " +
+            std::to_string(g.frames) +
+            " frames); the collision rates leave those steps out, as SparseDrive does.\n";
+  }
   const std::string roles = shard_count > 1 ? "" : eval::partner_role_summary(per_frame);
-  o.out.write(preface, rows, per_frame, footer + (roles.empty() ? "" : "\n" + roles));
+  o.out.write(preface, rows, per_frame, footer + truth + (roles.empty() ? "" : "\n" + roles));
   return 0;
 }
 

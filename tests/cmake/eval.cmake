@@ -7,6 +7,8 @@ gw_cli_test(eval_sweep_static 0 "static=ignore \\| 40 \\|" eval --quiet --model 
             --grid "static=keep,ignore" ${BUILTIN}/highway_merge.gwscene.json)
 gw_cli_test(eval_partner_roles 0 "GraphWorld: 40 colliding frames. the partner was a neighbour in 14, trimmed by K in 26"
             eval --quiet --model ${SMALL_WEIGHTS} --k 1 ${BUILTIN}/urban_stop_and_go.gwscene.json)
+gw_cli_test(eval_ground_truth_overlaps 0 "ground-truth ego itself overlaps an agent's box at 0 of 480 future steps .in 0 of 40 frames"
+            eval --quiet --no-baseline --model ${SMALL_WEIGHTS} ${BUILTIN}/highway_merge.gwscene.json)
 gw_cli_test(eval_bad_static 2 "grid: static: expected keep or ignore, found 'drop'" eval
             --model ${SMALL_WEIGHTS} --grid "static=drop" ${BUILTIN}/highway_merge.gwscene.json)
 # A user's planner's recorded plans, scored as their own row (issue 16).

@@ -102,4 +102,24 @@ TEST(Report, MarkdownShowsTheAskedHorizons) {
       << md;
 }
 
+TEST(Evaluation, GroundTruthOverlapsCountTheStepsWhereTheTruthItselfHitsABox) {
+  // 13 frames: only frame 0 has a complete future (x = 1..12). A car stands at x = 6 for its
+  // first 4 steps, then leaves the road: the truth overlaps it wherever the ego box reaches it.
+  Scene s = stop_scene(13, 1000);
+  AgentState car;
+  car.id = 5;
+  car.size = {4.0, 2.0, 1.5};
+  car.pose = {6, 0, 0};
+  for (int k = 0; k < 12; ++k) car.future.push_back(k < 4 ? Pose{6, 0, 0} : Pose{6, 20, 0});
+  s.frames[0].agents.push_back(car);
+  const GroundTruthOverlaps g = ground_truth_overlaps({s});
+  EXPECT_EQ(g.frames, 1);
+  EXPECT_EQ(g.frames_overlapping, 1);
+  EXPECT_EQ(g.steps, 12);
+  // The ego box (4.084 m long, centre 0.5 m ahead) at x spans [x - 1.54, x + 2.54] and the car
+  // [4, 8] in its first 4 steps: x = 1 misses it, x = 2, 3, 4 overlap it; then it is gone.
+  EXPECT_EQ(g.steps_overlapping, 3);
+  EXPECT_EQ(ground_truth_overlaps({stop_scene(13, 1000)}).steps_overlapping, 0);
+}
+
 }  // namespace gw::eval

@@ -165,6 +165,24 @@ int evaluable_frames(const std::vector<Scene>& scenes, int steps) {
   return n;
 }
 
+GroundTruthOverlaps ground_truth_overlaps(const std::vector<Scene>& scenes) {
+  GroundTruthOverlaps g;
+  for (const Scene& s : scenes) {
+    for (std::size_t k = 0; k < s.frames.size(); ++k) {
+      // The plan does not matter here: gt_collides is the ground truth's own overlap.
+      const auto m = metrics::evaluate_plan(s, k, metrics::constant_velocity_plan(s, k));
+      if (!m) continue;
+      int overlapping = 0;
+      for (char c : m->gt_collides) overlapping += c != 0;
+      ++g.frames;
+      g.frames_overlapping += overlapping > 0;
+      g.steps += static_cast<int>(m->gt_collides.size());
+      g.steps_overlapping += overlapping;
+    }
+  }
+  return g;
+}
+
 EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const EvalHooks& hooks) {
   return evaluate_in_turn(scenes, "constant velocity", hooks,
                           [](FrameResult& r, const Scene& s, std::size_t k) {

@@ -51,6 +51,15 @@ EvalRow summarise(const std::string& method, const std::vector<FrameResult>& res
 // Frames the metrics can use (a complete ground-truth future), over all scenes.
 int evaluable_frames(const std::vector<Scene>& scenes, int steps);
 
+// Where the ground-truth ego itself overlaps another agent's box: steps the collision rate leaves
+// out (as SparseDrive does), a property of the scenes and the same for every row. Many such steps
+// point at the data (a box offset, a mislabelled track) rather than at a planner.
+struct GroundTruthOverlaps {
+  int frames = 0, frames_overlapping = 0;  // frames with a complete ground-truth future
+  int steps = 0, steps_overlapping = 0;
+};
+GroundTruthOverlaps ground_truth_overlaps(const std::vector<Scene>& scenes);
+
 EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const EvalHooks& hooks = {});
 
 // The plans recorded in the scenes (recorded.plan, the most confident mode), scored like any
