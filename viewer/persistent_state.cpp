@@ -75,7 +75,7 @@ PersistentState from_json(const std::string& text) {
     } else if constexpr (std::is_same_v<decltype(fallback), std::string>) {
       return x.is_string() ? x.get<std::string>() : fallback;
     } else {
-      return x.is_number() ? x.get<decltype(fallback)>() : fallback;
+      return json_number_as<decltype(fallback)>(x).value_or(fallback);
     }
   };
   const json view = j.value("view", json::object());
@@ -124,7 +124,7 @@ PersistentState from_json(const std::string& text) {
     if (layout.contains("bottom") && layout["bottom"].is_array() && layout["bottom"].size() == 3) {
       for (int i = 0; i < 3; ++i) {
         const json& b = layout["bottom"][static_cast<std::size_t>(i)];
-        const float f = b.is_number() ? b.get<float>() : 0.0f;
+        const float f = json_number_as<float>(b).value_or(0.0f);
         v.splits.bottom[i] = f > 0 && f < 1 ? f : 0.0f;
       }
     }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "gw/eval/per_frame_csv.hpp"
 #include "gw/fnv1a.hpp"
@@ -57,8 +58,12 @@ double read_number(const Json& v) {
 eval::EvalRow row_of(const Json& j) {
   eval::EvalRow r;
   r.method = j.at("method").get<std::string>();
-  r.scenes = j.at("scenes").get<int>();
-  r.frames = j.at("frames").get<int>();
+  const auto count = [&](const char* key) {
+    if (const auto n = json_number_as<int>(j.at(key))) return *n;
+    throw std::invalid_argument(std::string(key) + ": expected an integer that fits");
+  };
+  r.scenes = count("scenes");
+  r.frames = count("frames");
   // Sweeps kept before the split by what was hit have no moving/static columns: NaN.
   const Json none = Json::array({nullptr, nullptr, nullptr, nullptr, nullptr, nullptr});
   const Json& moving = j.contains("collision_moving") ? j.at("collision_moving") : none;

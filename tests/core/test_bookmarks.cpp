@@ -59,6 +59,22 @@ TEST(Bookmarks, MalformedFilesNameTheField) {
       "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
       "excluded": []}}]})",
                "K must be");
+  // Numbers no field can hold (converting them was undefined behaviour; the fuzzer found 1e308).
+  auto with_frame = [](const std::string& frame) {
+    return R"({"bookmarks": [{"frame": )" + frame + R"(, "flow_t": 1e308, "note": "",
+        "parameters": {"K": 4, "tau": 8, "S": 2, "solver": "euler", "strategy": "radius",
+        "graph": "star", "excluded": []}}]})";
+  };
+  expect_error(with_frame("-1"), "bookmarks[0]: frame: expected an integer that fits, found -1");
+  expect_error(with_frame("1"), "flow_t: expected a number that fits, found 1e+308");
+  expect_error(R"({"bookmarks": [{"frame": 1, "flow_t": 1, "note": "", "parameters": {"K": 1e308,
+      "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
+      "excluded": []}}]})",
+               "K: expected an integer that fits, found 1e+308");
+  expect_error(R"({"bookmarks": [{"frame": 1, "flow_t": 1, "note": "", "parameters": {"K": 4,
+      "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
+      "excluded": [4, 1e308]}}]})",
+               "excluded: expected track ids, found 1e+308");
   std::ofstream(path) << R"({"bookmarks": [{"frame": 1, "flow_t": 1, "note": "", "parameters":
       {"K": 4, "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
       "excluded": [], "min_score": 2}}]})";

@@ -57,6 +57,19 @@ TEST(PersistentState, StaleOrBrokenFilesGiveDefaults) {
       R"({"parameters": {"K": 4, "tau": 8, "S": 2, "solver": "euler", "strategy": "radius",
                          "graph": "star", "min_score": 7}})");
   EXPECT_FALSE(weak.settings);  // a min score beyond 1 is invalid
+  // Numbers no field can hold fall back to the defaults (converting them was undefined).
+  const PersistentState huge = from_json(
+      R"({"view": {"pixels_per_metre": 1e308, "metrics_horizon": -1e308},
+          "layout": {"scene": 1e308, "bottom": [1e308, 0.5, -1e308]},
+          "parameters": {"K": 1e308, "tau": 8, "S": 2, "solver": "euler", "strategy": "radius",
+                         "graph": "star"}})");
+  EXPECT_FLOAT_EQ(huge.view.camera.pixels_per_metre, ViewState{}.camera.pixels_per_metre);
+  EXPECT_EQ(huge.view.metrics_horizon, ViewState{}.metrics_horizon);
+  EXPECT_EQ(huge.view.splits.scene, 0.0f);
+  EXPECT_EQ(huge.view.splits.bottom[0], 0.0f);
+  EXPECT_FLOAT_EQ(huge.view.splits.bottom[1], 0.5f);
+  ASSERT_TRUE(huge.settings);
+  EXPECT_EQ(huge.settings->K, model::InferenceSettings{}.K);
 }
 
 TEST(PersistentState, HiddenPanelsAreRemembered) {

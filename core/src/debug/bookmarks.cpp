@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "gw/input_file.hpp"
 #include "gw/json_input.hpp"
@@ -25,6 +26,20 @@ std::string bookmarks_path_for(const std::string& scene_path) {
   return base + ".bookmarks.json";
 }
 
+namespace {
+
+// o[key] as T, or an error naming the key (a float where an integer belongs, 1e308 for a float).
+template <typename T>
+T number_at(const json& o, const char* key) {
+  const json& v = o.at(key);
+  if (const auto n = json_number_as<T>(v)) return *n;
+  throw std::invalid_argument(std::string(key) + ": expected " +
+                              (std::is_integral_v<T> ? "an integer" : "a number") +
+                              " that fits, found " + v.dump());
+}
+
+}  // namespace
+
 std::vector<Bookmark> parse_bookmarks(std::string_view text, const std::string& path) {
   std::vector<Bookmark> marks;
   const json j = parse_json_input(text, path);
@@ -36,13 +51,13 @@ std::vector<Bookmark> parse_bookmarks(std::string_view text, const std::string& 
     const std::string field = "bookmarks[" + std::to_string(i) + "]";
     try {
       Bookmark m;
-      m.frame = b.at("frame").get<std::size_t>();
-      m.flow_t = b.at("flow_t").get<float>();
+      m.frame = number_at<std::size_t>(b, "frame");
+      m.flow_t = number_at<float>(b, "flow_t");
       m.note = b.at("note").get<std::string>();
       const json& p = b.at("parameters");
-      m.settings.K = p.at("K").get<int>();
-      m.settings.tau = p.at("tau").get<float>();
-      m.settings.S = p.at("S").get<int>();
+      m.settings.K = number_at<int>(p, "K");
+      m.settings.tau = number_at<float>(p, "tau");
+      m.settings.S = number_at<int>(p, "S");
       const auto solver = model::parse_solver(p.at("solver").get<std::string>());
       const auto strategy = model::parse_strategy(p.at("strategy").get<std::string>());
       const auto graph = model::parse_graph(p.at("graph").get<std::string>());
@@ -51,9 +66,13 @@ std::vector<Bookmark> parse_bookmarks(std::string_view text, const std::string& 
       m.settings.solver = *solver;
       m.settings.strategy = *strategy;
       m.settings.graph = *graph;
-      for (const json& id : p.at("excluded")) m.settings.excluded.insert(id.get<std::int64_t>());
+      for (const json& id : p.at("excluded")) {
+        const auto track = json_number_as<std::int64_t>(id);
+        if (!track) throw std::invalid_argument("excluded: expected track ids, found " + id.dump());
+        m.settings.excluded.insert(*track);
+      }
       if (p.contains("ignore_static")) m.settings.ignore_static = p.at("ignore_static").get<bool>();
-      if (p.contains("min_score")) m.settings.min_score = p.at("min_score").get<float>();
+      if (p.contains("min_score")) m.settings.min_score = number_at<float>(p, "min_score");
       if (const std::string problem = m.settings.problem(); !problem.empty()) {
         throw std::invalid_argument(problem);
       }
