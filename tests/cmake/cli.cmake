@@ -18,8 +18,8 @@ gw_cli_test(info_bad_version 1 "^error: .*bad_version.gwscene.json: version: uns
 gw_cli_test(info_duplicate_id 1 "frames\\[1\\].agents\\[1\\].id: duplicate track id 4" info ${BAD}/duplicate_id.gwscene.json)
 gw_cli_test(info_bad_tensor 1 "tensor 'frames.0.instance_features': expected shape \\[N, C\\] with N = 1" info ${BAD}/bad_tensor.gwscene.json)
 gw_cli_test(generate_bad_only 2 "no built-in scene named 'nope'" generate builtin -o ${CMAKE_CURRENT_BINARY_DIR}/gen --only nope)
-gw_cli_test(generate_negative_seed 2 "--seed: a seed is 0 to 18446744073709551615, not -1" generate corpus --count 2 --seed -1 -o ${CMAKE_CURRENT_BINARY_DIR}/gen_neg)
-gw_cli_test(generate_seed_wraps 2 "--seed: 18446744073709551615 [+] --count 2 - 1 passes the largest seed" generate corpus --count 2 --seed 18446744073709551615 -o ${CMAKE_CURRENT_BINARY_DIR}/gen_wrap)
+gw_cli_test(generate_negative_seed 2 "^error: --seed: a seed is 0 to 18446744073709551615, not -1$" generate corpus --count 2 --seed -1 -o ${CMAKE_CURRENT_BINARY_DIR}/gen_neg)
+gw_cli_test(generate_seed_wraps 2 "^error: --seed: 18446744073709551615 [+] --count 2 - 1 passes the largest seed, 18446744073709551615$" generate corpus --count 2 --seed 18446744073709551615 -o ${CMAKE_CURRENT_BINARY_DIR}/gen_wrap)
 gw_cli_test(generate_corpus 0 "generated 4/4" generate corpus --count 4 --seed 1000 -o ${CMAKE_CURRENT_BINARY_DIR}/corpus)
 
 # Sources follow the repository's .clang-format (checked once: the formatting is the same in

@@ -39,51 +39,47 @@ TEST(Bookmarks, RoundTripAndMissingFile) {
 TEST(Bookmarks, MalformedFilesNameTheField) {
   const test::TempDir dir;
   const std::string path = dir.file("bad.bookmarks.json");
-  auto expect_error = [&](const std::string& text, const std::string& what) {
+  auto error_of = [&](const std::string& text) {
     std::ofstream(path) << text;
     try {
       load_bookmarks(path);
       ADD_FAILURE() << "no error for " << text;
     } catch (const LoadError& e) {
-      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      return std::string(e.what());
     }
+    return std::string();
+  };
+  auto expect_error = [&](const std::string& text, const std::string& what) {
+    const std::string e = error_of(text);
+    EXPECT_NE(e.find(what), std::string::npos) << e;
+  };
+  // The whole one-line message: the file, the bookmark, the field.
+  auto expect_message = [&](const std::string& text, const std::string& message) {
+    EXPECT_EQ(error_of(text), path + ": bookmarks[0]: " + message);
   };
   expect_error("{", "not valid JSON");
   expect_error(R"({"bookmarks": 3})", "bookmarks: expected an array");
   expect_error(R"({"bookmarks": [{"frame": 1}]})", "bookmarks[0]");
-  expect_error(R"({"bookmarks": [{"frame": 1, "flow_t": 2, "note": "", "parameters": {"K": 4,
-      "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
-      "excluded": []}}]})",
-               "flow_t not in [0, 1]");
-  expect_error(R"({"bookmarks": [{"frame": 1, "flow_t": 1, "note": "", "parameters": {"K": 0,
-      "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
-      "excluded": []}}]})",
-               "K must be");
-  // Numbers no field can hold (converting them was undefined behaviour; the fuzzer found 1e308).
-  auto with_frame = [](const std::string& frame) {
-    return R"({"bookmarks": [{"frame": )" + frame + R"(, "flow_t": 1e308, "note": "",
-        "parameters": {"K": 4, "tau": 8, "S": 2, "solver": "euler", "strategy": "radius",
-        "graph": "star", "excluded": []}}]})";
+  // One bookmark, valid but for the values given (texts as they stand in the file).
+  struct Fields {
+    std::string frame = "1", flow_t = "1", K = "4", excluded = "", extra = "";
   };
-  expect_error(with_frame("-1"), "bookmarks[0]: frame: expected an integer that fits, found -1");
-  expect_error(with_frame("1"), "flow_t: expected a number that fits, found 1e+308");
-  expect_error(R"({"bookmarks": [{"frame": 1, "flow_t": 1, "note": "", "parameters": {"K": 1e308,
-      "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
-      "excluded": []}}]})",
-               "K: expected an integer that fits, found 1e+308");
-  expect_error(R"({"bookmarks": [{"frame": 1, "flow_t": 1, "note": "", "parameters": {"K": 4,
-      "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
-      "excluded": [4, 1e308]}}]})",
-               "excluded: expected track ids, found 1e+308");
-  std::ofstream(path) << R"({"bookmarks": [{"frame": 1, "flow_t": 1, "note": "", "parameters":
-      {"K": 4, "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
-      "excluded": [], "min_score": 2}}]})";
-  try {
-    load_bookmarks(path);
-    ADD_FAILURE() << "no error for min_score 2";
-  } catch (const LoadError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": bookmarks[0]: min score must be in [0, 1]");
-  }
+  auto bookmark = [](const Fields& f) {
+    return R"({"bookmarks": [{"frame": )" + f.frame + R"(, "flow_t": )" + f.flow_t +
+           R"(, "note": "", "parameters": {"K": )" + f.K +
+           R"(, "tau": 8, "S": 2, "solver": "euler", "strategy": "radius", "graph": "star",
+           "excluded": [)" +
+           f.excluded + "]" + f.extra + "}}]}";
+  };
+  expect_error(bookmark({.flow_t = "2"}), "flow_t not in [0, 1]");
+  expect_error(bookmark({.K = "0"}), "K must be");
+  // Numbers no field can hold (converting them was undefined behaviour; the fuzzer found 1e308).
+  expect_message(bookmark({.frame = "-1"}), "frame: expected an integer that fits, found -1");
+  expect_message(bookmark({.flow_t = "1e308"}),
+                 "flow_t: expected a number that fits, found 1e+308");
+  expect_message(bookmark({.K = "1e308"}), "K: expected an integer that fits, found 1e+308");
+  expect_message(bookmark({.excluded = "4, 1e308"}), "excluded: expected track ids, found 1e+308");
+  expect_message(bookmark({.extra = R"(, "min_score": 2)"}), "min score must be in [0, 1]");
 }
 
 TEST(Bookmarks, AnUnreadableFileIsKeptBeforeNewBookmarksReplaceIt) {

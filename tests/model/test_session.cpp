@@ -141,23 +141,33 @@ TEST(Session, CollisionsAreExplainedWhereTheMetricCountsThem) {
             std::string::npos);
 }
 
+namespace {
+
+// urban_stop_and_go with the small model at frame 31, where the plan hits car #56; the agent
+// `weak_id` there is given detection score 0.2.
+void open_frame_31_with_a_weak_detection(Session& s, std::int64_t weak_id) {
+  s.set_series_in_background(false);
+  auto scene = std::make_shared<Scene>(
+      load_scene(GW_SOURCE_DIR + "/scenes/builtin/urban_stop_and_go.gwscene.json"));
+  for (AgentState& a : scene->frames[31].agents) {
+    if (a.id == weak_id) a.score = 0.2;
+  }
+  s.set_scene(scene);
+  s.open_model(GW_SOURCE_DIR + "/tests/fixtures/head_small/weights.safetensors");
+  s.set_frame(31);
+}
+
+}  // namespace
+
 // A trimmed collision partner: the line says who held the slots. With K = 1 at frame 31, car #14
 // (3.6 m) takes the one slot from car #56 (3.7 m), which the plan hits; scored as a weak
 // detection, #14 is named as such.
 TEST(Session, ATrimmedPartnerSaysWhoHeldTheSlots) {
   Session s;
-  s.set_series_in_background(false);
-  auto scene = std::make_shared<Scene>(
-      load_scene(GW_SOURCE_DIR + "/scenes/builtin/urban_stop_and_go.gwscene.json"));
-  for (AgentState& a : scene->frames[31].agents) {
-    if (a.id == 14) a.score = 0.2;
-  }
-  s.set_scene(scene);
-  s.open_model(GW_SOURCE_DIR + "/tests/fixtures/head_small/weights.safetensors");
+  open_frame_31_with_a_weak_detection(s, 14);
   model::InferenceSettings k1 = s.settings();
   k1.K = 1;
   s.set_settings(k1);
-  s.set_frame(31);
   s.update();
   ASSERT_EQ(s.trace().selection.selected(), 1);
   const std::string line = s.plan_explanation();
@@ -170,15 +180,7 @@ TEST(Session, ATrimmedPartnerSaysWhoHeldTheSlots) {
 // A partner the settings left out says which setting did, not "outside tau".
 TEST(Session, APartnerLeftOutSaysWhichSettingDidIt) {
   Session s;
-  s.set_series_in_background(false);
-  auto scene = std::make_shared<Scene>(
-      load_scene(GW_SOURCE_DIR + "/scenes/builtin/urban_stop_and_go.gwscene.json"));
-  for (AgentState& a : scene->frames[31].agents) {
-    if (a.id == 56) a.score = 0.2;
-  }
-  s.set_scene(scene);
-  s.open_model(GW_SOURCE_DIR + "/tests/fixtures/head_small/weights.safetensors");
-  s.set_frame(31);
+  open_frame_31_with_a_weak_detection(s, 56);
   model::InferenceSettings weak = s.settings();
   weak.min_score = 0.5f;
   s.set_settings(weak);

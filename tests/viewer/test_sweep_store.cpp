@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "../support/source_dir.hpp"
@@ -49,6 +50,20 @@ TEST(SweepStore, KeepsASweepAcrossRunsPerSceneAndModel) {
   EXPECT_EQ(back->result->defaults.l2[0], k.result->defaults.l2[0]);
   EXPECT_FALSE(load_sweep(dir, "b.gwscene.json", "w.safetensors", defaults));
   EXPECT_FALSE(load_sweep("", "a.gwscene.json", "w.safetensors", defaults));
+  // A count no int holds (converting it was undefined behaviour) is refused, naming the file.
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/sweeps")) {
+    std::ifstream in(e.path());
+    nlohmann::json j = nlohmann::json::parse(in);
+    j["rows"][0]["scenes"] = 1e308;
+    std::ofstream(e.path()) << j.dump();
+    try {
+      load_sweep(dir, "a.gwscene.json", "w.safetensors", defaults);
+      ADD_FAILURE() << "no error for scenes 1e308";
+    } catch (const LoadError& err) {
+      EXPECT_EQ(std::string(err.what()),
+                e.path().string() + ": not a kept sweep: scenes: expected an integer that fits");
+    }
+  }
   // A damaged file is an error naming it, not a crash or a silent wrong picture.
   for (const auto& e : std::filesystem::directory_iterator(dir + "/sweeps"))
     std::ofstream(e.path()) << "{\"format\": \"gwdebug sweep\", \"scene\": 1}";

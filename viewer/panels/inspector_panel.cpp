@@ -17,14 +17,17 @@ std::string selection_reason(const debug::Session& s, std::int64_t id) {
   if (set.excluded.count(id)) return "excluded by you: the model plans as if it were absent";
   const int row = input_row(s, id);
   if (row < 0) return "not in the model's inputs";
-  if (set.ignore_static &&
-      model::is_static_class(s.inputs().agent_class[static_cast<std::size_t>(row)])) {
-    return "ignored: a static class (ignore static is on in Parameters)";
-  }
-  if (model::below_min_score(s.inputs().agent_score[static_cast<std::size_t>(row)], set)) {
-    std::snprintf(buf, sizeof buf, "ignored: detection score %.2f is below min score %.2f",
-                  s.inputs().agent_score[static_cast<std::size_t>(row)], set.min_score);
-    return buf;
+  const auto r = static_cast<std::size_t>(row);
+  const float score = s.inputs().agent_score[r];
+  switch (model::left_out_by(id, model::is_static_class(s.inputs().agent_class[r]), score, set)) {
+    case model::LeftOutBy::IgnoreStatic:
+      return "ignored: a static class (ignore static is on in Parameters)";
+    case model::LeftOutBy::MinScore:
+      std::snprintf(buf, sizeof buf, "ignored: detection score %.2f is below min score %.2f", score,
+                    set.min_score);
+      return buf;
+    default:
+      break;
   }
   const auto& sel = s.trace().selection;
   const float d = sel.distance[static_cast<std::size_t>(row)];

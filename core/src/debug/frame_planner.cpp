@@ -117,12 +117,18 @@ std::string slot_owners(const Frame& f, const model::NeighbourSelection& sel) {
 
 // Which setting left a partner out of ECIG.
 std::string exclusion_reason(const AgentState& a, const model::InferenceSettings& s) {
-  if (s.excluded.count(a.id)) return "excluded by you";
-  if (s.ignore_static && is_static_class(a.cls)) return "left out as static (ignore static)";
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "left out: detection score %.2f below min score %.2f",
-                a.score.value_or(1.0), static_cast<double>(s.min_score));
-  return buf;
+  switch (model::left_out_by(a, s)) {
+    case model::LeftOutBy::You:
+      return "excluded by you";
+    case model::LeftOutBy::IgnoreStatic:
+      return "left out as static (ignore static)";
+    default: {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "left out: detection score %.2f below min score %.2f",
+                    a.score.value_or(1.0), static_cast<double>(s.min_score));
+      return buf;
+    }
+  }
 }
 
 }  // namespace
@@ -214,8 +220,7 @@ namespace {
 // Not a candidate: left out by the settings, else beyond tau (the radius strategy).
 AgentFrameRole role_outside_the_candidates(const AgentState& agent,
                                            const model::InferenceSettings& settings) {
-  if (settings.excluded.count(agent.id) || (settings.ignore_static && is_static_class(agent.cls)) ||
-      model::below_min_score(agent, settings))
+  if (model::left_out_by(agent, settings) != model::LeftOutBy::Nothing)
     return AgentFrameRole::Excluded;
   return settings.strategy == model::NeighbourStrategy::Radius ? AgentFrameRole::OutsideTau
                                                                : AgentFrameRole::NotNeighbour;

@@ -18,13 +18,10 @@ void select_neighbours(const ModelInputs& in, const InferenceSettings& s, Neighb
     const float x = in.x(i), y = in.y(i);
     const float d = std::sqrt(x * x + y * y);
     out.distance[static_cast<std::size_t>(i)] = d;
-    if (s.excluded.count(in.agent_ids[static_cast<std::size_t>(i)])) continue;
-    if (s.ignore_static && static_cast<std::size_t>(i) < in.agent_class.size() &&
-        is_static_class(in.agent_class[static_cast<std::size_t>(i)]))
-      continue;
-    if (static_cast<std::size_t>(i) < in.agent_score.size() &&
-        below_min_score(in.agent_score[static_cast<std::size_t>(i)], s))
-      continue;
+    const auto row = static_cast<std::size_t>(i);
+    const bool is_static = row < in.agent_class.size() && is_static_class(in.agent_class[row]);
+    const float score = row < in.agent_score.size() ? in.agent_score[row] : 1.0f;
+    if (left_out_by(in.agent_ids[row], is_static, score, s) != LeftOutBy::Nothing) continue;
     if (nearest_usable < 0 || d < out.distance[static_cast<std::size_t>(nearest_usable)])
       nearest_usable = i;
     if (s.strategy == NeighbourStrategy::Nearest || d < s.tau) out.candidates.push_back(i);

@@ -41,6 +41,21 @@ inline bool below_min_score(const AgentState& a, const InferenceSettings& s) {
   return below_min_score(static_cast<float>(a.score.value_or(1.0)), s);
 }
 
+// Which setting keeps an agent out of the candidates whatever its distance, checked in this order:
+// the user's exclusions, ignore static, min score.
+enum class LeftOutBy { Nothing, You, IgnoreStatic, MinScore };
+inline LeftOutBy left_out_by(std::int64_t id, bool is_static, float score,
+                             const InferenceSettings& s) {
+  if (s.excluded.count(id)) return LeftOutBy::You;
+  if (s.ignore_static && is_static) return LeftOutBy::IgnoreStatic;
+  if (below_min_score(score, s)) return LeftOutBy::MinScore;
+  return LeftOutBy::Nothing;
+}
+inline LeftOutBy left_out_by(const AgentState& a, const InferenceSettings& s) {
+  return left_out_by(a.id, gw::is_static_class(a.cls), static_cast<float>(a.score.value_or(1.0)),
+                     s);
+}
+
 void select_neighbours(const ModelInputs& in, const InferenceSettings& s, NeighbourSelection& out);
 
 }  // namespace gw::model
