@@ -18,6 +18,7 @@
 #include "gw/model/graphworld_head.hpp"
 #include "gw/model/recorded_features.hpp"
 #include "gw/scene_io.hpp"
+#include "gw/settings/settings_io.hpp"
 #include "inference_options.hpp"
 #include "planner_options.hpp"
 #include "usage_error.hpp"
@@ -128,7 +129,7 @@ int run_bench(const BenchOptions& o) {
       "scene %s, frame %zu: %d agents, %d selected neighbours, %d thread(s), features from %s\n",
       scene.name.c_str(), k, in.agents(), rows - 1, o.threads,
       recorded ? "recorded tensors" : "encoders");
-  std::printf("settings: %s\n", debug::describe_settings(s).c_str());
+  std::printf("settings: %s\n", settings::settings_words(s).c_str());
   std::printf("median over %d replans (after %d warm-up):\n", o.repeat, o.warmup);
   std::printf("  neighbour selection  %8.3f ms\n", median(sel));
   std::printf("  ECIG attention       %8.3f ms\n", median(ecig));

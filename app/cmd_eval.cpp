@@ -24,6 +24,7 @@
 #include "gw/output_file.hpp"
 #include "gw/planner/external_planner.hpp"
 #include "gw/scene_io.hpp"
+#include "gw/settings/settings_io.hpp"
 #include "inference_options.hpp"
 #include "planner_options.hpp"
 #include "progress_bar.hpp"
@@ -206,7 +207,7 @@ int run_eval(const EvalOptions& o) {
     fingerprints.push_back("weights " + eval::file_fingerprint(m.second));
   for (const Job& job : jobs) {
     const bool planned = job.model >= 0 || job.model == -3;
-    plan.rows.push_back({job.label, planned ? debug::describe_settings(job.settings) : "",
+    plan.rows.push_back({job.label, planned ? settings::settings_text(job.settings) : "",
                          job.model >= 0    ? fingerprints[static_cast<std::size_t>(job.model)]
                          : job.model == -3 ? "planner: " + o.planner
                          : job.model == -2 ? "recorded"

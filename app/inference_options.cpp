@@ -1,39 +1,74 @@
 #include "inference_options.hpp"
 
 #include <CLI/CLI.hpp>
+#include <type_traits>
+#include <vector>
 
+#include "gw/settings/settings_io.hpp"
 #include "usage_error.hpp"
 
 namespace gw::app {
 
 void InferenceOptions::add_to(CLI::App& cmd) {
-  cmd.add_option("--k", K, "Neighbours kept by PadOrTrim")->check(CLI::Range(1, 256));
-  cmd.add_option("--radius", tau, "Neighbour radius tau, metres")->check(CLI::Range(0.01, 200.0));
-  cmd.add_option("--steps", steps, "Flow-matching solver steps S")->check(CLI::Range(1, 64));
-  cmd.add_option("--solver", solver, "euler | heun")->check(CLI::IsMember({"euler", "heun"}));
-  cmd.add_option("--strategy", strategy, "radius (within tau, nearest K) | nearest (nearest K)")
-      ->check(CLI::IsMember({"radius", "nearest"}));
-  cmd.add_option("--graph", graph, "star | full")->check(CLI::IsMember({"star", "full"}));
-  cmd.add_option("--exclude", exclude, "Track ids to treat as absent (counterfactual)")
-      ->delimiter(',');
-  cmd.add_flag("--ignore-static", ignore_static,
-               "Keep barriers, traffic cones and 'other' agents out of the K neighbours");
-  cmd.add_option("--min-score", min_score,
-                 "Keep detections scoring below this out of the K neighbours (0 keeps all)")
-      ->check(CLI::Range(0.0, 1.0));
+  settings::for_each_setting([&](auto field) {
+    using T = std::remove_cvref_t<decltype(values_.*field.member)>;
+    const settings::SettingInfo& info = field.info;
+    if (info.cli.empty()) return;
+    const std::string flag(info.cli), doc(info.doc), name(info.name);
+    auto& value = values_.*field.member;
+    if constexpr (std::is_same_v<T, bool>) {
+      cmd.add_flag_callback(
+          flag,
+          [this, name, &value] {
+            value = true;
+            given_.insert(name);
+          },
+          doc);
+    } else if constexpr (std::is_arithmetic_v<T>) {
+      cmd.add_option_function<T>(
+             flag,
+             [this, name, &value](const T& v) {
+               value = v;
+               given_.insert(name);
+             },
+             doc)
+          ->check(CLI::Range(static_cast<T>(info.min), static_cast<T>(info.max)));
+    } else if constexpr (std::is_enum_v<T>) {
+      const std::vector<std::string> values(info.values.begin(), info.values.end());
+      std::string choices;
+      for (const std::string& v : values) choices += (choices.empty() ? "" : " | ") + v;
+      cmd.add_option_function<std::string>(
+             flag,
+             [this, name, &info](const std::string& v) {
+               settings::set_from_text(values_, info, v);
+               given_.insert(name);
+             },
+             choices + ": " + doc)
+          ->check(CLI::IsMember(values));
+    } else {
+      cmd.add_option_function<std::vector<std::int64_t>>(
+             flag,
+             [this, name, &value](const std::vector<std::int64_t>& ids) {
+               value.insert(ids.begin(), ids.end());
+               given_.insert(name);
+             },
+             doc)
+          ->delimiter(',');
+    }
+  });
 }
 
 model::InferenceSettings InferenceOptions::resolve(const model::InferenceSettings& defaults) const {
   model::InferenceSettings s = defaults;
-  if (K) s.K = *K;
-  if (tau) s.tau = *tau;
-  if (steps) s.S = *steps;
-  if (solver) s.solver = *model::parse_solver(*solver);
-  if (strategy) s.strategy = *model::parse_strategy(*strategy);
-  if (graph) s.graph = *model::parse_graph(*graph);
-  s.excluded.insert(exclude.begin(), exclude.end());
-  if (ignore_static) s.ignore_static = true;
-  if (min_score) s.min_score = *min_score;
+  settings::for_each_setting([&](auto field) {
+    if (!given_.count(std::string(field.info.name))) return;
+    using T = std::remove_cvref_t<decltype(s.*field.member)>;
+    if constexpr (std::is_same_v<T, std::set<std::int64_t>>) {
+      (s.*field.member).insert((values_.*field.member).begin(), (values_.*field.member).end());
+    } else {
+      s.*field.member = values_.*field.member;
+    }
+  });
   if (auto p = s.problem(); !p.empty()) throw UsageError(p);
   return s;
 }

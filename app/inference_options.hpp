@@ -1,9 +1,7 @@
 #pragma once
 
-#include <memory>
-#include <optional>
+#include <set>
 #include <string>
-#include <vector>
 
 #include "gw/model/model_config.hpp"
 
@@ -13,19 +11,19 @@ class App;
 
 namespace gw::app {
 
-// The head's inference settings as command-line options, shared by every command that replans.
-// Unset options keep the weight file's defaults.
-struct InferenceOptions {
-  std::optional<int> K, steps;
-  std::optional<float> tau;
-  std::optional<std::string> solver, strategy, graph;
-  std::vector<std::int64_t> exclude;
-  bool ignore_static = false;
-  std::optional<float> min_score;
-
+// Every setting of the settings table (python/gwscene/settings_schema.json) as its command-line
+// option, shared by every command that replans. Unset options keep the weight file's defaults.
+class InferenceOptions {
+ public:
   void add_to(CLI::App& cmd);
-  // Applies the options over `defaults`; throws UsageError on a bad combination.
+  // Applies the options given over `defaults`; throws UsageError on a bad combination.
   model::InferenceSettings resolve(const model::InferenceSettings& defaults) const;
+  // Whether any setting was given on the command line.
+  bool any_given() const { return !given_.empty(); }
+
+ private:
+  model::InferenceSettings values_;  // the options' values, for the settings in given_
+  std::set<std::string> given_;      // names of the settings given
 };
 
 }  // namespace gw::app

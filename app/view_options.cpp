@@ -95,8 +95,7 @@ void ViewOptions::add_to(CLI::App& app) {
 }
 
 bool ViewOptions::sets_parameters() const {
-  return inference.K || inference.tau || inference.steps || inference.solver ||
-         inference.strategy || inference.graph || !inference.exclude.empty();
+  return inference.any_given();
 }
 
 int ViewOptions::width() const {

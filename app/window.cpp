@@ -135,9 +135,8 @@ std::string open_session(const ViewOptions& view, bool scripted, const std::stri
   v = remembered.view;
   view.open(session, v);
   // The last parameters come back only for the weight file they were used with.
-  if (remembered.settings && session.has_model() && remembered.model_path == v.model_path &&
-      !view.sets_parameters()) {
-    session.set_settings(*remembered.settings);
+  if (session.has_model() && remembered.model_path == v.model_path && !view.sets_parameters()) {
+    if (const auto s = remembered.settings(session.default_settings())) session.set_settings(*s);
   }
   if (scripted) {
     v.deterministic = true;

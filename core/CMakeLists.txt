@@ -62,10 +62,14 @@ add_library(gwcore STATIC
   src/eval/sweep_run.cpp
   src/import/commonroad_import.cpp
   src/import/importer.cpp
+  src/settings/settings_io.cpp
 )
 include(${PROJECT_SOURCE_DIR}/cmake/generate_model_schema.cmake)
 gw_generate_model_schema(${PROJECT_SOURCE_DIR}/python/graphworld/model_schema.json
                          ${CMAKE_CURRENT_BINARY_DIR}/generated/gw/model/model_schema.hpp)
+include(${PROJECT_SOURCE_DIR}/cmake/generate_settings_schema.cmake)
+gw_generate_settings_schema(${PROJECT_SOURCE_DIR}/python/gwscene/settings_schema.json
+                            ${CMAKE_CURRENT_BINARY_DIR}/generated/gw/settings/settings_schema.hpp)
 target_include_directories(gwcore PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated PRIVATE src)
 find_package(Threads REQUIRED)
 find_package(tinyxml2 REQUIRED)  # the CommonRoad importer

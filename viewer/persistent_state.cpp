@@ -8,6 +8,7 @@
 #include "gw/input_file.hpp"
 #include "gw/json_input.hpp"
 #include "gw/output_file.hpp"
+#include "gw/settings/settings_io.hpp"
 
 namespace gw::viewer {
 
@@ -42,14 +43,10 @@ std::string to_json(const ViewState& v, const std::string& model_path,
                  {"bottom", {l.bottom[0], l.bottom[1], l.bottom[2]}}};
   j["model"] = model_path;
   if (s) {
-    j["parameters"] = {{"K", s->K},
-                       {"tau", s->tau},
-                       {"S", s->S},
-                       {"solver", std::string(model::to_string(s->solver))},
-                       {"strategy", std::string(model::to_string(s->strategy))},
-                       {"graph", std::string(model::to_string(s->graph))},
-                       {"ignore_static", s->ignore_static},
-                       {"min_score", s->min_score}};
+    // Exclusions name one scene's tracks; the state keeps every other setting.
+    model::InferenceSettings kept = *s;
+    kept.excluded.clear();
+    j["parameters"] = settings::to_json(kept);
   }
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
@@ -131,24 +128,17 @@ PersistentState from_json(const std::string& text) {
   }
   st.model_path = get(j, "model", std::string());
   if (j.contains("parameters") && j["parameters"].is_object()) {
-    const json& p = j["parameters"];
-    model::InferenceSettings s;
-    s.K = get(p, "K", s.K);
-    s.tau = get(p, "tau", s.tau);
-    s.S = get(p, "S", s.S);
-    s.ignore_static = get(p, "ignore_static", false);
-    s.min_score = get(p, "min_score", 0.0f);
-    const auto solver = model::parse_solver(get(p, "solver", std::string()));
-    const auto strategy = model::parse_strategy(get(p, "strategy", std::string()));
-    const auto graph = model::parse_graph(get(p, "graph", std::string()));
-    if (solver && strategy && graph) {
-      s.solver = *solver;
-      s.strategy = *strategy;
-      s.graph = *graph;
-      if (s.problem().empty()) st.settings = s;
-    }
+    st.parameters = j["parameters"];
   }
   return st;
+}
+
+std::optional<model::InferenceSettings> PersistentState::settings(
+    const model::InferenceSettings& defaults) const {
+  if (!parameters.is_object()) return std::nullopt;
+  model::InferenceSettings s = settings::from_json_lenient(parameters, defaults);
+  s.excluded = defaults.excluded;
+  return s;
 }
 
 bool save_persistent_state(const std::string& path, const std::string& json_text) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -13,8 +14,11 @@ namespace gw::viewer {
 struct PersistentState {
   ViewState view;
   std::string model_path;
-  std::optional<model::InferenceSettings> settings;
-  bool readable = true;  // false: the text was not a JSON object (defaults were taken)
+  nlohmann::json parameters;  // the remembered settings object; null when there is none
+  bool readable = true;       // false: the text was not a JSON object (defaults were taken)
+  // The remembered settings over the model's `defaults`: a value that is not valid for its
+  // setting keeps the default (nullopt when nothing was remembered).
+  std::optional<model::InferenceSettings> settings(const model::InferenceSettings& defaults) const;
 };
 
 std::string to_json(const ViewState& v, const std::string& model_path,

@@ -1,13 +1,16 @@
 """Architecture and inference settings; they travel in the weight file's metadata.
 
-Fields, defaults, ranges and the shared constants are declared once, in model_schema.json beside
-this file; the C++ side compiles the same file into gw/model/model_schema.hpp.
+Architecture fields and the shared constants are declared once, in model_schema.json beside this
+file; the inference defaults are the settings gwscene/settings_schema.json marks "weights". The C++
+side compiles the same files (gw/model/model_schema.hpp, gw/settings/settings_schema.hpp).
 """
 
 import dataclasses
 import json
 import numbers
 import pathlib
+
+from gwscene.settings import weights_fields
 
 SCHEMA_PATH = pathlib.Path(__file__).with_name("model_schema.json")
 SCHEMA = json.loads(SCHEMA_PATH.read_text())
@@ -28,7 +31,7 @@ SIZE_SCALE = float(_CONSTANTS["SIZE_SCALE"])  # box length and width, metres -> 
 TURN_COMMAND_THRESHOLD = float(_CONSTANTS["TURN_COMMAND_THRESHOLD"])  # rad
 
 _TYPES = {"int": int, "float": float, "bool": bool, "enum": str}
-FIELDS = SCHEMA["config"]
+FIELDS = SCHEMA["config"] + weights_fields()
 
 
 def _check(field, value):

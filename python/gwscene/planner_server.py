@@ -21,9 +21,10 @@ import traceback
 import numpy as np
 
 from .safetensors_io import as_numpy, decode_safetensors, encode_safetensors
+from .settings import ACCEPT_NAMES, from_metadata
 
 PROTOCOL_VERSION = "1"
-SETTINGS = ("tau", "K", "S", "solver", "strategy", "graph", "exclusions", "flow_t")
+SETTINGS = ACCEPT_NAMES  # what a planner may say it honours (gwscene/settings_schema.json)
 OUTPUTS = ("plan_traj", "plan_prob", "neighbours", "ecig_attn", "alpha", "motion_traj",
            "motion_prob", "w_steps")
 CLASS_NAMES = ("car", "truck", "bus", "trailer", "construction_vehicle", "bicycle", "motorcycle",
@@ -36,8 +37,8 @@ class PlanRequest:
     step, current ego frame), agent_class [N] (index into CLASS_NAMES), agent_size [N, 2],
     agent_score [N] (detection score, 1 without one), ego_hist [L, 7], map_pts [P, points, 2],
     map_type [P]. features: the scene's recorded encoder tensors for the frame, if it has them.
-    settings: tau, K, S, solver, strategy, graph, excluded (set of track ids), ignore_static,
-    min_score, flow_t."""
+    settings: every setting of gwscene/settings_schema.json by name (tau, K, S, solver, strategy,
+    graph, excluded as a set of track ids, ignore_static, min_score, ...) and flow_t."""
 
     def __init__(self, tensors, meta):
         self.id = meta.get("gw.id", "")
@@ -47,16 +48,9 @@ class PlanRequest:
         self.command = meta.get("command", "straight")
         ids = meta.get("agent_ids", "")
         self.agent_ids = [int(v) for v in ids.split(",")] if ids else []
-        excluded = meta.get("excluded", "")
-        self.settings = {
-            "tau": float(meta.get("tau", "10")), "K": int(meta.get("K", "8")),
-            "S": int(meta.get("S", "2")), "solver": meta.get("solver", "euler"),
-            "strategy": meta.get("strategy", "radius"), "graph": meta.get("graph", "star"),
-            "excluded": {int(v) for v in excluded.split(",")} if excluded else set(),
-            "ignore_static": meta.get("ignore_static", "0") == "1",
-            "min_score": float(meta.get("min_score", "0")),
-            "flow_t": float(meta.get("flow_t", "1")),
-        }
+        # Every setting of gwscene/settings_schema.json, and the flow time.
+        self.settings = from_metadata(meta)
+        self.settings["flow_t"] = float(meta.get("flow_t", "1"))
         self.inputs = {k[len("inputs."):]: v for k, v in tensors.items() if k.startswith("inputs.")}
         for name in ("agent_class", "map_type", "map_signal"):
             if name in self.inputs:

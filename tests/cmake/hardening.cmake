@@ -55,7 +55,7 @@ add_test(NAME python_writes_overflowing_weights
                  ${SMALL_WEIGHTS} ${GW_OVERFLOW_WEIGHTS})
 set_tests_properties(python_writes_overflowing_weights PROPERTIES FIXTURES_SETUP overflowing_weights)
 gw_cli_test(eval_non_finite_plan 1
-            "highway_merge.gwscene.json: frame [0-9]+: the model's output is not finite \\(plan_traj\\[.*with K=3 tau=12.0"
+            "highway_merge.gwscene.json: frame [0-9]+: the model's output is not finite \\(plan_traj\\[.*with strategy=radius tau=12 K=3"
             eval --quiet --model ${GW_OVERFLOW_WEIGHTS} ${BUILTIN}/highway_merge.gwscene.json)
 gw_snapshot_cli_test(snapshot_non_finite_plan SMOKE 1
                      "highway_merge.gwscene.json: frame 20: the model's output is not finite"

@@ -49,8 +49,11 @@ gw_add_gtest(gwmodel_tests
 gw_add_gtest(gwviewer_tests viewer/test_mesh_library.cpp viewer/test_persistent_state.cpp
              viewer/test_file_actions.cpp viewer/test_palette.cpp viewer/test_label_layout.cpp
              viewer/test_layout.cpp viewer/test_agent_picking.cpp viewer/test_eval_results.cpp
-             viewer/test_sweep_store.cpp)
-target_link_libraries(gwviewer_tests PRIVATE gwviewer)
+             viewer/test_sweep_store.cpp viewer/test_settings_round_trip.cpp
+             ${PROJECT_SOURCE_DIR}/app/inference_options.cpp ENVIRONMENT GW_PYTHON=${GW_PYTHON})
+# The round trip covers the command line too (app/inference_options.cpp, CLI11).
+target_include_directories(gwviewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(gwviewer_tests PRIVATE gwviewer CLI11::CLI11)
 
 # Its own binary: it replaces malloc to count allocations.
 gw_add_gtest(gwalloc_tests model/test_replan_allocations.cpp)

@@ -52,9 +52,9 @@ TEST(SettingsHistory, ExclusionsAreDescribedByAgent) {
   EXPECT_EQ(describe_change(a, b), "ignore static classes");
   b = a;
   b.min_score = 0.3f;
-  EXPECT_EQ(describe_change(a, b), "min score 0.00 -> 0.30");
+  EXPECT_EQ(describe_change(a, b), "min score 0 -> 0.3");
   b.K = 3;
-  EXPECT_EQ(describe_changes(a, b), "K 8 -> 3, min score 0.00 -> 0.30");
+  EXPECT_EQ(describe_changes(a, b), "K 8 -> 3, min score 0 -> 0.3");
   EXPECT_EQ(describe_change(a, a), "");
 }
 

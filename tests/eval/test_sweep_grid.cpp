@@ -4,6 +4,7 @@
 
 #include "gw/debug/frame_planner.hpp"
 #include "gw/eval/sweep_grid.hpp"
+#include "gw/settings/settings_io.hpp"
 
 namespace gw::eval {
 
@@ -68,17 +69,22 @@ TEST(SweepGrid, DescribedSettingsReadBack) {
   s.ignore_static = true;
   model::InferenceSettings base;
   base.ignore_static = false;
-  EXPECT_EQ(described_settings(debug::describe_settings(s), base), s);
+  EXPECT_EQ(described_settings(settings::settings_text(s), base), s);
   s.ignore_static = false;
   base.ignore_static = true;
-  EXPECT_EQ(described_settings(debug::describe_settings(s), base), s);
+  EXPECT_EQ(described_settings(settings::settings_text(s), base), s);
   EXPECT_THROW(described_settings("K=x", base), std::invalid_argument);
   s.min_score = 0.35f;
-  EXPECT_NE(debug::describe_settings(s).find(" min_score=0.35"), std::string::npos);
-  EXPECT_EQ(described_settings(debug::describe_settings(s), base), s);
+  EXPECT_NE(settings::settings_text(s).find("\"min_score\":0.35"), std::string::npos);
+  // The text of files written before the settings text was JSON reads back too.
+  EXPECT_EQ(described_settings("K=3 tau=12.5 S=4 solver=heun strategy=radius graph=full "
+                               "min_score=0.35",
+                               base),
+            s);
+  EXPECT_EQ(described_settings(settings::settings_text(s), base), s);
   base.min_score = 0.6f;
   s.min_score = 0;
-  EXPECT_EQ(described_settings(debug::describe_settings(s), base), s);
+  EXPECT_EQ(described_settings(settings::settings_text(s), base), s);
 }
 
 TEST(SweepGrid, MinScoreIsAKeyInZeroToOne) {

@@ -4,12 +4,14 @@
 
 #include "../support/test_support.hpp"
 #include "gw/model/model_config.hpp"
+#include "gw/settings/settings_io.hpp"
 
 namespace gw::model {
 
 namespace {
 
-// A config with every schema field at its default, as the reference writes it.
+// A config with every schema field at its default, and the settings a weight file carries
+// (settings::SettingInfo::from_weights), as the reference writes it.
 nlohmann::json schema_defaults() {
   nlohmann::json j = nlohmann::json::object();
   for (const schema::ConfigField& f : schema::kConfigFields) {
@@ -28,6 +30,10 @@ nlohmann::json schema_defaults() {
         j[name] = std::string(f.default_text);
         break;
     }
+  }
+  const nlohmann::json settings = settings::to_json(InferenceSettings{});
+  for (const settings::SettingInfo& s : settings::kSettings) {
+    if (s.from_weights) j[std::string(s.name)] = settings[std::string(s.name)];
   }
   return j;
 }

@@ -141,7 +141,7 @@ TEST(ModelWeights, OverflowingWeightsGiveAnErrorNotAMetric) {
   EXPECT_NE(s.plan_problem().find("frame 10: the model's output is not finite (plan_traj["),
             std::string::npos)
       << s.plan_problem();
-  EXPECT_NE(s.plan_problem().find("with K="), std::string::npos);
+  EXPECT_NE(s.plan_problem().find("with strategy=radius tau="), std::string::npos);
 }
 
 TEST(ModelWeights, TruncatedOrForeignFilesAreErrorsNotCrashes) {

@@ -103,14 +103,17 @@ if __name__ == "__main__":
 
 
 class ConfigSchema(unittest.TestCase):
-    """The config is declared once (graphworld/model_schema.json); C++ reads the same file."""
+    """The config is declared once (graphworld/model_schema.json for the architecture, the
+    settings gwscene/settings_schema.json marks "weights"); C++ reads the same files."""
 
     def test_fields_and_defaults_are_the_schema_ones(self):
-        from graphworld.config import SCHEMA
+        from graphworld.config import FIELDS, SCHEMA
+        from gwscene.settings import SETTINGS
         c = GraphWorldConfig()
         names = [f.name for f in dataclasses.fields(c)]
-        self.assertEqual(names, [f["name"] for f in SCHEMA["config"]])
-        for f in SCHEMA["config"]:
+        self.assertEqual(names, [f["name"] for f in SCHEMA["config"]]
+                         + [s["name"] for s in SETTINGS if s.get("weights")])
+        for f in FIELDS:
             self.assertEqual(getattr(c, f["name"]), f["default"], f["name"])
 
     def test_unknown_or_out_of_range_fields_are_refused_by_name(self):

@@ -12,6 +12,7 @@
 #include "file_actions.hpp"
 #include "gw/debug/frame_planner.hpp"
 #include "gw/eval/per_frame_csv.hpp"
+#include "gw/settings/settings_io.hpp"
 
 namespace gw::viewer {
 
@@ -57,7 +58,7 @@ TEST(EvalResults, AClickOpensTheSceneAtTheFrameWithTheRowsSettings) {
   wanted.K = 1;
   wanted.tau = 6;
   eval::FrameResult hit = result("tau=6 K=1", "urban_stop_and_go", 31, 0.5, 2);
-  hit.settings = debug::describe_settings(wanted);
+  hit.settings = settings::settings_text(wanted);
   // Written to a folder without the scenes: they are found beside the open scene.
   const auto dir =
       std::filesystem::temp_directory_path() / ("gw_eval_results_" + std::to_string(::getpid()));

@@ -30,9 +30,8 @@ TEST(FileActions, AnotherSceneResetsTheCameraAndSaysWhichParametersCarryOver) {
   EXPECT_TRUE(v.follow_ego);
   EXPECT_FLOAT_EQ(v.camera.up_heading, Camera{}.up_heading);
   EXPECT_FLOAT_EQ(v.camera.pixels_per_metre, 14);  // the zoom is the user's
-  EXPECT_NE(
-      h.status.find("parameters kept from before (defaults -> now): K 3 -> 8, tau 12.0 -> 20.0"),
-      std::string::npos)
+  EXPECT_NE(h.status.find("parameters kept from before (defaults -> now): tau 12 -> 20, K 3 -> 8"),
+            std::string::npos)
       << h.status;
   s.set_settings(s.default_settings());
   ASSERT_TRUE(

@@ -29,13 +29,13 @@ TEST(PersistentState, RoundTripsViewChoicesAndParameters) {
   EXPECT_TRUE(back.view.modes_of_all_agents);
   EXPECT_EQ(back.view.failure_metric, 2);
   EXPECT_EQ(back.model_path, "/models/w.safetensors");
-  ASSERT_TRUE(back.settings);
-  EXPECT_EQ(*back.settings, s);
+  ASSERT_TRUE(back.settings({}));
+  EXPECT_EQ(*back.settings({}), s);
 }
 
 TEST(PersistentState, StaleOrBrokenFilesGiveDefaults) {
-  EXPECT_FALSE(from_json("not json").settings);
-  EXPECT_FALSE(from_json("[1, 2]").settings);
+  EXPECT_FALSE(from_json("not json").settings({}));
+  EXPECT_FALSE(from_json("[1, 2]").settings({}));
   // The window keeps a copy of a file it could not read before replacing it on exit.
   EXPECT_FALSE(from_json("not json").readable);
   EXPECT_FALSE(from_json("[1, 2]").readable);
@@ -48,15 +48,20 @@ TEST(PersistentState, StaleOrBrokenFilesGiveDefaults) {
   EXPECT_FLOAT_EQ(bad.view.camera.pixels_per_metre, ViewState{}.camera.pixels_per_metre);
   EXPECT_TRUE(bad.view.show_edges);
   EXPECT_EQ(bad.view.failure_metric, 0);
-  EXPECT_FALSE(bad.settings);  // K = 0 is invalid: the model's defaults stay
+  // A value a setting cannot take keeps the model's default; the valid ones come back.
+  model::InferenceSettings defaults;
+  defaults.K = 16;
+  EXPECT_EQ(bad.settings(defaults)->K, 16);  // K = 0 is invalid
+  EXPECT_FLOAT_EQ(bad.settings(defaults)->tau, 8);
   const PersistentState unknown_solver = from_json(
       R"({"parameters": {"K": 4, "tau": 8, "S": 2, "solver": "rk4", "strategy": "radius",
                          "graph": "star"}})");
-  EXPECT_FALSE(unknown_solver.settings);
+  EXPECT_EQ(unknown_solver.settings(defaults)->solver, defaults.solver);
+  EXPECT_EQ(unknown_solver.settings(defaults)->K, 4);
   const PersistentState weak = from_json(
       R"({"parameters": {"K": 4, "tau": 8, "S": 2, "solver": "euler", "strategy": "radius",
                          "graph": "star", "min_score": 7}})");
-  EXPECT_FALSE(weak.settings);  // a min score beyond 1 is invalid
+  EXPECT_EQ(weak.settings(defaults)->min_score, 0.0f);  // a min score beyond 1 is invalid
   // Numbers no field can hold fall back to the defaults (converting them was undefined).
   const PersistentState huge = from_json(
       R"({"view": {"pixels_per_metre": 1e308, "metrics_horizon": -1e308},
@@ -68,8 +73,8 @@ TEST(PersistentState, StaleOrBrokenFilesGiveDefaults) {
   EXPECT_EQ(huge.view.splits.scene, 0.0f);
   EXPECT_EQ(huge.view.splits.bottom[0], 0.0f);
   EXPECT_FLOAT_EQ(huge.view.splits.bottom[1], 0.5f);
-  ASSERT_TRUE(huge.settings);
-  EXPECT_EQ(huge.settings->K, model::InferenceSettings{}.K);
+  ASSERT_TRUE(huge.settings(defaults));
+  EXPECT_EQ(huge.settings(defaults)->K, 16);
 }
 
 TEST(PersistentState, HiddenPanelsAreRemembered) {

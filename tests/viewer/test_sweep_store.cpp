@@ -14,6 +14,7 @@
 #include "gw/eval/report.hpp"
 #include "gw/load_error.hpp"
 #include "gw/scene_io.hpp"
+#include "gw/settings/settings_io.hpp"
 #include "sweep_store.hpp"
 
 namespace gw::viewer {
@@ -27,13 +28,15 @@ TEST(SweepStore, KeepsASweepAcrossRunsPerSceneAndModel) {
   r.weights =
       model::ModelWeights::load(GW_SOURCE_DIR + "/tests/fixtures/head_small/weights.safetensors");
   r.base = r.weights->config.defaults;
-  r.base.S = 3;  // a setting not swept
+  r.base.S = 3;  // settings not swept, kept exactly
+  r.base.excluded = {4, 9};
+  r.base.min_score = 0.04f;
   r.x_key = "tau";
   r.y_key = "K";
   r.x_values = {"6", "12"};
   r.y_values = {"1", "3"};
   KeptSweep k{
-      nullptr, "tau", "K", "this scene", r.x_values, r.y_values, debug::describe_settings(r.base)};
+      nullptr, "tau", "K", "this scene", r.x_values, r.y_values, settings::settings_text(r.base)};
   const auto defaults = r.weights->config.defaults;
   eval::SweepRun run(std::move(r));
   while (!run.finished()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -45,6 +48,8 @@ TEST(SweepStore, KeepsASweepAcrossRunsPerSceneAndModel) {
   EXPECT_EQ(eval::csv_table(back->result->rows), eval::csv_table(k.result->rows));
   EXPECT_EQ(back->result->points[3].label, "tau=12 K=3");
   EXPECT_EQ(back->result->points[3].settings.S, 3);
+  EXPECT_EQ(back->result->points[3].settings.excluded, (std::set<std::int64_t>{4, 9}));
+  EXPECT_EQ(back->result->points[3].settings.min_score, 0.04f);
   EXPECT_EQ(back->result->points[3].settings.K, 3);
   EXPECT_EQ(back->result->frames.size(), k.result->frames.size());
   EXPECT_EQ(back->result->defaults.l2[0], k.result->defaults.l2[0]);

@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "gw/model/model_summary.hpp"
+#include "gw/settings/settings_io.hpp"
 #include "panels/panel_common.hpp"
 
 namespace gw::viewer {
@@ -30,77 +33,72 @@ bool model_in_use(const debug::Session& s) {
   return s.plan_source() == debug::PlanSource::Model && s.has_model();
 }
 
-void ecig_section(debug::Session& s, HostLink& h) {
+// One setting's row, drawn from its entry in the settings table (a slider, a combo or a box).
+template <typename T>
+void setting_row(const debug::Session& s, model::InferenceSettings& next,
+                 const settings::Field<T>& field) {
+  const settings::UiRow& ui = field.info.ui;
+  const std::string label(ui.label);
+  T& value = next.*field.member;
+  AcceptedBy a(s, std::string(field.info.accept).c_str());
+  const settings::SettingInfo* gate =
+      ui.enabled_if_field.empty() ? nullptr : settings::find(ui.enabled_if_field);
+  ImGui::BeginDisabled(gate && settings::value_text(next, *gate) != ui.enabled_if_value);
+  if constexpr (std::is_same_v<T, bool>) {
+    ImGui::Checkbox(label.c_str(), &value);
+  } else if constexpr (std::is_same_v<T, float>) {
+    const std::string format(ui.format.empty() ? "%.3f" : ui.format);
+    if (ImGui::SliderFloat(label.c_str(), &value, static_cast<float>(ui.min),
+                           static_cast<float>(ui.max), format.c_str()) &&
+        ui.step > 0) {
+      const float step = static_cast<float>(ui.step);
+      value = std::round(value / step) * step;
+    }
+  } else if constexpr (std::is_same_v<T, int>) {
+    ImGui::SliderInt(label.c_str(), &value, static_cast<int>(ui.min), static_cast<int>(ui.max));
+  } else if constexpr (std::is_enum_v<T>) {
+    std::string items;
+    const auto names = ui.labels.empty() ? field.info.values : ui.labels;
+    for (const std::string_view n : names) items += std::string(n) + '\0';
+    int index = static_cast<int>(value);
+    if (ImGui::Combo(label.c_str(), &index, items.c_str())) value = static_cast<T>(index);
+  }
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) && a.on) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28);
+    ImGui::TextUnformatted(std::string(field.info.doc).c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
+  a.explain(s);
+}
+
+// The rows of one section of the settings table ("ECIG", "WSCP"), applied as one change.
+void setting_rows(debug::Session& s, HostLink& h, std::string_view section) {
   model::InferenceSettings next = s.settings();
+  settings::for_each_setting([&](auto field) {
+    if (field.info.ui.has_ui && field.info.ui.section == section) setting_row(s, next, field);
+  });
+  apply_settings(s, h, next);
+}
+
+void ecig_section(debug::Session& s, HostLink& h) {
   ImGui::TextColored(to_imvec4(palette::kSelected), "ECIG");
   if (model_in_use(s) && !s.weights()->config.arch.ecig) {
     ImGui::TextDisabled("This model was trained without ECIG: the ego attends to every agent,");
     ImGui::TextDisabled("so tau, K and the graph do not apply.");
   }
-  int strategy = next.strategy == model::NeighbourStrategy::Radius ? 0 : 1;
-  {
-    AcceptedBy a(s, "strategy");
-    if (ImGui::Combo("neighbours", &strategy, "radius, then nearest K\0nearest K\0")) {
-      next.strategy =
-          strategy == 0 ? model::NeighbourStrategy::Radius : model::NeighbourStrategy::Nearest;
-    }
-    a.explain(s);
-  }
-  {
-    AcceptedBy a(s, "tau");
-    ImGui::BeginDisabled(next.strategy != model::NeighbourStrategy::Radius);
-    ImGui::SliderFloat("radius tau (m)", &next.tau, 1.0f, 60.0f, "%.1f");
-    ImGui::EndDisabled();
-    a.explain(s);
-  }
-  {
-    AcceptedBy a(s, "K");
-    ImGui::SliderInt("K", &next.K, 1, 64);
-    a.explain(s);
-  }
-  int graph = next.graph == model::GraphStructure::Star ? 0 : 1;
-  {
-    AcceptedBy a(s, "graph");
-    if (ImGui::Combo("graph", &graph, "star (ego <- neighbours)\0fully connected\0")) {
-      next.graph = graph == 0 ? model::GraphStructure::Star : model::GraphStructure::Full;
-    }
-    a.explain(s);
-  }
-  {
-    AcceptedBy a(s, "exclusions");
-    ImGui::Checkbox("ignore static (barrier, cone, other)", &next.ignore_static);
-    if (ImGui::SliderFloat("min score", &next.min_score, 0.0f, 1.0f, "%.2f"))
-      next.min_score = std::round(next.min_score * 100.0f) / 100.0f;
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip(
-          "Detections scoring below this take no neighbour slot (0 keeps all;\n"
-          "agents without a score count as 1)");
-    a.explain(s);
-  }
-  apply_settings(s, h, next);
+  setting_rows(s, h, "ECIG");
 }
 
 void wscp_section(debug::Session& s, HostLink& h) {
-  model::InferenceSettings next = s.settings();
   ImGui::TextColored(to_imvec4(palette::kDefaultPlan), "WSCP");
   if (model_in_use(s) && !s.weights()->config.arch.wscp) {
     ImGui::TextDisabled("This model was trained without WSCP: W stays W_cur over flow time");
     ImGui::TextDisabled("and every alpha is 1.");
   }
-  {
-    AcceptedBy a(s, "S");
-    ImGui::SliderInt("steps S", &next.S, 1, 16);
-    a.explain(s);
-  }
-  int solver = next.solver == model::Solver::Euler ? 0 : 1;
-  {
-    AcceptedBy a(s, "solver");
-    if (ImGui::Combo("solver", &solver, "Euler\0Heun\0")) {
-      next.solver = solver == 0 ? model::Solver::Euler : model::Solver::Heun;
-    }
-    a.explain(s);
-  }
-  apply_settings(s, h, next);
+  setting_rows(s, h, "WSCP");
   float t = s.flow_t();
   // The model probes any flow time; other sources interpolate the W states they gave.
   if (ImGui::SliderFloat("flow time t", &t, 0.0f, 1.0f, "%.3f")) s.set_flow_t(t);

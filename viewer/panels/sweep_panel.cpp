@@ -17,6 +17,7 @@
 #include "gw/eval/report.hpp"
 #include "gw/output_file.hpp"
 #include "gw/scene_io.hpp"
+#include "gw/settings/settings_io.hpp"
 #include "panels/panel_common.hpp"
 #include "panels/sweep_heatmap.hpp"
 #include "theme.hpp"
@@ -105,7 +106,7 @@ void SweepPanel::start(debug::Session& s, HostLink& h) {
                               : std::to_string(r.scenes.size()) + " scenes in " + folder_,
                 r.x_values,
                 r.y_values,
-                debug::describe_settings(r.base)};
+                settings::settings_text(r.base)};
     run_ = std::make_unique<eval::SweepRun>(std::move(r));
     error_.clear();
   } catch (const std::exception& e) {

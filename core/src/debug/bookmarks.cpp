@@ -11,6 +11,7 @@
 #include "gw/json_input.hpp"
 #include "gw/load_error.hpp"
 #include "gw/output_file.hpp"
+#include "gw/settings/settings_io.hpp"
 
 namespace gw::debug {
 
@@ -54,28 +55,8 @@ std::vector<Bookmark> parse_bookmarks(std::string_view text, const std::string& 
       m.frame = number_at<std::size_t>(b, "frame");
       m.flow_t = number_at<float>(b, "flow_t");
       m.note = b.at("note").get<std::string>();
-      const json& p = b.at("parameters");
-      m.settings.K = number_at<int>(p, "K");
-      m.settings.tau = number_at<float>(p, "tau");
-      m.settings.S = number_at<int>(p, "S");
-      const auto solver = model::parse_solver(p.at("solver").get<std::string>());
-      const auto strategy = model::parse_strategy(p.at("strategy").get<std::string>());
-      const auto graph = model::parse_graph(p.at("graph").get<std::string>());
-      if (!solver || !strategy || !graph)
-        throw std::invalid_argument("unknown solver/strategy/graph");
-      m.settings.solver = *solver;
-      m.settings.strategy = *strategy;
-      m.settings.graph = *graph;
-      for (const json& id : p.at("excluded")) {
-        const auto track = json_number_as<std::int64_t>(id);
-        if (!track) throw std::invalid_argument("excluded: expected track ids, found " + id.dump());
-        m.settings.excluded.insert(*track);
-      }
-      if (p.contains("ignore_static")) m.settings.ignore_static = p.at("ignore_static").get<bool>();
-      if (p.contains("min_score")) m.settings.min_score = number_at<float>(p, "min_score");
-      if (const std::string problem = m.settings.problem(); !problem.empty()) {
-        throw std::invalid_argument(problem);
-      }
+      // Fields a bookmark of an older version lacks keep their defaults.
+      m.settings = settings::from_json(b.at("parameters"), model::InferenceSettings{});
       if (!(m.flow_t >= 0.0f && m.flow_t <= 1.0f))
         throw std::invalid_argument("flow_t not in [0, 1]");
       marks.push_back(std::move(m));
@@ -92,16 +73,7 @@ void save_bookmarks(const std::string& path, const std::vector<Bookmark>& marks)
     list.push_back({{"frame", m.frame},
                     {"flow_t", m.flow_t},
                     {"note", m.note},
-                    {"parameters",
-                     {{"K", m.settings.K},
-                      {"tau", m.settings.tau},
-                      {"S", m.settings.S},
-                      {"solver", std::string(model::to_string(m.settings.solver))},
-                      {"strategy", std::string(model::to_string(m.settings.strategy))},
-                      {"graph", std::string(model::to_string(m.settings.graph))},
-                      {"ignore_static", m.settings.ignore_static},
-                      {"min_score", m.settings.min_score},
-                      {"excluded", m.settings.excluded}}}});
+                    {"parameters", settings::to_json(m.settings)}});
   }
   write_file_atomically(path, json{{"version", 1}, {"bookmarks", list}}.dump(
                                   2, ' ', false, json::error_handler_t::replace) +

@@ -56,21 +56,6 @@ std::string non_finite_output(const model::Decoded& d) {
   return "";
 }
 
-std::string describe_settings(const model::InferenceSettings& s) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "K=%d tau=%.1f S=%d solver=%s strategy=%s graph=%s", s.K, s.tau,
-                s.S, std::string(model::to_string(s.solver)).c_str(),
-                std::string(model::to_string(s.strategy)).c_str(),
-                std::string(model::to_string(s.graph)).c_str());
-  std::string out = buf;
-  if (s.ignore_static) out += " ignore_static";
-  if (s.min_score > 0) {
-    std::snprintf(buf, sizeof buf, " min_score=%.2f", s.min_score);
-    out += buf;
-  }
-  return out;
-}
-
 std::vector<Point2> plan_points(const model::Decoded& d, int mode) {
   std::vector<Point2> pts;
   if (mode < 0 || mode >= d.plan_traj.rows()) return pts;

@@ -6,6 +6,7 @@
 #include "gw/debug/recorded_trace.hpp"
 #include "gw/load_error.hpp"
 #include "gw/scene_io.hpp"
+#include "gw/settings/settings_io.hpp"
 
 namespace gw::debug {
 
@@ -226,7 +227,7 @@ void Session::show(const model::Trace* trace, const model::ModelInputs* inputs, 
   plan_problem_ = non_finite_output(trace->decoded);
   if (!plan_problem_.empty()) {
     plan_problem_ = "frame " + std::to_string(frame_) + ": " + who + " output is not finite (" +
-                    plan_problem_ + ") with " + describe_settings(settings_);
+                    plan_problem_ + ") with " + settings::settings_words(settings_);
     return;
   }
   metrics_ = metrics::evaluate_plan(*scene_, frame_, plan);

@@ -1,7 +1,6 @@
 #include "gw/debug/settings_history.hpp"
 
-#include <algorithm>
-#include <cstdio>
+#include "gw/settings/settings_io.hpp"
 
 namespace gw::debug {
 
@@ -57,71 +56,13 @@ void SettingsHistory::clear() {
   last_mergeable_ = false;
 }
 
-std::string describe_changes(model::InferenceSettings from, const model::InferenceSettings& to) {
-  std::string out;
-  // describe_change names the first difference; take it over and look again.
-  for (int field = 0; field < 9 && !(from == to); ++field) {
-    out += (out.empty() ? "" : ", ") + describe_change(from, to);
-    if (from.K != to.K) {
-      from.K = to.K;
-    } else if (from.tau != to.tau) {
-      from.tau = to.tau;
-    } else if (from.S != to.S) {
-      from.S = to.S;
-    } else if (from.solver != to.solver) {
-      from.solver = to.solver;
-    } else if (from.strategy != to.strategy) {
-      from.strategy = to.strategy;
-    } else if (from.graph != to.graph) {
-      from.graph = to.graph;
-    } else if (from.ignore_static != to.ignore_static) {
-      from.ignore_static = to.ignore_static;
-    } else if (from.min_score != to.min_score) {
-      from.min_score = to.min_score;
-    } else {
-      from.excluded = to.excluded;
-    }
-  }
-  return out;
+std::string describe_changes(const model::InferenceSettings& from,
+                             const model::InferenceSettings& to) {
+  return settings::describe_changes(from, to);
 }
 
 std::string describe_change(const model::InferenceSettings& a, const model::InferenceSettings& b) {
-  char buf[96];
-  if (a.K != b.K) {
-    std::snprintf(buf, sizeof buf, "K %d -> %d", a.K, b.K);
-  } else if (a.tau != b.tau) {
-    std::snprintf(buf, sizeof buf, "tau %.1f -> %.1f", a.tau, b.tau);
-  } else if (a.S != b.S) {
-    std::snprintf(buf, sizeof buf, "S %d -> %d", a.S, b.S);
-  } else if (a.solver != b.solver) {
-    std::snprintf(buf, sizeof buf, "solver %s", std::string(model::to_string(b.solver)).c_str());
-  } else if (a.strategy != b.strategy) {
-    std::snprintf(buf, sizeof buf, "strategy %s",
-                  std::string(model::to_string(b.strategy)).c_str());
-  } else if (a.graph != b.graph) {
-    std::snprintf(buf, sizeof buf, "graph %s", std::string(model::to_string(b.graph)).c_str());
-  } else if (a.ignore_static != b.ignore_static) {
-    std::snprintf(buf, sizeof buf, "%s static classes", b.ignore_static ? "ignore" : "keep");
-  } else if (a.min_score != b.min_score) {
-    std::snprintf(buf, sizeof buf, "min score %.2f -> %.2f", a.min_score, b.min_score);
-  } else if (a.excluded != b.excluded) {
-    // One id in one set and not the other says it best; several become a count.
-    std::vector<std::int64_t> added, removed;
-    std::set_difference(b.excluded.begin(), b.excluded.end(), a.excluded.begin(), a.excluded.end(),
-                        std::back_inserter(added));
-    std::set_difference(a.excluded.begin(), a.excluded.end(), b.excluded.begin(), b.excluded.end(),
-                        std::back_inserter(removed));
-    if (added.size() == 1 && removed.empty()) {
-      std::snprintf(buf, sizeof buf, "exclude #%lld", static_cast<long long>(added[0]));
-    } else if (removed.size() == 1 && added.empty()) {
-      std::snprintf(buf, sizeof buf, "include #%lld", static_cast<long long>(removed[0]));
-    } else {
-      std::snprintf(buf, sizeof buf, "exclusions (%zu agents)", b.excluded.size());
-    }
-  } else {
-    return "";
-  }
-  return buf;
+  return settings::describe_change(a, b);
 }
 
 }  // namespace gw::debug

@@ -1,4 +1,5 @@
 #include "gw/eval/evaluation.hpp"
+#include "gw/settings/settings_io.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -221,7 +222,7 @@ EvalRow evaluate_backend(const std::vector<Scene>& scenes, const BackendFactory&
   // reported done.
   std::unique_ptr<debug::PlanBackend> first = make();
   const std::string name = method.empty() ? first->name() : method;
-  const std::string described = debug::describe_settings(settings);
+  const std::string described = settings::settings_text(settings);
   std::vector<FrameResult> per_frame(refs.size());
   SceneCompletion completion(scenes, per_frame, hooks.scene_done);
   std::atomic<std::size_t> next{0};
@@ -244,7 +245,7 @@ EvalRow evaluate_backend(const std::vector<Scene>& scenes, const BackendFactory&
           if (const std::string bad = debug::non_finite_output(d); !bad.empty()) {
             throw std::runtime_error((s.json_path.empty() ? s.name : s.json_path) + ": frame " +
                                      std::to_string(k) + ": the model's output is not finite (" +
-                                     bad + ") with " + described);
+                                     bad + ") with " + settings::settings_words(settings));
           }
           score(r, s, k, debug::plan_points(d, d.chosen_mode));
           if (r.partner_id >= 0) note_partner_role(r, s.frames[k], planner->trace(), settings);

@@ -13,12 +13,25 @@
 #include "gw/json_input.hpp"
 #include "gw/load_error.hpp"
 #include "gw/output_file.hpp"
+#include "gw/settings/settings_io.hpp"
 
 namespace gw::eval {
 
 namespace fs = std::filesystem;
 
 namespace {
+
+// Two rows' settings texts say the same settings: equal, or equal once read (a run.json written
+// before the settings text was JSON says "K=8 tau=10.0 ...").
+bool same_settings(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  if (a.empty() || b.empty()) return false;
+  try {
+    return settings::parse_settings_text(a, {}) == settings::parse_settings_text(b, {});
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+}
 
 constexpr const char* kFormat = "gwdebug eval run";
 
@@ -105,7 +118,7 @@ std::string plan_conflict(const RunPlan& a, const RunPlan& b) {
     if (x.source != y.source)
       return row + ": planned by " + in_quotes(y.source) + " here, " + in_quotes(x.source) +
              " there";
-    if (x.settings != y.settings)
+    if (!same_settings(x.settings, y.settings))
       return row + ": settings are " + in_quotes(y.settings) + " here, " + in_quotes(x.settings) +
              " there";
   }

@@ -1,10 +1,10 @@
 #include "gw/eval/sweep_grid.hpp"
 
-#include <charconv>
-#include <cmath>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
+
+#include "gw/settings/settings_io.hpp"
 
 namespace gw::eval {
 
@@ -18,70 +18,26 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return parts;
 }
 
-int parse_int(const std::string& key, const std::string& v) {
-  int x = 0;
-  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
-  if (ec != std::errc() || end != v.data() + v.size())
-    throw std::invalid_argument("grid: " + key + ": '" + v + "' is not an integer");
-  return x;
-}
-
-float parse_float(const std::string& key, const std::string& v) {
-  std::size_t used = 0;
-  float x = 0;
-  try {
-    x = std::stof(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != v.size() || v.empty() || !std::isfinite(x))
-    throw std::invalid_argument("grid: " + key + ": '" + v + "' is not a number");
-  return x;
-}
-
 using Setter = std::function<void(model::InferenceSettings&, const std::string&)>;
 
 Setter setter_for(const std::string& key) {
-  if (key == "tau") return [key](auto& s, const std::string& v) { s.tau = parse_float(key, v); };
-  if (key == "K") return [key](auto& s, const std::string& v) { s.K = parse_int(key, v); };
-  if (key == "S") return [key](auto& s, const std::string& v) { s.S = parse_int(key, v); };
-  if (key == "solver") {
-    return [](auto& s, const std::string& v) {
-      auto p = model::parse_solver(v);
-      if (!p)
-        throw std::invalid_argument("grid: solver: expected euler or heun, found '" + v + "'");
-      s.solver = *p;
-    };
+  const settings::SettingInfo* info = settings::find_grid_key(key);
+  if (!info) {
+    std::string keys;
+    for (const settings::SettingInfo& s : settings::kSettings) {
+      if (!s.grid.empty()) keys += (keys.empty() ? "" : ", ") + std::string(s.grid);
+    }
+    throw std::invalid_argument("grid: unknown key '" + key + "' (expected " + keys + ")");
   }
-  if (key == "strategy") {
-    return [](auto& s, const std::string& v) {
-      auto p = model::parse_strategy(v);
-      if (!p) {
-        throw std::invalid_argument("grid: strategy: expected radius or nearest, found '" + v +
-                                    "'");
-      }
-      s.strategy = *p;
-    };
-  }
-  if (key == "graph") {
-    return [](auto& s, const std::string& v) {
-      auto p = model::parse_graph(v);
-      if (!p) throw std::invalid_argument("grid: graph: expected star or full, found '" + v + "'");
-      s.graph = *p;
-    };
-  }
-  if (key == "static") {
-    return [](auto& s, const std::string& v) {
-      if (v != "keep" && v != "ignore")
-        throw std::invalid_argument("grid: static: expected keep or ignore, found '" + v + "'");
-      s.ignore_static = v == "ignore";
-    };
-  }
-  if (key == "min_score") {
-    return [key](auto& s, const std::string& v) { s.min_score = parse_float(key, v); };
-  }
-  throw std::invalid_argument("grid: unknown key '" + key +
-                              "' (expected tau, K, S, solver, strategy, graph, static, min_score)");
+  return [info, key](model::InferenceSettings& s, const std::string& v) {
+    try {
+      settings::set_from_text(s, *info, v);
+    } catch (const std::invalid_argument& e) {
+      // The message names the setting; the user wrote its grid key.
+      const std::string what = e.what();
+      throw std::invalid_argument("grid: " + key + what.substr(info->name.size()));
+    }
+  };
 }
 
 }  // namespace
@@ -132,17 +88,7 @@ std::vector<SweepPoint> expand_grid(const std::string& grid, const model::Infere
 
 model::InferenceSettings described_settings(const std::string& text,
                                             const model::InferenceSettings& base) {
-  std::string grid = text;
-  const std::string flag = "ignore_static";
-  if (const auto at = grid.find(flag); at != std::string::npos) {
-    grid.replace(at, flag.size(), "static=ignore");
-  } else {
-    grid += " static=keep";
-  }
-  if (grid.find("min_score=") == std::string::npos) grid += " min_score=0";
-  const std::vector<SweepPoint> points = expand_grid(grid, base);
-  if (points.size() != 1) throw std::invalid_argument("settings: one value per key expected");
-  return points.front().settings;
+  return settings::parse_settings_text(text, base);
 }
 
 }  // namespace gw::eval

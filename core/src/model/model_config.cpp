@@ -6,9 +6,11 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "gw/json_input.hpp"
 #include "gw/load_error.hpp"
+#include "gw/settings/settings_io.hpp"
 
 namespace gw::model {
 
@@ -35,12 +37,55 @@ class ConfigReader {
  public:
   ConfigReader(const nlohmann::json& j, const std::string& file) : j_(j), file_(file) {
     for (const auto& [key, value] : j_.items()) {
-      if (!spec(key)) {
+      if (!spec(key) && !weights_setting(key)) {
         std::string known;
         for (const ConfigField& f : schema::kConfigFields)
           known += (known.empty() ? "" : ", ") + std::string(f.name);
+        for (const settings::SettingInfo& s : settings::kSettings) {
+          if (s.from_weights) known += ", " + std::string(s.name);
+        }
         fail(key, "unknown field (a weight file of another version?); known: " + known);
       }
+    }
+  }
+
+  // A setting whose default the file carries (settings::SettingInfo::from_weights); required.
+  template <typename T>
+  T setting(const settings::SettingInfo& info) {
+    const std::string name(info.name);
+    if (!j_.contains(name)) fail(name, "missing");
+    const nlohmann::json& x = j_[name];
+    if constexpr (std::is_same_v<T, bool>) {
+      if (!x.is_boolean()) fail(name, "expected true or false, found " + found(x));
+      return x.get<bool>();
+    } else if constexpr (std::is_integral_v<T>) {
+      if (!x.is_number_integer()) fail(name, "expected an integer, found " + found(x));
+      const auto v = x.get<std::int64_t>();
+      if (v < info.min || v > info.max) {
+        fail(name, "expected an integer in [" + number_text(info.min) + ", " +
+                       number_text(info.max) + "], found " + std::to_string(v));
+      }
+      return static_cast<T>(v);
+    } else if constexpr (std::is_floating_point_v<T>) {
+      if (!x.is_number()) fail(name, "expected a number, found " + found(x));
+      const double v = x.get<double>();
+      if (!(v >= info.min && v <= info.max)) {
+        fail(name, "expected a number in [" + number_text(info.min) + ", " + number_text(info.max) +
+                       "], found " + number_text(v));
+      }
+      return static_cast<T>(v);
+    } else {
+      std::string expected = "expected one of ";
+      for (std::size_t i = 0; i < info.values.size(); ++i) {
+        if (i > 0) expected += '|';
+        expected += info.values[i];
+      }
+      if (!x.is_string()) fail(name, expected + ", found " + found(x));
+      const std::string v = x.get<std::string>();
+      for (std::size_t i = 0; i < info.values.size(); ++i) {
+        if (info.values[i] == v) return static_cast<T>(i);
+      }
+      fail(name, expected + ", found " + v);
     }
   }
 
@@ -78,20 +123,6 @@ class ConfigReader {
     return x.get<bool>();
   }
 
-  std::string choice(std::string_view name) {
-    const ConfigField& f = field(name, FieldType::Enum);
-    if (!present(f)) return std::string(f.default_text);
-    const nlohmann::json& x = j_[std::string(name)];
-    const std::string expected = "expected one of " + std::string(f.values);
-    if (!x.is_string()) fail(name, expected + ", found " + found(x));
-    const std::string v = x.get<std::string>();
-    std::stringstream values{std::string(f.values)};
-    for (std::string option; std::getline(values, option, '|');) {
-      if (option == v) return v;
-    }
-    fail(name, expected + ", found " + v);
-  }
-
   // Every schema field has been read.
   void check_all_read() const {
     for (const ConfigField& f : schema::kConfigFields) {
@@ -103,6 +134,10 @@ class ConfigReader {
   }
 
  private:
+  static const settings::SettingInfo* weights_setting(std::string_view name) {
+    const settings::SettingInfo* s = settings::find(name);
+    return s && s->from_weights ? s : nullptr;
+  }
   static const ConfigField* spec(std::string_view name) {
     const auto it = std::find_if(schema::kConfigFields.begin(), schema::kConfigFields.end(),
                                  [&](const ConfigField& f) { return f.name == name; });
@@ -132,14 +167,6 @@ class ConfigReader {
 
 }  // namespace
 
-std::string InferenceSettings::problem() const {
-  if (K < 1 || K > 256) return "K must be in [1, 256]";
-  if (!(tau > 0 && tau <= 200)) return "tau must be in (0, 200] m";
-  if (S < 1 || S > 64) return "steps must be in [1, 64]";
-  if (!(min_score >= 0 && min_score <= 1)) return "min score must be in [0, 1]";
-  return "";
-}
-
 ModelConfig parse_model_config(const std::string& text, const std::string& file) {
   const nlohmann::json j = parse_json_input(text, file, "__metadata__.config");
   if (!j.is_object()) throw LoadError(file, "__metadata__.config", "expected a JSON object");
@@ -163,12 +190,12 @@ ModelConfig parse_model_config(const std::string& text, const std::string& file)
   c.arch.plan_attends_motion = r.flag("plan_attends_motion");
   c.arch.map_signals = r.flag("map_signals");
   c.arch.plan_score_head = r.flag("plan_score_head");
-  c.defaults.K = r.integer("K");
-  c.defaults.tau = r.number("tau");
-  c.defaults.S = r.integer("S");
-  c.defaults.solver = parse_solver(r.choice("solver")).value();
-  c.defaults.strategy = parse_strategy(r.choice("strategy")).value();
-  c.defaults.graph = parse_graph(r.choice("graph")).value();
+  settings::for_each_setting([&](auto field) {
+    using T = std::remove_cvref_t<decltype(c.defaults.*field.member)>;
+    if constexpr (!std::is_same_v<T, std::set<std::int64_t>>) {
+      if (field.info.from_weights) c.defaults.*field.member = r.setting<T>(field.info);
+    }
+  });
   r.check_all_read();
   if (auto p = c.defaults.problem(); !p.empty()) throw LoadError(file, "__metadata__.config", p);
   return c;

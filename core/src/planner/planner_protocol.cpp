@@ -6,6 +6,7 @@
 
 #include "gw/load_error.hpp"
 #include "gw/model/neighbour_selection.hpp"
+#include "gw/settings/settings_io.hpp"
 
 namespace gw::planner {
 
@@ -162,16 +163,8 @@ std::string plan_request(std::uint64_t id, const Scene& scene, std::size_t frame
   w.set_metadata("timestamp", format_float(scene.frames.at(frame).timestamp));
   w.set_metadata("command", std::string(to_string(scene.frames.at(frame).command)));
   w.set_metadata("agent_ids", join_ids(in.agent_ids));
-  w.set_metadata("tau", format_float(s.tau));
-  w.set_metadata("K", std::to_string(s.K));
-  w.set_metadata("S", std::to_string(s.S));
-  w.set_metadata("solver", std::string(model::to_string(s.solver)));
-  w.set_metadata("strategy", std::string(model::to_string(s.strategy)));
-  w.set_metadata("graph", std::string(model::to_string(s.graph)));
-  w.set_metadata("excluded",
-                 join_ids(std::vector<std::int64_t>(s.excluded.begin(), s.excluded.end())));
-  w.set_metadata("ignore_static", s.ignore_static ? "1" : "0");
-  w.set_metadata("min_score", format_float(s.min_score));
+  for (const settings::SettingInfo& info : settings::kSettings)
+    w.set_metadata(std::string(info.name), settings::protocol_text(s, info));
   w.set_metadata("flow_t", format_float(flow_t));
   std::string wanted;
   for (const std::string& o : want) wanted += (wanted.empty() ? "" : ",") + o;

@@ -44,9 +44,6 @@ class FramePlanner : public PlanBackend {
 // element is not ("plan_traj[2, 5] is NaN"). Overflowing weights or inputs give such plans, and a
 // metric of them would be meaningless: callers report it as an error.
 std::string non_finite_output(const model::Decoded& d);
-// "K=8 tau=10.0 S=2 solver=euler strategy=radius graph=star", for messages.
-std::string describe_settings(const model::InferenceSettings& s);
-
 // The chosen ego plan of a decoded world state as points in ego coordinates.
 std::vector<Point2> plan_points(const model::Decoded& d, int mode);
 

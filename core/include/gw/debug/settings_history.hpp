@@ -8,9 +8,9 @@
 
 namespace gw::debug {
 
-// Undo and redo of inference-setting changes (τ, K, S, solver, strategy, graph, exclusions,
-// ignore static): every change is a step, except that a change marked `merge` joins the step
-// before it (dragging one slider across many values is one step, as in any editor).
+// Undo and redo of inference-setting changes (every setting of the settings table): every change is
+// a step, except that a change marked `merge` joins the step before it (dragging one slider across
+// many values is one step, as in any editor).
 class SettingsHistory {
  public:
   void record(const model::InferenceSettings& before, const model::InferenceSettings& after,
@@ -31,11 +31,12 @@ class SettingsHistory {
   bool last_mergeable_ = false;  // a step was recorded last (not undone or redone since)
 };
 
-// The first difference between two settings in words: "K 8 -> 5", "exclude #12", "tau 10.0
-// -> 12.5".
+// The first difference between two settings in words: "K 8 -> 5", "exclude #12", "tau 10 ->
+// 12.5" (settings::describe_change, from the settings table).
 std::string describe_change(const model::InferenceSettings& from,
                             const model::InferenceSettings& to);
-// Every difference, comma-separated ("K 3 -> 8, tau 12.0 -> 20.0"; "" when equal).
-std::string describe_changes(model::InferenceSettings from, const model::InferenceSettings& to);
+// Every difference, comma-separated ("K 3 -> 8, tau 12 -> 20"; "" when equal).
+std::string describe_changes(const model::InferenceSettings& from,
+                             const model::InferenceSettings& to);
 
 }  // namespace gw::debug

@@ -8,6 +8,7 @@
 
 #include "gw/model/model_schema.hpp"  // generated from python/graphworld/model_schema.json
 #include "gw/scene.hpp"
+#include "gw/settings/settings_schema.hpp"  // generated from python/gwscene/settings_schema.json
 
 namespace gw::model {
 
@@ -22,35 +23,6 @@ inline constexpr float kInvPosScale = static_cast<float>(1.0 / schema::kPosScale
 inline constexpr float kInvVelScale = static_cast<float>(1.0 / schema::kVelScale);
 inline constexpr float kTrajScale = static_cast<float>(schema::kTrajScale);
 inline constexpr float kSizeScale = static_cast<float>(schema::kSizeScale);
-
-enum class Solver { Euler, Heun };
-enum class NeighbourStrategy { Radius, Nearest };
-enum class GraphStructure { Star, Full };
-
-constexpr std::string_view to_string(Solver s) {
-  return s == Solver::Euler ? "euler" : "heun";
-}
-constexpr std::string_view to_string(NeighbourStrategy s) {
-  return s == NeighbourStrategy::Radius ? "radius" : "nearest";
-}
-constexpr std::string_view to_string(GraphStructure g) {
-  return g == GraphStructure::Star ? "star" : "full";
-}
-constexpr std::optional<Solver> parse_solver(std::string_view s) {
-  if (s == "euler") return Solver::Euler;
-  if (s == "heun") return Solver::Heun;
-  return std::nullopt;
-}
-constexpr std::optional<NeighbourStrategy> parse_strategy(std::string_view s) {
-  if (s == "radius") return NeighbourStrategy::Radius;
-  if (s == "nearest") return NeighbourStrategy::Nearest;
-  return std::nullopt;
-}
-constexpr std::optional<GraphStructure> parse_graph(std::string_view s) {
-  if (s == "star") return GraphStructure::Star;
-  if (s == "full") return GraphStructure::Full;
-  return std::nullopt;
-}
 
 // Fixed by the weights. Fields, ranges and defaults: python/graphworld/model_schema.json.
 struct Architecture {
@@ -75,30 +47,9 @@ struct Architecture {
   int map_input_width() const { return 2 + kNumMapTypes + (map_signals ? kNumSignalStates : 0); }
 };
 
-// Changeable between replans without reloading.
-struct InferenceSettings {
-  int K = schema::defaults::K;
-  float tau = schema::defaults::tau;
-  int S = schema::defaults::S;
-  Solver solver = parse_solver(schema::defaults::solver).value();
-  NeighbourStrategy strategy = parse_strategy(schema::defaults::strategy).value();
-  GraphStructure graph = parse_graph(schema::defaults::graph).value();
-  std::set<std::int64_t> excluded;  // track ids treated as absent (counterfactual)
-  // Static clutter (barrier, traffic_cone, other) never takes a neighbour slot: on real scenes it
-  // can fill most of K. Not a weight-file default: models are trained with every class.
-  bool ignore_static = false;
-  // Detections scoring below this never take a neighbour slot (agents without a score count as
-  // 1). 0 keeps every detection, as the models are trained.
-  float min_score = 0.0f;
-
-  bool operator==(const InferenceSettings&) const = default;
-  // Empty when valid, else what is wrong ("K must be in [1, 256]").
-  std::string problem() const;
-};
-
 struct ModelConfig {
   Architecture arch;
-  InferenceSettings defaults;
+  InferenceSettings defaults;  // the settings the table marks from_weights, from the file
 };
 
 // Parses the "config" JSON of a weight file's metadata against the schema: every field in range,

@@ -10,6 +10,7 @@
 #include "gw/model/trace.hpp"
 #include "gw/safetensors.hpp"
 #include "gw/scene.hpp"
+#include "gw/settings/settings_io.hpp"
 
 // The external planner protocol, version 1 (docs/planner-protocol.md): every message either way is
 // one safetensors blob; "gw.type" in its __metadata__ says what it is.
@@ -17,11 +18,10 @@ namespace gw::planner {
 
 inline constexpr const char* kProtocolVersion = "1";
 
-// Every setting a planner may accept, as the handshake names them.
+// Every setting a planner may accept, as the handshake names them: the settings table's accept
+// names and flow_t.
 inline const std::set<std::string>& known_settings() {
-  static const std::set<std::string> s{"tau",      "K",     "S",          "solver",
-                                       "strategy", "graph", "exclusions", "flow_t"};
-  return s;
+  return settings::accept_names();
 }
 // Every output tensor a reply may carry, with its shape (docs/planner-protocol.md).
 inline const std::set<std::string>& known_outputs() {
