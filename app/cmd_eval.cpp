@@ -18,6 +18,7 @@
 #include "gw/eval/per_frame_csv.hpp"
 #include "gw/eval/report.hpp"
 #include "gw/eval/run_merge.hpp"
+#include "gw/eval/run_spec.hpp"
 #include "gw/eval/run_store.hpp"
 #include "gw/eval/sweep_grid.hpp"
 #include "gw/load_error.hpp"
@@ -104,9 +105,9 @@ std::vector<std::string> scene_paths(const std::vector<std::string>& inputs) {
   return paths;
 }
 
-// --shard I/N as (index from 0, count).
-std::pair<int, int> parse_shard(const std::string& shard) {
-  if (shard.empty()) return {0, 1};
+// --shard I/N.
+eval::Shard parse_shard(const std::string& shard) {
+  if (shard.empty()) return {};
   const std::string usage = "expected I/N with 1 <= I <= N, found '" + shard + "'";
   int index = 0, count = 0;
   const auto slash = shard.find('/');
@@ -123,18 +124,6 @@ std::pair<int, int> parse_shard(const std::string& shard) {
   }
   if (count < 1 || index < 0 || index >= count) throw UsageError("--shard", usage);
   return {index, count};
-}
-
-// A unit of an earlier run that cannot be read is kept aside and evaluated again.
-std::optional<std::vector<eval::FrameResult>> finished_unit(const eval::RunStore& store,
-                                                            std::size_t row, std::size_t scene) {
-  try {
-    return store.load(row, scene);
-  } catch (const LoadError& e) {
-    const std::string kept = move_aside(store.unit_path(row, scene));
-    std::cerr << "gwdebug: " << e.what() << "; kept as " << kept << " and evaluated again\n";
-    return std::nullopt;
-  }
 }
 
 int run_eval(const EvalOptions& o) {
@@ -156,144 +145,61 @@ int run_eval(const EvalOptions& o) {
   if (!o.grid.empty() && model_path.empty())
     throw UsageError("--grid", "needs a model (--model W)");
   o.out.check();
-  const auto [shard_index, shard_count] = parse_shard(o.shard);
+  const eval::Shard shard = parse_shard(o.shard);
 
   std::vector<Scene> all_scenes;
   for (const std::string& p : scene_paths(o.inputs)) all_scenes.push_back(load_scene(p));
-  std::vector<std::shared_ptr<const model::ModelWeights>> weights;
-  for (const auto& m : models) weights.push_back(model::ModelWeights::load(m.second));
-
-  struct Job {
-    std::string label;
-    int model = -1;  // -1: constant velocity, -2: the recorded plans, -3: the external planner
-    model::InferenceSettings settings;
-  };
-  std::vector<Job> jobs;
+  eval::RunSpec spec;
+  for (const auto& [name, path] : models)
+    spec.models.push_back({name, path, model::ModelWeights::load(path)});
+  spec.planner_command = o.planner;
+  spec.planner_options = app_planner_options(o.planner_timeout_s);
+  spec.jobs = o.jobs;
+  using eval::RowKind;
   if (o.recorded) {
     if (std::none_of(all_scenes.begin(), all_scenes.end(), debug::has_recorded_plans))
       throw UsageError("--recorded", "none of these scenes has recorded.plan tensors");
-    jobs.push_back({"recorded", -2, {}});
+    spec.rows.push_back({"recorded", RowKind::Recorded, 0, {}});
   }
   if (!o.grid.empty()) {
-    const auto base = o.inference.resolve(weights[0]->config.defaults);
+    const auto base = o.inference.resolve(spec.models[0].weights->config.defaults);
     std::vector<eval::SweepPoint> points;
     try {
       points = eval::expand_grid(o.grid, base);
     } catch (const std::invalid_argument& e) {
       throw UsageError("--grid", e.what());
     }
-    for (auto& p : points) jobs.push_back({p.label, 0, p.settings});
+    for (auto& p : points) spec.rows.push_back({p.label, RowKind::Model, 0, p.settings});
   } else {
-    if (!o.no_baseline) jobs.push_back({"constant velocity", -1, {}});
-    for (std::size_t i = 0; i < models.size(); ++i) {
-      jobs.push_back(
-          {models[i].first, static_cast<int>(i), o.inference.resolve(weights[i]->config.defaults)});
+    if (!o.no_baseline)
+      spec.rows.push_back({"constant velocity", RowKind::ConstantVelocity, 0, {}});
+    for (std::size_t i = 0; i < spec.models.size(); ++i) {
+      spec.rows.push_back({spec.models[i].name, RowKind::Model, i,
+                           o.inference.resolve(spec.models[i].weights->config.defaults)});
     }
   }
-  const auto planner_options = app_planner_options(o.planner_timeout_s);
   if (!o.planner.empty()) {
     const model::InferenceSettings defaults =
-        weights.empty() ? model::InferenceSettings{} : weights[0]->config.defaults;
-    jobs.push_back({"planner", -3, o.inference.resolve(defaults)});
+        spec.models.empty() ? model::InferenceSettings{} : spec.models[0].weights->config.defaults;
+    spec.rows.push_back({"planner", RowKind::Planner, 0, o.inference.resolve(defaults)});
   }
-  if (jobs.empty()) throw UsageError("eval", "nothing to evaluate (no model, --no-baseline)");
+  if (spec.rows.empty()) throw UsageError("eval", "nothing to evaluate (no model, --no-baseline)");
 
-  // The run's units are (row, scene) pairs, row-major; every shard, resumed run and merge agrees
-  // on them through this plan.
-  eval::RunPlan plan;
-  plan.period = all_scenes.front().period;
-  std::vector<std::string> fingerprints;
-  for (const auto& m : models)
-    fingerprints.push_back("weights " + eval::file_fingerprint(m.second));
-  for (const Job& job : jobs) {
-    const bool planned = job.model >= 0 || job.model == -3;
-    plan.rows.push_back({job.label, planned ? settings::settings_text(job.settings) : "",
-                         job.model >= 0    ? fingerprints[static_cast<std::size_t>(job.model)]
-                         : job.model == -3 ? "planner: " + o.planner
-                         : job.model == -2 ? "recorded"
-                                           : ""});
-  }
-  for (const Scene& s : all_scenes) {
-    plan.scenes.push_back(s.name);
-    plan.scene_frames.push_back(s.frames.size());
-  }
+  const eval::RunPlan plan = eval::run_plan(spec, all_scenes);
   std::optional<eval::RunStore> store;
   if (!o.resume.empty()) store = eval::RunStore::open(o.resume, plan);
 
-  std::vector<eval::EvalRow> rows;
-  std::vector<eval::FrameResult> per_frame;
-  std::size_t units_mine = 0, units_resumed = 0;
   ProgressBar bar(std::cerr, !o.quiet);
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
-    const Job& job = jobs[j];
-    // --shard I/N: the units in row-major order, each row's scenes rotated by the row's index,
-    // and every N-th from the I-th. Any N splits the units exactly, each once, in parts that
-    // differ by at most one unit; the rotation gives every shard each scene of a grid about
-    // equally often, so the heavy scenes do not all land in one shard.
-    const std::size_t S = all_scenes.size(), N = static_cast<std::size_t>(shard_count);
-    std::vector<std::size_t> mine;
-    for (std::size_t k = 0; k < S; ++k) {
-      if ((j * S + (k + j) % S) % N == static_cast<std::size_t>(shard_index)) mine.push_back(k);
-    }
-    if (mine.empty()) continue;
-    units_mine += mine.size();
-    std::map<std::size_t, std::vector<eval::FrameResult>> units;
-    std::vector<std::size_t> todo;
-    for (const std::size_t k : mine) {
-      auto done = store ? finished_unit(*store, j, k) : std::nullopt;
-      if (done) {
-        units[k] = std::move(*done);
-        ++units_resumed;
-      } else {
-        todo.push_back(k);
-      }
-    }
-    std::string name = units.empty() || units.begin()->second.empty()
-                           ? job.label
-                           : units.begin()->second.front().method;
-    if (!todo.empty()) {
-      // The scenes of this row's units: all of them (no copy) unless a shard or a resumed run
-      // leaves out some.
-      std::vector<Scene> subset;
-      if (todo.size() != all_scenes.size()) {
-        for (const std::size_t k : todo) subset.push_back(all_scenes[k]);
-      }
-      const std::vector<Scene>& scenes = todo.size() == all_scenes.size() ? all_scenes : subset;
-      eval::EvalHooks hooks;
-      hooks.progress = [&](int done, int total) {
-        bar.update(
-            static_cast<double>(j) / jobs.size() + static_cast<double>(done) / total / jobs.size(),
-            "row " + std::to_string(j + 1) + "/" + std::to_string(jobs.size()) + " " + job.label);
-      };
-      hooks.scene_done = [&](std::size_t s, const std::vector<eval::FrameResult>& results) {
-        if (store) store->save(j, todo[s], results);
-        units[todo[s]] = results;
-      };
-      if (job.model == -2) {
-        name = eval::evaluate_recorded(scenes, hooks).method;
-      } else if (job.model == -3) {
-        auto make = [&]() -> std::unique_ptr<debug::PlanBackend> {
-          auto p = std::make_unique<planner::ExternalPlanner>(o.planner, planner_options);
-          p->set_wanted_outputs({"plan_traj", "plan_prob"});
-          return p;
-        };
-        name = eval::evaluate_backend(scenes, make, job.settings, "", o.jobs, hooks).method;
-      } else if (job.model < 0) {
-        name = eval::evaluate_constant_velocity(scenes, hooks).method;
-      } else {
-        name = eval::evaluate_model(scenes, weights[static_cast<std::size_t>(job.model)],
-                                    job.settings, job.label, o.jobs, hooks)
-                   .method;
-      }
-    }
-    // The row from its units in scene order, whether evaluated now or finished before.
-    std::vector<eval::FrameResult> row_results;
-    for (auto& [k, results] : units)
-      row_results.insert(row_results.end(), results.begin(), results.end());
-    rows.push_back(eval::summarise(name, row_results));
-    per_frame.insert(per_frame.end(), row_results.begin(), row_results.end());
-  }
+  eval::RunHooks hooks;
+  hooks.progress = [&](double done, const std::string& what) { bar.update(done, what); };
+  hooks.warning = [](const std::string& m) { std::cerr << "gwdebug: " << m << "\n"; };
+  const eval::RunOutcome run =
+      eval::run_units(spec, all_scenes, shard, store ? &*store : nullptr, hooks);
   bar.finish();
+  const std::vector<eval::EvalRow>& rows = run.rows;
+  const std::vector<eval::FrameResult>& per_frame = run.per_frame;
+  const std::size_t units_mine = run.units_mine, units_resumed = run.units_resumed;
+  const int shard_count = shard.count;
   if (rows.empty()) throw UsageError("--shard", o.shard + " has no work: fewer units than shards");
   if (store) {
     std::cerr << "gwdebug: " << units_resumed << " of " << units_mine << " units were finished in "

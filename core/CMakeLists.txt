@@ -36,6 +36,7 @@ add_library(gwcore STATIC
   src/metrics/kinematics.cpp
   src/image/png_io.cpp
   src/image/image_compare.cpp
+  src/debug/agent_roles.cpp
   src/debug/bookmarks.cpp
   src/debug/failure_ranking.cpp
   src/debug/frame_planner.cpp
@@ -55,6 +56,7 @@ add_library(gwcore STATIC
   src/eval/partner_roles.cpp
   src/eval/per_frame_csv.cpp
   src/eval/run_merge.cpp
+  src/eval/run_spec.cpp
   src/eval/run_store.cpp
   src/eval/report.cpp
   src/eval/result_ranking.cpp

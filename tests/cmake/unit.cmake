@@ -20,6 +20,7 @@ gw_add_gtest(gwcore_tests
   core/test_scene_validation.cpp
   eval/test_evaluation.cpp
   eval/test_run_store.cpp
+  eval/test_run_spec.cpp
   eval/test_sweep_run.cpp
   eval/test_sweep_grid.cpp
   import/test_commonroad_import.cpp

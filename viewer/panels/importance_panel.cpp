@@ -12,18 +12,31 @@ namespace gw::viewer {
 
 namespace {
 
-const char* role_name(AgentRole r) {
+const char* role_name(debug::AgentFrameRole r) {
   switch (r) {
-    case AgentRole::Neighbour:
+    case debug::AgentFrameRole::Neighbour:
       return "nbr";
-    case AgentRole::Candidate:
+    case debug::AgentFrameRole::Trimmed:
       return "cand";
-    case AgentRole::Excluded:
+    case debug::AgentFrameRole::Excluded:
       return "excl";
-    case AgentRole::Other:
-      break;
+    default:
+      return "";
   }
-  return "";
+}
+
+// The role column sorts excluded agents first, then neighbours, trimmed candidates, the rest.
+double role_rank(debug::AgentFrameRole r) {
+  switch (r) {
+    case debug::AgentFrameRole::Neighbour:
+      return 2;
+    case debug::AgentFrameRole::Trimmed:
+      return 1;
+    case debug::AgentFrameRole::Excluded:
+      return 3;
+    default:
+      return 0;
+  }
 }
 
 }  // namespace
@@ -56,8 +69,10 @@ void draw_importance_panel(debug::Session& s, ViewState& v) {
   ImGui::TableSetupColumn("max");
   ImGui::TableHeadersRow();
 
-  const std::vector<AgentRole> roles = agent_roles(s);
-  auto role_of = [&](std::size_t i) { return i < roles.size() ? roles[i] : AgentRole::Other; };
+  const std::vector<debug::AgentFrameRole> roles = s.agent_roles();
+  auto role_of = [&](std::size_t i) {
+    return i < roles.size() ? roles[i] : debug::AgentFrameRole::NotNeighbour;
+  };
   std::vector<int> order(static_cast<std::size_t>(N));
   std::iota(order.begin(), order.end(), 0);
   auto key = [&](int i, int col) -> double {
@@ -65,7 +80,7 @@ void draw_importance_panel(debug::Session& s, ViewState& v) {
     if (col == 0) return static_cast<double>(in.agent_ids[ui]);
     if (col == 1) return in.agent_class[ui];
     if (col == 2) return sel.distance[ui];
-    if (col == 3) return -static_cast<double>(role_of(ui));
+    if (col == 3) return -role_rank(role_of(ui));
     if (col < 4 + M) return d.alpha(i, col - 4);
     return d.alpha.row(i).maxCoeff();
   };
@@ -84,7 +99,7 @@ void draw_importance_panel(debug::Session& s, ViewState& v) {
     for (int r = clipper.DisplayStart; r < clipper.DisplayEnd; ++r) {
       const int i = order[static_cast<std::size_t>(r)];
       const std::int64_t id = in.agent_ids[static_cast<std::size_t>(i)];
-      const AgentRole role = role_of(static_cast<std::size_t>(i));
+      const debug::AgentFrameRole role = role_of(static_cast<std::size_t>(i));
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
       const bool is_selected = v.selected_agent && *v.selected_agent == id;

@@ -241,11 +241,8 @@ void draw_inspector_panel(debug::Session& s, ViewState& v, HostLink& h) {
     ImGui::Text("detection score %.2f%s", *a->score, a->future.empty() ? ", no future" : "");
   }
   if (s.has_plan()) {
-    const AgentRole role = agent_role(s, a->id);
-    const Rgba col = role == AgentRole::Neighbour   ? palette::kSelected
-                     : role == AgentRole::Candidate ? palette::kCandidate
-                     : role == AgentRole::Excluded  ? palette::kExcluded
-                                                    : Rgba{0.7f, 0.7f, 0.7f, 1};
+    const Rgba col =
+        role_colour(agent_role(s, a->id), *a, s.settings()).value_or(Rgba{0.7f, 0.7f, 0.7f, 1});
     ImGui::PushTextWrapPos(0);
     ImGui::TextColored(to_imvec4(col), "%s", selection_reason(s, a->id).c_str());
     ImGui::PopTextWrapPos();

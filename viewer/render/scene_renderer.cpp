@@ -34,36 +34,21 @@ bool is_small_agent(AgentClass c) {
 
 }  // namespace
 
-AgentRole agent_role(const debug::Session& s, std::int64_t id) {
-  if (s.settings().excluded.count(id)) return AgentRole::Excluded;
+debug::AgentFrameRole agent_role(const debug::Session& s, std::int64_t id) {
   const Frame& f = s.current_frame();
   for (std::size_t i = 0; i < f.agents.size(); ++i) {
-    if (f.agents[i].id == id) return agent_roles(s)[i];
+    if (f.agents[i].id == id) return s.agent_roles()[i];
   }
-  return AgentRole::Other;
+  return debug::AgentFrameRole::Absent;
 }
 
-std::vector<AgentRole> agent_roles(const debug::Session& s) {
-  const Frame& f = s.current_frame();
-  const int n = static_cast<int>(f.agents.size());
-  std::vector<AgentRole> roles(f.agents.size(), AgentRole::Other);
-  if (s.has_plan() && s.inputs().agents() == n) {
-    const auto& sel = s.trace().selection;
-    for (int row : sel.candidates) {
-      if (row >= 0 && row < n) roles[static_cast<std::size_t>(row)] = AgentRole::Candidate;
-    }
-    for (int row : sel.index) {
-      if (row >= 0 && row < n) roles[static_cast<std::size_t>(row)] = AgentRole::Neighbour;
-    }
-  }
-  // Weak detections the minimum score leaves out are excluded too; static classes that ignore
-  // static leaves out are not marked: they are drawn as clutter already.
-  for (std::size_t i = 0; i < f.agents.size(); ++i) {
-    if (s.settings().excluded.count(f.agents[i].id) ||
-        model::below_min_score(f.agents[i], s.settings()))
-      roles[i] = AgentRole::Excluded;
-  }
-  return roles;
+std::optional<Rgba> role_colour(debug::AgentFrameRole role, const AgentState& agent,
+                                const model::InferenceSettings& settings) {
+  using debug::AgentFrameRole;
+  if (role == AgentFrameRole::Neighbour) return palette::kSelected;
+  if (role == AgentFrameRole::Trimmed) return palette::kCandidate;
+  if (debug::drawn_as_excluded(role, agent, settings)) return palette::kExcluded;
+  return std::nullopt;
 }
 
 const metrics::PlanCollision* shown_collision(const debug::Session& s, const ViewState& v) {
@@ -234,12 +219,12 @@ void SceneRenderer::add_predictions(const debug::Session& s, const ViewState& v)
   const bool has_prob = d.motion_prob.rows() == N && d.motion_prob.cols() == M;
   const bool has_alpha = d.alpha.rows() == N && d.alpha.cols() == M;
   if (v.show_agent_modes && M > 0) {
-    const std::vector<AgentRole> roles = agent_roles(s);
+    const std::vector<debug::AgentFrameRole> roles = s.agent_roles();
     for (int i = 0; i < in.agents() && i < static_cast<int>(roles.size()); ++i) {
       const std::int64_t id = in.agent_ids[static_cast<std::size_t>(i)];
-      const AgentRole role = roles[static_cast<std::size_t>(i)];
+      const bool neighbour = roles[static_cast<std::size_t>(i)] == debug::AgentFrameRole::Neighbour;
       const bool inspected = v.selected_agent && *v.selected_agent == id;
-      if (!v.modes_of_all_agents && role != AgentRole::Neighbour && !inspected) continue;
+      if (!v.modes_of_all_agents && !neighbour && !inspected) continue;
       const AgentState& a = f.agents[static_cast<std::size_t>(i)];
       Eigen::Index best = 0;
       if (has_prob) d.motion_prob.row(i).maxCoeff(&best);
@@ -317,7 +302,7 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
                                std::vector<SceneLabel>& labels) {
   const Frame& f = s.current_frame();
   const std::vector<std::size_t> rank = nearness_rank(f, v.camera.centre);
-  const std::vector<AgentRole> roles = agent_roles(s);
+  const std::vector<debug::AgentFrameRole> roles = s.agent_roles();
   // Every agent the plan hits is named; the one the collision overlay names already is not.
   std::set<std::int64_t> partners;
   const metrics::PlanCollision* drawn = v.show_collisions ? shown_collision(s, v) : nullptr;
@@ -349,15 +334,14 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
     const AgentState& a = f.agents[i];
     const V2 c = v2(a.pose);
     if (!in_view(c, static_cast<float>(std::max(a.size.length, a.size.width)))) continue;
-    const AgentRole role = roles[i];
+    const bool neighbour = roles[i] == debug::AgentFrameRole::Neighbour;
+    const std::optional<Rgba> marked_as = role_colour(roles[i], a, s.settings());
     const bool inspected = v.selected_agent && *v.selected_agent == a.id;
     // Cones, barriers and the like are a few pixels across from above: flat shapes, no meshes.
     const bool clutter = model::is_static_class(static_cast<int>(a.cls)) && !chase_;
-    const bool detailed =
-        !clutter && (rank[i] < kDetailedAgents || role == AgentRole::Neighbour || inspected);
+    const bool detailed = !clutter && (rank[i] < kDetailedAgents || neighbour || inspected);
     Rgba col = class_colour(a.cls);
-    if (role == AgentRole::Other && s.has_plan())
-      col = {col.r * 0.6f, col.g * 0.6f, col.b * 0.6f, 1};
+    if (!marked_as && s.has_plan()) col = {col.r * 0.6f, col.g * 0.6f, col.b * 0.6f, 1};
     const float yaw = static_cast<float>(a.pose.yaw);
     body(c, yaw, a.size, a.cls, col, is_small_agent(a.cls), detailed);
     const float L = static_cast<float>(a.size.length) + 0.5f;
@@ -369,9 +353,9 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
         overlay_.box_outline(c, yaw, L, W, width, oc, kOverlayZ);
       }
     };
-    if (role == AgentRole::Neighbour) outline(palette::kSelected, 0.22f);
-    if (role == AgentRole::Candidate) outline(palette::kCandidate, 0.18f);
-    if (role == AgentRole::Excluded) {
+    if (neighbour) outline(*marked_as, 0.22f);
+    if (roles[i] == debug::AgentFrameRole::Trimmed) outline(*marked_as, 0.18f);
+    if (marked_as && roles[i] == debug::AgentFrameRole::Excluded) {
       outline(palette::kExcluded, 0.2f);
       const V2 d1(0.5f * L, 0.5f * W), d2(0.5f * L, -0.5f * W);
       overlay_.segment(c - d1, c + d1, 0.2f, palette::kExcluded, kOverlayZ);
@@ -382,21 +366,20 @@ void SceneRenderer::add_agents(const debug::Session& s, const ViewState& v,
     if (marked && !inspected) outline(palette::kInspected.with_alpha(0.8f), 0.15f);
     // By default only who matters to the plan is named; "all labels" names the nearest crowd.
     const bool partner = partners.count(a.id) > 0;
-    const bool named =
-        role == AgentRole::Neighbour || inspected || partner || v.marked_agents.count(a.id) > 0;
+    const bool named = neighbour || inspected || partner || v.marked_agents.count(a.id) > 0;
     if (v.show_labels && (named || (v.all_labels && rank[i] < kLabelledAgents))) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "#%lld", static_cast<long long>(a.id));
-      const int priority = inspected                      ? label_priority::kInspected
-                           : partner                      ? label_priority::kCollision
-                           : role == AgentRole::Neighbour ? label_priority::kNeighbour
-                                                          : label_priority::kOther;
+      const int priority = inspected   ? label_priority::kInspected
+                           : partner   ? label_priority::kCollision
+                           : neighbour ? label_priority::kNeighbour
+                                       : label_priority::kOther;
       labels.push_back({Eigen::Vector3f(c.x(), c.y(), static_cast<float>(a.size.height) + 0.3f),
                         buf,
-                        inspected                      ? palette::kInspected
-                        : partner                      ? palette::kCollision
-                        : role == AgentRole::Neighbour ? palette::kSelected
-                                                       : Rgba{0.85f, 0.85f, 0.85f, 1},
+                        inspected   ? palette::kInspected
+                        : partner   ? palette::kCollision
+                        : neighbour ? palette::kSelected
+                                    : Rgba{0.85f, 0.85f, 0.85f, 1},
                         priority});
     }
   }

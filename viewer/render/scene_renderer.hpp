@@ -26,11 +26,13 @@ struct SceneLabel {
   int priority = label_priority::kOther;
 };
 
-// Per-agent role in the current replan, for colours and the inspector.
-enum class AgentRole { Other, Candidate, Neighbour, Excluded };
-AgentRole agent_role(const debug::Session& s, std::int64_t id);
-// The role of every agent of the current frame, by index, in one pass.
-std::vector<AgentRole> agent_roles(const debug::Session& s);
+// The role of agent `id` in the shown plan (debug::AgentFrameRole, Absent when not in the frame).
+debug::AgentFrameRole agent_role(const debug::Session& s, std::int64_t id);
+// The colour that marks an agent's role in the scene, the Inspector and the tables (nullopt: not
+// marked): neighbours, candidates K trimmed, and agents you or the minimum score left out (static
+// clutter that ignore static leaves out is drawn as clutter).
+std::optional<Rgba> role_colour(debug::AgentFrameRole role, const AgentState& agent,
+                                const model::InferenceSettings& settings);
 
 // The collision the scene draws: the Collisions panel's chosen row, else the first counted one;
 // nullptr when the plan collides with nothing.

@@ -183,59 +183,9 @@ std::string explain_frame(const Scene& scene, std::size_t frame, const model::Tr
   return line;
 }
 
-std::string_view to_string(AgentFrameRole r) {
-  switch (r) {
-    case AgentFrameRole::Absent:
-      return "not in the frame";
-    case AgentFrameRole::Neighbour:
-      return "neighbour";
-    case AgentFrameRole::Trimmed:
-      return "within tau, trimmed by K";
-    case AgentFrameRole::Excluded:
-      return "excluded";
-    case AgentFrameRole::OutsideTau:
-      return "outside tau";
-    default:
-      return "not a neighbour";
-  }
-}
-
-namespace {
-
-// Not a candidate: left out by the settings, else beyond tau (the radius strategy).
-AgentFrameRole role_outside_the_candidates(const AgentState& agent,
-                                           const model::InferenceSettings& settings) {
-  if (model::left_out_by(agent, settings) != model::LeftOutBy::Nothing)
-    return AgentFrameRole::Excluded;
-  return settings.strategy == model::NeighbourStrategy::Radius ? AgentFrameRole::OutsideTau
-                                                               : AgentFrameRole::NotNeighbour;
-}
-
-}  // namespace
-
 AgentFrameRole agent_frame_role(const FrameStats& st, const AgentState* agent, int row,
                                 const model::InferenceSettings& settings) {
-  if (!agent || row < 0) return AgentFrameRole::Absent;
-  if (std::find(st.slot_rows.begin(), st.slot_rows.end(), row) != st.slot_rows.end())
-    return AgentFrameRole::Neighbour;
-  if (!st.roles_from_rules) return AgentFrameRole::NotNeighbour;
-  if (std::find(st.trimmed_rows.begin(), st.trimmed_rows.end(), row) != st.trimmed_rows.end())
-    return AgentFrameRole::Trimmed;
-  return role_outside_the_candidates(*agent, settings);
-}
-
-std::optional<AgentFrameRole> selection_role(const model::NeighbourSelection& sel,
-                                             const AgentState* agent, int row,
-                                             const model::InferenceSettings& settings) {
-  if (!agent || row < 0) return AgentFrameRole::Absent;
-  if (sel.index.empty()) return std::nullopt;
-  const auto in = [&](const std::vector<int>& v) {
-    return std::find(v.begin(), v.end(), row) != v.end();
-  };
-  if (in(sel.index)) return AgentFrameRole::Neighbour;
-  if (!sel.from_rules) return AgentFrameRole::NotNeighbour;
-  if (in(sel.candidates)) return AgentFrameRole::Trimmed;
-  return role_outside_the_candidates(*agent, settings);
+  return role_of(st.slot_rows, st.trimmed_rows, st.roles_from_rules, agent, row, settings);
 }
 
 FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& tr, int heads,

@@ -98,6 +98,12 @@ void Session::set_external_planner(const std::string& command, planner::PlannerO
   shown_dirty_ = true;
 }
 
+std::vector<AgentFrameRole> Session::agent_roles() const {
+  const Frame& f = current_frame();
+  const bool known = has_plan() && inputs().agents() == static_cast<int>(f.agents.size());
+  return debug::agent_roles(f, known ? &trace().selection : nullptr, settings_);
+}
+
 bool Session::source_accepts(const std::string& setting) const {
   switch (plan_source()) {
     case PlanSource::Model:

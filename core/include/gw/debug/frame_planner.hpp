@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gw/debug/agent_roles.hpp"
 #include "gw/debug/plan_backend.hpp"
 #include "gw/metrics/collision_explanation.hpp"
 #include "gw/metrics/planning_metrics.hpp"
@@ -77,18 +78,10 @@ struct FrameStats {
   nn::Mat alpha;
 };
 
-// What an agent was to the plan of one frame, for the agent timeline.
-enum class AgentFrameRole { Absent, Neighbour, Trimmed, Excluded, OutsideTau, NotNeighbour };
-std::string_view to_string(AgentFrameRole r);
-// `row` is the agent's row in that frame (-1: not in it); `settings` those the frame was planned
+// An agent's role in a frame of the agent timeline (agent_roles.hpp) from its FrameStats: `row` is the agent's row in that frame (-1: not in it); `settings` those the frame was planned
 // with. NotNeighbour: a recording's or a planner's slots, whose rules are not known.
 AgentFrameRole agent_frame_role(const FrameStats& st, const AgentState* agent, int row,
                                 const model::InferenceSettings& settings);
-// The same from a plan's own selection (agent, row: -1 when not in the frame); nullopt when the
-// selection is not known (a planner that reports no slots).
-std::optional<AgentFrameRole> selection_role(const model::NeighbourSelection& sel,
-                                             const AgentState* agent, int row,
-                                             const model::InferenceSettings& settings);
 
 // The explanation line above for one frame's trace, planned with `settings`, and the collisions
 // of its chosen plan (metrics::explain_collisions); "" when none counts.

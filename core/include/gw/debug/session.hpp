@@ -120,6 +120,8 @@ class Session {
   // Every overlap of the chosen plan's ego box with an agent, in step order (see
   // metrics::explain_collisions), for the shown source's plan.
   const std::vector<metrics::PlanCollision>& plan_collisions() const { return collisions_; }
+  // The role of every agent of the current frame (by row) in the shown plan (agent_roles.hpp).
+  std::vector<AgentFrameRole> agent_roles() const;
   // One line on the first counted collision ("" when none): explain_frame of the shown trace.
   const std::string& plan_explanation() const { return explanation_; }
 
