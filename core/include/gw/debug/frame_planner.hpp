@@ -78,8 +78,9 @@ struct FrameStats {
   nn::Mat alpha;
 };
 
-// An agent's role in a frame of the agent timeline (agent_roles.hpp) from its FrameStats: `row` is the agent's row in that frame (-1: not in it); `settings` those the frame was planned
-// with. NotNeighbour: a recording's or a planner's slots, whose rules are not known.
+// An agent's role in a frame of the agent timeline (agent_roles.hpp) from its FrameStats: `row` is
+// the agent's row in that frame (-1: not in it); `settings` those the frame was planned with.
+// NotNeighbour: a recording's or a planner's slots, whose rules are not known.
 AgentFrameRole agent_frame_role(const FrameStats& st, const AgentState* agent, int row,
                                 const model::InferenceSettings& settings);
 
