@@ -11,7 +11,10 @@ endif()
 
 option(GW_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(GW_BUILD_TESTS "Build the test suite" ON)
-option(GW_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+# Off: the binary runs on any x86-64 (the product kernel picks AVX-512, AVX2 or SSE2 at run time,
+# core/src/nn/streamed_product.cpp). On: faster elsewhere for this machine only.
+option(GW_NATIVE "Optimise for this machine's CPU (-march=native); the binary runs only on such CPUs"
+       OFF)
 option(GW_CCACHE "Compile through ccache when it is installed" ON)
 option(GW_FUZZ "Build only the core library and its libFuzzer targets (clang; tests/fuzz)" OFF)
 option(GW_UNITY "Unity builds (a few translation units per target): about half the compile time"

@@ -17,6 +17,7 @@
 #include "gw/model/flop_count.hpp"
 #include "gw/model/graphworld_head.hpp"
 #include "gw/model/recorded_features.hpp"
+#include "gw/nn/streamed_product.hpp"
 #include "gw/scene_io.hpp"
 #include "gw/settings/settings_io.hpp"
 #include "inference_options.hpp"
@@ -122,6 +123,7 @@ int run_bench(const BenchOptions& o) {
     j["flops"] = flops;
     j["gflops"] = gflops;
     j["peak_gflops"] = peak;
+    j["product_kernel"] = std::string(nn::to_string(nn::product_kernel()));
     std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
@@ -130,6 +132,9 @@ int run_bench(const BenchOptions& o) {
       scene.name.c_str(), k, in.agents(), rows - 1, o.threads,
       recorded ? "recorded tensors" : "encoders");
   std::printf("settings: %s\n", settings::settings_words(s).c_str());
+  std::printf(
+      "product kernel: %s (for this CPU; GW_PRODUCT_KERNEL=sse2|avx2|avx512 asks for one)\n",
+      std::string(nn::to_string(nn::product_kernel())).c_str());
   std::printf("median over %d replans (after %d warm-up):\n", o.repeat, o.warmup);
   std::printf("  neighbour selection  %8.3f ms\n", median(sel));
   std::printf("  ECIG attention       %8.3f ms\n", median(ecig));

@@ -16,6 +16,7 @@ add_library(gwcore STATIC
   src/scene_validation.cpp
   src/nn/activations.cpp
   src/nn/streamed_product.cpp
+  src/nn/row_ops.cpp
   src/nn/gru_cell.cpp
   src/nn/layer_norm.cpp
   src/nn/linear.cpp
@@ -72,6 +73,11 @@ gw_generate_model_schema(${PROJECT_SOURCE_DIR}/python/graphworld/model_schema.js
 include(${PROJECT_SOURCE_DIR}/cmake/generate_settings_schema.cmake)
 gw_generate_settings_schema(${PROJECT_SOURCE_DIR}/python/gwscene/settings_schema.json
                             ${CMAKE_CURRENT_BINARY_DIR}/generated/gw/settings/settings_schema.hpp)
+# Eigen aligns its heap blocks to the widest vector the build targets: 16 bytes for plain x86-64.
+# The product kernel loads AVX-512 vectors chosen at run time, and a load that straddles two
+# cache lines costs about a fifth of its speed, so every heap block is cache-line aligned
+# whatever the target (PUBLIC: all code that shares Eigen objects must agree).
+target_compile_definitions(gwcore PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
 target_include_directories(gwcore PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated PRIVATE src)
 find_package(Threads REQUIRED)
 find_package(tinyxml2 REQUIRED)  # the CommonRoad importer

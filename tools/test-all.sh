@@ -19,9 +19,7 @@ stamp "Release tests"
 ctest --test-dir build -j"$jobs" --output-on-failure
 
 stamp "ASan + UBSan build"
-# Portable code generation here: with -march=native GCC 12 warns falsely inside its AVX-512
-# intrinsics at this optimisation level, and the sanitizers check logic, not speed.
-cmake -S . -B build-asan $(generator build-asan) -DCMAKE_BUILD_TYPE=Debug -DGW_SANITIZE=ON -DGW_NATIVE=OFF -DGW_BUILD_TESTS=ON
+cmake -S . -B build-asan $(generator build-asan) -DCMAKE_BUILD_TYPE=Debug -DGW_SANITIZE=ON -DGW_BUILD_TESTS=ON
 cmake --build build-asan -j"$jobs"
 stamp "ASan + UBSan tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -31,7 +29,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 # GW_FUZZ_SECONDS (default 10) of fuzzing per target, two at a time (tests/fuzz/CMakeLists.txt).
 stamp "fuzz build"
 cmake -S . -B build-fuzz $(generator build-fuzz) -DCMAKE_CXX_COMPILER=clang++-14 -DGW_FUZZ=ON \
-  -DGW_NATIVE=OFF -DCMAKE_BUILD_TYPE=Debug -DGW_FUZZ_SECONDS="${GW_FUZZ_SECONDS:-10}"
+  -DCMAKE_BUILD_TYPE=Debug -DGW_FUZZ_SECONDS="${GW_FUZZ_SECONDS:-10}"
 cmake --build build-fuzz -j"$jobs"
 stamp "fuzz tests"
 ctest --test-dir build-fuzz -j"$jobs" --output-on-failure

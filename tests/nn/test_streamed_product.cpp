@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <string>
+
 #include "gw/nn/linear.hpp"
 #include "gw/nn/streamed_product.hpp"
 
@@ -19,28 +22,40 @@ double max_abs_diff(const Mat& a, const Mat& b) {
 }  // namespace
 
 TEST(StreamedProduct, MatchesEigenForEveryRowCountAndColumnTail) {
-  for (int threads : {1, 2}) {
-    Eigen::setNbThreads(threads);
-    for (Eigen::Index rows : {0, 1, 2, 3, 4, 5, 7, 8, 9, 17, 300}) {
-      for (Eigen::Index out : {1, 15, 16, 25, 33, 64, 100, 259}) {
-        for (Eigen::Index in : {1, 7, 258}) {
-          SCOPED_TRACE(testing::Message() << threads << " thread(s), x [" << rows << ", " << in
-                                          << "], W [" << out << ", " << in << "]");
-          const Mat x = Mat::Random(rows, in), w = Mat::Random(out, in);
-          const Mat wt = nn::transposed_padded(w);
-          ASSERT_EQ(wt.rows(), in);
-          ASSERT_GE(wt.cols(), out + nn::kProductLanes - 1);
-          EXPECT_TRUE((wt.rightCols(wt.cols() - out).array() == 0).all());
-          Mat y = Mat::Constant(rows, out, 1e9f);
-          nn::multiply_streamed(x, wt, y);
-          const Mat want = x * w.transpose();
-          if (rows > 0) {
-            EXPECT_LE(max_abs_diff(y, want), 1e-4 * static_cast<double>(in));
+  const nn::ProductKernel chosen = nn::product_kernel();
+  for (const nn::ProductKernel kernel :
+       {nn::ProductKernel::Sse2, nn::ProductKernel::Avx2, nn::ProductKernel::Avx512}) {
+    if (!nn::cpu_supports(kernel)) {
+      std::printf("this CPU has no %s: that kernel is not checked\n",
+                  std::string(nn::to_string(kernel)).c_str());
+      continue;
+    }
+    nn::set_product_kernel(kernel);
+    for (int threads : {1, 2}) {
+      Eigen::setNbThreads(threads);
+      for (Eigen::Index rows : {0, 1, 2, 3, 4, 5, 7, 8, 9, 17, 300}) {
+        for (Eigen::Index out : {1, 15, 16, 25, 33, 64, 100, 259}) {
+          for (Eigen::Index in : {1, 7, 258}) {
+            SCOPED_TRACE(testing::Message()
+                         << nn::to_string(kernel) << ", " << threads << " thread(s), x [" << rows
+                         << ", " << in << "], W [" << out << ", " << in << "]");
+            const Mat x = Mat::Random(rows, in), w = Mat::Random(out, in);
+            const Mat wt = nn::transposed_padded(w);
+            ASSERT_EQ(wt.rows(), in);
+            ASSERT_GE(wt.cols(), out + nn::kProductLanes - 1);
+            EXPECT_TRUE((wt.rightCols(wt.cols() - out).array() == 0).all());
+            Mat y = Mat::Constant(rows, out, 1e9f);
+            nn::multiply_streamed(x, wt, y);
+            const Mat want = x * w.transpose();
+            if (rows > 0) {
+              EXPECT_LE(max_abs_diff(y, want), 1e-4 * static_cast<double>(in));
+            }
           }
         }
       }
     }
   }
+  nn::set_product_kernel(chosen);
   Eigen::setNbThreads(1);
 }
 

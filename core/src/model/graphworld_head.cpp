@@ -7,6 +7,7 @@
 #include "gw/model/encoders.hpp"
 #include "gw/nn/activations.hpp"
 #include "gw/nn/parallel_rows.hpp"
+#include "gw/nn/row_ops.hpp"
 #include "gw/nn/streamed_product.hpp"
 
 namespace gw::model {
@@ -420,7 +421,7 @@ void GraphWorldHead::importance(const EncodedFrame& enc, int N, Eigen::Index age
   const bool parallel = Eigen::nbThreads() > 1 && N * M >= 2048;
   auto imp_hidden = ws.fused.leftCols(C);
   nn::for_each_row(N * M, parallel,
-                   [&](int r) { imp_hidden.row(r) = (imp_hidden.row(r) + shared).cwiseMax(0.0f); });
+                   [&](int r) { nn::add_relu(&imp_hidden(r, 0), shared.data(), C); });
   nn::ensure(ws.imp_out, N * M, 1);
   ws.imp_out.noalias() = imp_hidden * w.f_imp.fc2.weight.transpose();
   nn::ensure(out.alpha, N, M);
@@ -441,7 +442,7 @@ void GraphWorldHead::motion_head(const ModelInputs& in, int N, Decoded& out) {
   auto motion_hidden = ws.fused.rightCols(C);
   const nn::Vec& motion_b1 = w.motion_head.fc1.bias;
   nn::for_each_row(N * M, parallel, [&](int r) {
-    motion_hidden.row(r) = (out.alpha.data()[r] * motion_hidden.row(r) + motion_b1).cwiseMax(0.0f);
+    nn::scale_add_relu(&motion_hidden(r, 0), out.alpha.data()[r], motion_b1.data(), C);
   });
   nn::ensure(ws.motion_out, N * M, w.motion_head.fc2.out());
   nn::multiply_streamed(motion_hidden, w.motion_head.fc2.weight_t, ws.motion_out);
@@ -576,10 +577,10 @@ void GraphWorldHead::first_layers_factored(const EncodedFrame& enc, int N, nn::M
     const int n = r / M, m = r % M;
     const float sq = ws.agents_sq[n] + modes_sq_[m] + 2.0f * ws.pair_dots(n, m);
     const float inv = 1.0f / std::sqrt(sq * inv_c + norm.eps);
-    ws.fused.row(r) = inv * (ws.agents_projected.row(n) + modes_projected_.row(m)) + stacked_beta_;
-    q_prime.row(r) =
-        (inv * (ws.agents_centred.row(n) + modes_centred_.row(m))).cwiseProduct(norm.weight) +
-        norm.bias;
+    nn::scaled_sum_plus(&ws.fused(r, 0), &ws.agents_projected(n, 0), &modes_projected_(m, 0), inv,
+                        stacked_beta_.data(), 2 * C);
+    nn::scaled_sum_affine(&q_prime(r, 0), &ws.agents_centred(n, 0), &modes_centred_(m, 0), inv,
+                          norm.weight.data(), norm.bias.data(), C);
   });
 }
 
