@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(gwdebug VERSION 0.1.0 LANGUAGES CXX)
+project(gwdebug VERSION 0.2.0 LANGUAGES CXX
+        DESCRIPTION "GraphWorld scenario debugger: see why a driving planner planned what it did")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -84,3 +85,23 @@ if(GW_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# cpack -G DEB: a Debian package of the installed tree (app/CMakeLists.txt), its dependencies the
+# Debian runtime packages of the libraries gwdebug links (dpkg-shlibdeps) and the Python the
+# importer needs.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME gwdebug)
+set(CPACK_PACKAGE_VENDOR "The gwdebug authors")
+set(CPACK_PACKAGE_CONTACT "The gwdebug authors <gwdebug@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Mesa's EGL and GL drivers are loaded at run time (GLVND), so dpkg-shlibdeps cannot see them; the
+# headless snapshot on a machine without a GPU needs their llvmpipe.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-numpy, libegl-mesa0, libgl1-mesa-dri")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "python3-torch, xvfb")
+set(CPACK_STRIP_FILES ON)
+include(CPack)

@@ -25,10 +25,19 @@ add_executable(gwdebug
   view_options.cpp
   window.cpp
 )
-# The build's absolute paths, in one file of their own (see build_paths.hpp).
+# The build's absolute paths and version, in one file of their own (see build_paths.hpp).
+set(GW_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp)
+add_custom_target(gwversion
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                          -DVERSION=${PROJECT_VERSION} -DOUTPUT=${GW_VERSION_HEADER}
+                          -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+                  BYPRODUCTS ${GW_VERSION_HEADER}
+                  COMMENT "version.hpp from git")
 add_library(gwpaths STATIC build_paths.cpp)
-target_compile_definitions(gwpaths PRIVATE GW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
-                           GW_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python" GW_PYTHON="${GW_PYTHON}")
+add_dependencies(gwpaths gwversion)
+target_include_directories(gwpaths PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(gwpaths PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           GW_PYTHON="${GW_PYTHON}")
 target_link_libraries(gwdebug PRIVATE gwcore gwscenegen gwviewer gwheadless gwpaths CLI11::CLI11
                       glfw)
 # CLI11 is header-only and costs more to compile than the code that registers the options: one
@@ -36,3 +45,20 @@ target_link_libraries(gwdebug PRIVATE gwcore gwscenegen gwviewer gwheadless gwpa
 gw_unity(gwdebug 0)
 # At -O3 like the libraries: at -O1 GCC 12 warns falsely inside the AVX-512 intrinsics that the
 # app's Eigen code inlines.
+
+# cmake --install: PREFIX/bin/gwdebug and its data in PREFIX/share/gwdebug (build_paths.cpp finds
+# it there from the executable's own path).
+install(TARGETS gwdebug RUNTIME DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/meshes DESTINATION share/gwdebug/assets)
+install(FILES ${PROJECT_SOURCE_DIR}/assets/models/graphworld-demo.safetensors
+        DESTINATION share/gwdebug/assets/models)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/gwscene ${PROJECT_SOURCE_DIR}/python/gwimport
+                  ${PROJECT_SOURCE_DIR}/python/graphworld
+        DESTINATION share/gwdebug/python FILES_MATCHING PATTERN "*.py" PATTERN "*.json"
+        PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/builtin DESTINATION share/gwdebug/scenes
+        FILES_MATCHING PATTERN "*.gwscene.*")
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/README.md
+        DESTINATION share/doc/gwdebug)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION share/doc/gwdebug/docs
+        FILES_MATCHING PATTERN "*.md" PATTERN "*.png")

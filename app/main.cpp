@@ -8,6 +8,7 @@
 #include <iostream>
 #include <string>
 
+#include "build_paths.hpp"
 #include "commands.hpp"
 #include "gw/load_error.hpp"
 #include "snapshot.hpp"
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   CLI::App app{"gwdebug - GraphWorld scenario debugger"};
   app.require_subcommand(0, 1);
+  app.set_version_flag("--version", gw::app::version_text() + "\ndata: " + gw::app::data_dir(),
+                       "Print the version, the git commit and where the data is, and exit");
   gw::app::ViewOptions view;
   gw::app::SnapshotOptions snapshot;
   app.add_option("scene", view.scene, "Scene to open (NAME.gwscene.json)");
@@ -57,6 +60,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "error: " << gw::printable(e.what(), 1600) << dash_file_hint(argc, argv) << "\n";

@@ -1,17 +1,29 @@
 #!/usr/bin/env bash
-# Installs every Debian package gwdebug needs to build, test and run. Idempotent.
+# Installs the Debian packages gwdebug needs. Idempotent.
+#   tools/install-deps.sh         everything: build, run and every test (tools/test-all.sh)
+#   tools/install-deps.sh --run   only what building gwdebug and opening its window need
 set -euo pipefail
 
-packages=(
-  build-essential cmake ninja-build ccache pkg-config clang-format
+run_packages=(
+  build-essential cmake ninja-build ccache pkg-config
   libimgui-dev libglfw3-dev libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
-  libeigen3-dev libassimp-dev libtinyxml2-dev libgtest-dev libgmock-dev libbenchmark-dev
-  nlohmann-json3-dev libstb-dev libcli11-dev
-  xvfb xauth xdotool
-  python3-torch python3-numpy libopenblas0-pthread
-  clang-14 libclang-rt-14-dev libomp-14-dev
-  slurm-wlm munge parallel
+  libeigen3-dev libassimp-dev libtinyxml2-dev nlohmann-json3-dev libstb-dev libcli11-dev
+  python3 python3-numpy
 )
+test_packages=(
+  clang-format dpkg-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth xdotool
+  python3-torch libopenblas0-pthread python3-flake8
+  clang-14 libclang-rt-14-dev libomp-14-dev
+  slurm-wlm munge parallel stress-ng
+)
+
+case "${1:-}" in
+  --run) packages=("${run_packages[@]}") ;;
+  "") packages=("${run_packages[@]}" "${test_packages[@]}") ;;
+  *) echo "usage: tools/install-deps.sh [--run]" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

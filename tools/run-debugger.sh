@@ -3,7 +3,7 @@
 # Usage: tools/run-debugger.sh [SCENE] [gwdebug options...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./tools/install-deps.sh
+./tools/install-deps.sh --run
 generator=()
 [ -f build/CMakeCache.txt ] || generator=(-G Ninja)  # as tools/test-all.sh, which shares build/
 cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DGW_BUILD_TESTS=OFF > build.log 2>&1 || { cat build.log; exit 1; }
