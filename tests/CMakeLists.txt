@@ -11,6 +11,9 @@ set(BUILTIN ${PROJECT_SOURCE_DIR}/scenes/builtin)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
 set(SMALL_WEIGHTS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/head_small/weights.safetensors)
 set(GW_PYTHON_ENV ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python)
+# Every test's Python (and every planner a test starts) imports the project's packages from the
+# source tree, as `pip install -e python` would give them (python/pyproject.toml).
+set(GW_TEST_PYTHONPATH PYTHONPATH=${PROJECT_SOURCE_DIR}/python)
 
 # Tests of Python code alone (the reference's unit tests, training) run in one build only: the
 # sanitizers have nothing to check there.
@@ -50,11 +53,8 @@ function(gw_add_gtest name)
   # Test files keep their fixtures in anonymous namespaces; included into a unity file they are no
   # longer the main file, and GCC would warn about every TEST_F/TEST_P base.
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
-  if(arg_ENVIRONMENT)
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "${arg_ENVIRONMENT}")
-  else()
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
-  endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+                       PROPERTIES ENVIRONMENT "${GW_TEST_PYTHONPATH};${arg_ENVIRONMENT}")
 endfunction()
 
 # GoogleTest headers are the heaviest part of every test file: parse them once per build.
@@ -101,4 +101,10 @@ endfunction()
 foreach(feature unit interop cli model bench eval import training planner golden window hardening
         package)
   include(cmake/${feature}.cmake)
+endforeach()
+
+# The tests added with add_test get the same PYTHONPATH (the GoogleTest ones get it above).
+get_property(gw_tests DIRECTORY PROPERTY TESTS)
+foreach(test ${gw_tests})
+  set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT ${GW_TEST_PYTHONPATH})
 endforeach()

@@ -14,7 +14,7 @@ test_packages=(
   clang-format dpkg-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool
-  python3-torch libopenblas0-pthread python3-flake8
+  python3-torch libopenblas0-pthread python3-flake8 python3-venv python3-pip
   clang-14 libclang-rt-14-dev libomp-14-dev
   slurm-wlm munge parallel stress-ng
 )

@@ -63,7 +63,7 @@ def car():
     m.wedge(-0.28, 0.18, -0.44, 0.44, 0.45, 0.87, 0.87, "glass")  # side windows
     m.box(-0.3, 0.2, -0.45, 0.45, 0.87, 0.95)             # roof, body-coloured: seen from above
     m.wedge(0.18, 0.32, -0.44, 0.44, 0.45, 0.87, 0.5, "glass")    # windscreen
-    m.wedge(-0.42, -0.28, -0.44, 0.44, 0.45, 0.55, 0.87, "glass") # rear window
+    m.wedge(-0.42, -0.28, -0.44, 0.44, 0.45, 0.55, 0.87, "glass")  # rear window
     wheels(m, [-0.32, 0.32], 0.5)
     return m
 

@@ -1,6 +1,6 @@
 """One replan in C++ (gwdebug bench) and in the PyTorch reference on the same inputs, same run.
 
-  /usr/bin/python3 python/bench/compare_torch.py [--gwdebug build/app/gwdebug] [--repeat 50]
+  PYTHONPATH=python /usr/bin/python3 python/bench/compare_torch.py [--gwdebug build/app/gwdebug] [--repeat 50]
 
 Prints one line per case:
   case=<name> cpp_ms=<median> torch_ms=<median> ratio=<torch/cpp> gflops=<achieved> peak=<measured>
@@ -17,19 +17,17 @@ import json
 import os
 import statistics
 import subprocess
-import sys
 import tempfile
 import time
 
 import numpy as np
 import torch
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
-import gwscene  # noqa: E402
-from graphworld.export import save_weights  # noqa: E402
-from graphworld.features import frame_inputs, recorded_encoded  # noqa: E402
-from graphworld.make_fixture import full_config  # noqa: E402
-from graphworld.model import GraphWorldHead  # noqa: E402
+import gwscene
+from graphworld.export import save_weights
+from graphworld.features import frame_inputs, recorded_encoded
+from graphworld.make_fixture import full_config
+from graphworld.model import GraphWorldHead
 
 
 def synthetic_scene(path, cfg, n_agents, seed, recorded=True):

@@ -2,11 +2,9 @@
 overhead at a given agent count: `bench --planner` on it. Usage: write_crowded_scene.py OUT N"""
 
 import math
-import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
-from gwscene import SceneWriter  # noqa: E402
+from gwscene import SceneWriter
 
 
 def main():

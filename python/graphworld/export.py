@@ -1,15 +1,12 @@
 """Weight exchange: a model's state_dict as safetensors, the configuration in the metadata."""
 
-import os
-import sys
 
 import torch
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
-from gwscene.safetensors_io import read_safetensors, write_safetensors  # noqa: E402
+from gwscene.safetensors_io import read_safetensors, write_safetensors
 
-from .config import GraphWorldConfig  # noqa: E402
-from .model import GraphWorldHead  # noqa: E402
+from .config import GraphWorldConfig
+from .model import GraphWorldHead
 
 WEIGHTS_FORMAT = "graphworld-head"
 WEIGHTS_FORMAT_VERSION = "1"

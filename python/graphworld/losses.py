@@ -57,7 +57,8 @@ def winner_takes_all(traj, logits, gt, valid):
     v = valid.to(traj.dtype)
     dist = ((traj - gt[..., None, :, :]).norm(dim=-1) * v[..., None, :]).sum(-1)  # [..., K]
     best = dist.argmin(-1)
-    best_traj = torch.gather(traj, -3, best[..., None, None, None].expand(*best.shape, 1, *traj.shape[-2:]))[..., 0, :, :]
+    index = best[..., None, None, None].expand(*best.shape, 1, *traj.shape[-2:])
+    best_traj = torch.gather(traj, -3, index)[..., 0, :, :]
     l1 = ((best_traj - gt).abs().sum(-1) * v).sum(-1) / v.sum(-1).clamp(min=1)
     has = valid.any(-1)
     ce = F.cross_entropy(logits.reshape(-1, logits.shape[-1]), best.reshape(-1), reduction="none").reshape(best.shape)

@@ -357,7 +357,7 @@ class GraphWorldHead(nn.Module):
         w_tgt = self.wscp.target(enc, g, g["row_mask"])
         cond = self.wscp.condition(enc, g)
         w_steps, v_steps = self.wscp.integrate(g["w_cur"], cond, g["row_mask"], cfg.S, cfg.solver,
-                                                 enabled=cfg.wscp)
+                                               enabled=cfg.wscp)
         out = dict(enc)
         out.update(g)
         out.update({"w_tgt": w_tgt, "flow_cond": cond, "w_steps": w_steps, "v_steps": v_steps})

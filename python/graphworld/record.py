@@ -7,16 +7,14 @@ without a model, and its picture equals the C++ head's replan with the same weig
 """
 
 import argparse
-import os
 import sys
 
 import torch
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
-from gwscene import SceneRecorder  # noqa: E402
+from gwscene import SceneRecorder
 
-from .export import load_weights  # noqa: E402
-from .features import frame_inputs  # noqa: E402
+from .export import load_weights
+from .features import frame_inputs
 
 
 def main(argv=None):

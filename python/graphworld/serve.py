@@ -5,16 +5,14 @@ The worked example of gwscene.planner_server.serve(): the same weights give the 
 """
 
 import argparse
-import os
 import sys
 
 import numpy as np
 import torch
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
-from gwscene.planner_server import serve  # noqa: E402
+from gwscene.planner_server import serve
 
-from .export import load_weights  # noqa: E402
+from .export import load_weights
 
 
 def make_plan_fn(model):

@@ -9,8 +9,7 @@
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "python"))
-import gwscene  # noqa: E402
+import gwscene
 
 
 def scene(name, map_points):

@@ -7,8 +7,7 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "python"))
-from gwscene.safetensors_io import read_safetensors, write_safetensors  # noqa: E402
+from gwscene.safetensors_io import read_safetensors, write_safetensors
 
 
 def main(src, dst):

@@ -10,8 +10,7 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "python"))
-import gwscene  # noqa: E402
+import gwscene
 
 
 def main(out_dir):

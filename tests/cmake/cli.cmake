@@ -32,6 +32,12 @@ if(CLANG_FORMAT AND NOT GW_SANITIZE)
        ${PROJECT_SOURCE_DIR}/tests/*.[ch]pp)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${GW_SOURCES})
 endif()
+# The Python side follows the repository's .flake8 (Debian's python3-flake8).
+if(GW_PYTHON_ONLY_TESTS)
+  add_test(NAME python_flake8 COMMAND ${GW_PYTHON} -m flake8 ${PROJECT_SOURCE_DIR}/python
+                                      ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/tools
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
 # gwdebug info: a weight file's training history (issue 17's model card, first part).
 add_test(NAME cli_info_training_history
          COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_info_history.py

@@ -86,7 +86,9 @@ add_test(NAME slurm_array_merge_equals_one_run
                  ${CMAKE_CURRENT_BINARY_DIR}/slurm ${BUILTIN}
                  -- --model ${SMALL_WEIGHTS} --grid "tau=6,12")
 set_tests_properties(slurm_array_merge_equals_one_run PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400
-                     RUN_SERIAL TRUE LABELS slurm)
+                     RUN_SERIAL TRUE LABELS slurm
+                     ENVIRONMENT_MODIFICATION
+                     PYTHONPATH=path_list_append:${CMAKE_CURRENT_SOURCE_DIR}/eval)
 # docs/cli.md's GNU parallel example: 4 shards at once, merged, equal to one run.
 add_test(NAME eval_gnu_parallel_shards_merge
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_gnu_parallel.sh $<TARGET_FILE:gwdebug>

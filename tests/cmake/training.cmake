@@ -4,6 +4,11 @@ if(NOT GW_PYTHON_ONLY_TESTS)
   return()
 endif()
 
+# python/ as an installable distribution: pip install -e in a venv, offline, imports from /.
+add_test(NAME python_package_installs_editable
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/check_editable_install.sh ${GW_PYTHON}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/editable_install)
+
 add_test(NAME python_reference_unit_tests
          COMMAND ${CMAKE_COMMAND} -E env GW_SHARED_DATA=${GW_SHARED_DATA}
                  ${GW_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)

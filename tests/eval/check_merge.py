@@ -28,7 +28,9 @@ def main():
     scenes, options = rest[:split], rest[split + 1:]
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
-    p = lambda name: os.path.join(out, name)
+
+    def p(name):
+        return os.path.join(out, name)
     subprocess.run([gwdebug, "eval", *scenes, *options, "--quiet", "--csv", p("single.csv"),
                     "--per-frame", p("single_frames.csv")], check=True, stdout=subprocess.DEVNULL)
     dirs = [p(f"shard-{i}") for i in range(1, n + 1)]

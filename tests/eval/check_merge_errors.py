@@ -30,7 +30,9 @@ def main():
     gwdebug, out, weights, other, scenes = sys.argv[1:5] + [sys.argv[5:]]
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
-    d = lambda name: os.path.join(out, name)
+
+    def d(name):
+        return os.path.join(out, name)
 
     def shard(folder, i, n, grid="tau=6,12", model=weights):
         r = run([gwdebug, "eval", *scenes, "--quiet", "--model", model, "--grid", grid,

@@ -44,3 +44,6 @@ add_test(NAME fuzz_scenarionet
                  --seconds ${GW_FUZZ_SECONDS} --seed ${GW_FUZZ_SEED} --corpus ${work}/seeds/scenarionet
                  --crashes ${work}/crashes)
 set_tests_properties(fuzz_scenarionet PROPERTIES FIXTURES_REQUIRED scenarionet_seed)
+# The project's packages from the source tree (python/pyproject.toml), as the other tests have them.
+set_tests_properties(fuzz_scenarionet_seed fuzz_scenarionet PROPERTIES
+                     ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/python)

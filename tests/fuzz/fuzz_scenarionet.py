@@ -1,9 +1,9 @@
 """A seeded mutation fuzzer for the ScenarioNet importer (atheris is not packaged for Debian).
 
 First replays every file of the corpus folder (the seeds) and the inputs it once failed on,
-rebuilt in code from the first seed (regression_cases), then mutates them for --seconds: byte-level (bit flips, random bytes, cut,
-duplicated and spliced chunks, interesting integers) and structural (a random field of the
-unpickled scenario replaced by NaN, huge numbers, wrong types, deep nesting, shared references).
+rebuilt in code from the first seed (regression_cases), then mutates them for --seconds: byte-level
+(bit flips, random bytes, cut, duplicated and spliced chunks, interesting integers) and structural
+(a random field of the unpickled scenario replaced by NaN, huge numbers, wrong types, deep nesting, shared references).
 Each input runs through the importer's command line in this process and must end in exit code 0,
 or 1 with one line "error: FILE...", within --case-seconds and the address-space cap; anything
 else (a traceback, a hang, a second line) is written to --crashes and fails the run.
@@ -29,9 +29,9 @@ import traceback
 
 import numpy as np
 
+from gwimport import safe_pickle, scenarionet
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
-from gwimport import safe_pickle, scenarionet  # noqa: E402
 
 INTERESTING_BYTES = [0x00, 0x01, 0x7F, 0x80, 0xFF, ord("("), ord("."), ord("h"), ord("q")]
 
@@ -76,6 +76,7 @@ def regression_cases(seed):
     data[at:at + 1] = pickle.LONG_BINPUT + (175726962).to_bytes(4, "little")
     cases["sparse-memo-slot"] = bytes(data)
     # An array order given as an array: numpy's FutureWarning about the comparison came first.
+
     class OddOrder:
         def __reduce__(self):
             return (np.core.numeric._frombuffer,

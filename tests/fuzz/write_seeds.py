@@ -14,10 +14,10 @@ import sys
 
 import numpy as np
 
+import gwscene
+from gwscene.safetensors_io import write_safetensors
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
-import gwscene  # noqa: E402
-from gwscene.safetensors_io import write_safetensors  # noqa: E402
 
 
 def scene_seeds(out):
@@ -115,6 +115,7 @@ def commonroad_seeds(out):
 def scenarionet_seeds(out):
     n = 12
     t = np.arange(n) * 0.1
+
     def track(x0, vx, kind):
         pos = np.stack([x0 + vx * t, np.full(n, 1.5), np.zeros(n)], axis=1)
         return {"type": kind, "state": {

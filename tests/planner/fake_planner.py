@@ -3,15 +3,13 @@ ego's speed, and misbehaves as --mode says."""
 
 import argparse
 import os
-import struct
 import sys
 import time
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "python"))
-from gwscene.planner_server import serve  # noqa: E402
-from gwscene.safetensors_io import encode_safetensors  # noqa: E402
+from gwscene.planner_server import serve
+from gwscene.safetensors_io import encode_safetensors
 
 MODES = ("ok", "slow", "crash", "exit-in-handshake", "hang-in-handshake", "wrong-shape", "nan", "truncated", "hang",
          "stdout-noise", "refuse", "bad-protocol", "crash-on-third")

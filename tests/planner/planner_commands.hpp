@@ -14,8 +14,8 @@ inline std::string python() {
 }
 
 inline std::string fake_planner(const std::string& mode, const std::string& extra = "") {
-  return python() + " " + source_dir() + "/tests/planner/fake_planner.py --mode " + mode +
-         (extra.empty() ? "" : " " + extra);
+  return "PYTHONPATH=" + source_dir() + "/python " + python() + " " + source_dir() +
+         "/tests/planner/fake_planner.py --mode " + mode + (extra.empty() ? "" : " " + extra);
 }
 
 inline std::string reference_planner(const std::string& weights) {

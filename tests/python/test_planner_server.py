@@ -1,15 +1,13 @@
 """gwscene.planner_server.serve() against scripted debugger messages (no debugger, no torch)."""
 
 import io
-import os
 import sys
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "python"))
-from gwscene.planner_server import read_message, serve  # noqa: E402
-from gwscene.safetensors_io import encode_safetensors  # noqa: E402
+from gwscene.planner_server import read_message, serve
+from gwscene.safetensors_io import encode_safetensors
 
 
 def request(id, N=3, want=None, **settings):

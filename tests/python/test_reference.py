@@ -3,18 +3,16 @@
 import dataclasses
 import json
 import os
-import sys
 import unittest
 
 import torch
 
-ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
-sys.path.insert(0, os.path.join(ROOT, "python"))
-
-from graphworld import GraphWorldConfig, GraphWorldHead  # noqa: E402
-from graphworld.features import frame_inputs  # noqa: E402
-from graphworld.losses import (flow_matching_loss, planning_loss, winner_takes_all,  # noqa: E402
+from graphworld import GraphWorldConfig, GraphWorldHead
+from graphworld.features import frame_inputs
+from graphworld.losses import (flow_matching_loss, planning_loss, winner_takes_all,
                                world_consistency_loss)
+
+ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
 
 
 def small_model():

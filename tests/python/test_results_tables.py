@@ -3,14 +3,12 @@ beyond the seed noise."""
 
 import csv
 import os
-import sys
 import tempfile
 import unittest
 
-ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
-sys.path.insert(0, os.path.join(ROOT, "python"))
+from graphworld.seed_table import read_rows, table
 
-from graphworld.seed_table import read_rows, table  # noqa: E402
+ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
 
 COLUMNS = ["method", "scenes", "frames", "l2_3s", "l2_avg", "col_3s", "col_avg", "col_moving_avg",
            "col_static_avg"]

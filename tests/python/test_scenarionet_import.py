@@ -11,11 +11,10 @@ import unittest
 
 import numpy as np
 
-ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
-sys.path.insert(0, os.path.join(ROOT, "python"))
+from gwimport import safe_pickle
+from gwimport.scenarionet import ImportError_, command_for, convert
 
-from gwimport import safe_pickle  # noqa: E402
-from gwimport.scenarionet import ImportError_, command_for, convert  # noqa: E402
+ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
 
 DATA = os.environ.get("GW_SHARED_DATA") or os.path.join(ROOT, "..", "shared", "data")
 NUSCENES = os.path.join(DATA, "scenarionet", "sd_nuscenes_v1.0-mini_scene-0553.pkl")

@@ -4,19 +4,17 @@ the stage-II row matching, and a training step that lowers the loss."""
 import json
 import math
 import os
-import sys
 import unittest
 
 import numpy as np
 import torch
 
-ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
-sys.path.insert(0, os.path.join(ROOT, "python"))
+from graphworld.config import GraphWorldConfig
+from graphworld.dataset import frame_sample, row_match
+from graphworld.model import GraphWorldHead
+from graphworld.train import batch_inputs, losses_for, total
 
-from graphworld.config import GraphWorldConfig  # noqa: E402
-from graphworld.dataset import frame_sample, row_match  # noqa: E402
-from graphworld.model import GraphWorldHead  # noqa: E402
-from graphworld.train import batch_inputs, losses_for, total  # noqa: E402
+ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
 
 
 def scene(name="highway_cut_in"):

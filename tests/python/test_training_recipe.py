@@ -10,18 +10,17 @@ import unittest
 import numpy as np
 import torch
 
-ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
-sys.path.insert(0, os.path.join(ROOT, "python"))
+from graphworld.anchors import kmeans, plan_anchors
+from graphworld.config import GraphWorldConfig
+from graphworld.dataset import cached_dataset, frame_sample
+from graphworld.features import frame_inputs
+from graphworld.future_target import future_histories, future_world_target
+from graphworld.losses import importance_loss, interaction_targets, soft_classification
+from graphworld.model import GraphWorldHead
+from graphworld.train import batch_inputs, losses_for, total
+from graphworld.validation import PlanStats, alpha_variance_explained_by_mode
 
-from graphworld.anchors import kmeans, plan_anchors  # noqa: E402
-from graphworld.config import GraphWorldConfig  # noqa: E402
-from graphworld.dataset import cached_dataset, frame_sample  # noqa: E402
-from graphworld.features import frame_inputs  # noqa: E402
-from graphworld.future_target import future_histories, future_world_target  # noqa: E402
-from graphworld.losses import importance_loss, interaction_targets, soft_classification  # noqa: E402
-from graphworld.model import GraphWorldHead  # noqa: E402
-from graphworld.train import batch_inputs, losses_for, total  # noqa: E402
-from graphworld.validation import PlanStats, alpha_variance_explained_by_mode  # noqa: E402
+ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
 
 
 def scene(name):
@@ -172,8 +171,8 @@ class Signals(unittest.TestCase):
         torch.manual_seed(0)
         cfg = recipe_config()
         model = GraphWorldHead(cfg).eval()
-        x = {k: torch.from_numpy(v) for k, v in frame_inputs(scene("urban_stop_and_go"), 0,
-                                                               cfg).items()}
+        inputs = frame_inputs(scene("urban_stop_and_go"), 0, cfg)
+        x = {k: torch.from_numpy(v) for k, v in inputs.items()}
         self.assertGreater(int((x["map_signal"] > 0).sum()), 0)
         with torch.no_grad():
             a = model.encoders(x)["map_pooled"]

@@ -18,8 +18,7 @@ import sys
 import tempfile
 import time
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "eval"))
-from csv_lines import without_replan_times  # noqa: E402
+from csv_lines import without_replan_times
 
 SKIP = 77
 DAEMONS = ["munged", "slurmctld", "slurmd"]

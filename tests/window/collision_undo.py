@@ -33,6 +33,7 @@ def main():
     gwdebug, model, scene, out = (os.path.abspath(a) for a in sys.argv[1:5])
     env, _ = fresh_home(out)
     view = [scene, "--model", model, "--frame", "31", "--size", "1600x900", "--select", "56"]
+
     def actions():
         click(COLLISION_ROW)
         click(EXCLUDE_BUTTON)

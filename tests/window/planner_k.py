@@ -27,6 +27,7 @@ def main():
     serve = f"PYTHONPATH={root}/python {python} -m graphworld.serve --weights {weights}"
     env, _ = fresh_home(out)
     args = [scene, "--no-model", "--planner", serve, "--frame", "31", "--size", "1600x900"]
+
     def actions():
         type_into_slider(K_SLIDER, "1")
         xdotool("mousemove", *NEUTRAL)
