@@ -47,6 +47,9 @@ void ViewOptions::add_to(CLI::App& app) {
       ->check(CLI::Range(0.5, 80.0));
   app.add_option("--panels", panels,
                  "all, or the panels to show by id, comma-separated (scene,metrics,...)");
+  app.add_option("--state-file", state_file,
+                 "The window rewrites this JSON file every frame: what it shows, whether the plan "
+                 "and the per-frame series are done, where its widgets are (for scripted tests)");
   app.add_option("--size", size, "Picture or window size WxH")
       ->check(CLI::Validator(
           [](std::string& s) {

@@ -21,6 +21,7 @@ namespace gw::app {
 // the snapshot mode (everything the UI lets a user set).
 struct ViewOptions {
   std::string scene;
+  std::string state_file;            // the window rewrites it every frame (viewer/state_report.hpp)
   std::optional<std::string> model;  // default: the demo model in assets/ when present
   bool no_model = false;
   std::optional<int> frame;

@@ -20,7 +20,9 @@
 #include "persistent_state.hpp"
 #include "render/gl.hpp"
 #include "render/read_pixels.hpp"
+#include "state_report.hpp"
 #include "ui_context.hpp"
+#include "ui_probe.hpp"
 #include "usage_error.hpp"
 
 namespace gw::app {
@@ -168,6 +170,7 @@ class ScreenshotKey {
         const std::string name = screenshot_name(s);
         save_screenshot(w, h, name);
         host.status = "saved " + name;
+        ++host.screenshots;
       } catch (const std::exception& e) {
         host.status = e.what();
       }
@@ -183,7 +186,7 @@ class ScreenshotKey {
 // Draws frames until the window closes; an idle window sleeps between input events.
 void frame_loop(GLFWwindow* window, debug::Session& session, viewer::ViewState& v,
                 viewer::UiContext& ui_context, const std::string& screenshot_and_exit,
-                const std::string& first_status) {
+                const std::string& first_status, const std::string& state_file) {
   const bool scripted = !screenshot_and_exit.empty();
   viewer::DebuggerUi ui(assets_dir());
   if (const std::string unknown = ui.unknown_panel(v.panels); !unknown.empty()) {
@@ -197,6 +200,11 @@ void frame_loop(GLFWwindow* window, debug::Session& session, viewer::ViewState& 
   int scripted_frames = 0;
   auto last = std::chrono::steady_clock::now();
   int frames_to_draw = 3;  // ImGui needs a few frames after an input to settle
+  long frames_drawn = 0;
+  viewer::probe::enable(!state_file.empty());
+  // A scripted test holds a key until the window has seen it, which on a loaded machine can be
+  // longer than ImGui's repeat delay: under --state-file a held key is one press.
+  if (!state_file.empty()) ImGui::GetIO().KeyRepeatDelay = 1e9f;
   while (!glfwWindowShouldClose(window)) {
     const int events_before = g_events;
     // A planner at work: keep drawing, so its "replanning… 23 ms" ticks and its answer shows.
@@ -220,6 +228,7 @@ void frame_loop(GLFWwindow* window, debug::Session& session, viewer::ViewState& 
     const auto frame_start = std::chrono::steady_clock::now();
     host.dropped_files.insert(host.dropped_files.end(), g_dropped.begin(), g_dropped.end());
     g_dropped.clear();
+    viewer::probe::begin_frame();
     ImGui_ImplGlfw_NewFrame();
     ui_context.begin_frame(static_cast<float>(ww), static_cast<float>(wh), static_cast<float>(dt));
     ui.draw(session, v, host, static_cast<float>(ww), static_cast<float>(wh), dt);
@@ -233,6 +242,16 @@ void frame_loop(GLFWwindow* window, debug::Session& session, viewer::ViewState& 
     }
     f12.poll(window, session, fw, fh, host);
     f1.poll(window, host);
+    ++frames_drawn;
+    if (!state_file.empty()) {
+      // Written whole and renamed into place: a test polling it never reads half a file.
+      try {
+        write_file_atomically(state_file,
+                              viewer::state_report(session, v, host, frames_drawn).dump() + "\n");
+      } catch (const std::exception& e) {
+        host.status = e.what();
+      }
+    }
     if (host.quit_requested) glfwSetWindowShouldClose(window, GLFW_TRUE);
     glfwSwapBuffers(window);
     host.frame_ms =
@@ -259,7 +278,7 @@ int run_window(const ViewOptions& view, const std::string& screenshot_and_exit) 
     const float scale = view.ui_scale.value_or(std::clamp(content_scale, 0.5f, 4.0f));
     viewer::UiContext ui_context(scripted ? "" : settings_dir() + "/imgui.ini", scale);
     ImGui_ImplGlfw_InitForOpenGL(window, true);
-    frame_loop(window, session, v, ui_context, screenshot_and_exit, first_status);
+    frame_loop(window, session, v, ui_context, screenshot_and_exit, first_status, view.state_file);
     ImGui_ImplGlfw_Shutdown();
   }
   if (!scripted) {

@@ -88,6 +88,20 @@ function(gw_cli_test name code regex)
   add_test(NAME cli_${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh ${code} ${regex} $<TARGET_FILE:gwdebug> ${ARGN})
 endfunction()
 
+# A test that reads the recorded samples (GW_SHARED_DATA): registered whether or not they are
+# there, and shown by ctest as skipped, with the reason, when they are not.
+#   gw_shared_data_test(NAME COMMAND [ARGS...]); gw_shared_data_cli_test as gw_cli_test
+function(gw_shared_data_test name)
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/needs_shared_data.sh "${GW_SHARED_DATA}"
+                   ${ARGN})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+function(gw_shared_data_cli_test name code regex)
+  gw_shared_data_test(cli_${name} ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh ${code} ${regex}
+                      $<TARGET_FILE:gwdebug> ${ARGN})
+endfunction()
+
 # A reference fixture written by the PyTorch side once per version of python/ (cached_fixture.sh)
 # and linked at DIR; ARGS go to graphworld.make_fixture.
 function(gw_reference_fixture name dir)

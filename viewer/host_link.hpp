@@ -20,6 +20,8 @@ struct HostLink {
   bool quit_requested = false;
   // UI -> host: a panel wants another frame soon (the window would otherwise sleep).
   bool redraw_requested = false;
+  // Host -> UI: pictures saved with F12 so far.
+  int screenshots = 0;
 };
 
 }  // namespace gw::viewer

@@ -1,6 +1,7 @@
 #include "panel_window.hpp"
 
 #include "panels/panel_common.hpp"
+#include "ui_probe.hpp"
 
 namespace gw::viewer {
 
@@ -38,6 +39,9 @@ std::optional<PanelRect> draw_panel_window(const PanelSpec& panel, PanelContext&
   const bool open = ImGui::Begin(panel.title.c_str(), nullptr, panel.window_flags);
   if (panel.padding >= 0) ImGui::PopStyleVar();
   if (open && !explain_missing(c.session, panel.needs)) panel.content(c);
+  probe::rect("panel/" + panel.id, ImGui::GetWindowPos(),
+              ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
+                     ImGui::GetWindowPos().y + ImGui::GetWindowSize().y));
   // A collapsed window is not a resized one; an edge moves only while the mouse drags it.
   std::optional<PanelRect> rect;
   if (!ImGui::IsWindowCollapsed() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {

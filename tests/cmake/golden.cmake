@@ -37,12 +37,14 @@ foreach(i RANGE ${GW_SUITE_LAST})
   if(GW_SANITIZE AND NOT "smoke" IN_LIST tags)
     continue()
   endif()
-  if("shared-data" IN_LIST tags AND NOT EXISTS ${GW_SHARED_DATA}/scenarionet)
-    continue()
+  if("shared-data" IN_LIST tags)
+    gw_shared_data_test(golden_${name} ${GW_GOLDEN_DIR}/check_case.sh $<TARGET_FILE:gwdebug>
+                        ${GW_SUITE} ${name} ${GW_GOLDEN_OUT} ${GW_SUITE_VARS})
+  else()
+    add_test(NAME golden_${name}
+             COMMAND ${GW_GOLDEN_DIR}/check_case.sh $<TARGET_FILE:gwdebug> ${GW_SUITE} ${name}
+                     ${GW_GOLDEN_OUT} ${GW_SUITE_VARS})
   endif()
-  add_test(NAME golden_${name}
-           COMMAND ${GW_GOLDEN_DIR}/check_case.sh $<TARGET_FILE:gwdebug> ${GW_SUITE} ${name}
-                   ${GW_GOLDEN_OUT} ${GW_SUITE_VARS})
   set_tests_properties(golden_${name} PROPERTIES LABELS golden)
   foreach(tag IN LISTS tags)
     if(tag MATCHES "^needs:(.+)$")

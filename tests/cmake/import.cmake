@@ -1,24 +1,20 @@
-# gwdebug import on the shared samples (read in place; skipped where they are absent, see
-# GW_SHARED_DATA in tests/CMakeLists.txt).
+# gwdebug import on the shared samples (read in place; shown as skipped where they are absent,
+# see GW_SHARED_DATA in tests/CMakeLists.txt).
 set(GW_IMPORT_OUT ${CMAKE_CURRENT_BINARY_DIR}/imported)
-if(EXISTS ${GW_SHARED_DATA}/commonroad AND EXISTS ${GW_SHARED_DATA}/scenarionet)
-  # --force: a second ctest run in the same tree finds these scenes from the first.
-  gw_cli_test(import_commonroad 0 "22 obstacles: car 22" import ${GW_SHARED_DATA}/commonroad/USA_US101-4_1_T-1.xml
-              -o ${GW_IMPORT_OUT} --force)
-  gw_cli_test(import_commonroad_ego 0 "ego from the planning problem 458, recorded track of obstacle 373|ego from the recorded track of obstacle 373"
-              import ${GW_SHARED_DATA}/commonroad/USA_US101-4_1_T-1.xml --ego 373 -o ${GW_IMPORT_OUT}/ego373 --force)
-  gw_cli_test(import_scenarionet_folder 0 "waymo_eb4b91b10ca94ff2: 40 frames" import ${GW_SHARED_DATA}/scenarionet
-              -o ${GW_IMPORT_OUT}/scenarionet --force)
-  set_tests_properties(cli_import_scenarionet_folder PROPERTIES FIXTURES_SETUP imported_scenarionet)
-  # The user's scenes are never replaced without --force, nor by another input of the same run.
-  add_test(NAME cli_import_keeps_existing_scenes
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_twice.sh $<TARGET_FILE:gwdebug>
-                   ${CMAKE_CURRENT_BINARY_DIR}/import_twice ${GW_SHARED_DATA})
-  gw_cli_test(import_ego_on_pickle 2 "--ego: applies to CommonRoad files only" import
-              ${GW_SHARED_DATA}/scenarionet --ego 3 -o ${GW_IMPORT_OUT})
-else()
-  message(STATUS "import tests on recorded data skipped: no ../shared/data found")
-endif()
+# --force: a second ctest run in the same tree finds these scenes from the first.
+gw_shared_data_cli_test(import_commonroad 0 "22 obstacles: car 22" import
+                        ${GW_SHARED_DATA}/commonroad/USA_US101-4_1_T-1.xml -o ${GW_IMPORT_OUT} --force)
+gw_shared_data_cli_test(import_commonroad_ego 0 "ego from the planning problem 458, recorded track of obstacle 373|ego from the recorded track of obstacle 373"
+                        import ${GW_SHARED_DATA}/commonroad/USA_US101-4_1_T-1.xml --ego 373
+                        -o ${GW_IMPORT_OUT}/ego373 --force)
+gw_shared_data_cli_test(import_scenarionet_folder 0 "waymo_eb4b91b10ca94ff2: 40 frames" import
+                        ${GW_SHARED_DATA}/scenarionet -o ${GW_IMPORT_OUT}/scenarionet --force)
+set_tests_properties(cli_import_scenarionet_folder PROPERTIES FIXTURES_SETUP imported_scenarionet)
+# The user's scenes are never replaced without --force, nor by another input of the same run.
+gw_shared_data_test(cli_import_keeps_existing_scenes ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_twice.sh
+                    $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/import_twice ${GW_SHARED_DATA})
+gw_shared_data_cli_test(import_ego_on_pickle 2 "--ego: applies to CommonRoad files only" import
+                        ${GW_SHARED_DATA}/scenarionet --ego 3 -o ${GW_IMPORT_OUT})
 set(GW_CODE_PICKLE ${CMAKE_CURRENT_BINARY_DIR}/runs_code.pkl)
 add_test(NAME python_writes_code_pickle
          COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_code_pickle.py ${GW_CODE_PICKLE})

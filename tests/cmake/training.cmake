@@ -10,8 +10,10 @@ add_test(NAME python_package_installs_editable
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/editable_install)
 
 add_test(NAME python_reference_unit_tests
-         COMMAND ${CMAKE_COMMAND} -E env GW_SHARED_DATA=${GW_SHARED_DATA}
-                 ${GW_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
+         COMMAND ${GW_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
+# The ScenarioNet importer against the recorded sample pickles (skipped, saying so, without them).
+gw_shared_data_test(python_scenarionet_samples ${CMAKE_COMMAND} -E env GW_SHARED_DATA=${GW_SHARED_DATA}
+                    ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/shared_data_scenarionet.py -v)
 
 set(GW_TINY_MODEL ${CMAKE_CURRENT_BINARY_DIR}/tiny_model/weights.safetensors)
 add_test(NAME python_trains_tiny_model

@@ -4,14 +4,21 @@ if(GW_SANITIZE)
   return()
 endif()
 # gw_window_test(NAME SCRIPT ARGS...): tests/window/SCRIPT.py driving the real window under Xvfb
-# at 1600x900 with xdotool; its output folder is appended. Each runs alone (RUN_SERIAL), so that a
-# busy machine does not starve it against its clock.
+# at 1600x900 with xdotool; its output folder is appended. The scripts wait for the states the
+# window reports (--state-file, tests/window/xdriver.py), never for time, so they run beside other
+# tests on a loaded machine; the timeout only ends a hung window.
+# Each test has its own X display number: xvfb-run -a picks a free one, but two picking at once
+# can pick the same.
+set_property(GLOBAL PROPERTY GW_NEXT_DISPLAY 140)
 function(gw_window_test name script)
+  get_property(display GLOBAL PROPERTY GW_NEXT_DISPLAY)
+  math(EXPR next "${display} + 1")
+  set_property(GLOBAL PROPERTY GW_NEXT_DISPLAY ${next})
   add_test(NAME ${name}
-           COMMAND timeout 300 xvfb-run -a -s "-screen 0 1600x900x24"
+           COMMAND timeout 900 xvfb-run -n ${display} -s "-screen 0 1600x900x24"
                    ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window/${script}.py ${ARGN}
                    ${CMAKE_CURRENT_BINARY_DIR}/${script})
-  set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 1000)
 endfunction()
 
 # The window draws what the snapshot draws.
@@ -20,7 +27,6 @@ add_test(NAME window_matches_snapshot
                  $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/window
                  ${BUILTIN}/pedestrian_crossing.gwscene.json --model ${SMALL_WEIGHTS} --frame 14
                  --select 37 --radius 9)
-set_tests_properties(window_matches_snapshot PROPERTIES RUN_SERIAL TRUE)
 # A new user's first minute in the real window, driven by xdotool: keys, a table row, Ctrl+click
 # typing into a slider, F12, Ctrl+Q; the result must match the snapshot of the same state.
 gw_window_test(window_click_through click_through $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS}

@@ -10,6 +10,7 @@ if ! command -v xvfb-run >/dev/null; then
   echo "error: xvfb-run is missing (tools/install-deps.sh installs xvfb)"
   exit 1
 fi
-timeout 120 xvfb-run -a -s "-screen 0 1920x1080x24" "$gwdebug" "$@" \
+# Its own display number (the window tests take 140 on): two xvfb-run -a at once can collide.
+timeout 300 xvfb-run -n 139 -s "-screen 0 1920x1080x24" "$gwdebug" "$@" \
   --screenshot-and-exit "$out/window.png" || exit 1
 "$gwdebug" "$@" --snapshot "$out/snapshot.png" --compare "$out/window.png"

@@ -28,6 +28,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--mode", choices=MODES, default="ok")
     ap.add_argument("--delay-ms", type=float, default=0)
+    ap.add_argument("--gate", help="answer no request until this file exists (a test opens it)")
     args = ap.parse_args()
     T = 12
     if args.mode == "exit-in-handshake":
@@ -44,6 +45,8 @@ def main():
 
     def plan(request):
         calls[0] += 1
+        while args.gate and not os.path.exists(args.gate):
+            time.sleep(0.005)
         if args.delay_ms:
             time.sleep(args.delay_ms / 1000)
         mode = args.mode

@@ -60,17 +60,48 @@ PlanQueue::Request at(std::shared_ptr<const Scene> s, std::size_t frame, int K =
   return r;
 }
 
+// A file the fake planner waits for before it answers (--gate): the test decides when a request
+// is in flight and when it ends, with no clock.
+class Gate {
+ public:
+  explicit Gate(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() /
+              (name + "-" + std::to_string(::getpid()) + ".gate")) {
+    std::filesystem::remove(path_);
+  }
+  ~Gate() { std::filesystem::remove(path_); }
+  std::string option() const { return "--gate " + path_.string(); }
+  void open() const { std::ofstream(path_) << "open\n"; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Polls `done` (the test's own state) until it holds; the deadline only ends a hung test.
+template <typename F>
+bool eventually(F done, std::chrono::seconds deadline = 120s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!done()) {
+    if (std::chrono::steady_clock::now() - t0 > deadline) return false;
+    std::this_thread::sleep_for(2ms);
+  }
+  return true;
+}
+
 TEST(PlanQueue, StaleRequestsAreDroppedAndTheNewestAnswered) {
-  PlanQueue q(test::fake_planner("slow", "--delay-ms 150"), {});
+  const Gate gate("stale_requests");
+  PlanQueue q(test::fake_planner("slow", gate.option()), {});
   const auto scene = builtin();
   ASSERT_TRUE(q.wait_idle(10s));  // started
   q.submit(at(scene, 1));
-  std::this_thread::sleep_for(30ms);  // the first is running now
+  // Frame 1 is with the planner, which holds it until the gate opens.
+  ASSERT_TRUE(eventually([&] { return q.in_flight(); }));
   for (std::size_t k = 2; k <= 6; ++k) q.submit(at(scene, k));
   EXPECT_TRUE(q.busy());
   EXPECT_NE(q.activity().find("replanning"), std::string::npos) << q.activity();
-  ASSERT_TRUE(q.wait_idle(10s));
-  EXPECT_GE(q.dropped(), 4);  // frames 2..5 never ran (and frame 1, if it had not started)
+  gate.open();
+  ASSERT_TRUE(q.wait_idle(60s));
+  EXPECT_EQ(q.dropped(), 4);  // frames 2..5 never ran: each was replaced by the next
   const auto r = q.take();
   ASSERT_TRUE(r);
   EXPECT_EQ(r->request.frame, 6u);  // frame 1's answer was replaced by frame 6's
@@ -127,27 +158,28 @@ TEST(PlanQueue, TheSeriesRunsThePlannerOverEveryFrameAndRestartsWithoutWaiting) 
   Session s;
   const auto scene = builtin();
   s.set_scene(scene);
-  s.set_external_planner(test::fake_planner("slow", "--delay-ms 40"));
+  const Gate gate("series_restarts");
+  s.set_external_planner(test::fake_planner("slow", gate.option()));
   s.update();
-  const auto t0 = std::chrono::steady_clock::now();
+  // The planner holds every request until the gate opens: had a restart waited for it, this loop
+  // would never end (and the test would time out).
   for (int K = 2; K <= 5; ++K) {  // four restarts while the planner works
     model::InferenceSettings next = s.settings();
     next.K = K;
     s.set_settings(next);
     s.update();
   }
-  const double restart_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(restart_ms, 200.0) << "restarting the series waited for the planner";
+  EXPECT_NE(s.plan_status(), "");  // the live planner is still at work
   // The live planner and at most one for the series: a cancelled series' planner is not joined
   // by another per restart (dragging a slider would start one per UI frame).
   EXPECT_LE(planner_children(), 2);
-  for (int i = 0; i < 200 && !s.series().complete(); ++i) {
+  gate.open();
+  const bool complete = eventually([&] {
     s.update();  // as the UI does every frame: the postponed series starts here
-    std::this_thread::sleep_for(50ms);
     EXPECT_LE(planner_children(), 2);
-  }
-  ASSERT_TRUE(s.series().complete()) << s.series().error();
+    return s.series().complete();
+  });
+  ASSERT_TRUE(complete) << s.series().error();
   EXPECT_EQ(s.series().settings().K, 5);
   const auto stats = s.series().results();
   ASSERT_EQ(stats.size(), scene->frames.size());

@@ -7,22 +7,17 @@ first row of the Collisions panel (the partner becomes the inspected agent), cli
 replan" in the Inspector, saves a screenshot (F12), undoes the exclusion with Ctrl+Z, saves
 another and quits. Checks, each failure a line naming what went wrong, that the first picture
 matches a headless snapshot with #56 inspected and excluded, and the second one with #56 inspected
-and nothing excluded. Coordinates are the layout's at 1600x900.
+and nothing excluded. Widgets are found by name in the window's --state-file.
 """
 
 import os
 import sys
-import time
 
-from xdriver import click, drive, fail, fresh_home, matches_snapshot, press
-
-COLLISION_ROW = (989, 267)  # "0.5 car #56" in Collisions of the plan
-EXCLUDE_BUTTON = (1033, 398)  # "Exclude and replan" in the Inspector, #56 inspected
+from xdriver import fail, fresh_home, matches_snapshot, open_window
 
 
-def screenshot(out, name):
-    press("F12")
-    time.sleep(1.0)
+def screenshot(w, out, name):
+    w.screenshot()
     saved = os.path.join(out, "gwdebug-urban_stop_and_go-frame031.png")
     if not os.path.exists(saved):
         fail(f"F12 did not save {saved}")
@@ -33,18 +28,19 @@ def main():
     gwdebug, model, scene, out = (os.path.abspath(a) for a in sys.argv[1:5])
     env, _ = fresh_home(out)
     view = [scene, "--model", model, "--frame", "31", "--size", "1600x900", "--select", "56"]
-
-    def actions():
-        click(COLLISION_ROW)
-        click(EXCLUDE_BUTTON)
-        time.sleep(2.0)  # replan, series, the settled picture
-        screenshot(out, "excluded.png")
-        press("ctrl", "z")
-        time.sleep(3.0)
-        screenshot(out, "undone.png")
-
-    drive([gwdebug, scene, "--model", model, "--frame", "31", "--size", "1600x900"], out, env,
-          actions)
+    w = open_window([gwdebug, scene, "--model", model, "--frame", "31", "--size", "1600x900"], out,
+                    env)
+    w.click("collisions/row/0")
+    w.wait(lambda st: st["selected_agent"] == 56, "#56, the first collision's partner, inspected")
+    w.click("inspector/exclude")
+    w.wait(lambda st: 56 in st["settings"]["excluded"], "#56 excluded")
+    w.settle("the plan without #56")
+    screenshot(w, out, "excluded.png")
+    w.press("ctrl", "z")
+    w.wait(lambda st: st["settings"]["excluded"] == [], "Ctrl+Z to include #56 again")
+    w.settle("the plan with #56 again")
+    screenshot(w, out, "undone.png")
+    w.quit()
     if not matches_snapshot(gwdebug, [*view, "--exclude", "56"], os.path.join(out, "excluded.png")):
         fail("after clicking the collision row and Exclude, the window does not show #56 "
              "inspected and excluded")

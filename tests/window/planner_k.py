@@ -4,20 +4,17 @@
 
 Opens SCENE at frame 31 with no C++ model and the PyTorch reference served as an external planner
 (python -m graphworld.serve --weights WEIGHTS), waits for its plan, types K = 1 into the K slider
-(ctrl+click), waits for the planner's new plan, saves a screenshot with F12 and quits with Ctrl+Q.
-Then checks that the window exited 0 and that its picture matches a headless snapshot of the same
-planner with K = 1 (golden_planner_reference_k_1_differs_from_planner_reference shows that K = 1
-and K = 8 are different pictures). Coordinates are the layout's at 1600x900.
+(ctrl+click), waits for the planner's new plan and the per-frame series (a second planner
+process), saves a screenshot with F12 and quits with Ctrl+Q. Then checks that the window exited 0
+and that its picture matches a headless snapshot of the same planner with K = 1
+(golden_planner_reference_k_1_differs_from_planner_reference shows that K = 1 and K = 8 are
+different pictures). Widgets are found by name in the window's --state-file.
 """
 
 import os
 import sys
-import time
 
-from xdriver import (NEUTRAL, drive, fail, fresh_home, matches_snapshot, press, type_into_slider,
-                     xdotool)
-
-K_SLIDER = (1060, 119)  # one line lower than with a model: "planner: NAME" heads the panel
+from xdriver import fail, fresh_home, matches_snapshot, open_window
 
 
 def main():
@@ -27,16 +24,14 @@ def main():
     serve = f"PYTHONPATH={root}/python {python} -m graphworld.serve --weights {weights}"
     env, _ = fresh_home(out)
     args = [scene, "--no-model", "--planner", serve, "--frame", "31", "--size", "1600x900"]
-
-    def actions():
-        type_into_slider(K_SLIDER, "1")
-        xdotool("mousemove", *NEUTRAL)
-        time.sleep(8.0)  # the answer for K = 1, the per-frame series through a second planner
-        press("F12")
-        time.sleep(1.0)
-
-    # The planner starts (python, torch) and answers frame 31 before the first key.
-    drive([gwdebug, *args], out, env, actions, settle=4.0)
+    w = open_window([gwdebug, *args], out, env)
+    serial = w.state()["plan"]["serial"]
+    w.type_into("parameters/K", "1")
+    w.wait(lambda st: st["settings"]["K"] == 1, "K = 1")
+    w.wait(lambda st: st["plan"]["serial"] != serial, "the planner's K = 1 plan")
+    w.settle("the planner's answer and its per-frame series for K = 1")
+    w.screenshot()
+    w.quit()
     shot = os.path.join(out, "gwdebug-urban_stop_and_go-frame031.png")
     if not os.path.exists(shot):
         fail(f"F12 did not save {shot}")

@@ -5,17 +5,14 @@
 Opens highway_merge with RESULTS (eval --per-frame over the built-in scenes, a tau x K grid) in the
 failure finder, whose first row is urban_stop_and_go frame 20 of row 'tau=6 K=1'. Clicks that row,
 saves a screenshot (F12) and quits. Checks that the window then shows urban_stop_and_go at frame 20
-with the row's settings (K = 1, tau = 6): a headless snapshot of exactly that. Coordinates are the
-layout's at 1600x900.
+with the row's settings (K = 1, tau = 6): a headless snapshot of exactly that. Widgets are found
+by name in the window's --state-file.
 """
 
 import os
 import sys
-import time
 
-from xdriver import click, drive, fail, fresh_home, matches_snapshot, press
-
-FIRST_RESULT_ROW = (1330, 784)  # "urban_stop_and_go 20 100 car #53" in the failure finder
+from xdriver import fail, fresh_home, matches_snapshot, open_window
 
 
 def main():
@@ -23,14 +20,15 @@ def main():
     env, _ = fresh_home(out)
     start = os.path.join(scenes, "highway_merge.gwscene.json")
     target = os.path.join(scenes, "urban_stop_and_go.gwscene.json")
-
-    def actions():
-        click(FIRST_RESULT_ROW, settle=4.0)  # the scene opens, replans, its series runs
-        press("F12")
-        time.sleep(1.0)
-
-    drive([gwdebug, start, "--model", model, "--size", "1600x900", "--results", results], out, env,
-          actions)
+    w = open_window([gwdebug, start, "--model", model, "--size", "1600x900", "--results", results],
+                    out, env)
+    w.click("results/row/0")
+    w.wait(lambda st: st["scene"] == "urban_stop_and_go" and st["frame"] == 20,
+           "urban_stop_and_go frame 20 opened")
+    w.wait(lambda st: st["settings"]["K"] == 1 and st["settings"]["tau"] == 6, "K = 1, tau = 6")
+    w.settle("the row's plan and per-frame series")
+    w.screenshot()
+    w.quit()
     saved = os.path.join(out, "gwdebug-urban_stop_and_go-frame020.png")
     if not os.path.exists(saved):
         fail(f"F12 did not save {saved}: the click did not open urban_stop_and_go at frame 20")

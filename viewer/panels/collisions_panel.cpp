@@ -6,6 +6,7 @@
 
 #include "panels/panel_common.hpp"
 #include "render/scene_renderer.hpp"
+#include "ui_probe.hpp"
 
 namespace gw::viewer {
 
@@ -71,6 +72,7 @@ void draw_collisions_panel(debug::Session& s, ViewState& v) {
         v.collision_row = r;
         v.selected_agent = c.agent_id;
       }
+      probe::item("collisions/row/" + std::to_string(r));
       ImGui::TableSetColumnIndex(1);
       ImGui::Text("%s %s", std::string(to_string(c.agent_class)).c_str(),
                   agent_label(c.agent_id).c_str());

@@ -10,6 +10,7 @@
 #include "gw/debug/failure_ranking.hpp"
 #include "panels/panel_common.hpp"
 #include "panels/results_failures.hpp"
+#include "ui_probe.hpp"
 
 namespace gw::viewer {
 
@@ -62,6 +63,7 @@ void draw_scene_failures(debug::Session& s, ViewState& v) {
                             ImGuiSelectableFlags_SpanAllColumns)) {
         s.set_frame(static_cast<std::size_t>(f));
       }
+      probe::item("failures/frame/" + std::string(label));
       if (!st.explanation.empty() && ImGui::IsItemHovered()) {
         ImGui::SetTooltip("%s", st.explanation.c_str());
       }

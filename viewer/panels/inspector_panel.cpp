@@ -8,6 +8,7 @@
 
 #include "panels/panel_common.hpp"
 #include "render/scene_renderer.hpp"
+#include "ui_probe.hpp"
 
 namespace gw::viewer {
 
@@ -248,7 +249,10 @@ void draw_inspector_panel(debug::Session& s, ViewState& v, HostLink& h) {
     ImGui::PopTextWrapPos();
     model::InferenceSettings next = s.settings();
     const bool excluded = next.excluded.count(a->id) > 0;
-    if (ImGui::Button(excluded ? "Include again and replan" : "Exclude and replan")) {
+    const bool pressed =
+        ImGui::Button(excluded ? "Include again and replan" : "Exclude and replan");
+    probe::item("inspector/exclude");
+    if (pressed) {
       if (excluded) {
         next.excluded.erase(a->id);
       } else {

@@ -9,6 +9,7 @@
 #include "gw/model/model_summary.hpp"
 #include "gw/settings/settings_io.hpp"
 #include "panels/panel_common.hpp"
+#include "ui_probe.hpp"
 
 namespace gw::viewer {
 
@@ -63,6 +64,7 @@ void setting_row(const debug::Session& s, model::InferenceSettings& next,
     int index = static_cast<int>(value);
     if (ImGui::Combo(label.c_str(), &index, items.c_str())) value = static_cast<T>(index);
   }
+  probe::item("parameters/" + std::string(field.info.name));
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) && a.on) {
     ImGui::BeginTooltip();

@@ -9,6 +9,7 @@
 
 #include "panels/panel_common.hpp"
 #include "theme.hpp"
+#include "ui_probe.hpp"
 
 namespace gw::viewer {
 
@@ -82,6 +83,7 @@ void draw_results_failures(const debug::Session& s, EvalResults& r, const std::s
       const bool here = f.scene == current && f.frame == s.frame();
       if (ImGui::Selectable(f.scene.c_str(), here, ImGuiSelectableFlags_SpanAllColumns))
         r.pending_jump = rank.index;
+      probe::item("results/row/" + std::to_string(i));
       if (ImGui::IsItemHovered()) {
         if (found) {
           ImGui::SetTooltip("%s frame %zu (t = %.1f s), %s", f.scene.c_str(), f.frame, f.timestamp,

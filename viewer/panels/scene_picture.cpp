@@ -10,6 +10,7 @@
 #include "panels/panel_common.hpp"
 #include "render/gl.hpp"
 #include "theme.hpp"
+#include "ui_probe.hpp"
 
 namespace gw::viewer {
 
@@ -232,6 +233,21 @@ void ScenePicture::render(const debug::Session& s, const ViewState& v, int w, in
   shown_ = &target;
 }
 
+// Whether the multisampled picture is shown (it follows the fast one once the view holds still),
+// and where each agent of the frame is on the screen.
+void ScenePicture::note_for_tests(const debug::Session& s, const ViewState& v, const ImVec2& origin,
+                                  int w, int h) const {
+  probe::value("scene/settled", shown_ == &smooth_);
+  if (!s.has_scene()) return;
+  for (const AgentState& a : s.current_frame().agents) {
+    const auto p = v.camera.project(
+        Eigen::Vector3f(static_cast<float>(a.pose.x), static_cast<float>(a.pose.y), 0.0f), w, h);
+    if (!p || p->x() < 0 || p->y() < 0 || p->x() >= w || p->y() >= h) continue;
+    const ImVec2 at(origin.x + p->x(), origin.y + p->y());
+    probe::rect("scene/agent/" + std::to_string(a.id), at, at);
+  }
+}
+
 void ScenePicture::draw(debug::Session& s, ViewState& v, HostLink& host, const ImVec2& size,
                         int variant, const std::vector<std::string>& caption, bool legend) {
   const int w = static_cast<int>(size.x), h = static_cast<int>(size.y);
@@ -254,6 +270,7 @@ void ScenePicture::draw(debug::Session& s, ViewState& v, HostLink& host, const I
   ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(shown_->texture())), extent,
                ImVec2(0, 1), ImVec2(1, 0));
   dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+  if (probe::enabled() && variant == 0) note_for_tests(s, v, origin, w, h);
   interact(s, v, origin, extent);
   overlay_text(s, v, origin, extent, caption, legend);
 }

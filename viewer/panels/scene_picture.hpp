@@ -64,6 +64,8 @@ class ScenePicture {
   // MSAA. Snapshots always get the multisampled picture.
   static constexpr double kSettleSeconds = 0.25;
   void render(const debug::Session& s, const ViewState& v, int w, int h, bool smooth);
+  void note_for_tests(const debug::Session& s, const ViewState& v, const ImVec2& origin, int w,
+                      int h) const;
   RenderTarget smooth_{4}, fast_{0};
   const RenderTarget* shown_ = nullptr;
   double changed_at_ = -1e9;

@@ -8,6 +8,7 @@
 
 #include "panels/panel_common.hpp"
 #include "theme.hpp"
+#include "ui_probe.hpp"
 
 namespace gw::viewer {
 
@@ -59,6 +60,7 @@ std::optional<HeatmapClick> draw_heatmap(
         dl->AddText(ImVec2(a.x + (cell_w - size.x) / 2, a.y + (cell_h - size.y) / 2),
                     lum > 0.55f ? IM_COL32(20, 20, 24, 255) : IM_COL32(235, 235, 240, 255), text);
       }
+      probe::rect("sweep/cell/" + spec.x_labels[ix] + "/" + spec.y_labels[iy], a, b);
       const bool inside =
           mouse.x >= a.x && mouse.x < b.x + 1 && mouse.y >= a.y && mouse.y < b.y + 1;
       if (window_hovered && inside) {

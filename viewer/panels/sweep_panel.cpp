@@ -21,6 +21,7 @@
 #include "panels/panel_common.hpp"
 #include "panels/sweep_heatmap.hpp"
 #include "theme.hpp"
+#include "ui_probe.hpp"
 
 namespace gw::viewer {
 
@@ -341,17 +342,18 @@ void SweepPanel::draw(debug::Session& s, ViewState& v, HostLink& h) {
       } else if (auto r = run_->result()) {
         running_.result = r;
         kept_[memory_key(v)] = running_;
+        h.status = "sweep: " + std::to_string(r->rows.size()) + " cells";
+        if (!v.deterministic) h.status += " in " + std::to_string(r->seconds).substr(0, 4) + " s";
         try {
           save_sweep(v.state_dir, v.scene_path, v.model_path, running_);
         } catch (const std::exception& e) {
-          h.status = std::string("error: the sweep is not kept: ") + e.what();
+          h.status += std::string("; error: the sweep is not kept: ") + e.what();
         }
-        h.status = "sweep: " + std::to_string(r->rows.size()) + " cells";
-        if (!v.deterministic) h.status += " in " + std::to_string(r->seconds).substr(0, 4) + " s";
       }
       run_.reset();
     }
   }
+  probe::value("sweep", run_ ? "running" : kept_.count(memory_key(v)) ? "done" : "none");
   if (!error_.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, to_imvec4(palette::kCollision));
     ImGui::TextWrapped("%s", error_.c_str());

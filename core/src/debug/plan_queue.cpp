@@ -57,6 +57,11 @@ bool PlanQueue::busy() const {
   return starting_ || working_ || (pending_ && !stopped_);
 }
 
+bool PlanQueue::in_flight() const {
+  std::lock_guard lock(mutex_);
+  return working_;
+}
+
 std::string PlanQueue::fault() const {
   std::lock_guard lock(mutex_);
   return fault_;

@@ -49,6 +49,7 @@ class PlanQueue {
   // or "" when idle.
   std::string activity() const;
   bool busy() const;
+  bool in_flight() const;  // a request is with the planner now (not just waiting for it)
   // The last fault's one-line message ("" when none since the last restart).
   std::string fault() const;
   std::optional<planner::PlannerInfo> info() const;
