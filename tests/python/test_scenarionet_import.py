@@ -16,7 +16,6 @@ from gwimport.scenarionet import ImportError_, command_for, convert
 ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
 
 
-
 class _Evil:
     def __reduce__(self):
         return (os.system, ("echo pwned",))
