@@ -12,6 +12,7 @@ add_executable(gwdebug
   bench_planner.cpp
   cmd_bench.cpp
   cmd_check.cpp
+  cmd_docs.cpp
   cmd_eval.cpp
   planner_options.cpp
   cmd_import.cpp

@@ -19,5 +19,6 @@ Action add_bench_command(CLI::App& app);
 Action add_eval_command(CLI::App& app);
 Action add_import_command(CLI::App& app);
 Action add_check_command(CLI::App& app);
+Action add_docs_command(CLI::App& app);
 
 }  // namespace gw::app

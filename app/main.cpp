@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   const gw::app::Action eval = gw::app::add_eval_command(app);
   const gw::app::Action import = gw::app::add_import_command(app);
   const gw::app::Action check = gw::app::add_check_command(app);
+  const gw::app::Action docs = gw::app::add_docs_command(app);
 
   try {
     app.parse(argc, argv);
@@ -76,6 +77,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("eval")) return eval();
     if (app.got_subcommand("import")) return import();
     if (app.got_subcommand("check")) return check();
+    if (app.got_subcommand("docs")) return docs();
     if (view.scene.empty()) {
       std::cerr << "error: no scene given\nRun with --help for the options.\n";
       return 2;

@@ -32,6 +32,13 @@ if(CLANG_FORMAT AND NOT GW_SANITIZE)
        ${PROJECT_SOURCE_DIR}/tests/*.[ch]pp)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${GW_SOURCES})
 endif()
+# The docs' lists of code facts (settings, panels, CSV columns) equal what the code defines
+# (tools/generated_docs.py; tools/update-docs.sh rewrites them).
+if(GW_PYTHON_ONLY_TESTS)
+  add_test(NAME docs_lists_match_the_code
+           COMMAND ${GW_PYTHON} ${PROJECT_SOURCE_DIR}/tools/generated_docs.py $<TARGET_FILE:gwdebug>
+                   --check)
+endif()
 # The Python side follows the repository's .flake8 (Debian's python3-flake8).
 if(GW_PYTHON_ONLY_TESTS)
   add_test(NAME python_flake8 COMMAND ${GW_PYTHON} -m flake8 ${PROJECT_SOURCE_DIR}/python

@@ -31,7 +31,9 @@ std::string fixed(double v, const char* format) {
   return buf;
 }
 
-std::vector<std::string> columns() {
+}  // namespace
+
+std::vector<std::string> per_frame_columns() {
   std::vector<std::string> c{"scene", "frame", "timestamp", "method", "settings"};
   for (const char* m : {"l2_", "col_"}) {
     for (int h = 1; h <= 6; ++h) c.push_back(m + std::to_string(h) + "s");
@@ -45,6 +47,8 @@ std::vector<std::string> columns() {
   c.emplace_back("partner_role");
   return c;
 }
+
+namespace {
 
 // Files written before the partner_role column read as before, without it.
 constexpr std::size_t kColumnsWithoutRole = 35;
@@ -196,7 +200,7 @@ FrameResult parse_result(const LineReader& in) {
 
 std::string per_frame_csv(const std::vector<FrameResult>& rows) {
   std::string out;
-  for (const std::string& c : columns()) out += (out.empty() ? "" : ",") + c;
+  for (const std::string& c : per_frame_columns()) out += (out.empty() ? "" : ",") + c;
   out += "\n";
   for (const FrameResult& r : rows) {
     out += csv_field(r.scene) + "," + std::to_string(r.frame) + "," + fixed(r.timestamp, "%.3f") +
@@ -228,7 +232,7 @@ std::string per_frame_csv(const std::vector<FrameResult>& rows) {
 }
 
 std::vector<FrameResult> read_per_frame_csv(const std::string& text, const std::string& source) {
-  std::vector<std::string> names = columns();
+  std::vector<std::string> names = per_frame_columns();
   std::vector<FrameResult> rows;
   std::vector<std::string> fields;
   std::size_t line_no = 0, begin = 0;

@@ -14,6 +14,9 @@ namespace gw::eval {
 // from the file (eval merge) equal the run's own, bit for bit.
 std::string per_frame_csv(const std::vector<FrameResult>& rows);
 
+// The columns of per_frame_csv, in order.
+std::vector<std::string> per_frame_columns();
+
 // Reads what per_frame_csv wrote. Throws LoadError naming `source`, the line and the column.
 std::vector<FrameResult> read_per_frame_csv(const std::string& text, const std::string& source);
 
