@@ -20,13 +20,17 @@ std::string selection_reason(const debug::Session& s, std::int64_t id) {
   if (row < 0) return "not in the model's inputs";
   const auto r = static_cast<std::size_t>(row);
   const float score = s.inputs().agent_score[r];
-  switch (model::left_out_by(id, model::is_static_class(s.inputs().agent_class[r]), score, set)) {
+  const model::LeftOut out =
+      model::left_out(id, static_cast<AgentClass>(s.inputs().agent_class[r]), score, set);
+  switch (out.by) {
     case model::LeftOutBy::IgnoreStatic:
       return "ignored: a static class (ignore static is on in Parameters)";
     case model::LeftOutBy::MinScore:
       std::snprintf(buf, sizeof buf, "ignored: detection score %.2f is below min score %.2f", score,
                     set.min_score);
       return buf;
+    case model::LeftOutBy::OtherSetting:
+      return "ignored: " + model::left_out_label(out) + " is on in Parameters";
     default:
       break;
   }

@@ -102,17 +102,20 @@ std::string slot_owners(const Frame& f, const model::NeighbourSelection& sel) {
 
 // Which setting left a partner out of ECIG.
 std::string exclusion_reason(const AgentState& a, const model::InferenceSettings& s) {
-  switch (model::left_out_by(a, s)) {
+  const model::LeftOut out = model::left_out(a, s);
+  switch (out.by) {
     case model::LeftOutBy::You:
       return "excluded by you";
     case model::LeftOutBy::IgnoreStatic:
       return "left out as static (ignore static)";
-    default: {
+    case model::LeftOutBy::MinScore: {
       char buf[96];
       std::snprintf(buf, sizeof buf, "left out: detection score %.2f below min score %.2f",
                     a.score.value_or(1.0), static_cast<double>(s.min_score));
       return buf;
     }
+    default:
+      return "left out by the setting " + left_out_label(out);
   }
 }
 

@@ -19,9 +19,10 @@ void select_neighbours(const ModelInputs& in, const InferenceSettings& s, Neighb
     const float d = std::sqrt(x * x + y * y);
     out.distance[static_cast<std::size_t>(i)] = d;
     const auto row = static_cast<std::size_t>(i);
-    const bool is_static = row < in.agent_class.size() && is_static_class(in.agent_class[row]);
+    const auto cls = row < in.agent_class.size() ? static_cast<AgentClass>(in.agent_class[row])
+                                                 : AgentClass::Other;
     const float score = row < in.agent_score.size() ? in.agent_score[row] : 1.0f;
-    if (left_out_by(in.agent_ids[row], is_static, score, s) != LeftOutBy::Nothing) continue;
+    if (left_out(in.agent_ids[row], cls, score, s).by != LeftOutBy::Nothing) continue;
     if (nearest_usable < 0 || d < out.distance[static_cast<std::size_t>(nearest_usable)])
       nearest_usable = i;
     if (s.strategy == NeighbourStrategy::Nearest || d < s.tau) out.candidates.push_back(i);

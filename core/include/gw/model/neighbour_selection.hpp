@@ -1,9 +1,12 @@
 #pragma once
 
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "gw/model/model_config.hpp"
 #include "gw/model/model_inputs.hpp"
+#include "gw/settings/settings_io.hpp"
 
 namespace gw::model {
 
@@ -42,18 +45,31 @@ inline bool below_min_score(const AgentState& a, const InferenceSettings& s) {
 }
 
 // Which setting keeps an agent out of the candidates whatever its distance, checked in this order:
-// the user's exclusions, ignore static, min score.
-enum class LeftOutBy { Nothing, You, IgnoreStatic, MinScore };
-inline LeftOutBy left_out_by(std::int64_t id, bool is_static, float score,
-                             const InferenceSettings& s) {
-  if (s.excluded.count(id)) return LeftOutBy::You;
-  if (s.ignore_static && is_static) return LeftOutBy::IgnoreStatic;
-  if (below_min_score(score, s)) return LeftOutBy::MinScore;
-  return LeftOutBy::Nothing;
+// the user's exclusions, ignore static, min score. Rules of other settings go last, as
+// OtherSetting with the setting's name: the explanations name it by its Parameters label.
+enum class LeftOutBy { Nothing, You, IgnoreStatic, MinScore, OtherSetting };
+struct LeftOut {
+  LeftOutBy by = LeftOutBy::Nothing;
+  std::string_view setting;  // its name in the settings table ("" for Nothing)
+};
+inline LeftOut left_out(std::int64_t id, AgentClass cls, float score, const InferenceSettings& s) {
+  if (s.excluded.count(id)) return {LeftOutBy::You, "excluded"};
+  if (s.ignore_static && gw::is_static_class(cls))
+    return {LeftOutBy::IgnoreStatic, "ignore_static"};
+  if (below_min_score(score, s)) return {LeftOutBy::MinScore, "min_score"};
+  return {};
+}
+inline LeftOut left_out(const AgentState& a, const InferenceSettings& s) {
+  return left_out(a.id, a.cls, static_cast<float>(a.score.value_or(1.0)), s);
 }
 inline LeftOutBy left_out_by(const AgentState& a, const InferenceSettings& s) {
-  return left_out_by(a.id, gw::is_static_class(a.cls), static_cast<float>(a.score.value_or(1.0)),
-                     s);
+  return left_out(a, s).by;
+}
+// The setting's Parameters label ("min score"), else its name, for the explanations.
+inline std::string left_out_label(const LeftOut& out) {
+  const settings::SettingInfo* info = settings::find(out.setting);
+  if (!info) return std::string(out.setting);
+  return std::string(info->ui.has_ui ? info->ui.label : info->name);
 }
 
 void select_neighbours(const ModelInputs& in, const InferenceSettings& s, NeighbourSelection& out);
