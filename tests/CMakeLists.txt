@@ -53,8 +53,13 @@ function(gw_add_gtest name)
   # Test files keep their fixtures in anonymous namespaces; included into a unity file they are no
   # longer the main file, and GCC would warn about every TEST_F/TEST_P base.
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-                       PROPERTIES ENVIRONMENT "${GW_TEST_PYTHONPATH};${arg_ENVIRONMENT}")
+  # One variable at most: gtest_discover_tests flattens a list of them. The C++ tests that start
+  # Python give PYTHONPATH on the command they run (tests/planner/planner_commands.hpp).
+  if(arg_ENVIRONMENT)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "${arg_ENVIRONMENT}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+  endif()
 endfunction()
 
 # GoogleTest headers are the heaviest part of every test file: parse them once per build.
@@ -117,7 +122,7 @@ foreach(feature unit interop cli model bench eval import training planner golden
   include(cmake/${feature}.cmake)
 endforeach()
 
-# The tests added with add_test get the same PYTHONPATH (the GoogleTest ones get it above).
+# The tests added with add_test get that PYTHONPATH (the GoogleTest ones give it themselves).
 get_property(gw_tests DIRECTORY PROPERTY TESTS)
 foreach(test ${gw_tests})
   set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT ${GW_TEST_PYTHONPATH})
