@@ -8,14 +8,15 @@ endif()
 # window reports (--state-file, tests/window/xdriver.py), never for time, so they run beside other
 # tests on a loaded machine; the timeout only ends a hung window.
 # Each test has its own X display number: xvfb-run -a picks a free one, but two picking at once
-# can pick the same.
+# can pick the same. -noreset: the server does not reset when the window, its last client, exits
+# (xdotool would find no display for a moment).
 set_property(GLOBAL PROPERTY GW_NEXT_DISPLAY 140)
 function(gw_window_test name script)
   get_property(display GLOBAL PROPERTY GW_NEXT_DISPLAY)
   math(EXPR next "${display} + 1")
   set_property(GLOBAL PROPERTY GW_NEXT_DISPLAY ${next})
   add_test(NAME ${name}
-           COMMAND timeout 900 xvfb-run -n ${display} -s "-screen 0 1600x900x24"
+           COMMAND timeout 900 xvfb-run -n ${display} -s "-screen 0 1600x900x24 -noreset"
                    ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window/${script}.py ${ARGN}
                    ${CMAKE_CURRENT_BINARY_DIR}/${script})
   set_tests_properties(${name} PROPERTIES TIMEOUT 1000)

@@ -11,6 +11,6 @@ if ! command -v xvfb-run >/dev/null; then
   exit 1
 fi
 # Its own display number (the window tests take 140 on): two xvfb-run -a at once can collide.
-timeout 300 xvfb-run -n 139 -s "-screen 0 1920x1080x24" "$gwdebug" "$@" \
+timeout 300 xvfb-run -n 139 -s "-screen 0 1920x1080x24 -noreset" "$gwdebug" "$@" \
   --screenshot-and-exit "$out/window.png" || exit 1
 "$gwdebug" "$@" --snapshot "$out/snapshot.png" --compare "$out/window.png"

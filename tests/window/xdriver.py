@@ -181,7 +181,8 @@ class Window:
         while (self.proc.poll() is None and self.state().get("frames_drawn", 0) < start + 2
                and time.monotonic() - t0 < DEADLINE_S):
             time.sleep(POLL_S)
-        xdotool("keyup", "q", "keyup", "ctrl")
+        # The window may be gone already: releasing the keys is then nobody's business.
+        subprocess.run(["xdotool", "keyup", "q", "keyup", "ctrl"], timeout=30)
         try:
             out, _ = self.proc.communicate(timeout=DEADLINE_S)
         except subprocess.TimeoutExpired:
