@@ -65,6 +65,13 @@ if(GW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# With clang the sanitizer build also builds and runs the libFuzzer targets (tests/fuzz): the core
+# library is instrumented for coverage as well, and no second tree compiles it again.
+if(GW_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND GW_BUILD_TESTS)
+  set(GW_FUZZ_TARGETS ON)
+else()
+  set(GW_FUZZ_TARGETS OFF)
+endif()
 
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -84,6 +91,9 @@ add_subdirectory(app)
 if(GW_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GW_FUZZ_TARGETS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # cpack -G DEB: a Debian package of the installed tree (app/CMakeLists.txt), its dependencies the

@@ -88,5 +88,8 @@ target_link_libraries(gwcore PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen O
 target_compile_options(gwcore PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 # The headers nearly every file parses (Eigen, nlohmann::json, the standard library), once a build.
 gw_unity(gwcore 8)
+if(GW_FUZZ_TARGETS)
+  target_compile_options(gwcore PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 target_precompile_headers(gwcore PRIVATE <Eigen/Core> <nlohmann/json.hpp> <algorithm> <cmath>
                           <filesystem> <map> <memory> <set> <string> <vector>)

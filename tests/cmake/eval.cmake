@@ -42,8 +42,18 @@ add_test(NAME eval_per_frame_matches_the_table
                  $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/per_frame
                  ${BUILTIN}/urban_stop_and_go.gwscene.json ${BUILTIN}/highway_cut_in.gwscene.json
                  -- --model ${SMALL_WEIGHTS} --grid "tau=6,12 K=1,3")
+# The process orchestration around the same eval code (the shard counts, GNU parallel, Slurm) runs
+# in the Release build only: the sanitizer build keeps one shard and one merge case, whose code
+# paths these repeat.
+if(GW_SANITIZE)
+  set(GW_SHARD_COUNTS 7)
+  set(GW_MERGE_COUNTS 3)
+else()
+  set(GW_SHARD_COUNTS 2 3 7)
+  set(GW_MERGE_COUNTS 1 3)
+endif()
 # eval --shard I/N: any N splits the units so that together they are the whole run, each once.
-foreach(n 2 3 7)
+foreach(n ${GW_SHARD_COUNTS})
   add_test(NAME eval_shards_${n}_cover_the_run_once
            COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_shards.py
                    $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/shards_${n} ${n}
@@ -56,7 +66,7 @@ gw_cli_test(eval_bad_shard 2 "--shard: expected I/N with 1 <= I <= N, found '4/3
 gw_cli_test(eval_shard_without_work 2 "--shard: 9/9 has no work" eval --quiet --no-baseline
             --model ${SMALL_WEIGHTS} --shard 9/9 ${BUILTIN}/highway_cut_in.gwscene.json)
 # eval merge: the shards' --resume folders give the single run's tables, byte for byte.
-foreach(n 1 3)
+foreach(n ${GW_MERGE_COUNTS})
   add_test(NAME eval_merge_of_${n}_shards_equals_one_run
            COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_merge.py
                    $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/merge_${n} ${n} ${BUILTIN}
@@ -77,23 +87,25 @@ add_test(NAME eval_resume_after_sigkill
                  $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/resume
                  "${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/fake_planner.py --delay-ms 3"
                  ${BUILTIN} -- --model ${SMALL_WEIGHTS})
-# A real single-node Slurm (slurmctld, slurmd and munged started by the test): a 4-task array
-# of tools/slurm/eval-array.sh and its merge equal a single run. Skipped (77) without root or
-# without the packages.
-add_test(NAME slurm_array_merge_equals_one_run
-         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/check_slurm_array.py
-                 $<TARGET_FILE:gwdebug> ${PROJECT_SOURCE_DIR}/tools/slurm/eval-array.sh
-                 ${CMAKE_CURRENT_BINARY_DIR}/slurm ${BUILTIN}
-                 -- --model ${SMALL_WEIGHTS} --grid "tau=6,12")
-set_tests_properties(slurm_array_merge_equals_one_run PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400
-                     RUN_SERIAL TRUE LABELS slurm
-                     ENVIRONMENT_MODIFICATION
-                     PYTHONPATH=path_list_append:${CMAKE_CURRENT_SOURCE_DIR}/eval)
-# docs/cli.md's GNU parallel example: 4 shards at once, merged, equal to one run.
-add_test(NAME eval_gnu_parallel_shards_merge
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_gnu_parallel.sh $<TARGET_FILE:gwdebug>
-                 ${CMAKE_CURRENT_BINARY_DIR}/gnu_parallel ${BUILTIN} ${SMALL_WEIGHTS})
-set_tests_properties(eval_gnu_parallel_shards_merge PROPERTIES SKIP_RETURN_CODE 77)
+if(NOT GW_SANITIZE)
+  # A real single-node Slurm (slurmctld, slurmd and munged started by the test): a 4-task array
+  # of tools/slurm/eval-array.sh and its merge equal a single run. Skipped (77) without root or
+  # without the packages.
+  add_test(NAME slurm_array_merge_equals_one_run
+           COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/check_slurm_array.py
+                   $<TARGET_FILE:gwdebug> ${PROJECT_SOURCE_DIR}/tools/slurm/eval-array.sh
+                   ${CMAKE_CURRENT_BINARY_DIR}/slurm ${BUILTIN}
+                   -- --model ${SMALL_WEIGHTS} --grid "tau=6,12")
+  set_tests_properties(slurm_array_merge_equals_one_run PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400
+                       RUN_SERIAL TRUE LABELS slurm
+                       ENVIRONMENT_MODIFICATION
+                       PYTHONPATH=path_list_append:${CMAKE_CURRENT_SOURCE_DIR}/eval)
+  # docs/cli.md's GNU parallel example: 4 shards at once, merged, equal to one run.
+  add_test(NAME eval_gnu_parallel_shards_merge
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_gnu_parallel.sh $<TARGET_FILE:gwdebug>
+                   ${CMAKE_CURRENT_BINARY_DIR}/gnu_parallel ${BUILTIN} ${SMALL_WEIGHTS})
+  set_tests_properties(eval_gnu_parallel_shards_merge PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 # tools/slurm/eval-array.sh's refusals, each one line (no Slurm needed).
 add_test(NAME slurm_eval_array_errors
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/check_eval_array_errors.sh

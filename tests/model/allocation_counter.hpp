@@ -5,7 +5,17 @@
 #include <atomic>
 #include <cstddef>
 
-#if !defined(__SANITIZE_ADDRESS__)
+// GCC says ASan with __SANITIZE_ADDRESS__, clang with __has_feature.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GW_UNDER_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define GW_UNDER_ASAN 1
+#endif
+
+#if !defined(GW_UNDER_ASAN)
 extern "C" void* __libc_malloc(std::size_t);
 namespace {
 std::atomic<long> g_allocations{0};
