@@ -3,6 +3,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Tests that size their work for the build: the sanitizer build checks memory, not statistics.
+if(GW_SANITIZE)
+  add_compile_definitions(GW_SANITIZED_BUILD=1)
+endif()
+
 # The code under test is built as shipped (core at -O3); the test code itself gains nothing from
 # -O3 but compile time, about a third of the Release build's.
 add_compile_options($<$<CONFIG:Release>:-O1>)

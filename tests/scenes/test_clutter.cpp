@@ -17,7 +17,13 @@ namespace gw {
 
 namespace {
 
+// The sanitizer build looks for memory errors in the generator, not at the corpus: 12 seeds there
+// (every kind of clutter still appears twice), all 30 in the Release build.
+#ifdef GW_SANITIZED_BUILD
+constexpr std::uint64_t kClutterSeeds = 12;
+#else
 constexpr std::uint64_t kClutterSeeds = 30;
+#endif
 
 bool is_static_clutter(AgentClass c) {
   return c == AgentClass::TrafficCone || c == AgentClass::Barrier ||
