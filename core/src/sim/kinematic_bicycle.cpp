@@ -17,8 +17,9 @@ EgoSimState KinematicBicycle::propagate(const EgoSimState& s, const Command& c, 
   // The commands through a first-order lag.
   const double ideal_steering = dt * c.steering_rate + s.steering_angle;
   const double accel = dt / (dt + accel_time_constant) * (c.acceleration - s.ax) + s.ax;
-  const double steering = dt / (dt + steering_angle_time_constant) * (ideal_steering - s.steering_angle) +
-                          s.steering_angle;
+  const double steering =
+      dt / (dt + steering_angle_time_constant) * (ideal_steering - s.steering_angle) +
+      s.steering_angle;
   const double steering_rate = (steering - s.steering_angle) / dt;
 
   // Derivatives of the propagating state (its pose, speed and steering angle are the old ones).

@@ -137,7 +137,8 @@ Command LqrTracker::command(std::size_t index, const EgoSimState& current) const
     Bv = step * Bv + in;
     g = step * g + affine;
   }
-  Eigen::Vector3d error = A * Eigen::Vector3d(lateral_error, heading_error, current.steering_angle) + g;
+  Eigen::Vector3d error =
+      A * Eigen::Vector3d(lateral_error, heading_error, current.steering_angle) + g;
   error[1] = std::atan2(std::sin(error[1]), std::cos(error[1]));
   error[2] = std::atan2(std::sin(error[2]), std::cos(error[2]));
   const Eigen::Vector3d q(p_.q_lateral[0], p_.q_lateral[1], p_.q_lateral[2]);
