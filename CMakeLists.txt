@@ -111,7 +111,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Mesa's EGL and GL drivers are loaded at run time (GLVND), so dpkg-shlibdeps cannot see them; the
 # headless snapshot on a machine without a GPU needs their llvmpipe.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-numpy, libegl-mesa0, libgl1-mesa-dri")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-numpy, python3-shapely, libegl-mesa0, libgl1-mesa-dri")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "python3-torch, xvfb")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

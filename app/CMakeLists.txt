@@ -10,6 +10,7 @@ add_executable(gwdebug
   main.cpp
   cmd_generate.cpp
   bench_planner.cpp
+  bench_score.cpp
   cmd_bench.cpp
   cmd_check.cpp
   cmd_docs.cpp

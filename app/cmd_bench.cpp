@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bench_planner.hpp"
+#include "bench_score.hpp"
 #include "commands.hpp"
 #include "gw/debug/frame_planner.hpp"
 #include "gw/median.hpp"
@@ -33,7 +34,7 @@ struct BenchOptions {
   double planner_timeout_s = 10;
   int frame = -1;  // -1: the middle frame
   int repeat = 50, warmup = 5, threads = 1;
-  bool json = false, plan_only = false;
+  bool json = false, plan_only = false, score = false;
   InferenceOptions inference;
 };
 
@@ -52,6 +53,11 @@ double measured_peak_gflops(int C, int rows) {
 }
 
 int run_bench(const BenchOptions& o) {
+  if (o.score) {
+    if (!o.model.empty() || !o.planner.empty())
+      throw UsageError("bench", "--score times the driving score alone: no --model or --planner");
+    return run_score_bench(load_scene(o.scene), o.frame, o.repeat, o.warmup, o.json);
+  }
   if (o.model.empty() == o.planner.empty())
     throw UsageError("bench", "give either --model W or --planner CMD");
   const Scene scene = load_scene(o.scene);
@@ -168,6 +174,9 @@ Action add_bench_command(CLI::App& app) {
   cmd->add_option("--warmup", o->warmup, "Untimed replans first")->check(CLI::Range(0, 1000));
   cmd->add_option("--threads", o->threads, "Threads for matrix products")->check(CLI::Range(1, 64));
   cmd->add_flag("--json", o->json, "One JSON line instead of the table");
+  cmd->add_flag("--score", o->score,
+                "Time NAVSIM's driving score of a frame instead (docs/driving-score.md): every "
+                "frame it can take, or --frame");
   o->inference.add_to(*cmd);
   return [o]() { return run_bench(*o); };
 }

@@ -64,6 +64,8 @@ struct TableOutputs {
              const std::vector<eval::FrameResult>& frames, const std::string& footer) const {
     std::string md = title.empty() ? "" : "### " + title + "\n\n";
     md += preface + eval::markdown_table(rows, horizons, horizons.size() == 6, true);
+    if (const std::string d = eval::driving_table(rows); !d.empty())
+      md += "\nNAVSIM driving score (means over the frames scored; docs/driving-score.md):\n\n" + d;
     md += "\n" + footer;
     std::cout << md;
     if (!csv.empty()) write_file_atomically(csv, eval::csv_table(rows));
@@ -77,7 +79,9 @@ struct EvalOptions {
   std::string model, grid, planner, shard, resume;
   TableOutputs out;
   double planner_timeout_s = 10;
-  std::vector<std::string> compare;  // NAME=WEIGHTS
+  std::vector<std::string> compare;    // NAME=WEIGHTS
+  std::vector<std::string> baselines;  // --baseline: pdm-closed, human
+  std::string score;                   // --score navsim
   bool no_baseline = false, quiet = false, recorded = false;
   int jobs = 1;
   InferenceOptions inference;
@@ -155,6 +159,9 @@ int run_eval(const EvalOptions& o) {
   spec.planner_command = o.planner;
   spec.planner_options = app_planner_options(o.planner_timeout_s);
   spec.jobs = o.jobs;
+  if (!o.score.empty() && o.score != "navsim")
+    throw UsageError("--score", "expected navsim, found '" + o.score + "'");
+  spec.score = o.score;
   using eval::RowKind;
   if (o.recorded) {
     if (std::none_of(all_scenes.begin(), all_scenes.end(), debug::has_recorded_plans))
@@ -173,6 +180,16 @@ int run_eval(const EvalOptions& o) {
   } else {
     if (!o.no_baseline)
       spec.rows.push_back({"constant velocity", RowKind::ConstantVelocity, 0, {}});
+    for (const std::string& b : o.baselines) {
+      if (b == "pdm-closed") {
+        spec.rows.push_back({"PDM-Closed", RowKind::PdmClosed, 0, {}});
+      } else if (b == "human") {
+        spec.rows.push_back({"human", RowKind::Human, 0, {}});
+      } else if (b != "constant-velocity") {
+        throw UsageError("--baseline",
+                         "expected pdm-closed, human or constant-velocity, found '" + b + "'");
+      }
+    }
     for (std::size_t i = 0; i < spec.models.size(); ++i) {
       spec.rows.push_back({spec.models[i].name, RowKind::Model, i,
                            o.inference.resolve(spec.models[i].weights->config.defaults)});
@@ -282,6 +299,13 @@ Action add_eval_command(CLI::App& app) {
   cmd->add_option("--compare", o->compare, "More models as rows: NAME=WEIGHTS (repeatable)")
       ->allow_extra_args(false);
   cmd->add_flag("--no-baseline", o->no_baseline, "Leave out the constant-velocity row");
+  cmd->add_option("--baseline", o->baselines,
+                  "Another baseline row: pdm-closed (NAVSIM's PDM-Closed on the scene's route) or "
+                  "human (the logged ego's future); repeatable")
+      ->allow_extra_args(false);
+  cmd->add_option("--score", o->score,
+                  "navsim: NAVSIM's driving score per frame and row (PDMS, EPDMS and their "
+                  "sub-scores; docs/driving-score.md)");
   cmd->add_flag("--recorded", o->recorded,
                 "A row for the plans recorded in the scenes (recorded.plan, most confident mode)");
   cmd->add_option("--grid", o->grid,

@@ -52,6 +52,7 @@ add_library(gwcore STATIC
   src/planner/planner_protocol.cpp
   src/check/check_report.cpp
   src/check/snapshot_suite.cpp
+  src/eval/driving_scores.cpp
   src/eval/evaluation.cpp
   src/eval/frame_result.cpp
   src/eval/partner_roles.cpp
@@ -64,8 +65,26 @@ add_library(gwcore STATIC
   src/eval/sweep_grid.cpp
   src/eval/sweep_run.cpp
   src/import/commonroad_import.cpp
+  src/import/commonroad_road.cpp
   src/import/importer.cpp
   src/settings/settings_io.cpp
+  src/sim/vehicle.cpp
+  src/sim/lqr_tracker.cpp
+  src/sim/kinematic_bicycle.cpp
+  src/sim/tracked_simulation.cpp
+  src/map/geometry.cpp
+  src/map/path.cpp
+  src/map/road_map.cpp
+  src/map/tiled_polygons.cpp
+  src/score/savitzky_golay.cpp
+  src/score/comfort.cpp
+  src/score/observation.cpp
+  src/score/ego_box.cpp
+  src/score/logged_ego.cpp
+  src/score/pdm_scorer.cpp
+  src/score/pdm_closed.cpp
+  src/score/score_reasons.cpp
+  src/score/driving_score.cpp
 )
 include(${PROJECT_SOURCE_DIR}/cmake/generate_model_schema.cmake)
 gw_generate_model_schema(${PROJECT_SOURCE_DIR}/python/graphworld/model_schema.json
@@ -81,8 +100,11 @@ target_compile_definitions(gwcore PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
 target_include_directories(gwcore PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated PRIVATE src)
 find_package(Threads REQUIRED)
 find_package(tinyxml2 REQUIRED)  # the CommonRoad importer
+find_package(Boost 1.74 REQUIRED)  # Boost.Geometry (header-only): the map's polygons
 target_link_libraries(gwcore PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen OpenMP::OpenMP_CXX
-                      Threads::Threads PRIVATE stb tinyxml2::tinyxml2)
+                      Threads::Threads PRIVATE stb tinyxml2::tinyxml2 Boost::headers)
+# Boost 1.74's geometry includes headers Boost itself has deprecated; their notes are not ours.
+target_compile_definitions(gwcore PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
 # GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen is
 # inlined with -march=native; every other warning stays on.
 target_compile_options(gwcore PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

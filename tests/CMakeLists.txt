@@ -122,8 +122,8 @@ function(gw_reference_fixture name dir)
   set_tests_properties(reference_writes_${name}_fixture PROPERTIES FIXTURES_SETUP head_${name})
 endfunction()
 
-foreach(feature unit interop cli model bench eval import training planner golden window hardening
-        package)
+foreach(feature unit interop cli model bench eval import score training planner golden window
+        hardening package)
   include(cmake/${feature}.cmake)
 endforeach()
 

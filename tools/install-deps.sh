@@ -7,14 +7,15 @@ set -euo pipefail
 run_packages=(
   build-essential cmake ninja-build ccache pkg-config
   libimgui-dev libglfw3-dev libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
-  libeigen3-dev libassimp-dev libtinyxml2-dev nlohmann-json3-dev libstb-dev libcli11-dev
-  python3 python3-numpy
+  libeigen3-dev libassimp-dev libtinyxml2-dev nlohmann-json3-dev libstb-dev libcli11-dev libboost-dev
+  python3 python3-numpy python3-shapely
 )
 test_packages=(
   clang-format dpkg-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool
   python3-torch libopenblas0-pthread python3-flake8 python3-venv python3-pip
+  python3-scipy
   clang-14 libclang-rt-14-dev libomp-14-dev
   slurm-wlm munge parallel stress-ng
 )

@@ -15,6 +15,7 @@ constexpr std::array<std::string_view, kMapElementTypeCount> kMapTypeNames = {
     "lane_centerline", "lane_divider", "road_boundary", "crosswalk", "stop_line"};
 constexpr std::array<std::string_view, kSignalStateCount> kSignalNames = {"red", "yellow", "green",
                                                                           "unknown"};
+constexpr std::array<std::string_view, 3> kAreaKindNames = {"road", "intersection", "car_park"};
 
 template <typename E, std::size_t N>
 std::optional<E> parse_from(const std::array<std::string_view, N>& names, std::string_view s) {
@@ -44,6 +45,20 @@ std::optional<Command> parse_command(std::string_view s) {
 }
 std::optional<MapElementType> parse_map_element_type(std::string_view s) {
   return parse_from<MapElementType>(kMapTypeNames, s);
+}
+
+std::string_view to_string(AreaKind k) {
+  return kAreaKindNames[static_cast<int>(k)];
+}
+std::optional<AreaKind> parse_area_kind(std::string_view s) {
+  return parse_from<AreaKind>(kAreaKindNames, s);
+}
+
+const Lane* Scene::find_lane(std::int64_t id) const {
+  for (const Lane& l : lanes) {
+    if (l.id == id) return &l;
+  }
+  return nullptr;
 }
 
 std::string_view to_string(SignalState s) {
@@ -79,7 +94,9 @@ const TensorView* Scene::frame_tensor(std::size_t frame, std::string_view name) 
 bool Scene::same_content(const Scene& o) const {
   return version == o.version && name == o.name && description == o.description &&
          period == o.period && future_steps == o.future_steps && ego_size == o.ego_size &&
-         source == o.source && provenance == o.provenance && map == o.map && frames == o.frames;
+         source == o.source && provenance == o.provenance && map == o.map &&
+         drivable_area == o.drivable_area && lanes == o.lanes && route == o.route &&
+         frames == o.frames;
 }
 
 }  // namespace gw

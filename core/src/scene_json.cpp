@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -131,7 +132,109 @@ MapElement parse_map_element(const Reader& r, const json& v, const std::string& 
   return m;
 }
 
+std::vector<Point2> parse_points(const Reader& r, const json& v, const std::string& path) {
+  const json& pts = r.array(v, path);
+  std::vector<Point2> out;
+  out.reserve(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    auto p = r.numbers<2>(pts[i], Reader::index(path, i), "a point [x, y]");
+    out.push_back({p[0], p[1]});
+  }
+  return out;
+}
+
+std::vector<std::int64_t> parse_ids(const Reader& r, const json& v, const std::string& path) {
+  const json& list = r.array(v, path);
+  std::vector<std::int64_t> out;
+  out.reserve(list.size());
+  for (std::size_t i = 0; i < list.size(); ++i)
+    out.push_back(r.integer(list[i], Reader::index(path, i)));
+  return out;
+}
+
+bool parse_bool(const Reader& r, const json& v, const std::string& path) {
+  if (!v.is_boolean()) r.fail(path, "expected true or false, found " + json_fields::type_of(v));
+  return v.get<bool>();
+}
+
+DrivableArea parse_area(const Reader& r, const json& v, const std::string& path) {
+  DrivableArea a;
+  a.id = r.integer(r.member(v, "id", path), Reader::join(path, "id"));
+  const std::string kind = r.string(r.member(v, "kind", path), Reader::join(path, "kind"));
+  const auto k = parse_area_kind(kind);
+  if (!k) {
+    r.fail(Reader::join(path, "kind"),
+           "unknown kind '" + kind + "' (expected road, intersection or car_park)");
+  }
+  a.kind = *k;
+  a.polygon = parse_points(r, r.member(v, "polygon", path), Reader::join(path, "polygon"));
+  return a;
+}
+
+std::optional<LaneNeighbour> parse_neighbour(const Reader& r, const json& v,
+                                             const std::string& path) {
+  if (v.is_null()) return std::nullopt;
+  LaneNeighbour n;
+  n.id = r.integer(r.member(v, "id", path), Reader::join(path, "id"));
+  n.same_direction =
+      parse_bool(r, r.member(v, "same_direction", path), Reader::join(path, "same_direction"));
+  return n;
+}
+
+Lane parse_lane(const Reader& r, const json& v, const std::string& path) {
+  Lane l;
+  l.id = r.integer(r.member(v, "id", path), Reader::join(path, "id"));
+  l.centerline = parse_points(r, r.member(v, "centerline", path), Reader::join(path, "centerline"));
+  const auto points = [&](const char* key, std::vector<Point2>& out) {
+    if (const json* x = r.optional_member(v, key))
+      out = parse_points(r, *x, Reader::join(path, key));
+  };
+  points("left_boundary", l.left_boundary);
+  points("right_boundary", l.right_boundary);
+  points("polygon", l.polygon);
+  if (const json* x = r.optional_member(v, "successors"))
+    l.successors = parse_ids(r, *x, Reader::join(path, "successors"));
+  if (const json* x = r.optional_member(v, "predecessors"))
+    l.predecessors = parse_ids(r, *x, Reader::join(path, "predecessors"));
+  if (const json* x = r.optional_member(v, "left_neighbour"))
+    l.left = parse_neighbour(r, *x, Reader::join(path, "left_neighbour"));
+  if (const json* x = r.optional_member(v, "right_neighbour"))
+    l.right = parse_neighbour(r, *x, Reader::join(path, "right_neighbour"));
+  if (const json* x = r.optional_member(v, "intersection"))
+    l.intersection = parse_bool(r, *x, Reader::join(path, "intersection"));
+  if (const json* x = r.optional_member(v, "speed_limit"); x && !x->is_null())
+    l.speed_limit = r.number(*x, Reader::join(path, "speed_limit"));
+  return l;
+}
+
 // ---- writing ------------------------------------------------------------------------------
+
+ojson points_json(const std::vector<Point2>& pts) {
+  ojson out = ojson::array();
+  for (const auto& p : pts) out.push_back(ojson::array({p.x, p.y}));
+  return out;
+}
+
+ojson neighbour_json(const std::optional<LaneNeighbour>& n) {
+  if (!n) return nullptr;
+  return {{"id", n->id}, {"same_direction", n->same_direction}};
+}
+
+ojson lane_json(const Lane& l) {
+  ojson j = ojson::object();
+  j["id"] = l.id;
+  j["centerline"] = points_json(l.centerline);
+  if (!l.left_boundary.empty()) j["left_boundary"] = points_json(l.left_boundary);
+  if (!l.right_boundary.empty()) j["right_boundary"] = points_json(l.right_boundary);
+  if (!l.polygon.empty()) j["polygon"] = points_json(l.polygon);
+  j["successors"] = l.successors;
+  j["predecessors"] = l.predecessors;
+  j["left_neighbour"] = neighbour_json(l.left);
+  j["right_neighbour"] = neighbour_json(l.right);
+  j["intersection"] = l.intersection;
+  j["speed_limit"] = l.speed_limit ? ojson(*l.speed_limit) : ojson(nullptr);
+  return j;
+}
 
 ojson pose_json(const Pose& p) {
   return ojson::array({p.x, p.y, p.yaw});
@@ -208,10 +311,11 @@ Scene parse_scene_json(std::string_view text, const std::string& file) {
     const std::string format = r.string(r.member(root, "format", ""), "format");
     if (format != kFormatTag) r.fail("format", "expected \"gwscene\", found \"" + format + "\"");
     s.version = static_cast<int>(r.integer(r.member(root, "version", ""), "version"));
-    if (s.version != kSceneFormatVersion) {
+    if (s.version < kOldestSceneFormatVersion || s.version > kSceneFormatVersion) {
       r.fail("version", "unsupported version " + std::to_string(s.version) +
-                            " (this build reads version " + std::to_string(kSceneFormatVersion) +
-                            ")");
+                            " (this build reads versions " +
+                            std::to_string(kOldestSceneFormatVersion) + " to " +
+                            std::to_string(kSceneFormatVersion) + ")");
     }
     s.name = r.string(r.member(root, "name", ""), "name");
     if (const json* d = r.optional_member(root, "description"))
@@ -232,6 +336,22 @@ Scene parse_scene_json(std::string_view text, const std::string& file) {
     s.map.reserve(map.size());
     for (std::size_t i = 0; i < map.size(); ++i)
       s.map.push_back(parse_map_element(r, map[i], Reader::index("map", i)));
+    // Version 2's map: optional, absent from version 1 files.
+    if (const json* d = r.optional_member(root, "drivable_area")) {
+      const json& list = r.array(*d, "drivable_area");
+      for (std::size_t i = 0; i < list.size(); ++i)
+        s.drivable_area.push_back(parse_area(r, list[i], Reader::index("drivable_area", i)));
+    }
+    if (const json* l = r.optional_member(root, "lanes")) {
+      const json& list = r.array(*l, "lanes");
+      for (std::size_t i = 0; i < list.size(); ++i)
+        s.lanes.push_back(parse_lane(r, list[i], Reader::index("lanes", i)));
+    }
+    if (const json* route = r.optional_member(root, "route"))
+      s.route = parse_ids(r, *route, "route");
+    if (s.version < 2 && (!s.drivable_area.empty() || !s.lanes.empty() || !s.route.empty())) {
+      r.fail("version", "version 1 has no drivable_area, lanes or route (write version 2)");
+    }
     const json& frames = r.array(r.member(root, "frames", ""), "frames");
     s.frames.reserve(frames.size());
     for (std::size_t i = 0; i < frames.size(); ++i)
@@ -265,7 +385,9 @@ Scene load_scene(const std::string& json_path) {
 std::string scene_to_json(const Scene& s, const std::string& tensors_file) {
   ojson root = ojson::object();
   root["format"] = kFormatTag;
-  root["version"] = s.version;
+  // The version the content needs: a scene with version 2's map says 2.
+  const bool v2 = !s.drivable_area.empty() || !s.lanes.empty() || !s.route.empty();
+  root["version"] = v2 ? std::max(s.version, 2) : s.version;
   root["name"] = s.name;
   root["description"] = s.description;
   root["source"] = s.source;
@@ -283,6 +405,19 @@ std::string scene_to_json(const Scene& s, const std::string& tensors_file) {
     map.push_back({{"id", m.id}, {"type", to_string(m.type)}, {"points", std::move(pts)}});
   }
   root["map"] = std::move(map);
+  if (!s.drivable_area.empty()) {
+    ojson areas = ojson::array();
+    for (const DrivableArea& a : s.drivable_area)
+      areas.push_back(
+          {{"id", a.id}, {"kind", to_string(a.kind)}, {"polygon", points_json(a.polygon)}});
+    root["drivable_area"] = std::move(areas);
+  }
+  if (!s.lanes.empty()) {
+    ojson lanes = ojson::array();
+    for (const Lane& l : s.lanes) lanes.push_back(lane_json(l));
+    root["lanes"] = std::move(lanes);
+  }
+  if (!s.route.empty()) root["route"] = s.route;
   ojson frames = ojson::array();
   for (const auto& f : s.frames) {
     ojson agents = ojson::array();

@@ -90,6 +90,24 @@ std::string summarize_scene(const Scene& s) {
       out << " " << to_string(static_cast<MapElementType>(t)) << " " << map_counts[t];
   }
   out << "\n";
+  out << "road       ";
+  if (s.drivable_area.empty() && s.lanes.empty()) {
+    out << "no drivable area and no lanes (the driving score says n/a where it needs them)\n";
+  } else {
+    std::array<int, 3> areas{};
+    for (const auto& a : s.drivable_area) ++areas[static_cast<int>(a.kind)];
+    out << s.drivable_area.size() << " drivable areas:";
+    for (int k = 0; k < 3; ++k) {
+      if (areas[k]) out << " " << to_string(static_cast<AreaKind>(k)) << " " << areas[k];
+    }
+    int in_intersection = 0, limited = 0;
+    for (const Lane& l : s.lanes) {
+      in_intersection += l.intersection;
+      limited += l.speed_limit.has_value();
+    }
+    out << "; " << s.lanes.size() << " lanes (" << in_intersection << " in intersections, "
+        << limited << " with a speed limit); route " << s.route.size() << " lanes\n";
+  }
   std::set<std::int64_t> lights;
   std::array<int, kSignalStateCount> states{};
   for (const auto& f : s.frames) {

@@ -63,16 +63,24 @@ void check_future(const std::vector<Pose>& future, int steps, const std::string&
   for (std::size_t i = 0; i < future.size(); ++i) check_pose(future[i], file, idx(field, i));
 }
 
-// Each signal names a stop line or lane centreline of the map, at most once per frame.
-void check_signals(const std::map<std::int64_t, MapElementType>& map_types, const Frame& f,
-                   const std::string& file, const std::string& frame_field) {
+// Each signal names a stop line or lane centreline of the map, or a lane of the lane graph, at most
+// once per frame.
+void check_signals(const std::map<std::int64_t, MapElementType>& map_types,
+                   const std::set<std::int64_t>& lane_ids, const Frame& f, const std::string& file,
+                   const std::string& frame_field) {
   std::set<std::int64_t> seen;
   for (std::size_t i = 0; i < f.signals.size(); ++i) {
     const Signal& sig = f.signals[i];
     const std::string field = idx(frame_field + ".signals", i) + ".map_id";
     const auto it = map_types.find(sig.map_id);
+    if (it == map_types.end() && lane_ids.count(sig.map_id)) {
+      if (!seen.insert(sig.map_id).second)
+        throw LoadError(file, field,
+                        "lane " + std::to_string(sig.map_id) + " has two signals in this frame");
+      continue;
+    }
     if (it == map_types.end())
-      throw LoadError(file, field, "no map element has id " + std::to_string(sig.map_id));
+      throw LoadError(file, field, "no map element or lane has id " + std::to_string(sig.map_id));
     if (it->second != MapElementType::StopLine && it->second != MapElementType::LaneCenterline) {
       throw LoadError(file, field,
                       "map element " + std::to_string(sig.map_id) + " is a " +
@@ -85,6 +93,70 @@ void check_signals(const std::map<std::int64_t, MapElementType>& map_types, cons
           "map element " + std::to_string(sig.map_id) + " has two signals in this frame");
     }
   }
+}
+
+void check_points(const std::vector<Point2>& pts, std::size_t at_least, const char* what,
+                  const std::string& file, const std::string& field) {
+  for (std::size_t k = 0; k < pts.size(); ++k) check_point(pts[k].x, pts[k].y, file, idx(field, k));
+  if (pts.size() < at_least) {
+    throw LoadError(file, field,
+                    "expected at least " + std::to_string(at_least) + " points for " + what +
+                        ", found " + std::to_string(pts.size()));
+  }
+}
+
+// Version 2's map: areas and lanes with unique ids, every lane a lane refers to (successor,
+// predecessor, neighbour, the route) present, and no lane id that is also a map element's (a
+// signal names either).
+std::set<std::int64_t> check_lane_graph(const Scene& s,
+                                        const std::map<std::int64_t, MapElementType>& map_types,
+                                        const std::string& file) {
+  std::set<std::int64_t> area_ids;
+  for (std::size_t i = 0; i < s.drivable_area.size(); ++i) {
+    const DrivableArea& a = s.drivable_area[i];
+    const std::string field = idx("drivable_area", i);
+    if (!area_ids.insert(a.id).second)
+      throw LoadError(file, field + ".id", "duplicate drivable area id " + std::to_string(a.id));
+    check_points(a.polygon, 3, "a polygon", file, field + ".polygon");
+  }
+  std::set<std::int64_t> lane_ids;
+  for (std::size_t i = 0; i < s.lanes.size(); ++i) {
+    const Lane& l = s.lanes[i];
+    const std::string field = idx("lanes", i);
+    if (!lane_ids.insert(l.id).second)
+      throw LoadError(file, field + ".id", "duplicate lane id " + std::to_string(l.id));
+    if (map_types.count(l.id)) {
+      throw LoadError(file, field + ".id",
+                      "lane id " + std::to_string(l.id) + " is also a map element's");
+    }
+    check_points(l.centerline, 2, "a centerline", file, field + ".centerline");
+    check_points(l.left_boundary, 0, "a boundary", file, field + ".left_boundary");
+    check_points(l.right_boundary, 0, "a boundary", file, field + ".right_boundary");
+    if (!l.polygon.empty()) check_points(l.polygon, 3, "a polygon", file, field + ".polygon");
+    if (l.left_boundary.size() == 1 || l.right_boundary.size() == 1) {
+      throw LoadError(file, field, "a boundary needs at least 2 points");
+    }
+    if (l.speed_limit && !(*l.speed_limit > 0 && *l.speed_limit <= kMaxSceneSpeed)) {
+      throw LoadError(file, field + ".speed_limit",
+                      "expected a speed limit in (0, " + number(kMaxSceneSpeed) + "] m/s, found " +
+                          number(*l.speed_limit));
+    }
+  }
+  const auto check_ref = [&](std::int64_t id, const std::string& field) {
+    if (!lane_ids.count(id)) throw LoadError(file, field, "no lane has id " + std::to_string(id));
+  };
+  for (std::size_t i = 0; i < s.lanes.size(); ++i) {
+    const Lane& l = s.lanes[i];
+    const std::string field = idx("lanes", i);
+    for (std::size_t k = 0; k < l.successors.size(); ++k)
+      check_ref(l.successors[k], idx(field + ".successors", k));
+    for (std::size_t k = 0; k < l.predecessors.size(); ++k)
+      check_ref(l.predecessors[k], idx(field + ".predecessors", k));
+    if (l.left) check_ref(l.left->id, field + ".left_neighbour.id");
+    if (l.right) check_ref(l.right->id, field + ".right_neighbour.id");
+  }
+  for (std::size_t k = 0; k < s.route.size(); ++k) check_ref(s.route[k], idx("route", k));
+  return lane_ids;
 }
 
 }  // namespace
@@ -123,6 +195,8 @@ void validate_scene(const Scene& s, const std::string& file) {
                           std::to_string(m.points.size()));
     }
   }
+
+  const std::set<std::int64_t> lane_ids = check_lane_graph(s, map_types, file);
 
   for (std::size_t fi = 0; fi < s.frames.size(); ++fi) {
     const Frame& f = s.frames[fi];
@@ -163,7 +237,7 @@ void validate_scene(const Scene& s, const std::string& file) {
       }
       check_future(a.future, s.future_steps, file, af + ".future");
     }
-    check_signals(map_types, f, file, field);
+    check_signals(map_types, lane_ids, f, file, field);
   }
 }
 

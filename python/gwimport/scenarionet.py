@@ -23,6 +23,7 @@ import numpy as np
 
 from gwscene.scene_writer import SceneWriter
 
+from . import scenarionet_road
 from .safe_pickle import RefusedPickle, load
 
 TYPE_CLASSES = {"VEHICLE": "car", "PEDESTRIAN": "pedestrian", "CYCLIST": "bicycle",
@@ -167,7 +168,7 @@ def _lane_heading_at(lane, point):
     return math.atan2(b[1] - a[1], b[0] - a[0])
 
 
-def _add_signals(path, w, sc, ego_xy, dropped):
+def _add_signals(path, w, sc, ego_xy, dropped, lane_ids=None):
     """Each traffic light of `dynamic_map_states` as a stop line across its lane at its stop
     point. Returns [(map id, per-source-step states)]."""
     states = sc.get("dynamic_map_states")
@@ -203,7 +204,12 @@ def _add_signals(path, w, sc, ego_xy, dropped):
         h = STOP_LINE_HALF_WIDTH
         map_id = w.add_map_element("stop_line", [[stop[0] + h * nx, stop[1] + h * ny],
                                                  [stop[0] - h * nx, stop[1] - h * ny]])
-        out.append((map_id, [signal_state_for(v) for v in raw]))
+        states_of_light = [signal_state_for(v) for v in raw]
+        out.append((map_id, states_of_light))
+        # The light's lane too, when the road map has it: the driving score's red lanes.
+        lane_id = (lane_ids or {}).get(str(light.get("lane")))
+        if lane_id is not None:
+            out.append((lane_id, states_of_light))
     return out
 
 
@@ -334,7 +340,8 @@ def _add_map(path, w, sc, ego_xy, dropped):
         kind = str(feat.get("type", "")) if isinstance(feat, dict) else ""
         mtype = map_type_for(kind)
         if mtype is None:
-            dropped[f"map features of type {kind or '?'}"] += 1
+            if kind != "DRIVEWAY":  # a car park of the drivable area (scenarionet_road)
+                dropped[f"map features of type {kind or '?'}"] += 1
             continue
         raw = feat.get("polygon") if mtype == "crosswalk" else feat.get("polyline")
         if raw is None:
@@ -363,6 +370,25 @@ def _add_map(path, w, sc, ego_xy, dropped):
             w.add_map_element(mtype, piece)
             mtypes[mtype] += 1
     return mtypes
+
+
+def _add_road(w, sc, ego, idx, dropped):
+    """Lanes, drivable area and route (scenarionet_road); the report lines."""
+    steps = np.arange(int(idx[0]), len(ego["valid"]))
+    steps = steps[ego["valid"][steps]]
+    lanes, areas, route, report = scenarionet_road.build(
+        sc["map_features"], ego["position"][steps], ego["heading"][steps], MAP_CROP_METRES, dropped)
+    for lane in lanes:
+        w.add_lane(lane.id, lane.pts, polygon=scenarionet_road.ring(lane.surface),
+                   successors=lane.successors, predecessors=lane.predecessors,
+                   left_neighbour=lane.left, right_neighbour=lane.right,
+                   intersection=lane.intersection, speed_limit=lane.speed_limit)
+    for kind, polygon in areas:
+        w.add_drivable_area(kind, scenarionet_road.ring(polygon))
+    w.set_route(route)
+    if lanes:
+        w.provenance["lane_ids"] = {str(lane.id): lane.fid for lane in lanes}
+    return report, {lane.fid: lane.id for lane in lanes}
 
 
 def _add_frames(w, ego, tracks, classes, ids, idx, ts, period, future_steps, dropped, signals):
@@ -423,7 +449,8 @@ def convert(path, period=0.5, future_steps=12):
                     description=f"Imported from ScenarioNet ({dataset}, scenario {scenario_id})",
                     source="ScenarioNet import", provenance=provenance)
     mtypes = _add_map(path, w, sc, ego["position"][idx], dropped)
-    signals = _add_signals(path, w, sc, ego["position"][idx], dropped)
+    road_report, lane_ids = _add_road(w, sc, ego, idx, dropped)
+    signals = _add_signals(path, w, sc, ego["position"][idx], dropped, lane_ids)
     _add_frames(w, ego, tracks, classes, ids, idx, ts, period, future_steps, dropped, signals)
 
     per_class = Counter(classes.values())
@@ -433,8 +460,9 @@ def convert(path, period=0.5, future_steps=12):
         + (" (length and width swapped back)" if swapped else ""),
         f"  {len(classes)} tracks: " + ", ".join(f"{c} {n}" for c, n in sorted(per_class.items())),
         f"  {sum(mtypes.values())} map elements: " + ", ".join(f"{t} {n}" for t, n in sorted(mtypes.items())),
-        f"  {len(signals)} traffic lights (stop lines at their stop points)",
-    ]
+        f"  {sum(1 for m, _ in signals if m < scenarionet_road.LANE_ID_BASE)} traffic lights "
+        "(stop lines at their stop points; their lanes name them too)",
+    ] + road_report
     if dropped:
         summary.append("  dropped: " + "; ".join(f"{n} {what}" for what, n in sorted(dropped.items())))
     else:

@@ -13,7 +13,7 @@ def read_scene(json_path):
         scene = json.load(f)
     if scene.get("format") != "gwscene":
         raise ValueError(f"{json_path}: format: expected \"gwscene\"")
-    if scene.get("version") != 1:
+    if scene.get("version") not in (1, 2):
         raise ValueError(f"{json_path}: version: unsupported version {scene.get('version')}")
     tensors = {}
     if scene.get("tensors"):

@@ -8,7 +8,9 @@ import numpy as np
 
 from .safetensors_io import as_numpy, atomic_output, write_safetensors
 
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2  # 2 adds drivable_area, lanes and route; a scene without them is written as 1
+OLDEST_FORMAT_VERSION = 1
+AREA_KINDS = ("road", "intersection", "car_park")
 CLASSES = ("car", "truck", "bus", "trailer", "construction_vehicle", "bicycle", "motorcycle",
            "pedestrian", "barrier", "traffic_cone", "other")
 COMMANDS = ("left", "straight", "right")
@@ -49,6 +51,9 @@ class SceneWriter:
         self.source = source
         self.provenance = provenance
         self.map = []
+        self.drivable_area = []
+        self.lanes = []
+        self.route = []
         self.frames = []
         self.tensors = {}
         self.tensor_dtypes = {}
@@ -61,13 +66,50 @@ class SceneWriter:
                          "points": [_floats(p, 2, "map point") for p in pts]})
         return self.map[-1]["id"]
 
+    def add_drivable_area(self, kind, polygon, id=None):
+        """A polygon where the ego may drive: kind "road", "intersection" or "car_park"."""
+        if kind not in AREA_KINDS:
+            raise ValueError(f"drivable area kind must be one of {AREA_KINDS}, not {kind!r}")
+        pts = as_numpy(polygon).reshape(-1, 2)
+        self.drivable_area.append({"id": int(len(self.drivable_area) if id is None else id), "kind": kind,
+                                   "polygon": [_floats(p, 2, "area point") for p in pts]})
+        return self.drivable_area[-1]["id"]
+
+    def add_lane(self, id, centerline, left_boundary=None, right_boundary=None, polygon=None,
+                 successors=(), predecessors=(), left_neighbour=None, right_neighbour=None,
+                 intersection=False, speed_limit=None):
+        """One lane of the lane graph; neighbours are (lane id, same_direction) pairs."""
+        def points(values, what):
+            return [_floats(p, 2, what) for p in as_numpy(values).reshape(-1, 2)]
+
+        def neighbour(n):
+            return None if n is None else {"id": int(n[0]), "same_direction": bool(n[1])}
+
+        lane = {"id": int(id), "centerline": points(centerline, "lane centerline")}
+        for key, value in (("left_boundary", left_boundary), ("right_boundary", right_boundary),
+                           ("polygon", polygon)):
+            if value is not None and len(value):
+                lane[key] = points(value, f"lane {key}")
+        lane.update({"successors": [int(x) for x in successors],
+                     "predecessors": [int(x) for x in predecessors],
+                     "left_neighbour": neighbour(left_neighbour),
+                     "right_neighbour": neighbour(right_neighbour),
+                     "intersection": bool(intersection),
+                     "speed_limit": None if speed_limit is None else float(speed_limit)})
+        self.lanes.append(lane)
+        return lane["id"]
+
+    def set_route(self, lane_ids):
+        self.route = [int(x) for x in lane_ids]
+
     def add_frame(self, timestamp, ego_pose, ego_velocity, ego_future, agents, command="straight",
                   ego_acceleration=(0.0, 0.0), tensors=None, dtype="F32", signals=None):
         """Append a frame. `agents` is a list of dicts with keys id, class, size (l, w, h),
         pose (x, y, yaw), velocity (vx, vy), future (k×3 poses) and optionally score.
         `tensors` maps per-frame tensor names (FRAME_TENSORS) to arrays; row i of an N-row
         tensor belongs to agents[i]. dtype is "F32", "F16" or "BF16" for this frame's tensors.
-        `signals` lists (map element id, state) pairs: the traffic lights seen in this frame."""
+        `signals` lists (map element or lane id, state) pairs: the traffic lights seen in this
+        frame."""
         if command not in COMMANDS:
             raise ValueError(f"command must be one of {COMMANDS}, not {command!r}")
         index = len(self.frames)
@@ -106,12 +148,16 @@ class SceneWriter:
             self.tensor_dtypes[full] = dtype
 
     def write(self, json_path):
-        doc = {"format": "gwscene", "version": FORMAT_VERSION, "name": self.name,
-               "description": self.description, "source": self.source}
+        v2 = bool(self.drivable_area or self.lanes or self.route)
+        doc = {"format": "gwscene", "version": FORMAT_VERSION if v2 else OLDEST_FORMAT_VERSION,
+               "name": self.name, "description": self.description, "source": self.source}
         if self.provenance is not None:
             doc["provenance"] = self.provenance
         doc.update({"period": self.period, "future_steps": self.future_steps,
-                    "ego_size": self.ego_size, "map": self.map, "frames": self.frames})
+                    "ego_size": self.ego_size, "map": self.map})
+        if v2:
+            doc.update({"drivable_area": self.drivable_area, "lanes": self.lanes, "route": self.route})
+        doc["frames"] = self.frames
         write_scene_document(json_path, doc, self.tensors, self.tensor_dtypes)
 
 

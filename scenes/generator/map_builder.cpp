@@ -54,4 +54,55 @@ std::int64_t MapBuilder::stop_line(const Path& p, double s, double left, double 
   return elements_.back().id;
 }
 
+std::int64_t MapBuilder::lane(const Path& p, double lateral, double s0, double s1, double width,
+                              std::optional<double> speed_limit, bool intersection) {
+  Lane l;
+  l.id = kFirstLaneId + static_cast<std::int64_t>(graph_.lanes.size());
+  l.centerline = p.offset_points(lateral, s0, s1, 2.0);
+  l.left_boundary = p.offset_points(lateral + width / 2, s0, s1, 2.0);
+  l.right_boundary = p.offset_points(lateral - width / 2, s0, s1, 2.0);
+  l.speed_limit = speed_limit;
+  l.intersection = intersection;
+  graph_.lanes.push_back(std::move(l));
+  return graph_.lanes.back().id;
+}
+
+std::int64_t MapBuilder::lane_through(const std::vector<Point2>& centerline, double width,
+                                      std::optional<double> speed_limit, bool intersection) {
+  return lane(Path(centerline), 0.0, 0.0, Path(centerline).length(), width, speed_limit,
+              intersection);
+}
+
+Lane& MapBuilder::lane_by_id(std::int64_t id) {
+  return graph_.lanes.at(static_cast<std::size_t>(id - kFirstLaneId));
+}
+
+void MapBuilder::connect(std::int64_t from, std::int64_t to) {
+  lane_by_id(from).successors.push_back(to);
+  lane_by_id(to).predecessors.push_back(from);
+}
+
+void MapBuilder::beside(std::int64_t left, std::int64_t right) {
+  lane_by_id(right).left = LaneNeighbour{left, true};
+  lane_by_id(left).right = LaneNeighbour{right, true};
+}
+
+void MapBuilder::opposite(std::int64_t a, std::int64_t b) {
+  lane_by_id(a).left = LaneNeighbour{b, false};
+  lane_by_id(b).left = LaneNeighbour{a, false};
+}
+
+void MapBuilder::area(AreaKind kind, std::vector<Point2> polygon) {
+  graph_.drivable_area.push_back(
+      {static_cast<std::int64_t>(graph_.drivable_area.size()), kind, std::move(polygon)});
+}
+
+void MapBuilder::road_area(const Path& p, double right, double left, double s0, double s1,
+                           AreaKind kind) {
+  std::vector<Point2> ring = p.offset_points(left, s0, s1, 2.0);
+  std::vector<Point2> back = p.offset_points(right, s0, s1, 2.0);
+  ring.insert(ring.end(), back.rbegin(), back.rend());
+  area(kind, std::move(ring));
+}
+
 }  // namespace gw::gen

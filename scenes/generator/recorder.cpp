@@ -19,7 +19,7 @@ struct Sample {
 }  // namespace
 
 Scene record_scene(Simulation& sim, const RecordingSpec& spec, std::vector<MapElement> map,
-                   double warmup) {
+                   RoadGraph graph, double warmup) {
   const int total = spec.frames + spec.future_steps;
   const int steps_per_period = static_cast<int>(std::lround(spec.period / sim.dt));
   std::vector<Sample> samples;
@@ -58,8 +58,19 @@ Scene record_scene(Simulation& sim, const RecordingSpec& spec, std::vector<MapEl
   scene.future_steps = spec.future_steps;
   scene.ego_size = spec.ego_size;
   scene.map = std::move(map);
-  for (auto& m : scene.map) {
-    for (auto& p : m.points) p = {quantize(p.x, 1e-3), quantize(p.y, 1e-3)};
+  const auto quantize_points = [](std::vector<Point2>& pts) {
+    for (auto& p : pts) p = {quantize(p.x, 1e-3), quantize(p.y, 1e-3)};
+  };
+  for (auto& m : scene.map) quantize_points(m.points);
+  scene.drivable_area = std::move(graph.drivable_area);
+  scene.lanes = std::move(graph.lanes);
+  scene.route = std::move(graph.route);
+  for (auto& a : scene.drivable_area) quantize_points(a.polygon);
+  for (auto& l : scene.lanes) {
+    quantize_points(l.centerline);
+    quantize_points(l.left_boundary);
+    quantize_points(l.right_boundary);
+    quantize_points(l.polygon);
   }
   for (int k = 0; k < spec.frames; ++k) {
     const Sample& smp = samples[static_cast<std::size_t>(k)];
@@ -91,8 +102,11 @@ Scene record_scene(Simulation& sim, const RecordingSpec& spec, std::vector<MapEl
       s.future = future_of(k, a.id);
       f.agents.push_back(std::move(s));
     }
-    for (const SignalHead& head : sim.signal_heads)
-      f.signals.push_back({head.stop_line_id, head.state_at(k * spec.period)});
+    for (const SignalHead& head : sim.signal_heads) {
+      const SignalState state = head.state_at(k * spec.period);
+      f.signals.push_back({head.stop_line_id, state});
+      for (std::int64_t lane : head.lane_ids) f.signals.push_back({lane, state});
+    }
     scene.frames.push_back(std::move(f));
   }
   if (spec.detections) apply_detection_noise(scene, *spec.detections);

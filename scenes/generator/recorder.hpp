@@ -6,6 +6,7 @@
 
 #include "detection_noise.hpp"
 #include "gw/scene.hpp"
+#include "map_builder.hpp"
 #include "traffic.hpp"
 
 namespace gw::gen {
@@ -28,6 +29,6 @@ struct RecordingSpec {
 // Runs a simulation from t = -warmup to the end of the last frame's future, snapshots it every
 // period and turns the snapshots into a scene with ground-truth futures and commands.
 Scene record_scene(Simulation& sim, const RecordingSpec& spec, std::vector<MapElement> map,
-                   double warmup = kWarmup);
+                   RoadGraph graph = {}, double warmup = kWarmup);
 
 }  // namespace gw::gen

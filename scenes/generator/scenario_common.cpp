@@ -170,13 +170,19 @@ Path reversed_offset(const Path& p, double lateral) {
   return Path(std::move(pts));
 }
 
-void add_one_way_road(MapBuilder& map, const Path& p, const std::vector<double>& lanes,
-                      double lane_width, double s0, double s1) {
+std::vector<std::int64_t> add_one_way_road(MapBuilder& map, const Path& p,
+                                           const std::vector<double>& lanes, double lane_width,
+                                           double s0, double s1, double speed_limit) {
   for (double d : lanes) map.centerline(p, d, s0, s1);
   for (std::size_t i = 0; i + 1 < lanes.size(); ++i)
     map.divider(p, 0.5 * (lanes[i] + lanes[i + 1]), s0, s1);
   map.boundary(p, lanes.front() - lane_width / 2, s0, s1);
   map.boundary(p, lanes.back() + lane_width / 2, s0, s1);
+  std::vector<std::int64_t> ids;
+  for (double d : lanes) ids.push_back(map.lane(p, d, s0, s1, lane_width, speed_limit));
+  for (std::size_t i = 0; i + 1 < ids.size(); ++i) map.beside(ids[i + 1], ids[i]);
+  map.road_area(p, lanes.front() - lane_width / 2, lanes.back() + lane_width / 2, s0, s1);
+  return ids;
 }
 
 std::string provenance(const std::string& kind, std::uint64_t seed, bool randomized,

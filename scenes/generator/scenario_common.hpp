@@ -59,9 +59,11 @@ std::optional<std::pair<double, double>> first_crossing(const Path& a, const Pat
 // The same road run the other way, offset to the left by `lateral` (e.g. the oncoming lane).
 Path reversed_offset(const Path& p, double lateral);
 
-// The road's lanes, dividers and edges for lanes of one direction at `lanes` offsets.
-void add_one_way_road(MapBuilder& map, const Path& p, const std::vector<double>& lanes,
-                      double lane_width, double s0, double s1);
+// The road's lanes, dividers and edges for lanes of one direction at `lanes` offsets (rightmost
+// first), its lane graph and its surface; returns the lanes' ids in the same order.
+std::vector<std::int64_t> add_one_way_road(MapBuilder& map, const Path& p,
+                                           const std::vector<double>& lanes, double lane_width,
+                                           double s0, double s1, double speed_limit);
 
 std::string provenance(const std::string& kind, std::uint64_t seed, bool randomized,
                        const std::map<std::string, double>& knobs);

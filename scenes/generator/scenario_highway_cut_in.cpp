@@ -92,7 +92,8 @@ Scene build_highway_cut_in(const ScenarioRequest& r) {
                  0.3});
 
   MapBuilder map;
-  add_one_way_road(map, road, lanes, lane_w, 0, road.length());
+  const auto lane_ids = add_one_way_road(map, road, lanes, lane_w, 0, road.length(), 30.0);
+  map.route({lane_ids[1]});
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;
@@ -104,7 +105,7 @@ Scene build_highway_cut_in(const ScenarioRequest& r) {
                         .left_kerb = 2.5 * lane_w},
                        spec, k);
   spec.provenance = provenance("highway_cut_in", r.seed, r.randomized, k);
-  return record_scene(sim, spec, map.take());
+  return record_scene(sim, spec, map.take(), map.take_graph());
 }
 
 }  // namespace gw::gen

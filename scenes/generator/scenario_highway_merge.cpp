@@ -69,6 +69,19 @@ Scene build_highway_merge(const ScenarioRequest& r) {
   map.centerline(rp, 0, 0, s_merge_ramp);
   map.boundary(rp, lane_w / 2, 0, s_merge_ramp - 45);
   map.boundary(rp, -lane_w / 2, 0, s_merge_ramp + 40);
+  // The lane graph: the ramp joins the right lane where its centerline meets it.
+  constexpr double kLimit = 27.8;
+  const auto right_before = map.lane(main, 0, 0, s_merge_main, lane_w, kLimit);
+  const auto right_after = map.lane(main, 0, s_merge_main, main.length(), lane_w, kLimit);
+  const auto left = map.lane(main, lane_w, 0, main.length(), lane_w, kLimit);
+  const auto ramp_lane = map.lane(rp, 0, 0, s_merge_ramp, lane_w, 22.2);
+  map.connect(right_before, right_after);
+  map.connect(ramp_lane, right_after);
+  map.beside(left, right_before);
+  map.beside(left, right_after);
+  map.road_area(main, -lane_w / 2, 1.5 * lane_w, 0, main.length());
+  map.road_area(rp, -lane_w / 2, lane_w / 2, 0, s_merge_ramp + 40);
+  map.route({ramp_lane, right_after});
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;
@@ -80,7 +93,7 @@ Scene build_highway_merge(const ScenarioRequest& r) {
                         .parked_rows = false},
                        spec, k);
   spec.provenance = provenance("highway_merge", r.seed, r.randomized, k);
-  return record_scene(sim, spec, map.take());
+  return record_scene(sim, spec, map.take(), map.take_graph());
 }
 
 }  // namespace gw::gen

@@ -65,7 +65,8 @@ Scene build_overtake_slow_vehicle(const ScenarioRequest& r) {
                 {0, 0.0, -300, ego_s - 30, 30, 60, k["ego_speed"], 1.0, 0.1, {}, lanes, 0.5});
 
   MapBuilder map;
-  add_one_way_road(map, road, lanes, lane_w, 0, road.length());
+  const auto lane_ids = add_one_way_road(map, road, lanes, lane_w, 0, road.length(), 19.4);
+  map.route({lane_ids[0]});
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;
@@ -77,7 +78,7 @@ Scene build_overtake_slow_vehicle(const ScenarioRequest& r) {
                         .left_kerb = 1.5 * lane_w},
                        spec, k);
   spec.provenance = provenance("overtake_slow_vehicle", r.seed, r.randomized, k);
-  return record_scene(sim, spec, map.take());
+  return record_scene(sim, spec, map.take(), map.take_graph());
 }
 
 }  // namespace gw::gen

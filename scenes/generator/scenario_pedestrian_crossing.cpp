@@ -75,6 +75,11 @@ Scene build_pedestrian_crossing(const ScenarioRequest& r) {
   map.crosswalk(sim.paths[0], cx - x0, 4.0, 1.5 * lane_w, -lane_w / 2);
   map.stop_line(sim.paths[0], cx - x0 - 3.0, lane_w / 2, -lane_w / 2);
   map.stop_line(sim.paths[1], len - (cx - x0) - 3.0, lane_w / 2, -lane_w / 2);
+  const auto eastbound = map.lane(sim.paths[0], 0, 0, len, lane_w, 13.9);
+  const auto westbound = map.lane(sim.paths[1], 0, 0, len, lane_w, 13.9);
+  map.opposite(eastbound, westbound);
+  map.road_area(sim.paths[0], -lane_w / 2, 1.5 * lane_w, 0, len);
+  map.route({eastbound});
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;
@@ -87,7 +92,7 @@ Scene build_pedestrian_crossing(const ScenarioRequest& r) {
                         .pavement = true},
                        spec, k);
   spec.provenance = provenance("pedestrian_crossing", r.seed, r.randomized, k);
-  return record_scene(sim, spec, map.take());
+  return record_scene(sim, spec, map.take(), map.take_graph());
 }
 
 }  // namespace gw::gen

@@ -53,6 +53,68 @@ void add_intersection_map(MapBuilder& map, double reach) {
   line(T::StopLine, {sl, 0}, {sl, edge});
 }
 
+// The intersection's lane graph and surface: an inbound and an outbound lane on each arm and a
+// connector for every straight, left and right movement through the box. Returns the route of
+// the ego's left turn from the south arm to the west one.
+std::vector<std::int64_t> add_intersection_lanes(MapBuilder& map, double reach) {
+  const double box = 7.0, half = 1.75, w = 3.5;
+  constexpr double kLimit = 13.9;
+  struct Arm {
+    double heading;  // of the traffic leaving the box along this arm
+    std::int64_t in = 0, out = 0;
+  };
+  // Arms by the direction pointing away from the centre: east, north, west, south.
+  std::vector<Arm> arms = {{0}, {kPi / 2}, {kPi}, {-kPi / 2}};
+  const auto along = [](double heading, double lon, double lat) {
+    return Point2{lon * std::cos(heading) - lat * std::sin(heading),
+                  lon * std::sin(heading) + lat * std::cos(heading)};
+  };
+  for (Arm& a : arms) {
+    // Outbound: from the box edge outwards, on the right of the arm's axis.
+    const Point2 o0 = along(a.heading, box, -half);
+    a.out = map.lane_through(PathBuilder(o0.x, o0.y, a.heading, 2.0).straight(reach - box).points(),
+                             w, kLimit, false);
+    // Inbound: towards the box, on the other side.
+    const Point2 i0 = along(a.heading, reach, half);
+    a.in = map.lane_through(
+        PathBuilder(i0.x, i0.y, a.heading + kPi, 2.0).straight(reach - box).points(), w, kLimit,
+        false);
+    map.opposite(a.in, a.out);
+    const Point2 r0 = along(a.heading, box, -w), r1 = along(a.heading, reach, -w);
+    const Point2 l1 = along(a.heading, reach, w), l0 = along(a.heading, box, w);
+    map.area(AreaKind::Road, {r0, r1, l1, l0});
+  }
+  // The box without the kerbs' quarter circles at its corners.
+  std::vector<Point2> ring;
+  for (int c = 0; c < 4; ++c) {
+    const double heading = c * kPi / 2;  // corner between arm c and arm c + 1
+    const Point2 centre = along(heading, box, box);
+    for (int i = 0; i <= 8; ++i) {
+      const double phi = heading + kPi + kPi / 2 - i * (kPi / 2) / 8;
+      ring.push_back({centre.x + 3.5 * std::cos(phi), centre.y + 3.5 * std::sin(phi)});
+    }
+  }
+  map.area(AreaKind::Intersection, ring);
+
+  std::vector<std::int64_t> route;
+  for (std::size_t from = 0; from < arms.size(); ++from) {
+    const double heading = arms[from].heading + kPi;  // entering the box
+    const Point2 start = along(arms[from].heading, box, half);
+    for (int turn : {0, 1, -1}) {
+      PathBuilder pb(start.x, start.y, heading, 0.5);
+      if (turn == 0) pb.straight(2 * box);
+      if (turn == 1) pb.arc(box + half, kPi / 2);
+      if (turn == -1) pb.arc(box - half, -kPi / 2);
+      const std::size_t to = (from + 6 + static_cast<std::size_t>(turn + 4)) % 4;
+      const auto connector = map.lane_through(pb.points(), w, kLimit, true);
+      map.connect(arms[from].in, connector);
+      map.connect(connector, arms[to].out);
+      if (from == 3 && turn == 1) route = {arms[from].in, connector, arms[to].out};
+    }
+  }
+  return route;
+}
+
 }  // namespace
 
 // The ego comes from the south and turns left across a stream of oncoming traffic with no
@@ -135,6 +197,7 @@ Scene build_unprotected_left_turn(const ScenarioRequest& r) {
   map.centerline(sim.paths[2], 0, 0, sim.paths[2].length());
   map.centerline(sim.paths[3], 0, 0, sim.paths[3].length());
   map.centerline(sim.paths[4], 0, 0, sim.paths[4].length());
+  map.route(add_intersection_lanes(map, reach));
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;
@@ -147,7 +210,7 @@ Scene build_unprotected_left_turn(const ScenarioRequest& r) {
                         .pavement = true},
                        spec, k);
   spec.provenance = provenance("unprotected_left_turn", r.seed, r.randomized, k);
-  return record_scene(sim, spec, map.take());
+  return record_scene(sim, spec, map.take(), map.take_graph());
 }
 
 }  // namespace gw::gen

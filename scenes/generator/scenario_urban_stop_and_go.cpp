@@ -105,8 +105,32 @@ Scene build_urban_stop_and_go(const ScenarioRequest& r) {
   map.divider(east, 1.5 * lane_w, 0, east.length());
   map.boundary(east, -(lane_w / 2 + parking), 0, east.length());
   map.boundary(east, 1.5 * lane_w + parking, 0, east.length());
-  for (const auto& sig : signals)
-    sim.signal_heads.push_back({map.stop_line(east, sig.s_line, lane_w / 2, -lane_w / 2), sig});
+  // The lane graph: the eastbound lane is cut at each stop line by a short connector through the
+  // junction it guards, which the light controls; the westbound lane runs through.
+  constexpr double kLimit = 13.9, kJunction = 6.0;
+  const double right_kerb = -(lane_w / 2 + parking), left_kerb = 1.5 * lane_w + parking;
+  const auto westbound = map.lane(sim.paths[1], 0, 0, sim.paths[1].length(), lane_w, kLimit);
+  std::vector<std::int64_t> route;
+  double s_from = 0;
+  for (const auto& sig : signals) {
+    const double s_end = std::min(sig.s_line + kJunction, east.length());
+    route.push_back(map.lane(east, 0, s_from, sig.s_line, lane_w, kLimit));
+    route.push_back(map.lane(east, 0, sig.s_line, s_end, lane_w, kLimit, true));
+    map.area(AreaKind::Intersection, [&] {
+      std::vector<Point2> ring = east.offset_points(left_kerb, sig.s_line, s_end, 1.0);
+      const auto back = east.offset_points(right_kerb, sig.s_line, s_end, 1.0);
+      ring.insert(ring.end(), back.rbegin(), back.rend());
+      return ring;
+    }());
+    sim.signal_heads.push_back(
+        {map.stop_line(east, sig.s_line, lane_w / 2, -lane_w / 2), sig, {route.back()}});
+    s_from = s_end;
+  }
+  route.push_back(map.lane(east, 0, s_from, east.length(), lane_w, kLimit));
+  for (std::size_t i = 0; i + 1 < route.size(); ++i) map.connect(route[i], route[i + 1]);
+  for (std::int64_t piece : route) map.opposite(piece, westbound);
+  map.road_area(east, right_kerb, left_kerb, 0, east.length());
+  map.route(route);
   RecordingSpec spec;
   spec.name = r.name;
   spec.description = r.description;
@@ -121,7 +145,7 @@ Scene build_urban_stop_and_go(const ScenarioRequest& r) {
                         .pavement = true},
                        spec, k);
   spec.provenance = provenance("urban_stop_and_go", r.seed, r.randomized, k);
-  return record_scene(sim, spec, map.take());
+  return record_scene(sim, spec, map.take(), map.take_graph());
 }
 
 }  // namespace gw::gen

@@ -57,6 +57,7 @@ struct SignalHead {
   static constexpr double kYellowSeconds = 2.0;
   std::int64_t stop_line_id = 0;
   SignalRule rule;
+  std::vector<std::int64_t> lane_ids;  // the lanes past the stop line that the light controls
   SignalState state_at(double t) const {
     if (rule.is_red(t)) return SignalState::Red;
     return rule.is_red(t + kYellowSeconds) ? SignalState::Yellow : SignalState::Green;

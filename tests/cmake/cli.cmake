@@ -1,6 +1,7 @@
 # gwdebug info, generate and the top-level options; the sources' formatting.
 gw_cli_test(info_builtin 0 "frames +40 at 0.500 s" info ${BUILTIN}/highway_cut_in.gwscene.json)
-gw_cli_test(info_traffic_lights 0 "signals +2 traffic lights. states over the frames: red [0-9]+ yellow [0-9]+ green" info ${BUILTIN}/urban_stop_and_go.gwscene.json)
+gw_cli_test(info_road_map 0 "road +[0-9]+ drivable areas: road [0-9]+ intersection [0-9]+. [0-9]+ lanes \\([0-9]+ in intersections, [0-9]+ with a speed limit\\). route [0-9]+ lanes" info ${BUILTIN}/unprotected_left_turn.gwscene.json)
+gw_cli_test(info_traffic_lights 0 "signals +4 traffic lights. states over the frames: red [0-9]+ yellow [0-9]+ green" info ${BUILTIN}/urban_stop_and_go.gwscene.json)
 gw_cli_test(info_weights 0 "model +C 16, heads 2, M 3" info ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/head_small/weights.safetensors)
 add_test(NAME cli_open_without_display
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY

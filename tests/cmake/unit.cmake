@@ -35,6 +35,15 @@ target_compile_options(gwcore_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-uninit
 
 gw_add_gtest(gwscenes_tests scenes/test_generator.cpp scenes/test_clutter.cpp)
 
+# The map, the NAVSIM simulation and the driving score.
+gw_add_gtest(gwscore_tests
+  score/test_savitzky_golay.cpp
+  score/test_comfort.cpp
+  score/test_pdm_scorer.cpp
+  score/test_pdm_closed.cpp
+  score/test_driving_score.cpp
+)
+
 gw_add_gtest(gwmodel_tests
   model/test_head_parity.cpp
   model/test_model_config.cpp

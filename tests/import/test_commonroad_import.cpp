@@ -289,11 +289,20 @@ TEST(CommonRoadSignals, ALightsCycleBecomesAStateEveryFrameOnTheElementsItContro
   for (std::size_t k = 0; k < s.frames.size(); ++k) {
     SCOPED_TRACE("frame " + std::to_string(k));
     const Frame& f = s.frames[k];
-    ASSERT_EQ(f.signals.size(), 2u);
+    // The two elements, and the two lanes of the lanelets that refer to the light (the driving
+    // score's red lanes).
+    ASSERT_EQ(f.signals.size(), 4u);
     ASSERT_TRUE(f.find_signal(stop_line));
     ASSERT_TRUE(f.find_signal(lane2));
     EXPECT_EQ(f.find_signal(stop_line)->state, expected[k]);
     EXPECT_EQ(f.find_signal(lane2)->state, expected[k]);
+    int on_lanes = 0;
+    for (const Signal& sig : f.signals) {
+      if (!s.find_lane(sig.map_id)) continue;
+      ++on_lanes;
+      EXPECT_EQ(sig.state, expected[k]);
+    }
+    EXPECT_EQ(on_lanes, 2);
   }
   bool reported = false;
   for (const auto& line : r.lines)

@@ -11,7 +11,9 @@
 
 namespace gw {
 
-inline constexpr int kSceneFormatVersion = 1;
+// 2 adds the drivable area, the lane graph and the route (all optional); 1 still reads.
+inline constexpr int kSceneFormatVersion = 2;
+inline constexpr int kOldestSceneFormatVersion = 1;
 
 enum class AgentClass {
   Car,
@@ -113,6 +115,42 @@ struct MapElement {
   bool operator==(const MapElement&) const = default;
 };
 
+// What a drivable-area polygon is (NAVSIM's drivable layers: roadblock, intersection, car park).
+enum class AreaKind { Road, Intersection, CarPark };
+std::string_view to_string(AreaKind k);
+std::optional<AreaKind> parse_area_kind(std::string_view s);
+
+// A polygon where the ego may drive. The area is the union of these; its rings are simple (last
+// point != first) and may overlap each other.
+struct DrivableArea {
+  std::int64_t id = 0;
+  AreaKind kind = AreaKind::Road;
+  std::vector<Point2> polygon;
+  bool operator==(const DrivableArea&) const = default;
+};
+
+// A lane's neighbour beside it, and whether traffic there goes the same way.
+struct LaneNeighbour {
+  std::int64_t id = 0;
+  bool same_direction = true;
+  bool operator==(const LaneNeighbour&) const = default;
+};
+
+// One lane of the lane graph: its centerline in the driving direction, its boundaries where known,
+// its surface (the ring between the boundaries where not given), the lanes it leads to and comes
+// from, its neighbours, whether it lies in an intersection (a connector), and its speed limit.
+struct Lane {
+  std::int64_t id = 0;
+  std::vector<Point2> centerline;                     // >= 2 points, in the driving direction
+  std::vector<Point2> left_boundary, right_boundary;  // may be empty
+  std::vector<Point2> polygon;                        // may be empty: then from the boundaries
+  std::vector<std::int64_t> successors, predecessors;
+  std::optional<LaneNeighbour> left, right;
+  bool intersection = false;
+  std::optional<double> speed_limit;  // m/s
+  bool operator==(const Lane&) const = default;
+};
+
 // Names of the optional per-frame tensors recorded from a user's model, and their shapes.
 // N = agents in the frame (row i is frame.agents[i]), C, M, M_ego, P, T consistent across frames.
 namespace tensor_names {
@@ -148,7 +186,14 @@ struct Scene {
   std::string source;      // free text: "generator", "scenarionet:nuscenes", ...
   std::string provenance;  // compact JSON text describing how the scene was made (may be empty)
   std::vector<MapElement> map;
+  // Version 2: where the ego may drive, the lane graph and the lanes the ego is meant to follow
+  // (in order). Empty in scenes that do not know them: the driving score then says "n/a".
+  std::vector<DrivableArea> drivable_area;
+  std::vector<Lane> lanes;
+  std::vector<std::int64_t> route;
   std::vector<Frame> frames;
+
+  const Lane* find_lane(std::int64_t id) const;
 
   // Present when the scene has a tensor part; views stay valid while the scene lives.
   std::shared_ptr<const SafeTensorsFile> tensors;

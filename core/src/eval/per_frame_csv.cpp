@@ -45,13 +45,19 @@ std::vector<std::string> per_frame_columns() {
     for (int h = 1; h <= 6; ++h) c.push_back(m + std::to_string(h) + "s");
   }
   c.emplace_back("partner_role");
+  for (int i = 0; i < score::kSubScores; ++i)
+    c.emplace_back(score::column_name(static_cast<score::SubScore>(i)));
+  for (const char* m : {"pdms", "epdms", "ep_v1", "ttc_v1", "score_filtered", "score_reason"})
+    c.emplace_back(m);
   return c;
 }
 
 namespace {
 
-// Files written before the partner_role column read as before, without it.
+// Files written before the partner_role column read as before, without it, and those before the
+// driving score without its columns.
 constexpr std::size_t kColumnsWithoutRole = 35;
+constexpr std::size_t kColumnsWithoutScore = 36;
 
 constexpr std::pair<debug::AgentFrameRole, std::string_view> kRoleTokens[] = {
     {debug::AgentFrameRole::Neighbour, "neighbour"},
@@ -136,6 +142,31 @@ class LineReader {
   const std::vector<std::string>& fields_;
 };
 
+// A score in [0, 1] or nothing.
+std::optional<double> unit_score(const LineReader& in, std::size_t c) {
+  const double v = in.number(c);
+  if (std::isnan(v)) return std::nullopt;
+  if (v < 0 || v > 1) in.fail(c, "a score in [0, 1], found '" + in.text(c) + "'");
+  return v;
+}
+
+// The driving-score columns from `first` on; nothing when they are all empty.
+std::optional<DrivingScores> parse_driving(const LineReader& in, std::size_t first) {
+  bool any = false;
+  for (std::size_t c = first; c < in.columns(); ++c) any = any || !in.text(c).empty();
+  if (!any) return std::nullopt;
+  DrivingScores d;
+  std::size_t c = first;
+  for (auto& v : d.sub) v = unit_score(in, c++);
+  d.pdms = unit_score(in, c++);
+  d.epdms = unit_score(in, c++);
+  d.ep_v1 = unit_score(in, c++);
+  d.ttc_v1 = unit_score(in, c++);
+  d.filtered = in.text(c++);
+  d.reason = in.text(c++);
+  return d;
+}
+
 FrameResult parse_result(const LineReader& in) {
   FrameResult r;
   r.scene = in.text(0);
@@ -193,14 +224,20 @@ FrameResult parse_result(const LineReader& in) {
     }
     if (r.partner_id < 0) in.fail(kColumnsWithoutRole, "a partner role without a partner_id");
   }
+  if (in.columns() > kColumnsWithoutScore) r.driving = parse_driving(in, kColumnsWithoutScore);
   return r;
 }
 
 }  // namespace
 
 std::string per_frame_csv(const std::vector<FrameResult>& rows) {
+  // Runs without --score navsim write the columns of before, which every older reader reads.
+  const bool scored =
+      std::any_of(rows.begin(), rows.end(), [](const FrameResult& r) { return r.driving; });
+  std::vector<std::string> columns = per_frame_columns();
+  if (!scored) columns.resize(kColumnsWithoutScore);
   std::string out;
-  for (const std::string& c : per_frame_columns()) out += (out.empty() ? "" : ",") + c;
+  for (const std::string& c : columns) out += (out.empty() ? "" : ",") + c;
   out += "\n";
   for (const FrameResult& r : rows) {
     out += csv_field(r.scene) + "," + std::to_string(r.frame) + "," + fixed(r.timestamp, "%.3f") +
@@ -226,6 +263,18 @@ std::string per_frame_csv(const std::vector<FrameResult>& rows) {
     }
     out += ",";
     out += role_token(r.partner_role);
+    const auto score_field = [&](const std::optional<double>& v) {
+      out += ",";
+      if (v) out += exact(*v);
+    };
+    if (r.driving) {
+      for (const auto& v : r.driving->sub) score_field(v);
+      for (const auto& v : {r.driving->pdms, r.driving->epdms, r.driving->ep_v1, r.driving->ttc_v1})
+        score_field(v);
+      out += "," + csv_field(r.driving->filtered) + "," + csv_field(r.driving->reason);
+    } else if (scored) {
+      out += std::string(score::kSubScores + 6, ',');
+    }
     out += "\n";
   }
   return out;
@@ -246,9 +295,10 @@ std::vector<FrameResult> read_per_frame_csv(const std::string& text, const std::
     if (!split_line(line, fields))
       throw LoadError(source, "line " + std::to_string(line_no), "a quoted field is not closed");
     if (line_no == 1) {
-      const bool without_role = fields.size() == kColumnsWithoutRole &&
-                                std::equal(fields.begin(), fields.end(), names.begin());
-      if (without_role) names.resize(kColumnsWithoutRole);
+      for (const std::size_t older : {kColumnsWithoutRole, kColumnsWithoutScore}) {
+        if (fields.size() == older && std::equal(fields.begin(), fields.end(), names.begin()))
+          names.resize(older);
+      }
       if (fields != names) {
         throw LoadError(source, "line 1",
                         "not a per-frame file of gwdebug eval --per-frame (expected the columns "

@@ -1,5 +1,6 @@
 #include "gw/eval/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -35,6 +36,14 @@ std::string csv_table(const std::vector<EvalRow>& rows) {
     for (int h = 1; h <= 6; ++h) out << "," << kind << h << "s";
     out << "," << kind << "avg";
   }
+  // The driving-score columns only when a row was scored (--score navsim).
+  const bool scored =
+      std::any_of(rows.begin(), rows.end(), [](const EvalRow& r) { return r.driving; });
+  if (scored) {
+    for (int i = 0; i < score::kSubScores; ++i)
+      out << "," << score::column_name(static_cast<score::SubScore>(i));
+    out << ",pdms,epdms";
+  }
   out << "\n";
   for (const EvalRow& r : rows) {
     out << csv_field(r.method) << "," << r.scenes << "," << r.frames;
@@ -45,7 +54,16 @@ std::string csv_table(const std::vector<EvalRow>& rows) {
     for (double v : r.collision_moving) out << "," << num(v, 4);
     out << "," << num(r.collision_moving_avg, 4);
     for (double v : r.collision_static) out << "," << num(v, 4);
-    out << "," << num(r.collision_static_avg, 4) << "\n";
+    out << "," << num(r.collision_static_avg, 4);
+    for (int i = 0; scored && i < score::kSubScores + 2; ++i) {
+      out << ",";
+      if (!r.driving) continue;
+      const double v = i < score::kSubScores    ? r.driving->sub[static_cast<std::size_t>(i)]
+                       : i == score::kSubScores ? r.driving->pdms
+                                                : r.driving->epdms;
+      out << num(v, 4);
+    }
+    out << "\n";
   }
   return out.str();
 }
@@ -71,6 +89,28 @@ std::string markdown_table(const std::vector<EvalRow>& rows, const std::vector<i
       out << " " << num(r.collision[static_cast<std::size_t>(h - 1)], 2) << " |";
     if (averages) out << " " << num(r.collision_avg, 2) << " |";
     if (replan_time) out << " " << (r.replan_ms > 0 ? num(r.replan_ms, 2) : "–") << " |";
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string driving_table(const std::vector<EvalRow>& rows) {
+  bool any = false;
+  for (const EvalRow& r : rows) any = any || r.driving.has_value();
+  if (!any) return "";
+  std::ostringstream out;
+  out << "| method | frames | PDMS | EPDMS |";
+  for (int i = 0; i < score::kSubScores; ++i)
+    out << " " << score::column_name(static_cast<score::SubScore>(i)) << " |";
+  out << "\n|---|---:|---:|---:|";
+  for (int i = 0; i < score::kSubScores; ++i) out << "---:|";
+  out << "\n";
+  for (const EvalRow& r : rows) {
+    if (!r.driving) continue;
+    const DrivingMeans& d = *r.driving;
+    out << "| " << r.method << " | " << d.frames << " | " << num(d.pdms, 3) << " | "
+        << num(d.epdms, 3) << " |";
+    for (double v : d.sub) out << " " << num(v, 3) << " |";
     out << "\n";
   }
   return out.str();

@@ -41,6 +41,12 @@ RunPlan run_plan(const RunSpec& spec, const std::vector<Scene>& scenes) {
       case RowKind::Recorded:
         source = "recorded";
         break;
+      case RowKind::PdmClosed:
+        source = "pdm-closed";
+        break;
+      case RowKind::Human:
+        source = "human";
+        break;
       case RowKind::ConstantVelocity:
         break;
     }
@@ -51,6 +57,7 @@ RunPlan run_plan(const RunSpec& spec, const std::vector<Scene>& scenes) {
     plan.scenes.push_back(s.name);
     plan.scene_frames.push_back(s.frames.size());
   }
+  plan.score = spec.score;
   return plan;
 }
 
@@ -86,6 +93,10 @@ std::string evaluate_row(const RunSpec& spec, const RowSpec& row, const std::vec
     }
     case RowKind::ConstantVelocity:
       return evaluate_constant_velocity(scenes, hooks).method;
+    case RowKind::PdmClosed:
+      return evaluate_pdm_closed(scenes, hooks).method;
+    case RowKind::Human:
+      return evaluate_human(scenes, hooks).method;
     case RowKind::Model:
       break;
   }
@@ -129,6 +140,7 @@ RunOutcome run_units(const RunSpec& spec, const std::vector<Scene>& scenes, Shar
       }
       const std::vector<Scene>& these = todo.size() == scenes.size() ? scenes : subset;
       EvalHooks eh;
+      eh.score_navsim = spec.score == "navsim";
       eh.progress = [&](int frames_done, int total) {
         if (hooks.progress) {
           hooks.progress(

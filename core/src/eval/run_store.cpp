@@ -44,6 +44,7 @@ nlohmann::ordered_json plan_json(const RunPlan& p) {
   j["format"] = kFormat;
   j["version"] = 1;
   j["period"] = p.period;
+  if (!p.score.empty()) j["score"] = p.score;
   j["rows"] = nlohmann::ordered_json::array();
   for (const RunRow& r : p.rows)
     j["rows"].push_back({{"label", r.label}, {"settings", r.settings}, {"source", r.source}});
@@ -75,6 +76,10 @@ RunPlan parse_run_plan(std::string_view text, const std::string& path) {
   p.period = field(j, "period", "", T::number_float).get<double>();
   if (!(p.period > 0) || !std::isfinite(p.period))
     throw LoadError(path, "period", "expected seconds > 0");
+  if (j.is_object() && j.contains("score")) {
+    p.score = field(j, "score", "", T::string).get<std::string>();
+    if (p.score != "navsim") throw LoadError(path, "score", "expected \"navsim\"");
+  }
   const auto& rows = field(j, "rows", "", T::array);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string at = "rows[" + std::to_string(i) + "]";
@@ -106,6 +111,12 @@ std::string plan_conflict(const RunPlan& a, const RunPlan& b) {
   if (std::abs(a.period - b.period) > 1e-9) {
     return "the period is " + std::to_string(b.period) + " s here, " + std::to_string(a.period) +
            " s there";
+  }
+  if (a.score != b.score) {
+    const auto said = [](const std::string& s) {
+      return s.empty() ? "no --score" : "--score " + s;
+    };
+    return said(b.score) + " here, " + said(a.score) + " there";
   }
   if (a.rows.size() != b.rows.size()) {
     return std::to_string(b.rows.size()) + " rows here, " + std::to_string(a.rows.size()) +

@@ -17,6 +17,7 @@
 #include "gw/input_file.hpp"
 #include "gw/load_error.hpp"
 #include "gw/scene_validation.hpp"
+#include "import/commonroad_road.hpp"
 
 namespace gw::import {
 
@@ -369,8 +370,110 @@ using ControlledElements = std::map<std::int64_t, std::vector<std::int64_t>>;
 
 // Lanelets: centre-line, and each bound once (a boundary where no lanelet is adjacent); returns
 // how many lanelets there were.
+// The integer `ref` attribute of every <name> child of e.
+std::vector<std::int64_t> refs_of(const Reader& rd, const XMLElement* e, const char* name,
+                                  const std::string& field) {
+  std::vector<std::int64_t> refs;
+  for (const XMLElement* r = e ? e->FirstChildElement(name) : nullptr; r;
+       r = r->NextSiblingElement(name)) {
+    const char* text = r->Attribute("ref");
+    char* end = nullptr;
+    errno = 0;
+    const long long v = text ? std::strtoll(text, &end, 10) : 0;
+    if (!text || end == text || *end != '\0' || errno == ERANGE)
+      rd.fail(field + "." + name + ".ref", "expected an integer attribute");
+    refs.push_back(v);
+  }
+  return refs;
+}
+
+// Speed limits by traffic sign id: the elements of a speed-limit sign (Germany's 274, the US's
+// R2-1), their value in m/s as CommonRoad 2020a stores it.
+std::map<std::int64_t, double> speed_limit_signs(const Reader& rd, const XMLElement* root) {
+  std::map<std::int64_t, double> out;
+  for (const XMLElement* sign = root->FirstChildElement("trafficSign"); sign;
+       sign = sign->NextSiblingElement("trafficSign")) {
+    const std::int64_t id = rd.id(sign, "trafficSign");
+    const std::string field = "trafficSign[id=" + std::to_string(id) + "]";
+    for (const XMLElement* el = sign->FirstChildElement("trafficSignElement"); el;
+         el = el->NextSiblingElement("trafficSignElement")) {
+      const XMLElement* code = el->FirstChildElement("trafficSignID");
+      const std::string c = code && code->GetText() ? code->GetText() : "";
+      if (c != "274" && c != "R2-1") continue;
+      const XMLElement* value = el->FirstChildElement("additionalValue");
+      if (!value) continue;
+      const double v = rd.number(value, field + ".trafficSignElement.additionalValue");
+      if (!(v > 0 && v <= kMaxSceneSpeed))
+        rd.fail(field + ".trafficSignElement.additionalValue",
+                "expected a speed limit in (0, " + std::to_string(kMaxSceneSpeed) + "] m/s");
+      out[id] = v;
+    }
+  }
+  return out;
+}
+
+// The lanelets an <intersection> leads into (its incomings' successors).
+std::vector<std::int64_t> intersection_lanelets(const Reader& rd, const XMLElement* root) {
+  std::vector<std::int64_t> out;
+  for (const XMLElement* x = root->FirstChildElement("intersection"); x;
+       x = x->NextSiblingElement("intersection")) {
+    const std::string field = "intersection[id=" + std::to_string(rd.id(x, "intersection")) + "]";
+    for (const XMLElement* in = x->FirstChildElement("incoming"); in;
+         in = in->NextSiblingElement("incoming")) {
+      for (const char* name : {"successorsRight", "successorsStraight", "successorsLeft"}) {
+        for (std::int64_t r : refs_of(rd, in, name, field + ".incoming")) out.push_back(r);
+      }
+    }
+  }
+  return out;
+}
+
+// The planning problem's goal: its lanelets, or the centre of its first shape.
+CrGoal read_goal(const Reader& rd, const XMLElement* root) {
+  CrGoal goal;
+  const XMLElement* problem = root->FirstChildElement("planningProblem");
+  const XMLElement* state = problem ? problem->FirstChildElement("goalState") : nullptr;
+  const XMLElement* pos = state ? state->FirstChildElement("position") : nullptr;
+  if (!pos) return goal;
+  const std::string field = "planningProblem.goalState.position";
+  goal.lanelets = refs_of(rd, pos, "lanelet", field);
+  for (const char* shape : {"rectangle", "circle"}) {
+    if (const XMLElement* e = pos->FirstChildElement(shape)) {
+      if (const XMLElement* c = e->FirstChildElement("center"))
+        goal.point = rd.point(c, field + "." + shape + ".center");
+      return goal;
+    }
+  }
+  if (const XMLElement* poly = pos->FirstChildElement("polygon")) {
+    Point2 sum{0, 0};
+    int n = 0;
+    for (const XMLElement* p = poly->FirstChildElement("point"); p;
+         p = p->NextSiblingElement("point"), ++n) {
+      const Point2 q = rd.point(p, field + ".polygon.point");
+      sum.x += q.x;
+      sum.y += q.y;
+    }
+    if (n > 0) goal.point = Point2{sum.x / n, sum.y / n};
+  }
+  return goal;
+}
+
+std::optional<CrLanelet::Adjacent> adjacent(const Reader& rd, const XMLElement* l, const char* name,
+                                            const std::string& field) {
+  const XMLElement* a = l->FirstChildElement(name);
+  if (!a) return std::nullopt;
+  const auto refs = refs_of(rd, l, name, field);
+  const char* dir = a->Attribute("drivingDir");
+  const std::string d = dir ? dir : "same";
+  if (d != "same" && d != "opposite")
+    rd.fail(field + "." + name + ".drivingDir", "expected \"same\" or \"opposite\"");
+  return CrLanelet::Adjacent{refs.front(), d == "same"};
+}
+
 int add_map(const Reader& rd, const XMLElement* root, Scene& scene,
-            std::map<std::string, int>& map_counts, ControlledElements& controlled) {
+            std::map<std::string, int>& map_counts, ControlledElements& controlled,
+            std::vector<CrLanelet>& road) {
+  const std::map<std::int64_t, double> limits = speed_limit_signs(rd, root);
   std::map<std::string, std::int64_t> seen;
   auto add = [&](MapElementType type, std::vector<Point2> pts) -> std::int64_t {
     const bool shared = type != MapElementType::Crosswalk && type != MapElementType::LaneCenterline;
@@ -410,7 +513,20 @@ int add_map(const Reader& rd, const XMLElement* root, Scene& scene,
       add(MapElementType::Crosswalk, poly);
       continue;
     }
-    const std::int64_t centre = add(MapElementType::LaneCenterline, centre_line(left, right));
+    CrLanelet lanelet;
+    lanelet.id = rd.id(l, "lanelet");
+    lanelet.left = left;
+    lanelet.right = right;
+    lanelet.centre = centre_line(left, right);
+    lanelet.successors = refs_of(rd, l, "successor", field);
+    lanelet.predecessors = refs_of(rd, l, "predecessor", field);
+    lanelet.left_adjacent = adjacent(rd, l, "adjacentLeft", field);
+    lanelet.right_adjacent = adjacent(rd, l, "adjacentRight", field);
+    for (std::int64_t sign : refs_of(rd, l, "trafficSignRef", field)) {
+      if (const auto it = limits.find(sign); it != limits.end()) lanelet.speed_limit = it->second;
+    }
+    road.push_back(lanelet);
+    const std::int64_t centre = add(MapElementType::LaneCenterline, lanelet.centre);
     std::vector<std::int64_t> lights = light_refs(l, field);
     std::int64_t controlled_element = centre;
     add(l->FirstChildElement("adjacentLeft") ? MapElementType::LaneDivider
@@ -427,6 +543,7 @@ int add_map(const Reader& rd, const XMLElement* root, Scene& scene,
       if (pts.size() >= 2) controlled_element = add(MapElementType::StopLine, pts);
       for (std::int64_t ref : light_refs(stop, field + ".stopLine")) lights.push_back(ref);
     }
+    road.back().lights = lights;
     for (std::int64_t light : lights) {
       auto& elements = controlled[light];
       if (std::find(elements.begin(), elements.end(), controlled_element) == elements.end())
@@ -563,7 +680,16 @@ Scene import_commonroad_xml(std::string_view xml, const std::string& path,
   std::set<std::int64_t> used;
   add_frames(scene, ego, obstacles, stride, dt, o, dropped, per_class, used);
   ControlledElements controlled;
-  const int lanelets = add_map(rd, root, scene, map_counts, controlled);
+  std::vector<CrLanelet> road;
+  const int lanelets = add_map(rd, root, scene, map_counts, controlled, road);
+  // The planning problem's goal is its own ego's, not that of an obstacle chosen with --ego.
+  const CrGoal goal = o.ego_obstacle ? CrGoal{} : read_goal(rd, root);
+  const std::string road_line =
+      add_commonroad_road(scene, road, intersection_lanelets(rd, root), goal);
+  // A light also names the lanes it controls: the driving score's red lanes.
+  for (std::size_t i = 0; i < road.size() && i < scene.lanes.size(); ++i) {
+    for (std::int64_t light : road[i].lights) controlled[light].push_back(scene.lanes[i].id);
+  }
   const int lights =
       add_signals(rd, root, scene, ego.track.begin()->first, dt, controlled, dropped);
 
@@ -592,6 +718,7 @@ Scene import_commonroad_xml(std::string_view xml, const std::string& path,
                          " obstacles: " + join_counts(per_class));
   report.lines.push_back("  " + std::to_string(scene.map.size()) + " map elements from " +
                          std::to_string(lanelets) + " lanelets: " + join_counts(map_counts));
+  report.lines.push_back(road_line);
   if (lights > 0) {
     report.lines.push_back("  " + std::to_string(lights) +
                            " traffic lights, their cycles as per-frame states on the stop lines "

@@ -307,7 +307,10 @@ std::string settings_words(const InferenceSettings& s) {
       if ((s.*field.member).empty()) return;
     }
     const std::string_view key = field.info.grid.empty() ? field.info.name : field.info.grid;
-    out += (out.empty() ? "" : " ") + std::string(key) + "=" + text_of(field.info, s.*field.member);
+    if (!out.empty()) out += ' ';
+    out.append(key.data(), key.size());
+    out += '=';
+    out += text_of(field.info, s.*field.member);
   });
   return out;
 }

@@ -3,6 +3,7 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct EvalRow {
   double collision_moving_avg = 0, collision_static_avg = 0;
   double replan_ms = 0;  // median over frames of the head's replan (neighbour selection to decode;
                          // scene features and encoders excluded); 0 for baselines without a model
+  std::optional<DrivingMeans> driving;  // --score navsim
 };
 
 // Called after each frame: frames done so far of this row, and the row's total.
@@ -40,7 +42,8 @@ using SceneDone = std::function<void(std::size_t scene, const std::vector<FrameR
 struct EvalHooks {
   Progress progress;
   std::vector<FrameResult>* frames = nullptr;
-  SceneDone scene_done;  // eval --resume: a finished unit is written at once
+  SceneDone scene_done;       // eval --resume: a finished unit is written at once
+  bool score_navsim = false;  // eval --score navsim: every scored frame gets DrivingScores
 };
 
 // The table row from frames' results, in the order given: the one path from per-frame results
@@ -61,6 +64,13 @@ struct GroundTruthOverlaps {
 GroundTruthOverlaps ground_truth_overlaps(const std::vector<Scene>& scenes);
 
 EvalRow evaluate_constant_velocity(const std::vector<Scene>& scenes, const EvalHooks& hooks = {});
+
+// NAVSIM's PDM-Closed (score::run_pdm_closed) as a baseline: its 4 s trajectory, every period
+// (the horizons past 4 s are not covered); frames without a route are left out.
+EvalRow evaluate_pdm_closed(const std::vector<Scene>& scenes, const EvalHooks& hooks = {});
+
+// The logged ego's own future as a plan: the human of NAVSIM's filter, scored like a planner.
+EvalRow evaluate_human(const std::vector<Scene>& scenes, const EvalHooks& hooks = {});
 
 // The plans recorded in the scenes (recorded.plan, the most confident mode), scored like any
 // planner's; frames without a recorded plan are left out (EvalRow::frames says how many counted).

@@ -3,11 +3,13 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "gw/debug/frame_planner.hpp"
+#include "gw/eval/driving_scores.hpp"
 #include "gw/metrics/planning_metrics.hpp"
 #include "gw/scene.hpp"
 
@@ -41,6 +43,10 @@ struct FrameResult {
   int chosen_mode = -1;  // -1: a baseline without modes
   double confidence = std::numeric_limits<double>::quiet_NaN();
   double replan_ms = std::numeric_limits<double>::quiet_NaN();
+  // --score navsim: NAVSIM's sub-scores of the plan (empty where the frame is not scored).
+  std::optional<DrivingScores> driving;
+  // The tracked plan, kept until the scene's next frame has its extended comfort (not written).
+  std::shared_ptr<const sim::EgoTrajectory> tracked;
 };
 
 // The per-horizon scores of a frame's metrics, for a scene sampled every `period` seconds.

@@ -15,7 +15,7 @@
 namespace gw::eval {
 
 // What plans one row of an evaluation table.
-enum class RowKind { ConstantVelocity, Recorded, Model, Planner };
+enum class RowKind { ConstantVelocity, PdmClosed, Human, Recorded, Model, Planner };
 
 struct RowSpec {
   std::string label;
@@ -37,6 +37,7 @@ struct RunSpec {
   std::string planner_command;  // RowKind::Planner
   planner::PlannerOptions planner_options;
   int jobs = 1;
+  std::string score;  // "navsim": every row also gets NAVSIM's driving score; "" none
 };
 
 // --shard I/N, the index from 0.

@@ -24,6 +24,7 @@ struct RunPlan {
   std::vector<std::string> scenes;  // scene names, in the order evaluated
   std::vector<std::size_t> scene_frames;
   double period = 0;
+  std::string score;  // eval --score: "" or "navsim"
   std::size_t units() const { return rows.size() * scenes.size(); }
 };
 

@@ -1,0 +1,10 @@
+"""nuPlan's Chrysler Pacifica (get_pacifica_parameters), which NAVSIM scores with."""
+
+WIDTH = 2.297
+FRONT_LENGTH = 4.049
+REAR_LENGTH = 1.127
+WHEEL_BASE = 3.089
+LENGTH = FRONT_LENGTH + REAR_LENGTH
+HALF_LENGTH = LENGTH / 2
+HALF_WIDTH = WIDTH / 2
+REAR_AXLE_TO_CENTER = HALF_LENGTH - REAR_LENGTH
