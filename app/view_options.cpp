@@ -12,6 +12,7 @@
 #include "gw/eval/sweep_grid.hpp"
 #include "gw/load_error.hpp"
 #include "gw/scene_io.hpp"
+#include "gw/score/driving_score.hpp"
 #include "planner_options.hpp"
 #include "usage_error.hpp"
 
@@ -74,6 +75,16 @@ void ViewOptions::add_to(CLI::App& app) {
   app.add_flag("--all-labels", all_labels,
                "Label every agent near the view's centre, not only the ego, neighbours, the "
                "inspected agent and collision partners");
+  app.add_option(
+         "--score-focus", score_focus,
+         "Draw the reason a driving sub-score of the shown plan fell below 1 (nc, dac, ddc, "
+         "tlc, ep, ttc, lk, c, hc, ec; shown with --panels ...,driving_score)")
+      ->check(CLI::IsMember({"nc", "dac", "ddc", "tlc", "ep", "ttc", "lk", "c", "hc", "ec"}));
+  app.add_flag("--no-road", no_road, "Leave out the drivable area and the route");
+  app.add_option("--kinematics", kinematics,
+                 "plan | tracked: the Ego kinematics panel's tab (tracked: the driving score's "
+                 "tracked plan against NAVSIM's comfort bounds)")
+      ->check(CLI::IsMember({"plan", "tracked"}));
   app.add_flag("--split", split,
                "Split the scene view: the shown plan on the left, --compare-with's on the right");
   app.add_option("--sweep", sweep,
@@ -87,9 +98,11 @@ void ViewOptions::add_to(CLI::App& app) {
   app.add_option("--rank-by", rank_by,
                  "The failure finder's ranking: collision, l2, entropy, alpha, static-attention "
                  "(largest attention on a barrier, cone or other) or unseen-collision (nearest "
-                 "collision partner that was not a neighbour)")
-      ->check(CLI::IsMember(
-          {"collision", "l2", "entropy", "alpha", "static-attention", "unseen-collision"}));
+                 "collision partner that was not a neighbour); with --results also pdms, epdms or "
+                 "a sub-score (nc, dac, ddc, tlc, ep, ttc, lk, c, hc, ec), lowest first")
+      ->check(CLI::IsMember({"collision", "l2", "entropy", "alpha", "static-attention",
+                             "unseen-collision", "pdms", "epdms", "nc", "dac", "ddc", "tlc", "ep",
+                             "ttc", "lk", "c", "hc", "ec"}));
   app.add_option("--compare-with", compare,
                  "What the Compare panel sets the shown plan against: defaults (the model's), "
                  "model, recorded or planner")
@@ -157,6 +170,14 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
   v.show_help = show_help;
   v.split = split;
   if (all_labels) v.all_labels = true;
+  if (no_road) v.show_road = false;
+  if (kinematics == "tracked") v.kinematics_tracked = true;
+  if (score_focus) {
+    for (int i = 0; i < score::kSubScores; ++i) {
+      if (score::column_name(static_cast<score::SubScore>(i)) == *score_focus) v.score_focus = i;
+    }
+    v.score_focus_step = -2;  // the reason's own step, once the panel has scored the frame
+  }
   if (sweep) {
     const auto parts = std::count(sweep->begin(), sweep->end(), '=');
     try {
@@ -173,13 +194,21 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
   }
   if (results) {
     v.eval_results = viewer::EvalResults::load(*results);
-    if (rank_by == "l2") v.eval_results->criterion = static_cast<int>(eval::ResultCriterion::L2);
+    for (int c = 0; rank_by && c < eval::kResultCriteria; ++c) {
+      if (eval::criterion_name(c) == *rank_by) v.eval_results->criterion = c;
+    }
   }
   if (rank_by) {
     const std::vector<std::string> names{
         "collision", "l2", "entropy", "alpha", "static-attention", "unseen-collision"};
-    v.failure_metric =
-        static_cast<int>(std::find(names.begin(), names.end(), *rank_by) - names.begin());
+    const auto it = std::find(names.begin(), names.end(), *rank_by);
+    if (it != names.end()) {
+      v.failure_metric = static_cast<int>(it - names.begin());
+    } else if (!results) {
+      throw UsageError("--rank-by", *rank_by +
+                                        " ranks an evaluation's results: needs --results "
+                                        "FILE.csv from eval --score navsim --per-frame");
+    }
   }
   if (compare) {
     v.compare_against = *compare == "defaults" ? -1 : static_cast<int>(source_named(*compare));

@@ -39,6 +39,7 @@ add_library(gwcore STATIC
   src/image/image_compare.cpp
   src/debug/agent_roles.cpp
   src/debug/bookmarks.cpp
+  src/debug/driving_score_view.cpp
   src/debug/failure_ranking.cpp
   src/debug/frame_planner.cpp
   src/debug/frame_series.cpp

@@ -20,5 +20,11 @@ if [ -f "$pkl" ]; then
   "$gw" "$nus" --frame 26 --select 198 --snapshot docs/images/walkthrough-nuscenes-1-failure.png
   "$gw" "$nus" --frame 26 --select 198 --radius 16 --k 32 \
     --snapshot docs/images/walkthrough-nuscenes-2-seen.png
+  # The driving score (docs/driving-score.md) of frame 20: why PDMS is 0.
+  score_panels=timeline,scene,parameters,driving_score,kinematics
+  "$gw" "$nus" --frame 20 --panels "$score_panels" --zoom 12 --score-focus nc \
+    --snapshot docs/images/walkthrough-nuscenes-3-score.png
+  "$gw" "$nus" --frame 20 --panels "$score_panels" --zoom 12 --score-focus ep \
+    --kinematics tracked --snapshot docs/images/walkthrough-nuscenes-4-progress.png
   rm -rf "$out"
 fi

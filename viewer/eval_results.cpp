@@ -46,8 +46,7 @@ const std::vector<eval::RankedResult>& EvalResults::ranked() {
   const int key[3] = {method, criterion, horizon_s};
   if (!std::equal(key, key + 3, ranked_for_)) {
     const std::string& m = methods_.at(static_cast<std::size_t>(method));
-    ranked_ =
-        eval::rank_results(results_, m, static_cast<eval::ResultCriterion>(criterion), horizon_s);
+    ranked_ = eval::rank_results(results_, m, criterion, horizon_s);
     std::copy(key, key + 3, ranked_for_);
   }
   return ranked_;

@@ -7,6 +7,7 @@
 #include "panels/bookmarks_panel.hpp"
 #include "panels/collisions_panel.hpp"
 #include "panels/compare_panel.hpp"
+#include "panels/driving_score_panel.hpp"
 #include "panels/failure_finder_panel.hpp"
 #include "panels/importance_panel.hpp"
 #include "panels/inspector_panel.hpp"
@@ -58,6 +59,8 @@ std::vector<PanelSpec> make_panels(const MeshLibrary* meshes) {
        [bookmarks](PanelContext& c) { bookmarks->draw(c.session, c.view, c.host); }},
       {"sweep", "Sweep", Tile::FarRight, 1.0f, N::Model,
        [sweep](PanelContext& c) { sweep->draw(c.session, c.view, c.host); }, false, 0, -1, true},
+      {"driving_score", "Driving score", Tile::FarRight, 1.0f, N::Scene,
+       [](PanelContext& c) { draw_driving_score_panel(c.session, c.view); }, false, 0, -1, true},
   };
   return p;
 }

@@ -15,6 +15,11 @@
 namespace gw::viewer {
 
 class EvalResults;
+}  // namespace gw::viewer
+namespace gw::debug {
+class DrivingScoreView;
+}  // namespace gw::debug
+namespace gw::viewer {
 
 // What the user chose to look at, beside the session's parameters: camera, overlays, selection,
 // playback, which panels. Shared by the window and the snapshot.
@@ -35,6 +40,13 @@ struct ViewState {
   int collision_row = -1;            // the Collisions panel's row drawn; -1: the first counted
   int attention_head = -1;           // -1: mean over heads
   int attention_query = -1;          // -1: mean over ego queries
+  bool show_road = true;             // the drivable area and the route (version-2 scenes)
+  bool show_tracked = true;          // the driving score's tracked plan beside the plan
+  // The driving score of the shown frame, computed when the Driving score panel is open; the
+  // reason clicked there (a score::SubScore, its step at 0.1 s; -1: none) is drawn in the scene.
+  std::shared_ptr<debug::DrivingScoreView> driving_score;
+  int score_focus = -1, score_focus_step = -1;
+  bool kinematics_tracked = false;  // the Ego kinematics panel opens on the tracked plan's tab
 
   std::optional<std::int64_t> selected_agent;  // inspected track id
   std::set<std::int64_t> marked_agents;        // Shift+click or Shift+drag: to exclude at once

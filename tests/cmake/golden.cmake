@@ -125,6 +125,13 @@ add_test(NAME eval_writes_builtin_per_frame
          COMMAND $<TARGET_FILE:gwdebug> eval --quiet --model ${SMALL_WEIGHTS} ${BUILTIN}
                  --grid "tau=6,12 K=1,3" --per-frame ${GW_RESULTS_CSV})
 set_tests_properties(eval_writes_builtin_per_frame PROPERTIES FIXTURES_SETUP builtin_per_frame)
+# The same with NAVSIM's driving score: the failure finder ranked by PDMS (results_ranked_by_pdms).
+add_test(NAME eval_writes_builtin_driving_scores
+         COMMAND $<TARGET_FILE:gwdebug> eval --quiet --model ${SMALL_WEIGHTS} ${BUILTIN}
+                 --score navsim --baseline pdm-closed
+                 --per-frame ${CMAKE_CURRENT_BINARY_DIR}/builtin_driving_scores.csv)
+set_tests_properties(eval_writes_builtin_driving_scores PROPERTIES FIXTURES_SETUP
+                                                                   builtin_driving_scores)
 gw_snapshot_cli_test(snapshot_results_not_per_frame 1
                      "highway_merge.gwscene.json: line 1: not a per-frame file of gwdebug eval"
                      ${BUILTIN}/highway_merge.gwscene.json --snapshot out.png

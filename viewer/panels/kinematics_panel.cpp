@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "gw/debug/driving_score_view.hpp"
 #include "gw/metrics/kinematics.hpp"
+#include "gw/score/comfort.hpp"
 #include "panels/panel_common.hpp"
 #include "plot.hpp"
 
@@ -32,9 +34,74 @@ std::optional<PlanModes> current_modes(const debug::Session& s) {
   return p;
 }
 
+// The driving score's tracked plan (LQR on the kinematic bicycle, 0.1 s) against NAVSIM's comfort
+// bounds: longitudinal acceleration, longitudinal jerk and yaw rate as history comfort filters
+// them, each bound a red line.
+void draw_tracked(debug::Session& s, ViewState& v) {
+  if (!v.driving_score) v.driving_score = std::make_shared<debug::DrivingScoreView>();
+  debug::DrivingScoreView& d = *v.driving_score;
+  d.update(s);
+  const score::PlanScore* p = d.shown();
+  if (!p || !d.scorer() || p->simulated.size() < 2) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled(
+        "%s", d.unavailable().empty() ? no_plan_message(s).c_str() : d.unavailable().c_str());
+    ImGui::PopTextWrapPos();
+    return;
+  }
+  const score::ComfortSeries series = score::comfort_series(
+      p->simulated, score::kScoreDt, score::ComfortVersion::V2, d.scorer()->vehicle());
+  struct Shown {
+    score::ComfortQuantity q;
+    const char* id;
+  };
+  const Shown shown[] = {{score::ComfortQuantity::LonAccel, "tracked_accel"},
+                         {score::ComfortQuantity::LonJerk, "tracked_jerk"},
+                         {score::ComfortQuantity::YawRate, "tracked_yaw_rate"}};
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const bool wide = avail.x > 2.4f * avail.y;
+  const ImVec2 size = wide ? ImVec2(avail.x / 3 - 6, std::max(80.0f, avail.y))
+                           : ImVec2(avail.x, std::max(70.0f, avail.y / 3 - 3));
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& values = series[shown[i].q];
+    std::vector<double> t(values.size());
+    for (std::size_t k = 0; k < t.size(); ++k) t[k] = static_cast<double>(k) * score::kScoreDt;
+    const score::ComfortBound b = score::bound_of(shown[i].q);
+    const double end = t.empty() ? 4.0 : t.back();
+    const std::vector<PlotSeries> lines = {{"bound " + std::to_string(b.max).substr(0, 5),
+                                            {0, end},
+                                            {b.max, b.max},
+                                            palette::kScoreFailure,
+                                            1.0f},
+                                           {"bound " + std::to_string(b.min).substr(0, 5),
+                                            {0, end},
+                                            {b.min, b.min},
+                                            palette::kScoreFailure,
+                                            1.0f},
+                                           {"tracked plan", t, values, palette::kTracked, 2.0f}};
+    const std::string label = std::string(score::to_string(shown[i].q)) + " (" +
+                              std::string(score::unit_of(shown[i].q)) + ")";
+    draw_plot(shown[i].id, size, {"t (s)", label}, lines);
+    if (wide && i < 2) ImGui::SameLine();
+  }
+}
+
 }  // namespace
 
-void draw_kinematics_panel(debug::Session& s, ViewState&) {
+void draw_kinematics_panel(debug::Session& s, ViewState& v) {
+  if (ImGui::BeginTabBar("kinematics_tabs")) {
+    // --kinematics tracked selects the second tab once; the user's clicks decide after that.
+    const ImGuiTabItemFlags pick = v.kinematics_tracked ? ImGuiTabItemFlags_SetSelected : 0;
+    v.kinematics_tracked = false;
+    if (ImGui::BeginTabItem("plan")) ImGui::EndTabItem();
+    if (ImGui::BeginTabItem("tracked, NAVSIM bounds", nullptr, pick)) {
+      ImGui::EndTabItem();
+      ImGui::EndTabBar();
+      draw_tracked(s, v);
+      return;
+    }
+    ImGui::EndTabBar();
+  }
   const auto modes = current_modes(s);
   if (!modes || modes->modes.empty()) {
     ImGui::PushTextWrapPos(0);

@@ -43,7 +43,17 @@ void draw_results_failures(const debug::Session& s, EvalResults& r, const std::s
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the evaluation's row (method or grid point)");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(avail * 0.3f - gap);
-  ImGui::Combo("##by", &r.criterion, "collision\0L2\0");
+  // Collision, L2, then NAVSIM's scores where the run had --score navsim.
+  if (ImGui::BeginCombo("##by", std::string(eval::criterion_name(r.criterion)).c_str())) {
+    for (int c = 0; c < eval::kResultCriteria; ++c) {
+      if (ImGui::Selectable(std::string(eval::criterion_name(c)).c_str(), c == r.criterion))
+        r.criterion = c;
+    }
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "rank by: collision, L2, or a driving score (lowest first; eval --score navsim)");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1);
   ImGui::SliderInt("##horizon", &r.horizon_s, 1, 6, "%d s");
@@ -52,19 +62,27 @@ void draw_results_failures(const debug::Session& s, EvalResults& r, const std::s
   const auto& ranked = r.ranked();
   const auto& results = r.results();
   const bool collision = r.criterion == static_cast<int>(eval::ResultCriterion::Collision);
+  const bool driving = eval::is_driving_criterion(r.criterion);
   std::size_t scored = 0;
   for (const eval::FrameResult& f : results)
-    scored += f.scores && f.method == methods[static_cast<std::size_t>(r.method)];
+    scored += (driving ? f.driving.has_value() : f.scores.has_value()) &&
+              f.method == methods[static_cast<std::size_t>(r.method)];
   char first_column[96];
   std::snprintf(first_column, sizeof first_column, "scene (%zu of %zu frames %s)", ranked.size(),
-                scored, collision ? "collide" : "scored");
+                scored,
+                collision ? "collide"
+                : driving ? "below 1"
+                          : "scored");
   const ImGuiTableFlags flags =
       ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp;
   if (!ImGui::BeginTable("result_failures", 4, flags)) return;
   ImGui::TableSetupScrollFreeze(0, 1);
   ImGui::TableSetupColumn(first_column, 0, 2.6f);
   ImGui::TableSetupColumn("frame", 0, 0.7f);
-  ImGui::TableSetupColumn(collision ? "col (%)" : "L2 (m)", 0, 0.8f);
+  const std::string value_column = collision ? "col (%)"
+                                   : driving ? std::string(eval::criterion_name(r.criterion))
+                                             : "L2 (m)";
+  ImGui::TableSetupColumn(value_column.c_str(), 0, 0.8f);
   ImGui::TableSetupColumn("partner", 0, 1.6f);
   ImGui::TableHeadersRow();
   const std::string current = s.has_scene() ? s.scene().name : "";
@@ -98,6 +116,10 @@ void draw_results_failures(const debug::Session& s, EvalResults& r, const std::s
       ImGui::TableSetColumnIndex(2);
       if (collision) {
         ImGui::Text("%.0f", 100 * rank.score);
+      } else if (driving) {
+        ImGui::Text("%.3f", rank.score);
+        if (ImGui::IsItemHovered() && f.driving && !f.driving->reason.empty())
+          ImGui::SetTooltip("%s", f.driving->reason.c_str());
       } else {
         ImGui::Text("%.2f", rank.score);
       }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "agent_picking.hpp"
+#include "gw/debug/driving_score_view.hpp"
 #include "panels/panel_common.hpp"
 #include "render/gl.hpp"
 #include "theme.hpp"
@@ -39,7 +40,9 @@ void draw_legend(ImDrawList* dl, const ImVec2& origin, const ImVec2& size) {
                            {"default-parameter plan", palette::kDefaultPlan},
                            {"ground truth", palette::kGroundTruth},
                            {"attention edge (by weight)", palette::kAttention},
-                           {"collision: planned ego box, partner", palette::kCollision}};
+                           {"collision: planned ego box, partner", palette::kCollision},
+                           {"route", palette::kRoute.with_alpha(0.7f)},
+                           {"tracked plan (Driving score)", palette::kTracked}};
   const float u = ui_scale(), row = ImGui::GetTextLineHeight() + 2 * u;
   float wide = 0;
   for (const Entry& e : entries) wide = std::max(wide, ImGui::CalcTextSize(e.text).x);
@@ -210,6 +213,11 @@ ScenePicture::Key ScenePicture::key_of(const debug::Session& s, const ViewState&
   k.query = v.attention_query;
   k.selected = v.selected_agent.value_or(-1);
   k.marked = v.marked_agents;
+  k.driving_score = v.driving_score ? v.driving_score->serial() : 0;
+  k.score_focus = v.score_focus;
+  k.score_focus_step = v.score_focus_step;
+  k.road = v.show_road;
+  k.tracked = v.show_tracked;
   k.width = w;
   k.height = h;
   return k;

@@ -54,6 +54,10 @@ class ScenePicture {
     int width = 0, height = 0;
     int variant = 0;
     std::set<std::int64_t> marked;
+    // The driving score's overlays: its serial, the reason shown, the road and tracked toggles.
+    std::uint64_t driving_score = 0;
+    int score_focus = -1, score_focus_step = -1;
+    bool road = true, tracked = true;
     bool operator==(const Key&) const = default;
   };
   static Key key_of(const debug::Session& s, const ViewState& v, int w, int h);

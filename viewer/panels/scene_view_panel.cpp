@@ -47,6 +47,8 @@ void SceneViewPanel::toolbar(debug::Session& s, ViewState& v) {
     ImGui::Checkbox("ego plans", &v.show_plans);
     ImGui::Checkbox("default-parameter plan", &v.show_default_plan);
     ImGui::Checkbox("collision (ego box and partner)", &v.show_collisions);
+    ImGui::Checkbox("drivable area and route", &v.show_road);
+    ImGui::Checkbox("tracked plan (with the Driving score panel)", &v.show_tracked);
     ImGui::Checkbox("labels", &v.show_labels);
     ImGui::Checkbox("  ... of every agent near the centre (not only those the plan uses)",
                     &v.all_labels);

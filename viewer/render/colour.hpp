@@ -53,6 +53,10 @@ inline constexpr Rgba kSignalRed{0.95f, 0.12f, 0.12f, 1};
 inline constexpr Rgba kSignalYellow{1.0f, 0.80f, 0.05f, 1};
 inline constexpr Rgba kSignalGreen{0.20f, 0.90f, 0.35f, 1};
 inline constexpr Rgba kSignalUnknown{0.60f, 0.60f, 0.62f, 1};
+// The driving score's map and simulation: the route band, the tracked plan, what failed.
+inline constexpr Rgba kRoute{0.25f, 0.55f, 0.95f, 0.16f};
+inline constexpr Rgba kTracked{0.35f, 0.95f, 0.95f, 1};
+inline constexpr Rgba kScoreFailure{1.0f, 0.35f, 0.2f, 1};
 }  // namespace palette
 
 }  // namespace gw::viewer

@@ -6,6 +6,10 @@
 #include <map>
 #include <set>
 
+#include "gw/debug/driving_score_view.hpp"
+#include "gw/score/ego_box.hpp"
+#include "render/polygon_fill.hpp"
+
 namespace gw::viewer {
 
 namespace {
@@ -107,6 +111,105 @@ void SceneRenderer::add_map(const Scene& scene) {
         break;
     }
   }
+}
+
+void SceneRenderer::add_road(const Scene& scene) {
+  if (road_scene_ != &scene) {
+    road_scene_ = &scene;
+    area_triangles_.clear();
+    for (const DrivableArea& a : scene.drivable_area) {
+      std::vector<V2> ring;
+      for (const Point2& p : a.polygon) ring.push_back(v2(p));
+      const auto t = fill_triangles(std::move(ring));
+      area_triangles_.insert(area_triangles_.end(), t.begin(), t.end());
+    }
+  }
+  const float z = kMapZ * 0.5f;
+  for (std::size_t i = 0; i + 2 < area_triangles_.size(); i += 3) {
+    const auto at = [&](std::size_t j) {
+      return Eigen::Vector3f(area_triangles_[j].x(), area_triangles_[j].y(), z);
+    };
+    ground_.triangle(at(i), at(i + 1), at(i + 2), palette::kRoadSurface);
+  }
+  for (std::int64_t id : scene.route) {
+    const Lane* lane = scene.find_lane(id);
+    if (!lane) continue;
+    std::vector<V2> pts;
+    for (const Point2& p : lane->centerline) pts.push_back(v2(p));
+    ground_.polyline(pts, 2.6f, palette::kRoute, kMapZ);
+  }
+}
+
+void SceneRenderer::add_driving_score(const debug::Session& s, const ViewState& v,
+                                      std::vector<SceneLabel>& labels) {
+  const debug::DrivingScoreView* d = v.driving_score.get();
+  if (!d || d->scene() != &s.scene() || d->frame() != s.frame() || !d->shown() || !d->scorer())
+    return;
+  const score::PlanScore& p = *d->shown();
+  const score::FrameScorer& scorer = *d->scorer();
+  if (v.show_tracked && !p.simulated.empty()) {
+    std::vector<V2> pts;
+    for (const sim::EgoSimState& st : p.simulated)
+      pts.push_back(V2(static_cast<float>(st.x), static_cast<float>(st.y)));
+    overlay_.polyline(pts, 0.14f, palette::kTracked, kPlanZ + 0.005f);
+  }
+  if (v.score_focus < 0) return;
+  const auto focus = static_cast<score::SubScore>(v.score_focus);
+  const score::ProposalMetrics& m = p.metrics;
+  const auto quad_outline = [&](const map::Quad& q, float width, const Rgba& col) {
+    std::vector<V2> pts;
+    for (const Point2& c : q) pts.push_back(v2(c));
+    overlay_.polyline(pts, width, col, kOverlayZ + 0.02f, true);
+  };
+  // Progress and lane keeping are about the route's centerline: the stretch the plan covered.
+  if ((focus == score::SubScore::EP || focus == score::SubScore::LK) && p.simulated.size() > 1) {
+    const map::Path& line = scorer.pdm_closed().centerline;
+    if (!line.empty()) {
+      const auto box0 = score::ego_box(p.simulated.front(), scorer.vehicle());
+      const auto box1 = score::ego_box(p.simulated.back(), scorer.vehicle());
+      const double a = line.project(box0.centre), b = line.project(box1.centre);
+      std::vector<V2> pts;
+      for (double t = a; t <= b; t += 0.5) pts.push_back(v2(line.at(t)));
+      pts.push_back(v2(line.at(b)));
+      overlay_.polyline(pts, 0.5f, palette::kScoreFailure.with_alpha(0.8f), kOverlayZ);
+    }
+  }
+  const int step = v.score_focus_step;
+  if (step < 0 || step >= static_cast<int>(p.simulated.size())) return;
+  const sim::EgoSimState& st = p.simulated[static_cast<std::size_t>(step)];
+  const score::EgoBox box = score::ego_box(st, scorer.vehicle());
+  quad_outline(box.corners, 0.25f, palette::kScoreFailure);
+  const score::Observation* obs = &scorer.observation();
+  const auto track_box = [&](int t, int track) -> const score::TrackBox* {
+    if (t < 0 || t >= obs->steps()) return nullptr;
+    for (const score::TrackBox& b : obs->at(t)) {
+      if (b.track == track) return &b;
+    }
+    return nullptr;
+  };
+  std::string label = std::string(score::column_name(focus)) + " at " + std::to_string(step / 10) +
+                      "." + std::to_string(step % 10) + " s";
+  if (focus == score::SubScore::DAC && m.off_road) {
+    overlay_.disc(v2(box.corners[static_cast<std::size_t>(m.off_road->corner)]), 0.45f,
+                  palette::kScoreFailure, kOverlayZ + 0.03f);
+  } else if (focus == score::SubScore::TTC && m.ttc_event) {
+    const double speed = std::hypot(st.vx, st.vy), ahead = m.ttc_event->look_ahead_s;
+    map::Quad moved = box.corners;
+    for (Point2& c : moved) {
+      c.x += std::cos(st.heading) * speed * ahead;
+      c.y += std::sin(st.heading) * speed * ahead;
+    }
+    quad_outline(moved, 0.12f, palette::kScoreFailure.with_alpha(0.8f));
+    const int at = step + static_cast<int>(std::lround(ahead / score::kScoreDt));
+    if (const auto* b = track_box(at, m.ttc_event->track))
+      quad_outline(b->corners, 0.2f, palette::kCollision);
+  } else if (focus == score::SubScore::NC && m.collision) {
+    if (const auto* b = track_box(step, m.collision->track))
+      quad_outline(b->corners, 0.25f, palette::kCollision);
+  }
+  labels.push_back(
+      {Eigen::Vector3f(static_cast<float>(box.centre.x), static_cast<float>(box.centre.y), 2.0f),
+       label, palette::kScoreFailure, label_priority::kCollision});
 }
 
 // Each signal of the frame over the element it controls: a stop line in the light's colour, or
@@ -435,6 +538,7 @@ void SceneRenderer::render(const debug::Session& s, const ViewState& v, int widt
   view_lo_ = v.camera.centre - margin;
   view_hi_ = v.camera.centre + margin;
   ground_.set_dash_clip(view_lo_, view_hi_);
+  if (v.show_road) add_road(s.scene());
   add_map(s.scene());
   add_signals(s, labels);
   if (v.show_history) add_history(s);
@@ -445,6 +549,7 @@ void SceneRenderer::render(const debug::Session& s, const ViewState& v, int widt
   }
   add_agents(s, v, labels);
   if (v.show_collisions) add_collision(s, v, labels);
+  add_driving_score(s, v, labels);
 
   const Eigen::Matrix4f vp = v.camera.view_projection(width, height);
   glEnable(GL_BLEND);

@@ -51,6 +51,11 @@ class SceneRenderer {
 
  private:
   void add_map(const Scene& scene);
+  // The drivable area (filled, triangulated once per scene) and the route's lanes as a band.
+  void add_road(const Scene& scene);
+  // The driving score's tracked plan and the reason the Driving score panel points at.
+  void add_driving_score(const debug::Session& s, const ViewState& v,
+                         std::vector<SceneLabel>& labels);
   void add_signals(const debug::Session& s, std::vector<SceneLabel>& labels);
   void add_history(const debug::Session& s);
   void add_ground_truth(const debug::Session& s);
@@ -72,6 +77,8 @@ class SceneRenderer {
   bool in_view(const Eigen::Vector2f& p, float reach) const;
 
   GeometryBatch ground_, solids_, overlay_;
+  const Scene* road_scene_ = nullptr;
+  std::vector<Eigen::Vector2f> area_triangles_;
   Eigen::Vector2f view_lo_{0, 0}, view_hi_{0, 0};
   bool chase_ = false;
   const MeshLibrary* meshes_ = nullptr;

@@ -194,8 +194,8 @@ AgentFrameRole agent_frame_role(const FrameStats& st, const AgentState* agent, i
 FrameStats frame_stats(const Scene& scene, std::size_t frame, const model::Trace& tr, int heads,
                        const model::InferenceSettings& settings) {
   FrameStats st;
-  const auto hits =
-      metrics::explain_collisions(scene, frame, plan_points(tr.decoded, tr.decoded.chosen_mode));
+  st.chosen_plan = plan_points(tr.decoded, tr.decoded.chosen_mode);
+  const auto hits = metrics::explain_collisions(scene, frame, st.chosen_plan);
   st.explanation = explain_frame(scene, frame, tr, hits, settings);
   const Frame& f = scene.frames.at(frame);
   if (!tr.selection.index.empty()) {

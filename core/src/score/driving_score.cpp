@@ -169,8 +169,10 @@ PlanScore FrameScorer::score_reference(sim::EgoTrajectory reference,
   if (!ep_v2) {
     set(p, SubScore::EP, std::nullopt, kNoRoute);
   } else if (*ep_v2 < 1 && p.progress_m && p.pdm_closed_progress_m) {
-    set(p, SubScore::EP, ep_v2, progress_reason(*p.progress_m, *p.pdm_closed_progress_m),
-        kScorePoses);
+    std::string why = progress_reason(*p.progress_m, *p.pdm_closed_progress_m);
+    // NAVSIM weighs progress by the multipliers: a plan that fails one makes no progress.
+    if (m.multiplicative_v2() == 0) why += "; counted as 0: NC, DAC, DDC or TLC is 0";
+    set(p, SubScore::EP, ep_v2, why, kScorePoses);
   } else {
     set(p, SubScore::EP, ep_v2);
   }

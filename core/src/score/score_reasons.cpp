@@ -40,7 +40,7 @@ std::string collision_reason(const CollisionEvent& e, const Observation& obs, do
 
 std::string off_road_reason(const OffRoadEvent& e) {
   return corner_name(e.corner) + " corner leaves the drivable area " + at_time(e.step) + " (" +
-         fixed(e.outside_m) + " m)";
+         fixed(e.outside_m, e.outside_m < 0.1 ? 2 : 1) + " m outside)";
 }
 
 std::string oncoming_reason(const OncomingEvent& e) {
@@ -77,7 +77,7 @@ std::string extended_comfort_reason(const ExtendedComfort& e) {
   std::string s = "differs from the previous frame's plan:";
   const auto add = [&](const char* what, double v, double bound, const char* unit) {
     if (v > bound)
-      s += std::string(" ") + what + " " + fixed(v, 2) + " " + unit + " RMS (bound " +
+      s += std::string(" ") + what + " " + fixed(v, 3) + " " + unit + " RMS (bound " +
            fixed(bound, 1) + ")";
   };
   add("acceleration", e.rms_acceleration, kEcAcceleration, "m/s²");

@@ -67,6 +67,8 @@ struct FrameStats {
   // and where it predicted the partner against where it went, e.g. "collides with car #3 at
   // 2.0 s (0.9 m deep); #3 was outside tau; predicted to move 12.0 m by then, moved 3.1 m".
   std::string explanation;
+  // The chosen plan in ego coordinates (the next frame's driving score compares with it).
+  std::vector<Point2> chosen_plan;
   // For the agent timeline. The agent row in each K slot (-1: padding or the ego), the attention
   // each slot received (mean over heads and ego queries; empty when the source gave none), the
   // rows within tau that K trimmed (known only when the slots come from the rules: see
