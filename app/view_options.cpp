@@ -98,8 +98,9 @@ void ViewOptions::add_to(CLI::App& app) {
   app.add_option("--rank-by", rank_by,
                  "The failure finder's ranking: collision, l2, entropy, alpha, static-attention "
                  "(largest attention on a barrier, cone or other) or unseen-collision (nearest "
-                 "collision partner that was not a neighbour); with --results also pdms, epdms or "
-                 "a sub-score (nc, dac, ddc, tlc, ep, ttc, lk, c, hc, ec), lowest first")
+                 "collision partner that was not a neighbour), pdms or epdms (NAVSIM's, lowest "
+                 "first); with --results also a sub-score (nc, dac, ddc, tlc, ep, ttc, lk, c, hc, "
+                 "ec)")
       ->check(CLI::IsMember({"collision", "l2", "entropy", "alpha", "static-attention",
                              "unseen-collision", "pdms", "epdms", "nc", "dac", "ddc", "tlc", "ep",
                              "ttc", "lk", "c", "hc", "ec"}));
@@ -200,7 +201,8 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
   }
   if (rank_by) {
     const std::vector<std::string> names{
-        "collision", "l2", "entropy", "alpha", "static-attention", "unseen-collision"};
+        "collision",        "l2",   "entropy", "alpha", "static-attention",
+        "unseen-collision", "pdms", "epdms"};
     const auto it = std::find(names.begin(), names.end(), *rank_by);
     if (it != names.end()) {
       v.failure_metric = static_cast<int>(it - names.begin());

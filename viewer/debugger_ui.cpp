@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "file_actions.hpp"
+#include "gw/debug/failure_ranking.hpp"
 #include "layout.hpp"
 #include "panel_window.hpp"
 #include "panels/help_overlay.hpp"
@@ -69,6 +70,10 @@ void DebuggerUi::draw(debug::Session& s, ViewState& v, HostLink& host, float wid
   for (const PanelSpec* p : shown) {
     if (p->before_update) draw(p);
   }
+  // Ranking frames by PDMS needs the per-frame series to score them (about 4 ms a frame).
+  const auto ranked_by = static_cast<debug::FailureCriterion>(v.failure_metric);
+  s.set_series_driving_score(ranked_by == debug::FailureCriterion::Pdms ||
+                             ranked_by == debug::FailureCriterion::Epdms);
   s.update();  // once per frame, after the panels that change the frame
   if (!s.plan_problem().empty() && s.plan_problem() != reported_problem_) {
     host.status = "error: " + s.plan_problem();

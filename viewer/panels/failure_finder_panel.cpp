@@ -20,7 +20,8 @@ void draw_scene_failures(debug::Session& s, ViewState& v) {
   ImGui::SetNextItemWidth(-1);
   ImGui::Combo("##criterion", &v.failure_metric,
                "collision (fraction of steps)\0L2 (longest horizon)\0attention entropy\0alpha "
-               "collapse\0attention on a static object\0collision with an agent outside K\0");
+               "collapse\0attention on a static object\0collision with an agent outside K\0"
+               "PDMS (NAVSIM v1.1, lowest first)\0EPDMS (NAVSIM v2, lowest first)\0");
   const auto& series = s.series();
   if (const std::string e = series.error(); !e.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, to_imvec4(palette::kCollision));
@@ -64,9 +65,10 @@ void draw_scene_failures(debug::Session& s, ViewState& v) {
         s.set_frame(static_cast<std::size_t>(f));
       }
       probe::item("failures/frame/" + std::string(label));
-      if (!st.explanation.empty() && ImGui::IsItemHovered()) {
-        ImGui::SetTooltip("%s", st.explanation.c_str());
-      }
+      const bool driving =
+          criterion == debug::FailureCriterion::Pdms || criterion == debug::FailureCriterion::Epdms;
+      const std::string& why = driving ? st.score_reason : st.explanation;
+      if (!why.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", why.c_str());
       ImGui::TableSetColumnIndex(1);
       const double sc = debug::failure_score(st, criterion, steps);
       if (sc < 0) {

@@ -32,16 +32,15 @@ void DrivingScoreView::update(const Session& s) {
   bool previous_known = false;
   std::vector<Point2> previous_plan;
   if (k > 0 && s.series().settings() == s.settings()) {
-    const auto done = s.series().done_mask();
-    if (k - 1 < done.size() && done[k - 1]) {
-      previous_plan = s.series().results()[k - 1].chosen_plan;
+    if (const auto before = s.series().result(k - 1)) {
+      previous_plan = before->chosen_plan;
       previous_known = !previous_plan.empty();
     }
   }
-  if (!new_scene && scorer_ && k == frame_ && s.shown_plan_serial() == plan_serial_ &&
-      has_default == has_default_ && previous_known == previous_known_)
+  const bool new_frame = new_scene || k != frame_ || (!scorer_ && unavailable_.empty());
+  if (!new_frame && s.shown_plan_serial() == plan_serial_ && has_default == has_default_ &&
+      previous_known == previous_known_)
     return;
-  frame_ = k;
   plan_serial_ = s.shown_plan_serial();
   has_default_ = has_default;
   previous_known_ = previous_known;
@@ -49,27 +48,34 @@ void DrivingScoreView::update(const Session& s) {
   shown_.reset();
   defaults_.reset();
   pdm_.reset();
-  scorer_.reset();
-  unavailable_.clear();
-  if (!score::scores_frame(*scene_, k)) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf,
-                  "frame %zu has %.1f s of logged future; NAVSIM's score needs 4 s (the human "
-                  "filter and the log's agents)",
-                  k, static_cast<double>(scene_->frames[k].ego.future.size()) * scene_->period);
-    unavailable_ = buf;
-    return;
+  if (new_frame) {
+    frame_ = k;
+    scorer_.reset();
+    before_.reset();
+    previous_pdm_.clear();
+    unavailable_.clear();
+    if (!score::scores_frame(*scene_, k)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "frame %zu has %.1f s of logged future; NAVSIM's score needs 4 s (the human "
+                    "filter and the log's agents)",
+                    k, static_cast<double>(scene_->frames[k].ego.future.size()) * scene_->period);
+      unavailable_ = buf;
+      return;
+    }
+    scorer_ = std::make_unique<score::FrameScorer>(*scene_, k, *map_);
+    if (k > 0 && score::scores_frame(*scene_, k - 1)) {
+      before_ = std::make_unique<score::FrameScorer>(*scene_, k - 1, *map_);
+      previous_pdm_ = before_->score_pdm_closed().simulated;
+    }
   }
-  scorer_ = std::make_unique<score::FrameScorer>(*scene_, k, *map_);
+  if (!scorer_) return;
   const double interval = k > 0 ? scene_->frames[k].timestamp - scene_->frames[k - 1].timestamp : 0;
-  std::unique_ptr<score::FrameScorer> before;
-  if (k > 0 && score::scores_frame(*scene_, k - 1))
-    before = std::make_unique<score::FrameScorer>(*scene_, k - 1, *map_);
-  sim::EgoTrajectory previous_shown, previous_pdm;
-  if (before && previous_known)
-    previous_shown = before->score(score::plan_poses(previous_plan)).simulated;
-  if (before) previous_pdm = before->score_pdm_closed().simulated;
+  sim::EgoTrajectory previous_shown;
+  if (before_ && previous_known)
+    previous_shown = before_->score(score::plan_poses(previous_plan)).simulated;
   const auto previous = [&](const sim::EgoTrajectory& t) { return t.empty() ? nullptr : &t; };
+  const sim::EgoTrajectory& previous_pdm = previous_pdm_;
 
   if (s.has_plan()) {
     const auto plan = chosen_plan(s.trace());

@@ -20,6 +20,10 @@ double failure_score(const FrameStats& st, FailureCriterion c, int steps) {
       return st.static_attention_agent >= 0 ? st.static_attention : -1;
     case FailureCriterion::UnseenCollision:  // the nearer the unseen partner, the worse
       return st.unseen_collision_m >= 0 ? 1.0 / (1.0 + st.unseen_collision_m) : -1;
+    case FailureCriterion::Pdms:  // how far below 1
+      return st.pdms && *st.pdms < 1 ? 1.0 - *st.pdms : -1;
+    case FailureCriterion::Epdms:
+      return st.epdms && *st.epdms < 1 ? 1.0 - *st.epdms : -1;
   }
   return -1;
 }
@@ -32,6 +36,8 @@ std::string failure_score_text(const FrameStats& st, FailureCriterion c, double 
   } else if (c == FailureCriterion::UnseenCollision) {
     std::snprintf(buf, sizeof buf, "#%lld %.1f m",
                   static_cast<long long>(st.unseen_collision_agent), st.unseen_collision_m);
+  } else if (c == FailureCriterion::Pdms || c == FailureCriterion::Epdms) {
+    std::snprintf(buf, sizeof buf, "%.3f", 1.0 - score);  // the score itself
   } else {
     std::snprintf(buf, sizeof buf, "%.3f", score);
   }
@@ -40,8 +46,9 @@ std::string failure_score_text(const FrameStats& st, FailureCriterion c, double 
 
 std::vector<int> rank_failures(const std::vector<FrameStats>& stats, const std::vector<char>& done,
                                FailureCriterion c, int steps) {
-  const bool only_scored =
-      c == FailureCriterion::StaticAttention || c == FailureCriterion::UnseenCollision;
+  const bool only_scored = c == FailureCriterion::StaticAttention ||
+                           c == FailureCriterion::UnseenCollision || c == FailureCriterion::Pdms ||
+                           c == FailureCriterion::Epdms;
   std::vector<int> order;
   for (std::size_t f = 0; f < stats.size() && f < done.size(); ++f) {
     if (done[f] && (!only_scored || failure_score(stats[f], c, steps) >= 0))

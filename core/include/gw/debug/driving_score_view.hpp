@@ -37,7 +37,10 @@ class DrivingScoreView {
  private:
   std::shared_ptr<const Scene> scene_;
   std::unique_ptr<map::RoadMap> map_;
-  std::unique_ptr<score::FrameScorer> scorer_;
+  // The frame's scorer and the one before (extended comfort) live while the frame does: a new
+  // plan of the same frame only tracks and scores that plan.
+  std::unique_ptr<score::FrameScorer> scorer_, before_;
+  sim::EgoTrajectory previous_pdm_;
   std::size_t frame_ = 0;
   std::uint64_t plan_serial_ = 0, serial_ = 0;
   bool has_default_ = false, previous_known_ = false;

@@ -14,7 +14,9 @@ enum class FailureCriterion {
   AttentionEntropy,
   AlphaCollapse,
   StaticAttention,  // the largest attention a static object received
-  UnseenCollision   // the nearest colliding agent that was not a neighbour
+  UnseenCollision,  // the nearest colliding agent that was not a neighbour
+  Pdms,             // NAVSIM's PDMS below 1, lowest first (docs/driving-score.md)
+  Epdms
 };
 
 // -1: the frame has nothing to rank by this criterion. `steps` is the horizon of Collision and L2.

@@ -69,6 +69,11 @@ struct FrameStats {
   std::string explanation;
   // The chosen plan in ego coordinates (the next frame's driving score compares with it).
   std::vector<Point2> chosen_plan;
+  // NAVSIM's driving score of the chosen plan (docs/driving-score.md), with extended comfort
+  // against the previous frame's; empty where the frame cannot be scored. `score_reason`: the
+  // first sub-score below 1 and why.
+  std::optional<double> pdms, epdms;
+  std::string score_reason;
   // For the agent timeline. The agent row in each K slot (-1: padding or the ego), the attention
   // each slot received (mean over heads and ego queries; empty when the source gave none), the
   // rows within tau that K trimmed (known only when the slots come from the rules: see

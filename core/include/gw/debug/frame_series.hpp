@@ -36,6 +36,10 @@ class FrameSeries {
   // A frame the backend has no plan for (a recording without one) stays an empty plan.
   void start(std::shared_ptr<const Scene> scene, Backend make, const model::InferenceSettings& s,
              bool background, double time_budget_s = 0);
+  // Whether the runs started from now on score each frame's plan with NAVSIM's driving score
+  // (FrameStats::pdms, about 4 ms a frame; off by default).
+  void set_driving_score(bool on) { driving_score_ = on; }
+  bool driving_score() const { return driving_score_; }
   // Why the run stopped early ("" when it did not): the backend failed (a planner fault).
   std::string error() const;
   void cancel();  // stops the run; results so far are kept, nothing later is added
@@ -48,6 +52,8 @@ class FrameSeries {
   float progress() const;  // 0..1
   model::InferenceSettings settings() const;
   std::vector<FrameStats> results() const;  // one per frame; frames not done yet are empty plans
+  // Frame k's, when it is done (cheaper than results() for one frame).
+  std::optional<FrameStats> result(std::size_t k) const;
   std::vector<char> done_mask() const;
   int frames_done() const { return finished_.load(); }
   int frame_total() const { return total_; }
@@ -60,7 +66,7 @@ class FrameSeries {
     std::atomic<bool> stop{false}, finished{false};
   };
   void run(std::shared_ptr<const Scene> scene, Backend make, model::InferenceSettings s,
-           double time_budget_s, std::uint64_t generation, Run* r);
+           double time_budget_s, std::uint64_t generation, Run* r, bool scored);
   void join_finished_runs();
 
   mutable std::mutex mutex_;
@@ -68,6 +74,7 @@ class FrameSeries {
   std::vector<char> done_;
   model::InferenceSettings settings_;
   std::atomic<bool> running_{false}, stopped_by_budget_{false};
+  bool driving_score_ = false;
   double time_budget_s_ = 0;
   std::atomic<int> finished_{0};
   int total_ = 0;

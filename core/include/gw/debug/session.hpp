@@ -148,6 +148,13 @@ class Session {
   FrameSeries& series() { return series_; }
   const FrameSeries& series() const { return series_; }
   void set_series_in_background(bool b) { series_background_ = b; }
+  // Whether the series also scores every frame with NAVSIM's driving score (the failure finder and
+  // the timeline marks ranked by PDMS); a change restarts it.
+  void set_series_driving_score(bool on) {
+    if (on == series_.driving_score()) return;
+    series_.set_driving_score(on);
+    series_dirty_ = true;
+  }
   // Seconds the per-frame series may take (0: no limit); see FrameSeries.
   void set_series_time_budget(double seconds) { series_budget_s_ = seconds; }
 
