@@ -90,6 +90,10 @@ void ViewOptions::add_to(CLI::App& app) {
   app.add_option("--sweep", sweep,
                  "Run the Sweep panel's grid of two settings at once: \"tau=4,6,8 K=1,2,4\" "
                  "(shown with --panels ...,sweep)");
+  app.add_option("--sweep-metric", sweep_metric,
+                 "l2 | collision | pdms | epdms: what the --sweep's heatmap shows (pdms and epdms "
+                 "score every frame's plan with NAVSIM's driving score)")
+      ->check(CLI::IsMember({"l2", "collision", "pdms", "epdms"}));
   app.add_option("--sweep-scope", sweep_scope, "frame | scene: what the --sweep runs over")
       ->check(CLI::IsMember({"frame", "scene"}));
   app.add_option("--results", results,
@@ -192,6 +196,12 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
     if (!s.has_model()) throw UsageError("--sweep", "needs a model (--model W)");
     v.sweep_grid = *sweep;
     v.sweep_scope = sweep_scope == "frame" ? 0 : 1;
+    if (sweep_metric) {
+      v.sweep_metric = *sweep_metric == "l2"          ? 0
+                       : *sweep_metric == "collision" ? 1
+                       : *sweep_metric == "pdms"      ? 3
+                                                      : 4;
+    }
   }
   if (results) {
     v.eval_results = viewer::EvalResults::load(*results);

@@ -41,10 +41,11 @@ struct ViewOptions {
   bool all_labels = false;
   std::optional<std::string> score_focus;  // a driving sub-score whose reason the scene draws
   bool no_road = false;
-  std::optional<std::string> kinematics;  // "plan" or "tracked": the Ego kinematics tab
-  std::optional<std::string> rank_by;     // the failure finder's criterion
-  std::optional<std::string> results;     // a per-frame CSV for the failure finder
-  std::optional<std::string> sweep;       // the Sweep panel's grid, run at once
+  std::optional<std::string> sweep_metric;  // the Sweep panel's metric for --sweep
+  std::optional<std::string> kinematics;    // "plan" or "tracked": the Ego kinematics tab
+  std::optional<std::string> rank_by;       // the failure finder's criterion
+  std::optional<std::string> results;       // a per-frame CSV for the failure finder
+  std::optional<std::string> sweep;         // the Sweep panel's grid, run at once
   std::string sweep_scope = "scene";
   double planner_timeout_s = 10;
   InferenceOptions inference;

@@ -73,6 +73,7 @@ add_library(gwcore STATIC
   src/sim/lqr_tracker.cpp
   src/sim/kinematic_bicycle.cpp
   src/sim/tracked_simulation.cpp
+  src/map/coverage_grid.cpp
   src/map/geometry.cpp
   src/map/path.cpp
   src/map/road_map.cpp
@@ -111,6 +112,16 @@ target_compile_definitions(gwcore PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
 target_compile_options(gwcore PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 # The headers nearly every file parses (Eigen, nlohmann::json, the standard library), once a build.
 gw_unity(gwcore 8)
+if(GW_SANITIZE)
+  # Boost.Geometry's overlay templates make these the slowest files under the sanitizers (a
+  # minute and a half of CI per tree at -O1); at -O0, on their own, they build in half the time
+  # and the sanitizers still check them.
+  set_source_files_properties(
+    src/map/coverage_grid.cpp src/map/geometry.cpp src/map/road_map.cpp src/map/tiled_polygons.cpp
+    src/score/observation.cpp src/score/pdm_closed.cpp src/score/pdm_scorer.cpp
+    src/import/commonroad_road.cpp
+    PROPERTIES COMPILE_OPTIONS -O0 SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 if(GW_FUZZ_TARGETS)
   target_compile_options(gwcore PRIVATE -fsanitize=fuzzer-no-link)
 endif()

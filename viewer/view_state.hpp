@@ -68,6 +68,7 @@ struct ViewState {
   // frame (0), the scene (1).
   std::string sweep_grid;
   int sweep_scope = 1;
+  int sweep_metric = 0;  // --sweep-metric: 0 L2, 1 collision, 2 score, 3 1-PDMS, 4 1-EPDMS
   // Opt-in panels (the Sweep panel) the user opened from the Panels menu.
   std::set<std::string> opened_panels;
   // An evaluation's per-frame results, ranked by the failure finder over all their scenes.

@@ -125,13 +125,16 @@ add_test(NAME eval_writes_builtin_per_frame
          COMMAND $<TARGET_FILE:gwdebug> eval --quiet --model ${SMALL_WEIGHTS} ${BUILTIN}
                  --grid "tau=6,12 K=1,3" --per-frame ${GW_RESULTS_CSV})
 set_tests_properties(eval_writes_builtin_per_frame PROPERTIES FIXTURES_SETUP builtin_per_frame)
-# The same with NAVSIM's driving score: the failure finder ranked by PDMS (results_ranked_by_pdms).
+# The same with NAVSIM's driving score: the failure finder ranked by PDMS (results_ranked_by_pdms,
+# not a smoke golden: the sanitizer tree has no use for it).
+if(NOT GW_SANITIZE)
 add_test(NAME eval_writes_builtin_driving_scores
          COMMAND $<TARGET_FILE:gwdebug> eval --quiet --model ${SMALL_WEIGHTS} ${BUILTIN}
                  --score navsim --baseline pdm-closed
                  --per-frame ${CMAKE_CURRENT_BINARY_DIR}/builtin_driving_scores.csv)
 set_tests_properties(eval_writes_builtin_driving_scores PROPERTIES FIXTURES_SETUP
                                                                    builtin_driving_scores)
+endif()
 gw_snapshot_cli_test(snapshot_results_not_per_frame 1
                      "highway_merge.gwscene.json: line 1: not a per-frame file of gwdebug eval"
                      ${BUILTIN}/highway_merge.gwscene.json --snapshot out.png

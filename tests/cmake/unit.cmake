@@ -42,6 +42,7 @@ gw_add_gtest(gwscore_tests
   score/test_pdm_scorer.cpp
   score/test_pdm_closed.cpp
   score/test_driving_score.cpp
+  score/test_road_map_queries.cpp
 )
 
 gw_add_gtest(gwmodel_tests

@@ -72,6 +72,9 @@ double SweepPanel::metric(const eval::EvalRow& row) const {
   const auto h = static_cast<std::size_t>(std::clamp(horizon_s_, 1, 6) - 1);
   if (metric_ == 0) return row.l2[h];
   if (metric_ == 1) return row.collision[h];
+  // The driving score, as 1 - score so that lower is better like the others.
+  if (metric_ == 3) return row.driving ? 1.0 - row.driving->pdms : std::nan("");
+  if (metric_ == 4) return row.driving ? 1.0 - row.driving->epdms : std::nan("");
   return row.l2[h] + collision_weight_ * row.collision[h];
 }
 
@@ -83,6 +86,7 @@ void SweepPanel::start(debug::Session& s, HostLink& h) {
   r.y_key = kKeys[y_.key].name;
   r.x_values = split(x_.values);
   r.y_values = split(y_.values);
+  r.score = metric_ >= 3;
   try {
     if (scope_ == 0) {
       Scene one = s.scene();
@@ -150,7 +154,15 @@ void SweepPanel::draw_controls(debug::Session& s, HostLink& h) {
     start(s, h);
   }
   ImGui::SetNextItemWidth(w * 0.3f);
-  ImGui::Combo("##metric", &metric_, "L2 (m)\0collision (%)\0score\0");
+  ImGui::Combo("##metric", &metric_,
+               "L2 (m)\0collision (%)\0score\0"
+               "1 - PDMS (NAVSIM)\0"
+               "1 - EPDMS (NAVSIM)\0");
+  if (ImGui::IsItemHovered() && metric_ >= 3)
+    ImGui::SetTooltip(
+        "NAVSIM's driving score (docs/driving-score.md): the sweep scores every "
+        "frame's plan (about 4 ms a frame); over one frame it has no history and no "
+        "frame before (history and extended comfort look at the plan alone)");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(w * 0.3f);
   ImGui::SliderInt("##h", &horizon_s_, 1, 6, "at %d s");
@@ -228,15 +240,23 @@ void SweepPanel::draw_result(debug::Session& s, ViewState& v, HostLink& h, const
     return sequential(hi > lo ? static_cast<float>(1 - (x - lo) / (hi - lo)) : 1.0f);
   };
   ImGui::BeginChild("map", ImVec2(each, height + ImGui::GetTextLineHeight()), false);
-  ImGui::Text("%s@%ds%s %.2f to %.2f, lower is better",
-              pct            ? "collision"
-              : metric_ == 0 ? "L2"
-                             : "score",
-              horizon_s_,
-              pct            ? " (%)"
-              : metric_ == 0 ? " (m)"
-                             : "",
-              lo, hi);
+  if (metric_ >= 3) {
+    if (!(lo <= hi)) {
+      ImGui::TextDisabled("no driving score: run the sweep again with this metric chosen");
+    } else {
+      ImGui::Text("1 - %s %.3f to %.3f, lower is better", metric_ == 3 ? "PDMS" : "EPDMS", lo, hi);
+    }
+  } else {
+    ImGui::Text("%s@%ds%s %.2f to %.2f, lower is better",
+                pct            ? "collision"
+                : metric_ == 0 ? "L2"
+                               : "score",
+                horizon_s_,
+                pct            ? " (%)"
+                : metric_ == 0 ? " (m)"
+                               : "",
+                lo, hi);
+  }
   click = draw_heatmap(map, &hovered);
   if (hovered) cell_tooltip(hovered->first * r.ny + hovered->second);
   ImGui::EndChild();
@@ -320,6 +340,7 @@ void SweepPanel::draw(debug::Session& s, ViewState& v, HostLink& h) {
         std::snprintf(a->values, sizeof a->values, "%s", part.substr(eq + 1).c_str());
       }
       scope_ = v.sweep_scope;
+      metric_ = v.sweep_metric;
       start(s, h);
     }
   }

@@ -113,9 +113,10 @@ void SceneRenderer::add_map(const Scene& scene) {
   }
 }
 
-void SceneRenderer::add_road(const Scene& scene) {
-  if (road_scene_ != &scene) {
-    road_scene_ = &scene;
+void SceneRenderer::add_road(const std::shared_ptr<const Scene>& shared) {
+  const Scene& scene = *shared;
+  if (road_scene_ != shared) {
+    road_scene_ = shared;
     area_triangles_.clear();
     for (const DrivableArea& a : scene.drivable_area) {
       std::vector<V2> ring;
@@ -538,7 +539,7 @@ void SceneRenderer::render(const debug::Session& s, const ViewState& v, int widt
   view_lo_ = v.camera.centre - margin;
   view_hi_ = v.camera.centre + margin;
   ground_.set_dash_clip(view_lo_, view_hi_);
-  if (v.show_road) add_road(s.scene());
+  if (v.show_road) add_road(s.scene_ptr());
   add_map(s.scene());
   add_signals(s, labels);
   if (v.show_history) add_history(s);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,7 @@ class SceneRenderer {
  private:
   void add_map(const Scene& scene);
   // The drivable area (filled, triangulated once per scene) and the route's lanes as a band.
-  void add_road(const Scene& scene);
+  void add_road(const std::shared_ptr<const Scene>& scene);
   // The driving score's tracked plan and the reason the Driving score panel points at.
   void add_driving_score(const debug::Session& s, const ViewState& v,
                          std::vector<SceneLabel>& labels);
@@ -77,7 +78,9 @@ class SceneRenderer {
   bool in_view(const Eigen::Vector2f& p, float reach) const;
 
   GeometryBatch ground_, solids_, overlay_;
-  const Scene* road_scene_ = nullptr;
+  // Held, not only compared: a later scene allocated at a freed one's address must not reuse its
+  // triangles (gwdebug check renders many scenes in one process).
+  std::shared_ptr<const Scene> road_scene_;
   std::vector<Eigen::Vector2f> area_triangles_;
   Eigen::Vector2f view_lo_{0, 0}, view_hi_{0, 0};
   bool chase_ = false;

@@ -69,6 +69,7 @@ void SweepRun::run() {
     const auto evaluate = [&](const model::InferenceSettings& settings, const std::string& label) {
       EvalHooks hooks;
       hooks.frames = &result->frames;
+      hooks.score_navsim = request_.score;
       hooks.progress = [&](int done, int) {
         if (cancelled_) throw Cancelled{};
         frames_done_ = before + done;

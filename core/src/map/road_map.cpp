@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "map/coverage_grid.hpp"
 #include "map/geometry.hpp"
 #include "map/tiled_polygons.hpp"
 
@@ -36,6 +37,8 @@ double wrap(double a) {
 struct RoadMap::Geometry {
   geom::TiledPolygons areas;
   std::vector<char> area_is_intersection;
+  // Most point queries end here: the drivable area, the intersections, the on-route lanes.
+  geom::CoverageGrid area_grid, intersection_grid, route_grid;
 
   std::vector<LaneShape> lanes;
   geom::TiledPolygons lane_surfaces;  // an empty polygon where the lane has no surface
@@ -55,6 +58,12 @@ RoadMap::RoadMap(const Scene& scene) : g_(std::make_unique<Geometry>()) {
     areas.push_back(geom::polygon_of(a.polygon));
     g.area_is_intersection.push_back(a.kind == AreaKind::Intersection);
   }
+  std::vector<BPolygon> intersections;
+  for (std::size_t i = 0; i < areas.size(); ++i) {
+    if (g.area_is_intersection[i]) intersections.push_back(areas[i]);
+  }
+  g.area_grid = geom::CoverageGrid(areas);
+  g.intersection_grid = geom::CoverageGrid(intersections);
   g.areas = geom::TiledPolygons(std::move(areas));
 
   std::vector<BPolygon> surfaces;
@@ -109,6 +118,12 @@ RoadMap::RoadMap(const Scene& scene) : g_(std::make_unique<Geometry>()) {
     }
   }
   for (std::size_t i = 0; i < g.lanes.size(); ++i) g.lanes[i].on_route = g.route_rank[i] >= 0;
+  std::vector<BPolygon> route_surfaces;
+  for (std::size_t i = 0; i < g.lanes.size(); ++i) {
+    if (g.lanes[i].on_route && !g.lane_surfaces.empty(i))
+      route_surfaces.push_back(g.lane_surfaces.polygon(i));
+  }
+  g.route_grid = geom::CoverageGrid(route_surfaces);
 }
 
 RoadMap::~RoadMap() = default;
@@ -126,6 +141,7 @@ bool RoadMap::has_route() const {
 }
 
 bool RoadMap::in_drivable_area(const Point2& p) const {
+  if (const auto known = g_->area_grid.inside(p.x, p.y)) return *known;
   return g_->areas.any_within(geom::to_bpoint(p), [](std::size_t) { return true; });
 }
 
@@ -138,6 +154,7 @@ double RoadMap::distance_to_drivable_area(const Point2& p) const {
 }
 
 bool RoadMap::in_intersection(const Point2& p) const {
+  if (const auto known = g_->intersection_grid.inside(p.x, p.y)) return *known;
   const auto& is = g_->area_is_intersection;
   return g_->areas.any_within(geom::to_bpoint(p), [&](std::size_t i) { return is[i] != 0; });
 }
@@ -147,6 +164,7 @@ void RoadMap::lanes_containing(const Point2& p, std::vector<int>& out) const {
 }
 
 bool RoadMap::in_route_lane(const Point2& p) const {
+  if (const auto known = g_->route_grid.inside(p.x, p.y)) return *known;
   const auto& lanes = g_->lanes;
   return g_->lane_surfaces.any_within(geom::to_bpoint(p),
                                       [&](std::size_t i) { return lanes[i].on_route; });

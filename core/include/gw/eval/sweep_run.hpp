@@ -22,6 +22,7 @@ struct SweepRequest {
   model::InferenceSettings base;  // every setting but the two swept
   std::string x_key, y_key;       // tau, K, S, solver, strategy, graph, static
   std::vector<std::string> x_values, y_values;
+  bool score = false;  // NAVSIM's driving score too (EvalRow::driving; about 4 ms a frame)
 };
 
 struct SweepResult {
