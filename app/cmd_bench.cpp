@@ -56,7 +56,13 @@ int run_bench(const BenchOptions& o) {
   if (o.score) {
     if (!o.model.empty() || !o.planner.empty())
       throw UsageError("bench", "--score times the driving score alone: no --model or --planner");
-    return run_score_bench(load_scene(o.scene), o.frame, o.repeat, o.warmup, o.json);
+    const Scene scene = load_scene(o.scene);
+    if (o.frame >= static_cast<int>(scene.frames.size())) {
+      std::cerr << "error: --frame: " << o.frame << " is past the last frame ("
+                << scene.frames.size() - 1 << ")\n";
+      return 2;
+    }
+    return run_score_bench(scene, o.frame, o.repeat, o.warmup, o.json);
   }
   if (o.model.empty() == o.planner.empty())
     throw UsageError("bench", "give either --model W or --planner CMD");

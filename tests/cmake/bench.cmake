@@ -12,3 +12,10 @@ gw_cli_test(bench_min_score_out_of_range 2 "^error: --min-score: Value 1.5 not i
 gw_cli_test(bench_bad_solver 2 "--solver" bench --model ${SMALL_WEIGHTS} --solver rk4 ${BUILTIN}/highway_merge.gwscene.json)
 gw_cli_test(bench_frame_out_of_range 2 "--frame: 99 is past the last frame" bench --model ${SMALL_WEIGHTS} --frame 99
             ${BUILTIN}/highway_merge.gwscene.json)
+# bench --score: the driving score of frames; its errors.
+gw_cli_test(bench_score 0 "median over frames [0-9.]+ ms, slowest frame [0-9.]+ ms"
+            bench --score ${BUILTIN}/pedestrian_crossing.gwscene.json --frame 10 --repeat 2)
+gw_cli_test(bench_score_with_model 2 "^error: bench: --score times the driving score alone: no --model or --planner"
+            bench --score --model ${SMALL_WEIGHTS} ${BUILTIN}/highway_merge.gwscene.json)
+gw_cli_test(bench_score_frame_past_the_end 2 "^error: --frame: 99 is past the last frame"
+            bench --score --frame 99 ${BUILTIN}/highway_merge.gwscene.json)

@@ -135,6 +135,11 @@ add_test(NAME eval_writes_builtin_driving_scores
 set_tests_properties(eval_writes_builtin_driving_scores PROPERTIES FIXTURES_SETUP
                                                                    builtin_driving_scores)
 endif()
+gw_snapshot_cli_test(snapshot_rank_by_sub_score_needs_results 2
+                     "^error: --rank-by: nc ranks an evaluation's results: needs --results FILE.csv from eval --score navsim --per-frame"
+                     ${BUILTIN}/highway_merge.gwscene.json --snapshot out.png --rank-by nc)
+gw_snapshot_cli_test(snapshot_score_focus_unknown 2 "--score-focus"
+                     ${BUILTIN}/highway_merge.gwscene.json --snapshot out.png --score-focus xyz)
 gw_snapshot_cli_test(snapshot_results_not_per_frame 1
                      "highway_merge.gwscene.json: line 1: not a per-frame file of gwdebug eval"
                      ${BUILTIN}/highway_merge.gwscene.json --snapshot out.png

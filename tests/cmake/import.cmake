@@ -4,6 +4,13 @@ set(GW_IMPORT_OUT ${CMAKE_CURRENT_BINARY_DIR}/imported)
 # --force: a second ctest run in the same tree finds these scenes from the first.
 gw_shared_data_cli_test(import_commonroad 0 "22 obstacles: car 22" import
                         ${GW_SHARED_DATA}/commonroad/USA_US101-4_1_T-1.xml -o ${GW_IMPORT_OUT} --force)
+set_tests_properties(cli_import_commonroad PROPERTIES FIXTURES_SETUP imported_commonroad)
+# Its one frame has no ego future: nothing the driving score can take.
+gw_shared_data_cli_test(bench_score_frame_without_future 1
+                        "USA_US101-4_1_T-1.gwscene.json: no frame with the 4 s of logged future the score needs"
+                        bench --score ${GW_IMPORT_OUT}/USA_US101-4_1_T-1.gwscene.json)
+set_tests_properties(cli_bench_score_frame_without_future PROPERTIES FIXTURES_REQUIRED
+                                                                  imported_commonroad)
 gw_shared_data_cli_test(import_commonroad_ego 0 "ego from the planning problem 458, recorded track of obstacle 373|ego from the recorded track of obstacle 373"
                         import ${GW_SHARED_DATA}/commonroad/USA_US101-4_1_T-1.xml --ego 373
                         -o ${GW_IMPORT_OUT}/ego373 --force)

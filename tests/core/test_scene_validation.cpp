@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <nlohmann/json.hpp>
 
 #include "../support/test_support.hpp"
@@ -13,6 +15,23 @@ using json = nlohmann::json;
 
 json valid_json() {
   return json::parse(scene_to_json(test::small_scene(), ""));
+}
+
+// A valid version-2 road map on top: an area, two lanes one after the other, the route.
+void add_road(json& j) {
+  j["version"] = 2;
+  j["drivable_area"] = {{{"id", 0}, {"kind", "road"}, {"polygon", {{0, -2}, {40, -2}, {40, 2}}}}};
+  j["lanes"] = {{{"id", 10000}, {"centerline", {{0, 0}, {20, 0}}}, {"successors", {10001}}},
+                {{"id", 10001}, {"centerline", {{20, 0}, {40, 0}}}, {"predecessors", {10000}}}};
+  j["route"] = {10000, 10001};
+}
+
+template <class Edit>
+std::function<void(json&)> road_with(Edit edit) {
+  return [edit](json& j) {
+    add_road(j);
+    edit(j);
+  };
 }
 
 struct JsonCase {
@@ -101,6 +120,38 @@ INSTANTIATE_TEST_SUITE_P(
         JsonCase{"signal_unknown_state",
                  [](json& j) { j["frames"][0]["signals"][0]["state"] = "blue"; },
                  "frames[0].signals[0].state", "unknown signal state 'blue'"},
+        // The road map of version 2 (docs/scene-format.md, "Road map").
+        JsonCase{"road_in_version_1", road_with([](json& j) { j["version"] = 1; }), "version",
+                 "version 1 has no drivable_area, lanes or route (write version 2)"},
+        JsonCase{"area_kind_unknown",
+                 road_with([](json& j) { j["drivable_area"][0]["kind"] = "field"; }),
+                 "drivable_area[0].kind",
+                 "unknown kind 'field' (expected road, intersection or car_park)"},
+        JsonCase{"area_two_points",
+                 road_with([](json& j) { j["drivable_area"][0]["polygon"].erase(2); }),
+                 "drivable_area[0].polygon", "expected at least 3 points for a polygon, found 2"},
+        JsonCase{"area_id_twice",
+                 road_with([](json& j) { j["drivable_area"].push_back(j["drivable_area"][0]); }),
+                 "drivable_area[1].id", "duplicate drivable area id 0"},
+        JsonCase{"lane_id_twice", road_with([](json& j) { j["lanes"][1]["id"] = 10000; }),
+                 "lanes[1].id", "duplicate lane id 10000"},
+        JsonCase{"lane_id_of_a_map_element", road_with([](json& j) { j["lanes"][0]["id"] = 4; }),
+                 "lanes[0].id", "lane id 4 is also a map element's"},
+        JsonCase{"lane_one_point", road_with([](json& j) { j["lanes"][0]["centerline"].erase(1); }),
+                 "lanes[0].centerline", "expected at least 2 points for a centerline, found 1"},
+        JsonCase{"lane_speed_limit_negative",
+                 road_with([](json& j) { j["lanes"][0]["speed_limit"] = -3; }),
+                 "lanes[0].speed_limit", "expected a speed limit in (0, 1000] m/s, found -3"},
+        JsonCase{"lane_successor_missing",
+                 road_with([](json& j) { j["lanes"][0]["successors"][0] = 777; }),
+                 "lanes[0].successors[0]", "no lane has id 777"},
+        JsonCase{"lane_neighbour_missing",
+                 road_with([](json& j) {
+                   j["lanes"][0]["left_neighbour"] = {{"id", 5555}, {"same_direction", false}};
+                 }),
+                 "lanes[0].left_neighbour.id", "no lane has id 5555"},
+        JsonCase{"route_lane_missing", road_with([](json& j) { j["route"][1] = 42; }),
+                 "route[1]", "no lane has id 42"},
         JsonCase{"signal_no_such_map_element",
                  [](json& j) { j["frames"][1]["signals"][0]["map_id"] = 99; },
                  "frames[1].signals[0].map_id", "no map element or lane has id 99"},

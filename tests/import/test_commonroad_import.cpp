@@ -268,6 +268,56 @@ Scene import_signal_scenario(const std::string& light, ImportReport& r) {
 
 }  // namespace
 
+// A third lanelet beside lanelet 1, in the other direction, with a speed-limit sign; `sign` and
+// `direction` may be spoiled.
+static std::string road_extra(const std::string& direction, const std::string& value) {
+  return "<lanelet id=\"3\"><leftBound><point><x>50</x><y>-5.25</y></point><point><x>0</x>"
+         "<y>-5.25</y></point></leftBound><rightBound><point><x>50</x><y>-1.75</y></point><point>"
+         "<x>0</x><y>-1.75</y></point></rightBound><adjacentLeft ref=\"1\" drivingDir=\"" +
+         direction +
+         "\"/><trafficSignRef ref=\"9\"/></lanelet><trafficSign id=\"9\">"
+         "<trafficSignElement><trafficSignID>R2-1</trafficSignID><additionalValue>" +
+         value + "</additionalValue></trafficSignElement></trafficSign>";
+}
+
+TEST(CommonRoadRoad, LaneletsBecomeLanesWithAdjacencyAndSpeedLimits) {
+  ImportReport r;
+  CommonRoadOptions o;
+  o.ego_obstacle = 4;
+  const Scene s =
+      import_commonroad_xml(signal_scenario(road_extra("opposite", "13.9")), "road.xml", o, r);
+  ASSERT_EQ(s.lanes.size(), 3u);
+  ASSERT_EQ(s.drivable_area.size(), 3u);
+  // Lanelet ids 1-3 are also map element ids here: the lanes are 1000001-1000003.
+  const std::int64_t shift = 1'000'000;
+  const Lane* third = s.find_lane(shift + 3);
+  ASSERT_NE(third, nullptr);
+  ASSERT_TRUE(third->left.has_value());
+  EXPECT_EQ(third->left->id, shift + 1);
+  EXPECT_FALSE(third->left->same_direction);
+  ASSERT_TRUE(third->speed_limit.has_value());
+  EXPECT_DOUBLE_EQ(*third->speed_limit, 13.9);
+  EXPECT_EQ(s.route, (std::vector<std::int64_t>{shift + 1}));  // the ego stays in lanelet 1
+  bool reported = false;
+  for (const auto& line : r.lines) reported = reported || line.find("ids + 1000000") != line.npos;
+  EXPECT_TRUE(reported);
+}
+
+TEST(CommonRoadRoad, ABadDrivingDirectionOrSpeedLimitIsNamed) {
+  CommonRoadOptions o;
+  o.ego_obstacle = 4;
+  ImportReport r;
+  test::expect_load_error(
+      [&] {
+        import_commonroad_xml(signal_scenario(road_extra("sideways", "13.9")), "road.xml", o, r);
+      },
+      "lanelet[id=3].adjacentLeft.drivingDir", "expected \"same\" or \"opposite\"");
+  test::expect_load_error(
+      [&] { import_commonroad_xml(signal_scenario(road_extra("same", "-5")), "road.xml", o, r); },
+      "trafficSign[id=9].trafficSignElement.additionalValue",
+      "expected a speed limit in (0, 1000] m/s");
+}
+
 TEST(CommonRoadSignals, ALightsCycleBecomesAStateEveryFrameOnTheElementsItControls) {
   ImportReport r;
   const Scene s = import_signal_scenario("", r);

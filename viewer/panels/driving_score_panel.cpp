@@ -64,7 +64,7 @@ void draw_driving_score_panel(debug::Session& s, ViewState& v) {
   const score::PlanScore* shown = d.shown();
   if (!shown) ImGui::TextDisabled("%s", no_plan_message(s).c_str());
   if (shown && shown->pdms && shown->epdms) {
-    ImGui::Text("shown plan: PDMS %.3f, EPDMS %.3f", *shown->pdms, *shown->epdms);
+    ImGui::Text("shown: PDMS %.3f, EPDMS %.3f", *shown->pdms, *shown->epdms);
   }
   ImGui::PopTextWrapPos();
 

@@ -405,7 +405,8 @@ std::map<std::int64_t, double> speed_limit_signs(const Reader& rd, const XMLElem
       const double v = rd.number(value, field + ".trafficSignElement.additionalValue");
       if (!(v > 0 && v <= kMaxSceneSpeed))
         rd.fail(field + ".trafficSignElement.additionalValue",
-                "expected a speed limit in (0, " + std::to_string(kMaxSceneSpeed) + "] m/s");
+                "expected a speed limit in (0, " +
+                    std::to_string(static_cast<long>(kMaxSceneSpeed)) + "] m/s");
       out[id] = v;
     }
   }
