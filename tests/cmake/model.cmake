@@ -4,11 +4,15 @@
 # Full size (about 250 MB).
 set(GW_HEAD_FULL_DIR ${CMAKE_CURRENT_BINARY_DIR}/head_full)
 gw_reference_fixture(full_size ${GW_HEAD_FULL_DIR} --size full)
-add_executable(gwmodel_full_tests model/test_head_parity_full.cpp)
-target_link_libraries(gwmodel_full_tests PRIVATE gwcore GTest::gtest_main)
-gw_add_gtest_binary_test(cpp_matches_reference_at_full_size gwmodel_full_tests)
-set_tests_properties(cpp_matches_reference_at_full_size PROPERTIES FIXTURES_REQUIRED head_full_size
-                     ENVIRONMENT GW_HEAD_FULL_DIR=${GW_HEAD_FULL_DIR})
+# Release only: the parity at full size is numbers (39 s under the sanitizers, on CI's critical
+# path); the small-size parity and the full-size allocation test keep the sanitizers' memory checks.
+if(NOT GW_SANITIZE)
+  add_executable(gwmodel_full_tests model/test_head_parity_full.cpp)
+  target_link_libraries(gwmodel_full_tests PRIVATE gwcore GTest::gtest_main)
+  gw_add_gtest_binary_test(cpp_matches_reference_at_full_size gwmodel_full_tests)
+  set_tests_properties(cpp_matches_reference_at_full_size PROPERTIES FIXTURES_REQUIRED
+                       head_full_size ENVIRONMENT GW_HEAD_FULL_DIR=${GW_HEAD_FULL_DIR})
+endif()
 # Its own binary too (it replaces malloc).
 add_executable(gwalloc_full_tests model/test_replan_allocations_full.cpp)
 target_link_libraries(gwalloc_full_tests PRIVATE gwcore GTest::gtest_main)
