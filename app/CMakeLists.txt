@@ -15,6 +15,7 @@ add_executable(gwdebug
   cmd_check.cpp
   cmd_docs.cpp
   cmd_eval.cpp
+  cmd_simulate.cpp
   planner_options.cpp
   cmd_import.cpp
   importers.cpp

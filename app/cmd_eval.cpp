@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "gw/debug/recorded_plan.hpp"
+#include "gw/eval/closed_loop_eval.hpp"
 #include "gw/eval/evaluation.hpp"
 #include "gw/eval/partner_roles.hpp"
 #include "gw/eval/per_frame_csv.hpp"
@@ -82,6 +83,7 @@ struct EvalOptions {
   std::vector<std::string> compare;    // NAME=WEIGHTS
   std::vector<std::string> baselines;  // --baseline: pdm-closed, human
   std::string score;                   // --score navsim
+  std::string closed_loop;             // --closed-loop nonreactive|reactive
   bool no_baseline = false, quiet = false, recorded = false;
   int jobs = 1;
   InferenceOptions inference;
@@ -128,6 +130,39 @@ eval::Shard parse_shard(const std::string& shard) {
   }
   if (count < 1 || index < 0 || index >= count) throw UsageError("--shard", usage);
   return {index, count};
+}
+
+// eval --closed-loop: one run per row and scene, scored as nuPlan does.
+int run_closed_loop_eval(const EvalOptions& o, const eval::RunSpec& spec,
+                         const std::vector<Scene>& scenes) {
+  if (o.closed_loop != "nonreactive" && o.closed_loop != "reactive")
+    throw UsageError("--closed-loop",
+                     "expected nonreactive or reactive, found '" + o.closed_loop + "'");
+  for (const auto& [given, name] :
+       {std::pair{!o.shard.empty(), "--shard"}, std::pair{!o.resume.empty(), "--resume"},
+        std::pair{!o.score.empty(), "--score"}}) {
+    if (given)
+      throw UsageError(name, std::string("not yet with --closed-loop (closed-loop runs are not "
+                                         "sharded or resumed; the CLS replaces --score)"));
+  }
+  ProgressBar bar(std::cerr, !o.quiet);
+  std::vector<eval::ClosedLoopUnit> units;
+  try {
+    units = eval::evaluate_closed_loop(
+        spec, scenes, o.closed_loop == "reactive",
+        [&](double done, const std::string& what) { bar.update(done, what); });
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  bar.finish();
+  std::string md = o.out.title.empty() ? "" : "### " + o.out.title + "\n\n";
+  md += eval::closed_loop_markdown(units, o.closed_loop == "reactive");
+  std::cout << md;
+  if (!o.out.markdown.empty()) write_file_atomically(o.out.markdown, md);
+  if (!o.out.csv.empty()) write_file_atomically(o.out.csv, eval::closed_loop_csv(units));
+  if (!o.out.per_frame.empty())
+    write_file_atomically(o.out.per_frame, eval::closed_loop_steps_csv(units));
+  return 0;
 }
 
 int run_eval(const EvalOptions& o) {
@@ -201,6 +236,8 @@ int run_eval(const EvalOptions& o) {
     spec.rows.push_back({"planner", RowKind::Planner, 0, o.inference.resolve(defaults)});
   }
   if (spec.rows.empty()) throw UsageError("eval", "nothing to evaluate (no model, --no-baseline)");
+
+  if (!o.closed_loop.empty()) return run_closed_loop_eval(o, spec, all_scenes);
 
   const eval::RunPlan plan = eval::run_plan(spec, all_scenes);
   std::optional<eval::RunStore> store;
@@ -306,6 +343,10 @@ Action add_eval_command(CLI::App& app) {
   cmd->add_option("--score", o->score,
                   "navsim: NAVSIM's driving score per frame and row (PDMS, EPDMS and their "
                   "sub-scores; docs/driving-score.md)");
+  cmd->add_option("--closed-loop", o->closed_loop,
+                  "nonreactive or reactive: drive each row through each scene in closed loop "
+                  "and score the runs with nuPlan's CLS (docs/closed-loop.md); --per-frame then "
+                  "writes one line per simulated step");
   cmd->add_flag("--recorded", o->recorded,
                 "A row for the plans recorded in the scenes (recorded.plan, most confident mode)");
   cmd->add_option("--grid", o->grid,

@@ -20,5 +20,6 @@ Action add_eval_command(CLI::App& app);
 Action add_import_command(CLI::App& app);
 Action add_check_command(CLI::App& app);
 Action add_docs_command(CLI::App& app);
+Action add_simulate_command(CLI::App& app);
 
 }  // namespace gw::app

@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   const gw::app::Action import = gw::app::add_import_command(app);
   const gw::app::Action check = gw::app::add_check_command(app);
   const gw::app::Action docs = gw::app::add_docs_command(app);
+  const gw::app::Action simulate = gw::app::add_simulate_command(app);
 
   try {
     app.parse(argc, argv);
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("import")) return import();
     if (app.got_subcommand("check")) return check();
     if (app.got_subcommand("docs")) return docs();
+    if (app.got_subcommand("simulate")) return simulate();
     if (view.scene.empty()) {
       std::cerr << "error: no scene given\nRun with --help for the options.\n";
       return 2;

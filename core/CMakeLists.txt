@@ -54,6 +54,7 @@ add_library(gwcore STATIC
   src/check/check_report.cpp
   src/check/snapshot_suite.cpp
   src/eval/driving_scores.cpp
+  src/eval/closed_loop_eval.cpp
   src/eval/evaluation.cpp
   src/eval/frame_result.cpp
   src/eval/partner_roles.cpp
@@ -73,6 +74,8 @@ add_library(gwcore STATIC
   src/sim/lqr_tracker.cpp
   src/sim/kinematic_bicycle.cpp
   src/sim/tracked_simulation.cpp
+  src/sim/idm_policy.cpp
+  src/sim/relative_angle.cpp
   src/map/coverage_grid.cpp
   src/map/geometry.cpp
   src/map/path.cpp
@@ -87,6 +90,12 @@ add_library(gwcore STATIC
   src/score/pdm_closed.cpp
   src/score/score_reasons.cpp
   src/score/driving_score.cpp
+  src/closedloop/log_replay.cpp
+  src/closedloop/idm_agents.cpp
+  src/closedloop/closed_loop_planner.cpp
+  src/closedloop/simulation.cpp
+  src/closedloop/closed_loop_score.cpp
+  src/closedloop/run_scene.cpp
 )
 include(${PROJECT_SOURCE_DIR}/cmake/generate_model_schema.cmake)
 gw_generate_model_schema(${PROJECT_SOURCE_DIR}/python/graphworld/model_schema.json

@@ -43,6 +43,7 @@ gw_add_gtest(gwscore_tests
   score/test_pdm_closed.cpp
   score/test_driving_score.cpp
   score/test_road_map_queries.cpp
+  closedloop/test_closed_loop.cpp
 )
 
 gw_add_gtest(gwmodel_tests
@@ -80,3 +81,5 @@ add_executable(gwui_bench EXCLUDE_FROM_ALL bench/bench_ui_frame.cpp)
 target_link_libraries(gwui_bench PRIVATE gwheadless gw_test_paths benchmark::benchmark)
 add_executable(gwnn_bench EXCLUDE_FROM_ALL bench/bench_streamed_product.cpp)
 target_link_libraries(gwnn_bench PRIVATE gwcore benchmark::benchmark)
+add_executable(gwclosedloop_bench EXCLUDE_FROM_ALL bench/bench_closed_loop.cpp)
+target_link_libraries(gwclosedloop_bench PRIVATE gwcore benchmark::benchmark)

@@ -9,6 +9,7 @@
 #include "gw/score/ego_box.hpp"
 #include "gw/score/observation.hpp"
 #include "gw/score/pdm_scorer.hpp"
+#include "gw/sim/idm_policy.hpp"
 #include "gw/sim/tracked_simulation.hpp"
 #include "map/geometry.hpp"
 
@@ -77,41 +78,6 @@ Corridor driving_corridor(const std::vector<Point2>& ahead, double half_width) {
   return c;
 }
 
-double point_segment_distance2(const Point2& p, const Point2& a, const Point2& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  const double f =
-      len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  const double ex = p.x - (a.x + f * dx), ey = p.y - (a.y + f * dy);
-  return ex * ex + ey * ey;
-}
-
-// The squared distance between two segments that do not cross: an end point of one is nearest.
-double segment_distance2(const Point2& a0, const Point2& a1, const Point2& b0, const Point2& b1) {
-  return std::min({point_segment_distance2(a0, b0, b1), point_segment_distance2(a1, b0, b1),
-                   point_segment_distance2(b0, a0, a1), point_segment_distance2(b1, a0, a1)});
-}
-
-// Shapely's polygon distance for two boxes: 0 when they touch, else the nearest pair of edges
-// (edges of disjoint boxes do not cross, so an end point of one of the pair is nearest).
-double box_distance(const map::Quad& a, const map::Quad& b) {
-  if (geom::quads_intersect(a, b)) return 0.0;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < 4; ++i) {
-    for (std::size_t j = 0; j < 4; ++j)
-      best = std::min(best, segment_distance2(a[i], a[(i + 1) % 4], b[j], b[(j + 1) % 4]));
-  }
-  return std::sqrt(best);
-}
-
-bool segments_cross(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  const auto side = [](const Point2& p, const Point2& q, const Point2& r) {
-    return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
-  };
-  const double d1 = side(c, d, a), d2 = side(c, d, b), d3 = side(a, b, c), d4 = side(a, b, d);
-  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
-}
-
 // Shapely's distance from a box to a polygon (a red lane): 0 when they share a point, else the
 // nearest pair of edges. Boost's own builds an R-tree of the polygon's segments on every call.
 double box_polygon_distance(const map::Quad& box, const geom::BPolygon& polygon) {
@@ -128,8 +94,8 @@ double box_polygon_distance(const map::Quad& box, const geom::BPolygon& polygon)
     const Point2 p{ring[j].x(), ring[j].y()}, q{ring[j + 1].x(), ring[j + 1].y()};
     for (std::size_t i = 0; i < 4; ++i) {
       const Point2 &a = box[i], &b = box[(i + 1) % 4];
-      if (segments_cross(a, b, p, q)) return 0.0;
-      best = std::min(best, segment_distance2(a, b, p, q));
+      if (geom::segments_cross(a, b, p, q)) return 0.0;
+      best = std::min(best, geom::segment_distance2(a, b, p, q));
     }
   }
   return std::sqrt(best);
@@ -144,13 +110,9 @@ struct LeadingAgent {
 
 // BatchIDMPolicy.propagate for one proposal.
 IdmState propagate(const IdmState& s, const LeadingAgent& lead, double target_velocity, double dt) {
-  const double s_star =
-      kMinGap + s.velocity * kHeadway +
-      s.velocity * (s.velocity - lead.velocity) / (2 * std::sqrt(kAccelMax * kDecelMax));
-  const double s_alpha = std::max(lead.progress - s.progress - lead.length_rear, kMinGap);
-  double accel = kAccelMax * (1 - std::pow(s.velocity / target_velocity, kAccelExponent) -
-                              (s_star / s_alpha) * (s_star / s_alpha));
-  accel = std::clamp(accel, -kDecelMax, kAccelMax);
+  sim::IdmParameters p{target_velocity, kMinGap, kHeadway, kAccelMax, kDecelMax, kAccelExponent};
+  const double accel = sim::idm_acceleration(
+      p, s.velocity, lead.progress - s.progress - lead.length_rear, lead.velocity);
   return {s.progress + dt * s.velocity, s.velocity + dt * accel};
 }
 
@@ -253,7 +215,7 @@ class Generator {
       for (const Obstacle& o : obstacles) {
         if (!(o.progress > ego_progress)) continue;
         const double d = o.red_light ? box_polygon_distance(ego, lane_polygons_.at(o.lane))
-                                     : box_distance(ego, o.box->corners);
+                                     : geom::box_distance(ego, o.box->corners);
         if (d < nearest_distance) nearest_distance = d, nearest = &o;
       }
       if (nearest) {

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "gw/score/ego_box.hpp"
+#include "gw/sim/relative_angle.hpp"
 #include "map/geometry.hpp"
 
 namespace gw::score {
@@ -17,7 +18,6 @@ namespace bg = geom::bg;
 constexpr double kStoppedEgoCollision = 5e-2;  // get_collision_type's stopped_speed_threshold
 constexpr double kStoppedTrack = 5e-3;         // nuPlan's is_track_stopped
 constexpr double kStoppedEgoTtc = 5e-3;        // PDMScorerConfig.stopped_speed_threshold
-constexpr double kAheadDegrees = 30, kBehindDegrees = 150;  // nuPlan's idm/utils.py
 constexpr double kDirectionHorizon = 1.0, kDirectionCompliance = 2.0, kDirectionViolation = 6.0;
 constexpr double kLaneDeviation = 0.5, kLaneWindow = 2.0;
 constexpr int kTtcLookAhead[] = {0, 3, 6, 9};  // np.arange(0, 10, 3): 1 s at 0.3 s
@@ -38,19 +38,11 @@ EgoSteps ego_steps(const sim::EgoTrajectory& states, const sim::VehicleParameter
   return e;
 }
 
-// nuPlan's get_agent_relative_angle: NaN when the two points coincide (then neither ahead nor
-// behind, as numpy's comparisons with NaN).
-double relative_angle(const sim::EgoSimState& ego, const Point2& agent) {
-  const double dx = agent.x - ego.x, dy = agent.y - ego.y;
-  const double norm = std::hypot(dx, dy);
-  const double dot = (std::cos(ego.heading) * dx + std::sin(ego.heading) * dy) / norm;
-  return std::acos(dot);
-}
 bool agent_ahead(const sim::EgoSimState& ego, const Point2& agent) {
-  return relative_angle(ego, agent) < kAheadDegrees * std::numbers::pi / 180;
+  return sim::agent_ahead(ego.x, ego.y, ego.heading, agent);
 }
 bool agent_behind(const sim::EgoSimState& ego, const Point2& agent) {
-  return relative_angle(ego, agent) > kBehindDegrees * std::numbers::pi / 180;
+  return sim::agent_behind(ego.x, ego.y, ego.heading, agent);
 }
 
 bool near(const EgoBox& ego, const TrackBox& track) {
