@@ -28,7 +28,7 @@ struct SimulateOptions {
   bool reactive = false, quiet = false, force = false;
   std::size_t start = 0;
   int replan_every = 0;
-  double planner_timeout_s = 0;
+  double planner_timeout_s = 10;
   InferenceOptions inference;
 };
 

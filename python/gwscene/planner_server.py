@@ -60,6 +60,15 @@ class PlanRequest:
         want = meta.get("want", "")
         # The outputs the debugger will use (None: all); a planner may skip computing the others.
         self.wanted = set(want.split(",")) if want else None
+        # Open loop (a recorded frame) or closed loop (the simulated ego and agents; inputs.*_hist
+        # is the simulated history), the scene period, and in closed loop the step and its time.
+        self.closed_loop = meta.get("mode", "open_loop") == "closed_loop"
+        self.period = float(meta.get("period", "0.5"))
+        self.step_dt = float(meta.get("step_dt", "0"))
+        self.sim_time = float(meta.get("sim_time", str(self.timestamp)))
+        # The ego's pose in the scene frame (rear axle x, y, heading): the origin of the inputs.
+        pose = meta.get("ego_pose", "")
+        self.ego_pose = tuple(float(v) for v in pose.split(",")) if pose else None
 
     def excluded_mask(self):
         """[N] bool: agents the settings leave out (excluded ids, static classes when asked,
@@ -107,14 +116,27 @@ def _send(stream, tensors, meta):
     stream.flush()
 
 
+class RunStart:
+    """The start of a closed-loop run, as reset_fn gets it: scene name, start frame, scene
+    period, simulation step (seconds) and whether the agents are reactive."""
+
+    def __init__(self, meta):
+        self.scene = meta.get("scene", "")
+        self.frame = int(meta.get("frame", "0"))
+        self.period = float(meta.get("period", "0.5"))
+        self.step_dt = float(meta.get("step_dt", "0.1"))
+        self.reactive = meta.get("agents", "nonreactive") == "reactive"
+
+
 def serve(plan_fn, name, version="", settings=(), outputs=("plan_traj",), history=None,
-          map_points=None, horizon=None, stdin=None, stdout=None):
+          map_points=None, horizon=None, stdin=None, stdout=None, reset_fn=None):
     """Answer the debugger's requests with plan_fn(PlanRequest) -> {output name: array} until it
     says goodbye or closes stdin. settings: which of SETTINGS the planner honours (the debugger
     greys out the others); outputs: which of OUTPUTS it returns (plan_traj always). history,
     map_points, horizon: the input history steps, map points per element and plan steps, when they
     differ from the demo model's. While serving, print() goes to stderr, which the debugger shows
-    in its messages; stdout belongs to the protocol."""
+    in its messages; stdout belongs to the protocol. reset_fn(RunStart), when given, is called at
+    the start of every closed-loop run (a stateful planner forgets the last run there)."""
     for s in settings:
         if s not in SETTINGS:
             raise ValueError(f"serve: settings: unknown '{s}' (known: {', '.join(SETTINGS)})")
@@ -130,6 +152,8 @@ def serve(plan_fn, name, version="", settings=(), outputs=("plan_traj",), histor
     for key, value in (("history", history), ("map_points", map_points), ("horizon", horizon)):
         if value is not None:
             hello[key] = str(int(value))
+    if reset_fn is not None:
+        hello["reset"] = "1"
     while True:
         message = read_message(inp)
         if message is None:
@@ -140,6 +164,16 @@ def serve(plan_fn, name, version="", settings=(), outputs=("plan_traj",), histor
             _send(out, {}, hello)
         elif kind == "bye":
             return
+        elif kind == "reset" and reset_fn is not None:
+            try:
+                reset_fn(RunStart(meta))
+            except Exception as e:
+                traceback.print_exc(file=sys.stderr)
+                text = " ".join(f"{type(e).__name__}: {e}".split())
+                _send(out, {}, {"gw.type": "error", "gw.id": meta.get("gw.id", ""),
+                                "message": text[:500]})
+                continue
+            _send(out, {}, {"gw.type": "reset", "gw.id": meta.get("gw.id", "")})
         elif kind == "plan":
             t0 = time.perf_counter()
             try:

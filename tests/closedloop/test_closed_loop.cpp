@@ -26,7 +26,7 @@ class FixedPlanner final : public ClosedLoopPlanner {
     ++calls;
     return plan_;
   }
-  void reset() override { ++resets; }
+  void reset(const RunStart&) override { ++resets; }
   std::string name() const override { return "fixed"; }
   int calls = 0, resets = 0;
 

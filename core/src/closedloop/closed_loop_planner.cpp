@@ -5,6 +5,7 @@
 #include "gw/closedloop/log_replay.hpp"
 #include "gw/debug/frame_planner.hpp"
 #include "gw/metrics/planning_metrics.hpp"
+#include "gw/planner/external_planner.hpp"
 #include "gw/score/logged_ego.hpp"
 #include "gw/score/observation.hpp"
 #include "gw/score/pdm_closed.hpp"
@@ -73,7 +74,13 @@ class Backend final : public ClosedLoopPlanner {
  public:
   Backend(std::unique_ptr<debug::PlanBackend> b, model::InferenceSettings s)
       : backend_(std::move(b)), settings_(std::move(s)) {}
+  void reset(const RunStart& start) override {
+    if (auto* ext = dynamic_cast<planner::ExternalPlanner*>(backend_.get()))
+      ext->begin_closed_loop(start.scene, start.start_frame, start.step_dt, start.reactive);
+  }
   std::vector<Pose> plan(const PlannerInput& in) override {
+    if (auto* ext = dynamic_cast<planner::ExternalPlanner*>(backend_.get()))
+      ext->set_sim_time(in.time);
     backend_->plan(in.scene, in.frame, settings_);
     const model::Decoded& d = backend_->trace().decoded;
     if (const std::string bad = debug::non_finite_output(d); !bad.empty())

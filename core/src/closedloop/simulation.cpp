@@ -163,7 +163,14 @@ ClosedLoopRun simulate(const Scene& scene, const map::RoadMap& map, ClosedLoopPl
   const sim::KinematicBicycle bicycle{vehicle};
   sim::LqrTracker tracker(vehicle);
   std::size_t replan_step = 0;
-  planner.reset();
+  try {
+    planner.reset({scene, options.start_frame, options.reactive, kStepDt});
+  } catch (const std::exception& e) {
+    run.steps.push_back({run.start_time, ego, agents});
+    run.logged_ego.push_back(log.ego_at(run.start_time));
+    run.error = e.what();
+    return run;
+  }
   for (std::size_t i = 0;; ++i) {
     const double t = run.start_time + static_cast<double>(i) * kStepDt;
     run.steps.push_back({t, ego, agents});

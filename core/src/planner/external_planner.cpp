@@ -157,6 +157,21 @@ std::string ExternalPlanner::exchange(const std::string& request, const char* du
   return prefix + header + data;
 }
 
+void ExternalPlanner::begin_closed_loop(const Scene& scene, std::size_t start_frame, double step_dt,
+                                        bool reactive) {
+  context_ = {true, step_dt, static_cast<double>(start_frame) * scene.period};
+  if (!info_.reset) return;
+  const std::uint64_t id = next_id_++;
+  const std::string reply =
+      exchange(reset_message(id, scene, start_frame, step_dt, reactive), "while resetting");
+  try {
+    parse_reset_reply(SafeTensorsFile::parse(FileBytes::of("planner reply", reply)), id);
+  } catch (const LoadError& e) {
+    const bool refused = std::string(e.what()).find("failed to reset") != std::string::npos;
+    fail(refused ? FaultKind::Refused : FaultKind::Protocol, e.what());
+  }
+}
+
 void ExternalPlanner::plan(const Scene& scene, std::size_t frame,
                            const model::InferenceSettings& s) {
   plan_at(scene, frame, s, 1.0f);
@@ -170,7 +185,7 @@ void ExternalPlanner::plan_at(const Scene& scene, std::size_t frame,
   model::ModelInputs inputs = model::build_model_inputs(scene, frame, arch);
   const auto t0 = Clock::now();
   const std::uint64_t id = next_id_++;
-  const std::string request = plan_request(id, scene, frame, inputs, s, flow_t, want_);
+  const std::string request = plan_request(id, scene, frame, inputs, s, flow_t, want_, context_);
   double codec = ms_since(t0);
   const auto t1 = Clock::now();
   const std::string reply = exchange(request, "while planning");

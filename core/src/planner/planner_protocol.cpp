@@ -149,19 +149,59 @@ PlannerInfo parse_hello(const SafeTensorsFile& reply) {
   info.history = int_field(reply, "history", info.history, 1, 64);
   info.map_points = int_field(reply, "map_points", info.map_points, 2, 256);
   info.horizon = int_field(reply, "horizon", info.horizon, 1, 1000);
+  info.reset = int_field(reply, "reset", 0, 0, 1) == 1;
   return info;
+}
+
+std::string reset_message(std::uint64_t id, const Scene& scene, std::size_t start_frame,
+                          double step_dt, bool reactive) {
+  SafeTensorsWriter w;
+  w.set_metadata("gw.type", "reset");
+  w.set_metadata("gw.id", std::to_string(id));
+  w.set_metadata("scene", scene.name);
+  w.set_metadata("frame", std::to_string(start_frame));
+  w.set_metadata("period", format_float(scene.period));
+  w.set_metadata("step_dt", format_float(step_dt));
+  w.set_metadata("agents", reactive ? "reactive" : "nonreactive");
+  return w.bytes();
+}
+
+void parse_reset_reply(const SafeTensorsFile& reply, std::uint64_t id) {
+  const std::string type = metadata_or(reply, "gw.type", "");
+  if (type == "error")
+    throw LoadError(
+        kReply, "",
+        "the planner failed to reset: " + metadata_or(reply, "message", "(no message)"));
+  if (type != "reset")
+    throw LoadError(kReply, "__metadata__.gw.type", "expected 'reset', found '" + type + "'");
+  if (metadata_or(reply, "gw.id", "") != std::to_string(id))
+    throw LoadError(
+        kReply, "__metadata__.gw.id",
+        "expected " + std::to_string(id) + ", found '" + metadata_or(reply, "gw.id", "") + "'");
 }
 
 std::string plan_request(std::uint64_t id, const Scene& scene, std::size_t frame,
                          const model::ModelInputs& in, const model::InferenceSettings& s,
-                         float flow_t, const std::set<std::string>& want) {
+                         float flow_t, const std::set<std::string>& want,
+                         const RunContext& context) {
   SafeTensorsWriter w;
   w.set_metadata("gw.type", "plan");
   w.set_metadata("gw.id", std::to_string(id));
+  w.set_metadata("period", format_float(scene.period));
+  w.set_metadata("mode", context.closed_loop ? "closed_loop" : "open_loop");
+  if (context.closed_loop) {
+    w.set_metadata("step_dt", format_float(context.step_dt));
+    w.set_metadata("sim_time", format_float(context.sim_time));
+  }
   w.set_metadata("scene", scene.name);
   w.set_metadata("frame", std::to_string(frame));
   w.set_metadata("timestamp", format_float(scene.frames.at(frame).timestamp));
   w.set_metadata("command", std::string(to_string(scene.frames.at(frame).command)));
+  {
+    const Pose& e = scene.frames.at(frame).ego.pose;
+    w.set_metadata("ego_pose",
+                   format_float(e.x) + "," + format_float(e.y) + "," + format_float(e.yaw));
+  }
   w.set_metadata("agent_ids", join_ids(in.agent_ids));
   for (const settings::SettingInfo& info : settings::kSettings)
     w.set_metadata(std::string(info.name), settings::protocol_text(s, info));

@@ -24,13 +24,21 @@ struct PlannerInput {
   double step_dt = 0.1;  // the simulation's step
 };
 
+// The start of a run, as reset() gets it.
+struct RunStart {
+  const Scene& scene;
+  std::size_t start_frame = 0;
+  bool reactive = false;
+  double step_dt = 0.1;
+};
+
 // A planner the closed loop drives with: a plan in ego coordinates (rear axle, x forward), one
 // pose per scene period from one period ahead.
 class ClosedLoopPlanner {
  public:
   virtual ~ClosedLoopPlanner() = default;
   // Called once at the start of each run (a stateful planner forgets the last one).
-  virtual void reset() {}
+  virtual void reset(const RunStart&) {}
   // Throws with a one-line message when the planner fails.
   virtual std::vector<Pose> plan(const PlannerInput& in) = 0;
   virtual std::string name() const = 0;

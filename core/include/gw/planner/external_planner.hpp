@@ -71,6 +71,12 @@ class ExternalPlanner : public debug::PlanBackend {
   // plan_traj and plan_prob.
   void set_wanted_outputs(std::set<std::string> want) { want_ = std::move(want); }
   const std::string& command() const { return command_; }
+  // The start of a closed-loop run: a `reset` message to a planner that asked for one, and every
+  // request after it says closed_loop (set_sim_time gives each its time). Throws PlannerFault.
+  void begin_closed_loop(const Scene& scene, std::size_t start_frame, double step_dt,
+                         bool reactive);
+  void set_sim_time(double seconds) { context_.sim_time = seconds; }
+  const RunContext& context() const { return context_; }
   // Stops the planner if it runs, starts it again and repeats the handshake (throws as the
   // constructor does).
   void restart();
@@ -89,6 +95,7 @@ class ExternalPlanner : public debug::PlanBackend {
   model::Trace trace_;
   std::set<std::string> want_;
   std::uint64_t next_id_ = 1;
+  RunContext context_;
   bool handshake_done_ = false;
   double round_trip_ms_ = 0, codec_ms_ = 0;
 };

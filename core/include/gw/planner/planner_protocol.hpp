@@ -39,6 +39,7 @@ struct PlannerInfo {
   int map_points = model::Architecture{}.map_points;
   int horizon = model::Architecture{}.T;  // plan steps T it returns
   float step_seconds = model::Architecture{}.step_seconds;
+  bool reset = false;  // it wants a `reset` message at the start of each closed-loop run
   bool accepts(const std::string& setting) const { return settings.count(setting) > 0; }
 };
 
@@ -49,7 +50,20 @@ struct ReplyInfo {
   std::size_t bytes = 0;          // the message's size
 };
 
+// Where a request comes from: open loop (a recorded frame) or a closed-loop run, whose step and
+// time it then carries (metadata `mode`, `step_dt`, `sim_time`).
+struct RunContext {
+  bool closed_loop = false;
+  double step_dt = 0;   // seconds between simulation steps
+  double sim_time = 0;  // seconds since the scene's first frame
+};
+
 std::string hello_message();
+// The start of a closed-loop run (only to planners that declared `reset` in the handshake).
+std::string reset_message(std::uint64_t id, const Scene& scene, std::size_t start_frame,
+                          double step_dt, bool reactive);
+// Checks the planner's answer to reset_message: `reset` with the same id; throws LoadError.
+void parse_reset_reply(const SafeTensorsFile& reply, std::uint64_t id);
 std::string bye_message();
 // `reply` is the planner's first message; throws LoadError("planner handshake", FIELD, ...).
 PlannerInfo parse_hello(const SafeTensorsFile& reply);
@@ -60,7 +74,8 @@ PlannerInfo parse_hello(const SafeTensorsFile& reply);
 // which saves their copy through the pipe (about 5 us per kB here).
 std::string plan_request(std::uint64_t id, const Scene& scene, std::size_t frame,
                          const model::ModelInputs& in, const model::InferenceSettings& s,
-                         float flow_t, const std::set<std::string>& want = {});
+                         float flow_t, const std::set<std::string>& want = {},
+                         const RunContext& context = {});
 
 // Checks a reply against the request it answers (id, N agents, every shape) and fills `trace` with
 // what it carries: the decoded plans and modes, the neighbour selection (recomputed distances; the
