@@ -13,6 +13,7 @@
 #include "gw/load_error.hpp"
 #include "gw/scene_io.hpp"
 #include "gw/score/driving_score.hpp"
+#include "panels/closed_loop_panel.hpp"
 #include "planner_options.hpp"
 #include "usage_error.hpp"
 
@@ -108,6 +109,19 @@ void ViewOptions::add_to(CLI::App& app) {
       ->check(CLI::IsMember({"collision", "l2", "entropy", "alpha", "static-attention",
                              "unseen-collision", "pdms", "epdms", "nc", "dac", "ddc", "tlc", "ep",
                              "ttc", "lk", "c", "hc", "ec"}));
+  app.add_option("--closed-loop", closed_loop,
+                 "Simulate from --frame to the scene's end (nonreactive or reactive traffic) and "
+                 "show the run, with the Closed loop panel (docs/closed-loop.md)")
+      ->check(CLI::IsMember({"nonreactive", "reactive"}));
+  app.add_option("--drive", drive, "Who drives --closed-loop: model, cv, pdm-closed or human")
+      ->check(CLI::IsMember({"model", "cv", "pdm-closed", "human"}));
+  app.add_option("--run-frame", run_frame,
+                 "After --closed-loop, show this frame of the run (default: its first infraction)");
+  app.add_option("--branch-from", branch_from,
+                 "After --closed-loop, drive on from this frame of the run again (with "
+                 "--branch-drive) and show the branch beside the first run");
+  app.add_option("--branch-drive", branch_drive, "Who drives the branch (default: --drive)")
+      ->check(CLI::IsMember({"model", "cv", "pdm-closed", "human"}));
   app.add_option("--compare-with", compare,
                  "What the Compare panel sets the shown plan against: defaults (the model's), "
                  "model, recorded or planner")
@@ -224,6 +238,40 @@ void ViewOptions::open(debug::Session& s, viewer::ViewState& v) const {
   }
   if (compare) {
     v.compare_against = *compare == "defaults" ? -1 : static_cast<int>(source_named(*compare));
+  }
+  if (branch_from && !closed_loop) throw UsageError("--branch-from", "needs --closed-loop");
+  if (run_frame && !closed_loop) throw UsageError("--run-frame", "needs --closed-loop");
+  const auto driver_of = [](const std::string& d) {
+    return d == "cv" ? 1 : d == "pdm-closed" ? 2 : d == "human" ? 3 : 0;
+  };
+  // The Closed loop panel starts with --drive chosen.
+  v.closed_loop = std::make_shared<viewer::ClosedLoopState>();
+  v.closed_loop->driver = driver_of(drive);
+  if (closed_loop) {
+    const bool reactive = *closed_loop == "reactive";
+    if (const std::string e = viewer::run_closed_loop_now(s, v, reactive, driver_of(drive));
+        !e.empty())
+      throw UsageError("--closed-loop", e);
+    if (run_frame) {
+      if (*run_frame < 0 || static_cast<std::size_t>(*run_frame) >= s.frame_count()) {
+        throw UsageError("--run-frame", std::to_string(*run_frame) +
+                                            " is past the run's last frame (" +
+                                            std::to_string(s.frame_count() - 1) + ")");
+      }
+      s.set_frame(static_cast<std::size_t>(*run_frame));
+    }
+    if (branch_from) {
+      if (*branch_from < 0 || static_cast<std::size_t>(*branch_from) + 1 >= s.frame_count()) {
+        throw UsageError("--branch-from", std::to_string(*branch_from) +
+                                              " leaves nothing to simulate (the run has " +
+                                              std::to_string(s.frame_count()) + " frames)");
+      }
+      s.set_frame(static_cast<std::size_t>(*branch_from));
+      if (const std::string e =
+              viewer::run_closed_loop_now(s, v, reactive, driver_of(branch_drive.value_or(drive)));
+          !e.empty())
+        throw UsageError("--branch-from", e);
+    }
   }
   if (flow_t) s.set_flow_t(*flow_t);
   for (std::int64_t id : mark) {

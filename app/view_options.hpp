@@ -47,6 +47,11 @@ struct ViewOptions {
   std::optional<std::string> results;       // a per-frame CSV for the failure finder
   std::optional<std::string> sweep;         // the Sweep panel's grid, run at once
   std::string sweep_scope = "scene";
+  std::optional<std::string> closed_loop;   // nonreactive | reactive: simulate, show the run
+  std::string drive = "model";              // who drives it (model, cv, pdm-closed, human)
+  std::optional<int> run_frame;             // show this frame of the run
+  std::optional<int> branch_from;           // then branch the run from this frame of it
+  std::optional<std::string> branch_drive;  // with this driver (default: --drive)
   double planner_timeout_s = 10;
   InferenceOptions inference;
 

@@ -39,6 +39,7 @@ add_library(gwcore STATIC
   src/image/image_compare.cpp
   src/debug/agent_roles.cpp
   src/debug/bookmarks.cpp
+  src/debug/closed_loop_job.cpp
   src/debug/driving_score_view.cpp
   src/debug/failure_ranking.cpp
   src/debug/frame_planner.cpp
@@ -96,6 +97,7 @@ add_library(gwcore STATIC
   src/closedloop/simulation.cpp
   src/closedloop/closed_loop_score.cpp
   src/closedloop/run_scene.cpp
+  src/closedloop/run_summary.cpp
 )
 include(${PROJECT_SOURCE_DIR}/cmake/generate_model_schema.cmake)
 gw_generate_model_schema(${PROJECT_SOURCE_DIR}/python/graphworld/model_schema.json

@@ -5,6 +5,7 @@
 #include "panels/agent_timeline_panel.hpp"
 #include "panels/attention_panel.hpp"
 #include "panels/bookmarks_panel.hpp"
+#include "panels/closed_loop_panel.hpp"
 #include "panels/collisions_panel.hpp"
 #include "panels/compare_panel.hpp"
 #include "panels/driving_score_panel.hpp"
@@ -61,6 +62,9 @@ std::vector<PanelSpec> make_panels(const MeshLibrary* meshes) {
        [sweep](PanelContext& c) { sweep->draw(c.session, c.view, c.host); }, false, 0, -1, true},
       {"driving_score", "Driving score", Tile::FarRight, 1.0f, N::Scene,
        [](PanelContext& c) { draw_driving_score_panel(c.session, c.view); }, false, 0, -1, true},
+      {"closed_loop", "Closed loop", Tile::FarRight, 1.0f, N::Scene,
+       [](PanelContext& c) { draw_closed_loop_panel(c.session, c.view, c.host); }, false, 0, -1,
+       true},
   };
   return p;
 }

@@ -21,6 +21,8 @@ class DrivingScoreView;
 }  // namespace gw::debug
 namespace gw::viewer {
 
+struct ClosedLoopState;
+
 // What the user chose to look at, beside the session's parameters: camera, overlays, selection,
 // playback, which panels. Shared by the window and the snapshot.
 struct ViewState {
@@ -46,7 +48,10 @@ struct ViewState {
   // reason clicked there (a score::SubScore, its step at 0.1 s; -1: none) is drawn in the scene.
   std::shared_ptr<debug::DrivingScoreView> driving_score;
   int score_focus = -1, score_focus_step = -1;
-  bool kinematics_tracked = false;  // the Ego kinematics panel opens on the tracked plan's tab
+  bool kinematics_tracked = false;
+  // The Closed loop panel's runs (its background job, the log, the first run and a branch).
+  std::shared_ptr<ClosedLoopState>
+      closed_loop;  // the Ego kinematics panel opens on the tracked plan's tab
 
   std::optional<std::int64_t> selected_agent;  // inspected track id
   std::set<std::int64_t> marked_agents;        // Shift+click or Shift+drag: to exclude at once

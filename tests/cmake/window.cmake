@@ -50,3 +50,5 @@ set_tests_properties(window_results_jump PROPERTIES FIXTURES_REQUIRED builtin_pe
 # Click a cell of the Sweep panel's tau x K heatmap: its settings apply.
 gw_window_test(window_sweep_click sweep_click $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS}
                ${BUILTIN}/urban_stop_and_go.gwscene.json)
+gw_window_test(window_closed_loop_click closed_loop_click $<TARGET_FILE:gwdebug> ${SMALL_WEIGHTS}
+               ${BUILTIN})

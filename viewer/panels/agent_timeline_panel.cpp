@@ -10,6 +10,7 @@
 #include "gw/debug/failure_ranking.hpp"
 #include "panels/panel_common.hpp"
 #include "plot.hpp"
+#include "run_summary_cache.hpp"
 #include "theme.hpp"
 
 namespace gw::viewer {
@@ -94,7 +95,17 @@ void draw_ego(debug::Session& s, const std::vector<double>& t, const PlotAxes& b
                        ? metrics::l2_up_to(*stats[k].plan, steps)
                        : kNaN);
   }
-  Tracks grid(2, false);
+  // A closed-loop run: how far the ego drove from the logged ego.
+  const closedloop::RunSummary* run = cached_run_summary(s.scene());
+  PlotSeries divergence{"divergence from the log", {}, {}, palette::kScoreFailure, 1.0f};
+  if (run) {
+    for (std::size_t k = 0; k < s.frame_count() && k < run->logged_ego.size(); ++k) {
+      const Pose& e = s.scene().frames[k].ego.pose;
+      divergence.x.push_back(t[k]);
+      divergence.y.push_back(std::hypot(e.x - run->logged_ego[k].x, e.y - run->logged_ego[k].y));
+    }
+  }
+  Tracks grid(run ? 3 : 2, false);
   PlotAxes a = base;
   a.y_label = "ego speed (m/s)";
   ImVec2 size = grid.next(a);
@@ -102,6 +113,11 @@ void draw_ego(debug::Session& s, const std::vector<double>& t, const PlotAxes& b
   a.y_label = l2.name + " (m)";
   size = grid.next(a);
   go_to_time(s, t, draw_plot("ego_l2", size, a, {l2}));
+  if (run) {
+    a.y_label = "divergence from the log (m)";
+    size = grid.next(a);
+    go_to_time(s, t, draw_plot("ego_divergence", size, a, {divergence}));
+  }
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "panels/timeline_panel.hpp"
 
+#include "run_summary_cache.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -89,6 +91,17 @@ void draw_marks(const debug::Session& s, const ViewState& v, const ImVec2& lo, c
                           to_imu32(palette::kBookmark));
     if (hovered && std::fabs(mouse.x - x) < 5)
       tip += numbered("frame ", static_cast<long long>(frame)) + ": bookmark " + note + "\n";
+  }
+  // A closed-loop run's infractions: squares over the slider, in the failure colour.
+  if (const closedloop::RunSummary* run = cached_run_summary(s.scene())) {
+    for (const auto& e : run->infractions) {
+      if (static_cast<int>(e.frame) > last) continue;
+      const float x = slider_x(lo, hi, static_cast<int>(e.frame), last);
+      dl->AddRectFilled(ImVec2(x - 3, lo.y - 1), ImVec2(x + 3, lo.y + 5),
+                        to_imu32(palette::kScoreFailure));
+      if (hovered && std::fabs(mouse.x - x) < 5)
+        tip += numbered("frame ", static_cast<long long>(e.frame)) + ": " + e.what + "\n";
+    }
   }
   if (!tip.empty()) ImGui::SetTooltip("%s", tip.c_str());
 }

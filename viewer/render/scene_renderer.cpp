@@ -8,7 +8,9 @@
 
 #include "gw/debug/driving_score_view.hpp"
 #include "gw/score/ego_box.hpp"
+#include "gw/sim/vehicle.hpp"
 #include "render/polygon_fill.hpp"
+#include "run_summary_cache.hpp"
 
 namespace gw::viewer {
 
@@ -211,6 +213,30 @@ void SceneRenderer::add_driving_score(const debug::Session& s, const ViewState& 
   labels.push_back(
       {Eigen::Vector3f(static_cast<float>(box.centre.x), static_cast<float>(box.centre.y), 2.0f),
        label, palette::kScoreFailure, label_priority::kCollision});
+}
+
+void SceneRenderer::add_logged_ego(const debug::Session& s, std::vector<SceneLabel>& labels) {
+  const closedloop::RunSummary* run = cached_run_summary(s.scene());
+  if (!run || s.frame() >= run->logged_ego.size()) return;
+  const Pose& log = run->logged_ego[s.frame()];
+  const Pose& ego = s.current_frame().ego.pose;
+  const sim::VehicleParameters vehicle = sim::VehicleParameters::of_size(s.scene().ego_size);
+  sim::EgoSimState rear;
+  rear.x = log.x;
+  rear.y = log.y;
+  rear.heading = log.yaw;
+  const score::EgoBox box = score::ego_box(rear, vehicle);
+  std::vector<V2> ring;
+  for (const Point2& c : box.corners) ring.push_back(v2(c));
+  overlay_.polyline(ring, 0.12f, palette::kGroundTruth.with_alpha(0.9f), kOverlayZ, true);
+  overlay_.polyline({V2(static_cast<float>(ego.x), static_cast<float>(ego.y)),
+                     V2(static_cast<float>(log.x), static_cast<float>(log.y))},
+                    0.08f, palette::kScoreFailure.with_alpha(0.8f), kOverlayZ);
+  char text[48];
+  std::snprintf(text, sizeof text, "log %.1f m", std::hypot(ego.x - log.x, ego.y - log.y));
+  labels.push_back(
+      {Eigen::Vector3f(static_cast<float>(box.centre.x), static_cast<float>(box.centre.y), 1.5f),
+       text, palette::kGroundTruth, label_priority::kAlways});
 }
 
 // Each signal of the frame over the element it controls: a stop line in the light's colour, or
@@ -551,6 +577,7 @@ void SceneRenderer::render(const debug::Session& s, const ViewState& v, int widt
   add_agents(s, v, labels);
   if (v.show_collisions) add_collision(s, v, labels);
   add_driving_score(s, v, labels);
+  add_logged_ego(s, labels);
 
   const Eigen::Matrix4f vp = v.camera.view_projection(width, height);
   glEnable(GL_BLEND);

@@ -55,6 +55,8 @@ class SceneRenderer {
   // The drivable area (filled, triangulated once per scene) and the route's lanes as a band.
   void add_road(const std::shared_ptr<const Scene>& scene);
   // The driving score's tracked plan and the reason the Driving score panel points at.
+  // A closed-loop run: the logged ego as a ghost where the log had it, joined to the ego.
+  void add_logged_ego(const debug::Session& s, std::vector<SceneLabel>& labels);
   void add_driving_score(const debug::Session& s, const ViewState& v,
                          std::vector<SceneLabel>& labels);
   void add_signals(const debug::Session& s, std::vector<SceneLabel>& labels);

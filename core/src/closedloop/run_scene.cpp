@@ -10,12 +10,6 @@ namespace gw::closedloop {
 
 namespace {
 
-Point2 to_ego(const Pose& ego, double x, double y) {
-  const double c = std::cos(ego.yaw), s = std::sin(ego.yaw);
-  const double dx = x - ego.x, dy = y - ego.y;
-  return {c * dx + s * dy, -s * dx + c * dy};
-}
-
 double finite_or_null_guard(double v) {
   return std::isfinite(v) ? v : 1e9;
 }
@@ -101,14 +95,14 @@ Scene run_scene(const Scene& source, const ClosedLoopRun& run, const ClosedLoopS
     logged.push_back({l.x, l.y, l.yaw});
 
     if (T == 0) continue;
+    // recorded.plan is in the scene frame (docs/scene-format.md); a frame without a plan (a run
+    // that failed before it) holds the ego where it is.
     std::vector<float> values(T * 2, 0.0f);
-    const Pose ego{w.ego.x, w.ego.y, w.ego.heading};
     for (std::size_t j = 0; j < T; ++j) {
-      if (plans[f].empty()) break;
-      const Pose& p = plans[f][std::min(j, plans[f].size() - 1)];
-      const Point2 q = to_ego(ego, p.x, p.y);
-      values[2 * j] = static_cast<float>(q.x);
-      values[2 * j + 1] = static_cast<float>(q.y);
+      const Pose p = plans[f].empty() ? Pose{w.ego.x, w.ego.y, w.ego.heading}
+                                      : plans[f][std::min(j, plans[f].size() - 1)];
+      values[2 * j] = static_cast<float>(p.x);
+      values[2 * j + 1] = static_cast<float>(p.y);
     }
     tensors.add(frame_tensor_name(f, tensor_names::kRecordedPlan), DType::F32,
                 {1, static_cast<std::int64_t>(T), 2}, values);
