@@ -133,35 +133,55 @@ eval::Shard parse_shard(const std::string& shard) {
 }
 
 // eval --closed-loop: one run per row and scene, scored as nuPlan does.
+// Prints the closed-loop table and writes the files asked for.
+void write_closed_loop(const TableOutputs& out,
+                       const std::vector<eval::ClosedLoopUnitRecord>& units, bool reactive,
+                       const std::string& preface) {
+  std::string md = out.title.empty() ? "" : "### " + out.title + "\n\n";
+  md += preface + eval::closed_loop_markdown(units, reactive);
+  std::cout << md;
+  if (!out.markdown.empty()) write_file_atomically(out.markdown, md);
+  if (!out.csv.empty()) write_file_atomically(out.csv, eval::closed_loop_csv(units));
+  if (!out.per_frame.empty())
+    write_file_atomically(out.per_frame, eval::closed_loop_steps_csv(units));
+}
+
+// eval --closed-loop: one run per row and scene, scored as nuPlan does; sharded and resumed as
+// open loop is.
 int run_closed_loop_eval(const EvalOptions& o, const eval::RunSpec& spec,
-                         const std::vector<Scene>& scenes) {
+                         const std::vector<Scene>& scenes, eval::Shard shard) {
   if (o.closed_loop != "nonreactive" && o.closed_loop != "reactive")
     throw UsageError("--closed-loop",
                      "expected nonreactive or reactive, found '" + o.closed_loop + "'");
-  for (const auto& [given, name] :
-       {std::pair{!o.shard.empty(), "--shard"}, std::pair{!o.resume.empty(), "--resume"},
-        std::pair{!o.score.empty(), "--score"}}) {
-    if (given)
-      throw UsageError(name, std::string("not yet with --closed-loop (closed-loop runs are not "
-                                         "sharded or resumed; the CLS replaces --score)"));
-  }
+  if (!o.score.empty())
+    throw UsageError("--score", "not with --closed-loop (its CLS and metrics replace it)");
+  eval::RunPlan plan = eval::run_plan(spec, scenes);
+  plan.closed_loop = o.closed_loop;
+  std::optional<eval::RunStore> store;
+  if (!o.resume.empty()) store = eval::RunStore::open(o.resume, plan);
   ProgressBar bar(std::cerr, !o.quiet);
-  std::vector<eval::ClosedLoopUnit> units;
+  eval::ClosedLoopOutcome run;
   try {
-    units = eval::evaluate_closed_loop(
-        spec, scenes, o.closed_loop == "reactive",
+    run = eval::run_closed_loop_units(
+        spec, scenes, o.closed_loop == "reactive", shard, store ? &*store : nullptr,
         [&](double done, const std::string& what) { bar.update(done, what); });
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
   bar.finish();
-  std::string md = o.out.title.empty() ? "" : "### " + o.out.title + "\n\n";
-  md += eval::closed_loop_markdown(units, o.closed_loop == "reactive");
-  std::cout << md;
-  if (!o.out.markdown.empty()) write_file_atomically(o.out.markdown, md);
-  if (!o.out.csv.empty()) write_file_atomically(o.out.csv, eval::closed_loop_csv(units));
-  if (!o.out.per_frame.empty())
-    write_file_atomically(o.out.per_frame, eval::closed_loop_steps_csv(units));
+  for (const std::string& w : run.warnings) std::cerr << "gwdebug: " << w << "\n";
+  if (run.units_mine == 0)
+    throw UsageError("--shard", o.shard + " has no work: fewer units than shards");
+  if (store) {
+    std::cerr << "gwdebug: " << run.units_resumed << " of " << run.units_mine
+              << " units were finished in " << o.resume << ", "
+              << run.units_mine - run.units_resumed << " evaluated now\n";
+  }
+  const std::string preface =
+      shard.count > 1 ? "Shard " + o.shard + ": a part of the units (rows x scenes); merge the " +
+                            "shards' --resume folders (eval merge) for the whole table.\n\n"
+                      : "";
+  write_closed_loop(o.out, run.units, o.closed_loop == "reactive", preface);
   return 0;
 }
 
@@ -237,7 +257,7 @@ int run_eval(const EvalOptions& o) {
   }
   if (spec.rows.empty()) throw UsageError("eval", "nothing to evaluate (no model, --no-baseline)");
 
-  if (!o.closed_loop.empty()) return run_closed_loop_eval(o, spec, all_scenes);
+  if (!o.closed_loop.empty()) return run_closed_loop_eval(o, spec, all_scenes, shard);
 
   const eval::RunPlan plan = eval::run_plan(spec, all_scenes);
   std::optional<eval::RunStore> store;
@@ -291,8 +311,35 @@ struct MergeOptions {
   bool partial = false;
 };
 
+int run_closed_loop_merge(const MergeOptions& o) {
+  const eval::MergedClosedLoop m = eval::merge_closed_loop_runs(o.dirs);
+  const std::size_t expected = m.plan.units();
+  std::cerr << "gwdebug eval merge: " << m.found << " of " << expected << " units found, "
+            << m.missing.size() << " missing, " << m.duplicated.size() << " duplicated\n";
+  constexpr std::size_t kListed = 20;
+  for (std::size_t i = 0; i < m.missing.size() && i < kListed; ++i)
+    std::cerr << "  missing: " << m.missing[i] << "\n";
+  if (m.missing.size() > kListed)
+    std::cerr << "  ... and " << m.missing.size() - kListed << " more\n";
+  if (!m.missing.empty() && !o.partial) {
+    throw UsageError(o.dirs.front(), std::to_string(m.missing.size()) + " of " +
+                                         std::to_string(expected) +
+                                         " units missing (first: " + m.missing.front() +
+                                         "); wait for every shard, or --partial");
+  }
+  if (m.units.empty()) throw UsageError(o.dirs.front(), "no finished units to merge");
+  const std::string preface = m.missing.empty()
+                                  ? ""
+                                  : "Partial: " + std::to_string(m.missing.size()) + " of " +
+                                        std::to_string(expected) + " units missing.\n\n";
+  write_closed_loop(o.out, m.units, m.plan.closed_loop == "reactive", preface);
+  return 0;
+}
+
 int run_merge(const MergeOptions& o) {
   o.out.check();
+  if (!o.dirs.empty() && !eval::RunStore::read(o.dirs.front()).plan().closed_loop.empty())
+    return run_closed_loop_merge(o);
   const eval::MergedRun m = eval::merge_runs(o.dirs);
   const std::size_t expected = m.plan.units();
   std::cerr << "gwdebug eval merge: " << m.found << " of " << expected << " units found, "

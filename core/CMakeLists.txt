@@ -56,6 +56,7 @@ add_library(gwcore STATIC
   src/check/snapshot_suite.cpp
   src/eval/driving_scores.cpp
   src/eval/closed_loop_eval.cpp
+  src/eval/closed_loop_unit.cpp
   src/eval/evaluation.cpp
   src/eval/frame_result.cpp
   src/eval/partner_roles.cpp

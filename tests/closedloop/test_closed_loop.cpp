@@ -10,6 +10,7 @@
 #include "gw/closedloop/run_scene.hpp"
 #include "gw/closedloop/simulation.hpp"
 #include "gw/eval/closed_loop_eval.hpp"
+#include "gw/load_error.hpp"
 #include "gw/scene_validation.hpp"
 
 namespace gw::closedloop {
@@ -243,10 +244,11 @@ TEST(ClosedLoopEval, RecordedPlansAreRefusedAndTheTableHasEveryColumn) {
   const std::vector<Scene> scenes = {straight_road(12, 10.0)};
   eval::RunSpec spec;
   spec.rows.push_back({"recorded", eval::RowKind::Recorded, 0, {}});
-  EXPECT_THROW(eval::evaluate_closed_loop(spec, scenes, false), std::invalid_argument);
+  EXPECT_THROW(eval::run_closed_loop_units(spec, scenes, false, {}, nullptr),
+               std::invalid_argument);
   spec.rows = {{"constant velocity", eval::RowKind::ConstantVelocity, 0, {}},
                {"human", eval::RowKind::Human, 0, {}}};
-  const auto units = eval::evaluate_closed_loop(spec, scenes, true);
+  const auto units = eval::run_closed_loop_units(spec, scenes, true, {}, nullptr).units;
   ASSERT_EQ(units.size(), 2u);
   const std::string csv = eval::closed_loop_csv(units);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
@@ -256,6 +258,32 @@ TEST(ClosedLoopEval, RecordedPlansAreRefusedAndTheTableHasEveryColumn) {
   EXPECT_NE(eval::closed_loop_markdown(units, true).find("| human | 1 |"), std::string::npos);
   const std::string steps = eval::closed_loop_steps_csv(units);
   EXPECT_EQ(std::count(steps.begin(), steps.end(), '\n'), 1 + 2 * 56);
+}
+
+TEST(ClosedLoopEval, AUnitRecordReadsBackAndRefusesBadValues) {
+  const Scene s = straight_road(12, 10.0);
+  const map::RoadMap map(s);
+  auto cv = constant_velocity_planner();
+  const ClosedLoopRun run = simulate(s, map, *cv, {});
+  const eval::ClosedLoopUnitRecord r = eval::unit_record("cv", s.name, run, score_run(s, map, run));
+  const std::string text = eval::closed_loop_unit_json(r);
+  EXPECT_EQ(eval::parse_closed_loop_unit(text, "u.json"), r);
+  const auto refused = [&](const std::string& from, const std::string& to, const char* field) {
+    std::string bad = text;
+    const auto at = bad.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    bad.replace(at, from.size(), to);
+    try {
+      eval::parse_closed_loop_unit(bad, "u.json");
+      ADD_FAILURE() << "accepted " << to;
+    } catch (const LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  refused("\"nc\":1.0", "\"nc\":-5", "metrics.nc");
+  refused("\"nc\":1.0", "\"nc\":1e308", "metrics.nc");
+  refused("\"divergence_m\":", "\"divergence_m\":-1,\"x\":", "divergence_m");
+  refused("\"steps\":[", "\"steps\":[[1,2],", "steps[0]");
 }
 
 }  // namespace

@@ -53,23 +53,31 @@ add_test(NAME cli_info_training_history
                  ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/head_small/weights.safetensors
                  ${CMAKE_CURRENT_BINARY_DIR}/info_history)
 
-# Closed loop (docs/closed-loop.md).
-add_test(NAME cli_simulate_writes_a_deterministic_run
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_run.sh $<TARGET_FILE:gwdebug>
-                 ${CMAKE_CURRENT_BINARY_DIR}/simulate_run ${BUILTIN}/highway_merge.gwscene.json)
-gw_cli_test(simulate_human_follows_the_log 0 "divergence mean 0\\.[0-4][0-9] m"
-            simulate ${BUILTIN}/urban_stop_and_go.gwscene.json --baseline human --replan-every 1)
-gw_cli_test(simulate_pdm_closed 0 "planner +PDM-Closed: 196 steps .* 39 replans"
-            simulate ${BUILTIN}/highway_cut_in.gwscene.json --baseline pdm-closed --quiet)
-gw_cli_test(simulate_unknown_baseline 2 "--baseline: expected cv, pdm-closed or human, found 'idm'"
-            simulate ${BUILTIN}/highway_cut_in.gwscene.json --baseline idm)
-gw_cli_test(simulate_start_past_the_end 2 "highway_cut_in.gwscene.json: start frame 999 leaves nothing to simulate"
-            simulate ${BUILTIN}/highway_cut_in.gwscene.json --start 999)
-gw_cli_test(simulate_replan_out_of_range 2 "--replan-every: Value 31 not in range"
-            simulate ${BUILTIN}/highway_cut_in.gwscene.json --replan-every 31)
-gw_cli_test(eval_closed_loop_reactive 0 "\\| PDM-Closed \\| 6 \\| 0\\.9[0-9]+ \\|"
-            eval ${BUILTIN} --closed-loop reactive --baseline pdm-closed --no-baseline --quiet --model ${SMALL_WEIGHTS})
-gw_cli_test(eval_closed_loop_unknown_mode 2 "--closed-loop: expected nonreactive or reactive, found 'open'"
-            eval ${BUILTIN}/highway_merge.gwscene.json --closed-loop open)
-gw_cli_test(eval_closed_loop_refuses_shards 2 "--shard: not yet with --closed-loop"
-            eval ${BUILTIN}/highway_merge.gwscene.json --closed-loop nonreactive --shard 1/2)
+# Closed loop (docs/closed-loop.md). Release only: the simulation's C++ runs under the sanitizers
+# in gwscore_tests; these whole runs would take minutes there.
+if(NOT GW_SANITIZE)
+  add_test(NAME cli_simulate_writes_a_deterministic_run
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_run.sh $<TARGET_FILE:gwdebug>
+                   ${CMAKE_CURRENT_BINARY_DIR}/simulate_run ${BUILTIN}/highway_merge.gwscene.json)
+  gw_cli_test(simulate_human_follows_the_log 0 "divergence mean 0\\.[0-4][0-9] m"
+              simulate ${BUILTIN}/urban_stop_and_go.gwscene.json --baseline human --replan-every 1)
+  gw_cli_test(simulate_pdm_closed 0 "planner +PDM-Closed: 196 steps .* 39 replans"
+              simulate ${BUILTIN}/highway_cut_in.gwscene.json --baseline pdm-closed --quiet)
+  gw_cli_test(simulate_unknown_baseline 2 "--baseline: expected cv, pdm-closed or human, found 'idm'"
+              simulate ${BUILTIN}/highway_cut_in.gwscene.json --baseline idm)
+  gw_cli_test(simulate_start_past_the_end 2 "highway_cut_in.gwscene.json: start frame 999 leaves nothing to simulate"
+              simulate ${BUILTIN}/highway_cut_in.gwscene.json --start 999)
+  gw_cli_test(simulate_replan_out_of_range 2 "--replan-every: Value 31 not in range"
+              simulate ${BUILTIN}/highway_cut_in.gwscene.json --replan-every 31)
+  gw_cli_test(eval_closed_loop_reactive 0 "\\| PDM-Closed \\| 6 \\| 0\\.9[0-9]+ \\|"
+              eval ${BUILTIN} --closed-loop reactive --baseline pdm-closed --no-baseline --quiet --model ${SMALL_WEIGHTS})
+  gw_cli_test(eval_closed_loop_unknown_mode 2 "--closed-loop: expected nonreactive or reactive, found 'open'"
+              eval ${BUILTIN}/highway_merge.gwscene.json --closed-loop open)
+  gw_cli_test(eval_closed_loop_refuses_score 2 "--score: not with --closed-loop"
+              eval ${BUILTIN}/highway_merge.gwscene.json --closed-loop nonreactive --score navsim)
+  add_test(NAME eval_closed_loop_shards_resume_merge
+           COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_closed_loop_shards.py
+                   $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/closed_loop_shards 3
+                   ${BUILTIN}/urban_stop_and_go.gwscene.json ${BUILTIN}/highway_merge.gwscene.json
+                   -- --closed-loop reactive --baseline pdm-closed --model ${SMALL_WEIGHTS})
+endif()

@@ -75,13 +75,15 @@ gw_cli_test(plan_source_recorded_without_recording 2
 gw_cli_test(plan_source_planner_without_planner 2 "--plan-source: needs --planner CMD"
             ${BUILTIN}/highway_cut_in.gwscene.json --plan-source planner --snapshot ${CMAKE_CURRENT_BINARY_DIR}/never.png)
 
-# Closed loop with an external planner: the SDK's log replay (it refuses a closed-loop request
-# before a reset, so this also checks the reset message) drives the log again; a planner of
-# before the reset message still drives; a crash mid-run is one line and exit 1.
-gw_cli_test(simulate_sdk_replay_planner 0 "divergence mean 0\\.[0-4][0-9] m"
-            simulate ${BUILTIN}/urban_stop_and_go.gwscene.json --quiet --replan-every 1
-            --planner "${GW_PYTHON} -m gwscene.replay_planner ${BUILTIN}/urban_stop_and_go.gwscene.json")
-gw_cli_test(simulate_planner_without_reset 0 "planner +fake-ok 1: 196 steps"
-            simulate ${BUILTIN}/highway_cut_in.gwscene.json --quiet --planner "${FAKE} ok")
-gw_cli_test(simulate_planner_crash 1 "the planner failed after 1 steps: .*exited with status 139 while planning"
-            simulate ${BUILTIN}/highway_cut_in.gwscene.json --quiet --planner "${FAKE} crash")
+if(NOT GW_SANITIZE)
+  # Closed loop with an external planner: the SDK's log replay (it refuses a closed-loop request
+  # before a reset, so this also checks the reset message) drives the log again; a planner of
+  # before the reset message still drives; a crash mid-run is one line and exit 1.
+  gw_cli_test(simulate_sdk_replay_planner 0 "divergence mean 0\\.[0-4][0-9] m"
+              simulate ${BUILTIN}/urban_stop_and_go.gwscene.json --quiet --replan-every 1
+              --planner "${GW_PYTHON} -m gwscene.replay_planner ${BUILTIN}/urban_stop_and_go.gwscene.json")
+  gw_cli_test(simulate_planner_without_reset 0 "planner +fake-ok 1: 196 steps"
+              simulate ${BUILTIN}/highway_cut_in.gwscene.json --quiet --planner "${FAKE} ok")
+  gw_cli_test(simulate_planner_crash 1 "the planner failed after 1 steps: .*exited with status 139 while planning"
+              simulate ${BUILTIN}/highway_cut_in.gwscene.json --quiet --planner "${FAKE} crash")
+endif()

@@ -13,7 +13,7 @@
 #include "gw/score/score_reasons.hpp"
 #include "gw/sim/relative_angle.hpp"
 #include "gw/sim/vehicle.hpp"
-#include "map/geometry.hpp"
+#include "map/box_geometry.hpp"
 
 namespace gw::closedloop {
 

@@ -7,7 +7,7 @@
 #include "gw/map/path.hpp"
 #include "gw/score/observation.hpp"
 #include "gw/sim/ego_state.hpp"
-#include "map/geometry.hpp"
+#include "map/box_geometry.hpp"
 
 namespace gw::closedloop {
 
@@ -192,10 +192,12 @@ void IdmAgents::step(const sim::EgoSimState& ego, const map::Quad& ego_box,
     const double own_radius = half_diagonal(a.size);
     for (const Obstacle& o : obstacles) {
       if (o.idm && o.id == a.id) continue;
-      const double centres = std::hypot(o.centre.x - pose.x, o.centre.y - pose.y);
+      const double dx = o.centre.x - pose.x, dy = o.centre.y - pose.y, d2 = dx * dx + dy * dy;
       // Farther than the path reaches, or than the nearest leader found so far can be.
-      if (centres > to_go + o.radius + half_width) continue;
-      if (found && centres - o.radius - own_radius > gap) continue;
+      const double reach = to_go + o.radius + half_width;
+      if (d2 > reach * reach) continue;
+      const double nearest = gap + o.radius + own_radius;
+      if (found && d2 > nearest * nearest) continue;
       bool on_path = false;
       const double near = (half_width + o.radius) * (half_width + o.radius);
       for (std::size_t j = 0; j + 1 < ahead.size() && !on_path; ++j) {

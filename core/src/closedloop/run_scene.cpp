@@ -49,7 +49,7 @@ Scene run_scene(const Scene& source, const ClosedLoopRun& run, const ClosedLoopS
     T = std::max(T, plans[f].size());
   }
 
-  nlohmann::ordered_json logged = nlohmann::ordered_json::array();
+  nlohmann::json logged = nlohmann::json::array();
   for (std::size_t f = 0; f < keys.size(); ++f) {
     const WorldState& w = run.steps[keys[f]];
     const std::size_t src = run.options.start_frame + f;
@@ -111,7 +111,7 @@ Scene run_scene(const Scene& source, const ClosedLoopRun& run, const ClosedLoopS
                 std::span<const float>(&one, 1));
   }
 
-  nlohmann::ordered_json cl;
+  nlohmann::json cl;
   cl["source_scene"] = source.name;
   cl["planner"] = run.planner;
   cl["mode"] = run.options.reactive ? "reactive" : "nonreactive";
@@ -120,18 +120,18 @@ Scene run_scene(const Scene& source, const ClosedLoopRun& run, const ClosedLoopS
       run.options.replan_every > 0 ? run.options.replan_every : static_cast<int>(per);
   cl["steps"] = run.steps.size();
   if (!run.error.empty()) cl["error"] = run.error;
-  nlohmann::ordered_json scores;
-  scores["cls"] = score.cls ? nlohmann::ordered_json(*score.cls) : nlohmann::ordered_json();
+  nlohmann::json scores;
+  scores["cls"] = score.cls ? nlohmann::json(*score.cls) : nlohmann::json();
   for (int m = 0; m < kClMetrics; ++m) {
     const ClMetricValue& v = score.metrics[static_cast<std::size_t>(m)];
     scores[std::string(column_name(static_cast<ClMetric>(m)))] =
-        v.value ? nlohmann::ordered_json(*v.value) : nlohmann::ordered_json();
+        v.value ? nlohmann::json(*v.value) : nlohmann::json();
   }
   scores["divergence_m"] = score.divergence_mean;
   scores["divergence_max_m"] = score.divergence_max;
   scores["min_ttc_s"] = finite_or_null_guard(score.min_ttc);
   cl["scores"] = scores;
-  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  nlohmann::json events = nlohmann::json::array();
   for (const Infraction& i : score.infractions) {
     events.push_back({{"frame", static_cast<std::size_t>(i.step) / per},
                       {"step", i.step},
@@ -140,7 +140,7 @@ Scene run_scene(const Scene& source, const ClosedLoopRun& run, const ClosedLoopS
   }
   cl["infractions"] = events;
   cl["logged_ego"] = logged;
-  nlohmann::ordered_json prov;
+  nlohmann::json prov;
   prov["closed_loop"] = cl;
   out.provenance = prov.dump();
   return out;

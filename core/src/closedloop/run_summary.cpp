@@ -2,16 +2,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gw/closedloop/closed_loop_score.hpp"
+
 namespace gw::closedloop {
 
 namespace {
 
-std::optional<double> number(const nlohmann::ordered_json& j) {
+std::optional<double> number(const nlohmann::json& j) {
   return j.is_number() ? std::optional<double>(j.get<double>()) : std::nullopt;
 }
 
 // A string member, "" when missing or of another type (a hand-edited file must not throw here).
-std::string text(const nlohmann::ordered_json& o, const char* key) {
+std::string text(const nlohmann::json& o, const char* key) {
   const auto it = o.find(key);
   return it != o.end() && it->is_string() ? it->get<std::string>() : std::string();
 }
@@ -20,9 +22,9 @@ std::string text(const nlohmann::ordered_json& o, const char* key) {
 
 std::optional<RunSummary> run_summary(const Scene& scene) {
   if (scene.provenance.empty()) return std::nullopt;
-  const nlohmann::ordered_json p = nlohmann::ordered_json::parse(scene.provenance, nullptr, false);
+  const nlohmann::json p = nlohmann::json::parse(scene.provenance, nullptr, false);
   if (p.is_discarded() || !p.is_object() || !p.contains("closed_loop")) return std::nullopt;
-  const nlohmann::ordered_json& c = p["closed_loop"];
+  const nlohmann::json& c = p["closed_loop"];
   if (!c.is_object()) return std::nullopt;
   RunSummary r;
   r.source_scene = text(c, "source_scene");
@@ -32,16 +34,17 @@ std::optional<RunSummary> run_summary(const Scene& scene) {
   if (c.contains("start_frame") && c["start_frame"].is_number_unsigned())
     r.start_frame = c["start_frame"].get<std::size_t>();
   if (c.contains("scores") && c["scores"].is_object()) {
-    for (const auto& [k, v] : c["scores"].items()) {
-      if (k == "cls") {
-        r.cls = number(v);
-      } else if (k == "divergence_m") {
-        r.divergence_m = number(v).value_or(0);
-      } else if (k == "divergence_max_m") {
-        r.divergence_max_m = number(v).value_or(0);
-      } else if (k != "min_ttc_s") {
-        r.scores.emplace_back(k, number(v));
-      }
+    const nlohmann::json& sc = c["scores"];
+    const auto get = [&sc](const std::string& k) {
+      return sc.contains(k) ? number(sc[k]) : std::nullopt;
+    };
+    r.cls = get("cls");
+    r.divergence_m = get("divergence_m").value_or(0);
+    r.divergence_max_m = get("divergence_max_m").value_or(0);
+    // In the metrics' own order (the table reads them so).
+    for (int k = 0; k < kClMetrics; ++k) {
+      const std::string name(column_name(static_cast<ClMetric>(k)));
+      if (sc.contains(name)) r.scores.emplace_back(name, get(name));
     }
   }
   if (c.contains("infractions") && c["infractions"].is_array()) {

@@ -1,12 +1,15 @@
 #include "gw/eval/closed_loop_eval.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
 
 #include "gw/debug/frame_planner.hpp"
+#include "gw/load_error.hpp"
 #include "gw/map/road_map.hpp"
+#include "gw/output_file.hpp"
 #include "gw/planner/external_planner.hpp"
 
 namespace gw::eval {
@@ -53,24 +56,24 @@ struct RowMeans {
   double divergence = 0;
 };
 
-std::vector<RowMeans> row_means(const std::vector<ClosedLoopUnit>& units) {
+std::vector<RowMeans> row_means(const std::vector<ClosedLoopUnitRecord>& units) {
   std::vector<RowMeans> out;
   for (std::size_t i = 0; i < units.size();) {
     std::size_t j = i;
     RowMeans m;
-    m.row = units[i].row;
+    m.row = units[i].method;
     double cls_sum = 0, div = 0;
     int cls_n = 0;
     std::array<double, closedloop::kClMetrics> sum{};
     std::array<int, closedloop::kClMetrics> n{};
-    for (; j < units.size() && units[j].row == m.row; ++j) {
-      const auto& s = units[j].score;
+    for (; j < units.size() && units[j].method == m.row; ++j) {
+      const ClosedLoopUnitRecord& s = units[j];
       if (s.cls) {
         cls_sum += *s.cls;
         ++cls_n;
       }
       for (int k = 0; k < closedloop::kClMetrics; ++k) {
-        if (const auto& v = s.metrics[static_cast<std::size_t>(k)].value) {
+        if (const auto& v = s.metrics[static_cast<std::size_t>(k)]) {
           sum[static_cast<std::size_t>(k)] += *v;
           ++n[static_cast<std::size_t>(k)];
         }
@@ -92,38 +95,106 @@ std::vector<RowMeans> row_means(const std::vector<ClosedLoopUnit>& units) {
 
 }  // namespace
 
-std::vector<ClosedLoopUnit> evaluate_closed_loop(
-    const RunSpec& spec, const std::vector<Scene>& scenes, bool reactive,
-    const std::function<void(double, const std::string&)>& progress) {
-  std::vector<ClosedLoopUnit> out;
-  std::vector<std::unique_ptr<map::RoadMap>> maps;
-  for (const Scene& s : scenes) maps.push_back(std::make_unique<map::RoadMap>(s));
-  const double total = static_cast<double>(spec.rows.size() * scenes.size());
+ClosedLoopOutcome run_closed_loop_units(
+    const RunSpec& spec, const std::vector<Scene>& scenes, bool reactive, Shard shard,
+    const RunStore* store, const std::function<void(double, const std::string&)>& progress) {
+  for (const RowSpec& row : spec.rows) {
+    if (row.kind == RowKind::Recorded)
+      throw std::invalid_argument(
+          "--recorded: recorded plans are open-loop only (they cannot react to a simulated ego)");
+  }
+  ClosedLoopOutcome out;
+  const auto units = shard_units(spec.rows.size(), scenes.size(), shard);
+  for (const auto& mine : units) out.units_mine += mine.size();
+  std::vector<std::unique_ptr<map::RoadMap>> maps(scenes.size());
   closedloop::ClosedLoopOptions options;
   options.reactive = reactive;
-  for (const RowSpec& row : spec.rows) {
-    for (std::size_t k = 0; k < scenes.size(); ++k) {
+  std::size_t done = 0;
+  for (std::size_t j = 0; j < spec.rows.size(); ++j) {
+    const RowSpec& row = spec.rows[j];
+    std::vector<std::size_t> mine = units[j];
+    std::sort(mine.begin(), mine.end());
+    for (const std::size_t k : mine) {
       if (progress)
-        progress(static_cast<double>(out.size()) / total, row.label + " on " + scenes[k].name);
+        progress(static_cast<double>(done) /
+                     static_cast<double>(std::max<std::size_t>(out.units_mine, 1)),
+                 row.label + " on " + scenes[k].name);
+      ++done;
+      if (store) {
+        try {
+          if (auto finished = store->load_closed_loop(j, k)) {
+            out.units.push_back(std::move(*finished));
+            ++out.units_resumed;
+            continue;
+          }
+        } catch (const LoadError& e) {
+          const std::string kept = move_aside(store->closed_loop_unit_path(j, k));
+          out.warnings.push_back(std::string(e.what()) + "; kept as " + kept +
+                                 " and evaluated again");
+        }
+      }
       if (const std::string bad = closedloop::check_options(scenes[k], options); !bad.empty())
         throw std::invalid_argument(scenes[k].json_path + ": " + bad);
+      if (!maps[k]) maps[k] = std::make_unique<map::RoadMap>(scenes[k]);
       auto planner = planner_of(spec, row, scenes[k]);
-      ClosedLoopUnit u;
-      u.row = row.label;
-      u.scene = scenes[k].name;
-      u.run = closedloop::simulate(scenes[k], *maps[k], *planner, options);
-      if (!u.run.error.empty())
+      const closedloop::ClosedLoopRun run =
+          closedloop::simulate(scenes[k], *maps[k], *planner, options);
+      if (!run.error.empty())
         throw std::runtime_error(scenes[k].json_path + ": " + row.label + " failed after " +
-                                 std::to_string(u.run.steps.size()) + " steps: " + u.run.error);
-      u.score = closedloop::score_run(scenes[k], *maps[k], u.run);
-      out.push_back(std::move(u));
+                                 std::to_string(run.steps.size()) + " steps: " + run.error);
+      const closedloop::ClosedLoopScore score = closedloop::score_run(scenes[k], *maps[k], run);
+      ClosedLoopUnitRecord r = unit_record(row.label, scenes[k].name, run, score);
+      if (store) store->save_closed_loop(j, k, r);
+      out.units.push_back(std::move(r));
     }
   }
   if (progress) progress(1.0, "");
   return out;
 }
 
-std::string closed_loop_markdown(const std::vector<ClosedLoopUnit>& units, bool reactive) {
+MergedClosedLoop merge_closed_loop_runs(const std::vector<std::string>& dirs) {
+  if (dirs.empty()) throw LoadError("eval merge", "", "no folders to merge");
+  std::vector<RunStore> stores;
+  for (const std::string& d : dirs) stores.push_back(RunStore::read(d));
+  MergedClosedLoop out;
+  out.plan = stores.front().plan();
+  for (std::size_t i = 1; i < stores.size(); ++i) {
+    if (const std::string c = plan_conflict(out.plan, stores[i].plan()); !c.empty())
+      throw LoadError(stores[i].manifest_path(), "",
+                      "not a shard of the run in " + dirs.front() + ": " + c);
+  }
+  for (std::size_t j = 0; j < out.plan.rows.size(); ++j) {
+    for (std::size_t k = 0; k < out.plan.scenes.size(); ++k) {
+      std::optional<ClosedLoopUnitRecord> unit;
+      std::size_t from = 0;
+      for (std::size_t i = 0; i < stores.size(); ++i) {
+        auto found = stores[i].load_closed_loop(j, k);
+        if (!found) continue;
+        if (!unit) {
+          unit = std::move(found);
+          from = i;
+          continue;
+        }
+        if (!(*found == *unit))
+          throw LoadError(stores[i].closed_loop_unit_path(j, k), "",
+                          "differs from " + stores[from].closed_loop_unit_path(j, k) +
+                              " (the same unit with other results)");
+        out.duplicated.push_back("row '" + out.plan.rows[j].label + "' x scene '" +
+                                 out.plan.scenes[k] + "' in " + dirs[from] + " and " + dirs[i]);
+      }
+      if (!unit) {
+        out.missing.push_back("row '" + out.plan.rows[j].label + "' x scene '" +
+                              out.plan.scenes[k] + "'");
+        continue;
+      }
+      ++out.found;
+      out.units.push_back(std::move(*unit));
+    }
+  }
+  return out;
+}
+
+std::string closed_loop_markdown(const std::vector<ClosedLoopUnitRecord>& units, bool reactive) {
   std::string md = std::string("Closed loop, ") + (reactive ? "reactive" : "non-reactive") +
                    " agents (nuPlan's CLS, docs/closed-loop.md): means over scenes.\n\n";
   md +=
@@ -139,7 +210,7 @@ std::string closed_loop_markdown(const std::vector<ClosedLoopUnit>& units, bool 
   return md;
 }
 
-std::string closed_loop_csv(const std::vector<ClosedLoopUnit>& units) {
+std::string closed_loop_csv(const std::vector<ClosedLoopUnitRecord>& units) {
   std::string csv = "method,scene,steps,cls";
   for (int k = 0; k < closedloop::kClMetrics; ++k) {
     csv.append(",");
@@ -159,8 +230,8 @@ std::string closed_loop_csv(const std::vector<ClosedLoopUnit>& units) {
   const std::vector<RowMeans> means = row_means(units);
   for (const RowMeans& m : means) {
     std::size_t steps = 0;
-    for (const ClosedLoopUnit& u : units)
-      if (u.row == m.row) steps += u.run.steps.size();
+    for (const ClosedLoopUnitRecord& u : units)
+      if (u.method == m.row) steps += u.steps.size();
     name(m.row);
     csv.append("all,");
     csv.append(std::to_string(steps));
@@ -169,36 +240,31 @@ std::string closed_loop_csv(const std::vector<ClosedLoopUnit>& units) {
     cell(num(m.divergence, "%.6f"));
     csv.append("\n");
   }
-  for (const ClosedLoopUnit& u : units) {
-    name(u.row);
+  for (const ClosedLoopUnitRecord& u : units) {
+    name(u.method);
     csv.append(u.scene);
     csv.append(",");
-    csv.append(std::to_string(u.run.steps.size()));
-    cell(num(u.score.cls, "%.6f"));
-    for (const auto& v : u.score.metrics) cell(num(v.value, "%.6f"));
-    cell(num(u.score.divergence_mean, "%.6f"));
+    csv.append(std::to_string(u.steps.size()));
+    cell(num(u.cls, "%.6f"));
+    for (const auto& v : u.metrics) cell(num(v, "%.6f"));
+    cell(num(u.divergence_mean, "%.6f"));
     csv.append("\n");
   }
   return csv;
 }
 
-std::string closed_loop_steps_csv(const std::vector<ClosedLoopUnit>& units) {
+std::string closed_loop_steps_csv(const std::vector<ClosedLoopUnitRecord>& units) {
   std::string csv = "method,scene,step,time,x,y,heading,speed,divergence_m,infractions\n";
   char line[256];
-  for (const ClosedLoopUnit& u : units) {
-    for (std::size_t i = 0; i < u.run.steps.size(); ++i) {
-      const auto& e = u.run.steps[i].ego;
-      std::snprintf(line, sizeof line, "%zu,%.2f,%.4f,%.4f,%.5f,%.4f,%.4f,", i, u.run.steps[i].time,
-                    e.x, e.y, e.heading, std::hypot(e.vx, e.vy), u.score.divergence[i]);
-      std::string what;
-      for (const auto& inf : u.score.infractions) {
-        if (static_cast<std::size_t>(inf.step) != i) continue;
-        if (!what.empty()) what += "; ";
-        what += inf.what;
-      }
+  for (const ClosedLoopUnitRecord& u : units) {
+    for (std::size_t i = 0; i < u.steps.size(); ++i) {
+      const ClosedLoopStepRow& e = u.steps[i];
+      std::snprintf(line, sizeof line, "%zu,%.2f,%.4f,%.4f,%.5f,%.4f,%.4f,", i, e.time, e.x, e.y,
+                    e.heading, e.speed, e.divergence);
+      std::string what = e.infractions;
       for (char& c : what)
         if (c == '"') c = '\'';
-      csv += "\"" + u.row + "\"," + u.scene + "," + line + "\"" + what + "\"\n";
+      csv += "\"" + u.method + "\"," + u.scene + "," + line + "\"" + what + "\"\n";
     }
   }
   return csv;

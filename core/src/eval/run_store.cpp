@@ -45,6 +45,7 @@ nlohmann::ordered_json plan_json(const RunPlan& p) {
   j["version"] = 1;
   j["period"] = p.period;
   if (!p.score.empty()) j["score"] = p.score;
+  if (!p.closed_loop.empty()) j["closed_loop"] = p.closed_loop;
   j["rows"] = nlohmann::ordered_json::array();
   for (const RunRow& r : p.rows)
     j["rows"].push_back({{"label", r.label}, {"settings", r.settings}, {"source", r.source}});
@@ -79,6 +80,11 @@ RunPlan parse_run_plan(std::string_view text, const std::string& path) {
   if (j.is_object() && j.contains("score")) {
     p.score = field(j, "score", "", T::string).get<std::string>();
     if (p.score != "navsim") throw LoadError(path, "score", "expected \"navsim\"");
+  }
+  if (j.is_object() && j.contains("closed_loop")) {
+    p.closed_loop = field(j, "closed_loop", "", T::string).get<std::string>();
+    if (p.closed_loop != "nonreactive" && p.closed_loop != "reactive")
+      throw LoadError(path, "closed_loop", "expected \"nonreactive\" or \"reactive\"");
   }
   const auto& rows = field(j, "rows", "", T::array);
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -117,6 +123,12 @@ std::string plan_conflict(const RunPlan& a, const RunPlan& b) {
       return s.empty() ? "no --score" : "--score " + s;
     };
     return said(b.score) + " here, " + said(a.score) + " there";
+  }
+  if (a.closed_loop != b.closed_loop) {
+    const auto said = [](const std::string& s) {
+      return s.empty() ? "open loop" : "--closed-loop " + s;
+    };
+    return said(b.closed_loop) + " here, " + said(a.closed_loop) + " there";
   }
   if (a.rows.size() != b.rows.size()) {
     return std::to_string(b.rows.size()) + " rows here, " + std::to_string(a.rows.size()) +
@@ -213,6 +225,30 @@ std::optional<std::vector<FrameResult>> RunStore::load(std::size_t row, std::siz
 void RunStore::save(std::size_t row, std::size_t scene,
                     const std::vector<FrameResult>& results) const {
   write_file_atomically(unit_path(row, scene), per_frame_csv(results));
+}
+
+std::string RunStore::closed_loop_unit_path(std::size_t row, std::size_t scene) const {
+  char name[56];
+  std::snprintf(name, sizeof name, "row%04zu-scene%06zu.closed_loop.json", row + 1, scene + 1);
+  return (fs::path(dir_) / "units" / name).string();
+}
+
+std::optional<ClosedLoopUnitRecord> RunStore::load_closed_loop(std::size_t row,
+                                                               std::size_t scene) const {
+  const std::string path = closed_loop_unit_path(row, scene);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return std::nullopt;
+  ClosedLoopUnitRecord r =
+      parse_closed_loop_unit(FileBytes::read(path, kMaxJsonFileBytes)->text(), path);
+  const std::string& name = plan_.scenes[scene];
+  if (r.scene != name)
+    throw LoadError(path, "scene", "expected " + in_quotes(name) + ", found " + in_quotes(r.scene));
+  return r;
+}
+
+void RunStore::save_closed_loop(std::size_t row, std::size_t scene,
+                                const ClosedLoopUnitRecord& r) const {
+  write_file_atomically(closed_loop_unit_path(row, scene), closed_loop_unit_json(r));
 }
 
 std::string file_fingerprint(const std::string& path) {

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gw/eval/closed_loop_unit.hpp"
 #include "gw/eval/frame_result.hpp"
 
 namespace gw::eval {
@@ -24,7 +25,8 @@ struct RunPlan {
   std::vector<std::string> scenes;  // scene names, in the order evaluated
   std::vector<std::size_t> scene_frames;
   double period = 0;
-  std::string score;  // eval --score: "" or "navsim"
+  std::string score;        // eval --score: "" or "navsim"
+  std::string closed_loop;  // eval --closed-loop: "", "nonreactive" or "reactive"
   std::size_t units() const { return rows.size() * scenes.size(); }
 };
 
@@ -51,6 +53,11 @@ class RunStore {
   // The unit's results when it finished; empty when not. Throws LoadError for a damaged file.
   std::optional<std::vector<FrameResult>> load(std::size_t row, std::size_t scene) const;
   void save(std::size_t row, std::size_t scene, const std::vector<FrameResult>& results) const;
+  // The same for a closed-loop run's units (one JSON record each, closed_loop_unit.hpp): a unit
+  // of another scene or with a damaged record throws LoadError.
+  std::string closed_loop_unit_path(std::size_t row, std::size_t scene) const;
+  std::optional<ClosedLoopUnitRecord> load_closed_loop(std::size_t row, std::size_t scene) const;
+  void save_closed_loop(std::size_t row, std::size_t scene, const ClosedLoopUnitRecord& r) const;
 
  private:
   std::string dir_;
