@@ -46,6 +46,12 @@ target_link_libraries(gwdebug PRIVATE gwcore gwscenegen gwviewer gwheadless gwpa
 # CLI11 is header-only and costs more to compile than the code that registers the options: one
 # translation unit for the command-line files compiles it once.
 gw_unity(gwdebug 0)
+# The sanitizer tree: the app is option parsing and printing around the core library (which stays
+# at -O1 there); -O0 halves its compile time.
+if(GW_SANITIZE)
+  target_compile_options(gwdebug PRIVATE -O0)
+  target_compile_options(gwheadless PRIVATE -O0)
+endif()
 # At -O3 like the libraries: at -O1 GCC 12 warns falsely inside the AVX-512 intrinsics that the
 # app's Eigen code inlines.
 
