@@ -146,12 +146,15 @@ gw_snapshot_cli_test(snapshot_results_not_per_frame 1
                      --results ${BUILTIN}/highway_merge.gwscene.json)
 
 # gwdebug check for anyone's CI: a 3-case suite with a deliberate mismatch; its JUnit XML and HTML
-# report, a missing golden, --update, the suite's errors.
-add_test(NAME check_suite_junit_and_html_reports
-         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check/check_suite_reports.py
-                 $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/check_suite ${BUILTIN}
-                 ${GW_GOLDEN_MODEL} ${GW_GOLDEN_DIR})
-gw_gl_test(check_suite_junit_and_html_reports)
+# report, a missing golden, --update, the suite's errors. Release only: it renders a dozen
+# pictures, half a minute under the sanitizers, whose suite parsing fuzz_snapshot_suite covers.
+if(NOT GW_SANITIZE)
+  add_test(NAME check_suite_junit_and_html_reports
+           COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check/check_suite_reports.py
+                   $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/check_suite ${BUILTIN}
+                   ${GW_GOLDEN_MODEL} ${GW_GOLDEN_DIR})
+  gw_gl_test(check_suite_junit_and_html_reports)
+endif()
 gw_cli_test(check_missing_suite 1 "nowhere.json: " check nowhere.json)
 gw_cli_test(check_bad_var 2 "--var: expected NAME=VALUE, found 'novalue'" check
             ${GW_SUITE} --var novalue)
