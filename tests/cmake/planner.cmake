@@ -3,9 +3,13 @@
 gw_add_gtest(gwplanner_tests planner/test_external_planner.cpp planner/test_plan_queue.cpp
              planner/test_reference_planner.cpp
              ENVIRONMENT GW_PYTHON=${GW_PYTHON})
-add_test(NAME planner_reference_eval_row_equals_the_head
-         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/eval_rows_match.py
-                 $<TARGET_FILE:gwdebug> ${GW_PYTHON} ${BUILTIN})
+# Release only, as the doc examples below: the work is PyTorch's; the C++ side of an external
+# planner's eval row is under the sanitizers in gwplanner_tests.
+if(NOT GW_SANITIZE)
+  add_test(NAME planner_reference_eval_row_equals_the_head
+           COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/eval_rows_match.py
+                   $<TARGET_FILE:gwdebug> ${GW_PYTHON} ${BUILTIN})
+endif()
 
 # Faults through the CLI: one error line, exit 1, the planner named.
 set(FAKE "${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/fake_planner.py --mode")
@@ -64,9 +68,11 @@ if(NOT GW_SANITIZE)
 endif()
 
 # docs/own-planner.md's examples, run as written (each under 30 lines).
-add_test(NAME planner_own_planner_doc_examples
-         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/run_doc_examples.py
-                 $<TARGET_FILE:gwdebug> ${GW_PYTHON})
+if(NOT GW_SANITIZE)
+  add_test(NAME planner_own_planner_doc_examples
+           COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/run_doc_examples.py
+                   $<TARGET_FILE:gwdebug> ${GW_PYTHON})
+endif()
 
 # Asking for a plan source the session does not have is a usage error naming the option.
 gw_cli_test(plan_source_recorded_without_recording 2
