@@ -296,17 +296,23 @@ ClosedLoopScore score_run(const Scene& scene, const map::RoadMap& map, const Clo
     }
     out.progress_m = progress_along(route, ego_centres);
     out.expert_progress_m = progress_along(route, expert_centres);
-    const double ratio = std::min(
-        1.0, std::max(0.0, out.progress_m / std::max(out.expert_progress_m, kProgressThreshold)));
-    prog.value = ratio;
-    if (ratio < 1)
-      prog.why = "progress " + fmt("%.1f m", out.progress_m) + ", the log " +
-                 fmt("%.1f m", out.expert_progress_m);
-    making.value = ratio >= kMinProgress ? 1.0 : 0.0;
-    if (*making.value < 1) {
-      making.why = "not making progress: " + fmt("%.0f %%", 100 * ratio) +
-                   " of the log's progress (at least 20 %)";
-      out.infractions.push_back({static_cast<int>(n) - 1, ClMetric::MakingProgress, making.why});
+    if (out.expert_progress_m < kProgressThreshold) {
+      // nuPlan's ratio is then ego / 2 m, which fails any planner that waits as the log did;
+      // its scenario filters leave such scenarios out, so they say nothing here.
+      prog.why = making.why = "n/a: the logged ego moves " + fmt("%.1f m", out.expert_progress_m) +
+                              " along the route (under 2 m: nuPlan leaves such scenarios out)";
+    } else {
+      const double ratio = std::min(1.0, std::max(0.0, out.progress_m / out.expert_progress_m));
+      prog.value = ratio;
+      if (ratio < 1)
+        prog.why = "progress " + fmt("%.1f m", out.progress_m) + ", the log " +
+                   fmt("%.1f m", out.expert_progress_m);
+      making.value = ratio >= kMinProgress ? 1.0 : 0.0;
+      if (*making.value < 1) {
+        making.why = "not making progress: " + fmt("%.0f %%", 100 * ratio) +
+                     " of the log's progress (at least 20 %)";
+        out.infractions.push_back({static_cast<int>(n) - 1, ClMetric::MakingProgress, making.why});
+      }
     }
   }
 
