@@ -11,6 +11,28 @@ double SimAgent::speed() const {
   return std::hypot(vx, vy);
 }
 
+EgoState scene_ego(const sim::EgoSimState& e) {
+  const double c = std::cos(e.heading), s = std::sin(e.heading);
+  EgoState out;
+  out.pose = {e.x, e.y, e.heading};
+  out.vx = c * e.vx - s * e.vy;
+  out.vy = s * e.vx + c * e.vy;
+  out.ax = c * e.ax - s * e.ay;
+  out.ay = s * e.ax + c * e.ay;
+  return out;
+}
+
+AgentState scene_agent(const SimAgent& a) {
+  AgentState s;
+  s.id = a.id;
+  s.cls = a.cls;
+  s.size = a.size;
+  s.pose = a.pose;
+  s.vx = a.vx;
+  s.vy = a.vy;
+  return s;
+}
+
 namespace {
 
 Pose lerp(const Pose& a, const Pose& b, double u) {

@@ -59,12 +59,7 @@ Scene run_scene(const Scene& source, const ClosedLoopRun& run, const ClosedLoopS
       fr.command = source.frames[src].command;
       fr.signals = source.frames[src].signals;
     }
-    const double c = std::cos(w.ego.heading), s = std::sin(w.ego.heading);
-    fr.ego.pose = {w.ego.x, w.ego.y, w.ego.heading};
-    fr.ego.vx = c * w.ego.vx - s * w.ego.vy;
-    fr.ego.vy = s * w.ego.vx + c * w.ego.vy;
-    fr.ego.ax = c * w.ego.ax - s * w.ego.ay;
-    fr.ego.ay = s * w.ego.ax + c * w.ego.ay;
+    fr.ego = scene_ego(w.ego);
     for (std::size_t k = 1; k <= static_cast<std::size_t>(source.future_steps); ++k) {
       const std::size_t j = f + k;
       if (j >= keys.size()) break;
@@ -72,13 +67,7 @@ Scene run_scene(const Scene& source, const ClosedLoopRun& run, const ClosedLoopS
       fr.ego.future.push_back({e.x, e.y, e.heading});
     }
     for (const SimAgent& a : w.agents) {
-      AgentState st;
-      st.id = a.id;
-      st.cls = a.cls;
-      st.size = a.size;
-      st.pose = a.pose;
-      st.vx = a.vx;
-      st.vy = a.vy;
+      AgentState st = scene_agent(a);
       for (std::size_t k = 1; k <= static_cast<std::size_t>(source.future_steps); ++k) {
         const std::size_t j = f + k;
         if (j >= keys.size()) break;

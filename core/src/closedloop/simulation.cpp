@@ -20,17 +20,6 @@ int steps_per_period(const Scene& scene) {
   return static_cast<int>(std::lround(scene.period / kStepDt));
 }
 
-AgentState agent_state(const SimAgent& a) {
-  AgentState s;
-  s.id = a.id;
-  s.cls = a.cls;
-  s.size = a.size;
-  s.pose = a.pose;
-  s.vx = a.vx;
-  s.vy = a.vy;
-  return s;
-}
-
 // The keyframe at or before `time` (the log's command and lights hold until the next).
 const Frame& keyframe_at(const Scene& scene, double time) {
   const auto k = static_cast<std::size_t>(std::max(0.0, std::floor(time / scene.period + 1e-9)));
@@ -44,13 +33,8 @@ Frame world_frame(const Scene& scene, const WorldState& w) {
   f.timestamp = scene.frames.front().timestamp + w.time;
   f.command = key.command;
   f.signals = key.signals;
-  const double c = std::cos(w.ego.heading), s = std::sin(w.ego.heading);
-  f.ego.pose = {w.ego.x, w.ego.y, w.ego.heading};
-  f.ego.vx = c * w.ego.vx - s * w.ego.vy;
-  f.ego.vy = s * w.ego.vx + c * w.ego.vy;
-  f.ego.ax = c * w.ego.ax - s * w.ego.ay;
-  f.ego.ay = s * w.ego.ax + c * w.ego.ay;
-  for (const SimAgent& a : w.agents) f.agents.push_back(agent_state(a));
+  f.ego = scene_ego(w.ego);
+  for (const SimAgent& a : w.agents) f.agents.push_back(scene_agent(a));
   return f;
 }
 

@@ -30,4 +30,9 @@ struct WorldState {
   std::vector<SimAgent> agents;
 };
 
+// The scene format's views of them: the ego's rear-axle pose with its velocity and acceleration
+// turned into the scene frame (futures empty), and an agent as a frame holds it.
+EgoState scene_ego(const sim::EgoSimState& e);
+AgentState scene_agent(const SimAgent& a);
+
 }  // namespace gw::closedloop
