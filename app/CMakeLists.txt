@@ -21,6 +21,7 @@ add_executable(gwdebug
   importers.cpp
   scenarionet_importer.cpp
   progress_bar.cpp
+  terminal_escaping.cpp
   cmd_info.cpp
   training_history.cpp
   inference_options.cpp

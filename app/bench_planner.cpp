@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "gw/load_error.hpp"
 #include "gw/median.hpp"
 
 namespace gw::app {
@@ -49,7 +50,7 @@ int run_planner_bench(const Scene& scene, std::size_t frame, const std::string& 
     return 0;
   }
   std::printf("planner %s on scene %s, frame %zu: %d agents, %s (%zu-byte replies)\n",
-              p.name().c_str(), scene.name.c_str(), frame, N,
+              printable(p.name(), 80).c_str(), printable(scene.name, 80).c_str(), frame, N,
               plan_only ? "plans only" : "every output it offers", reply_bytes);
   std::printf("median over %d requests (after %d warm-up):\n", repeat, warmup);
   std::printf("  round trip            %8.3f ms\n", median(round_trip));

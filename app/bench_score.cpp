@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "gw/load_error.hpp"
 #include "gw/map/road_map.hpp"
 #include "gw/metrics/planning_metrics.hpp"
 #include "gw/score/driving_score.hpp"
@@ -73,8 +74,8 @@ int run_score_bench(const Scene& scene, int frame, int repeat, int warmup, bool 
     std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
-  std::printf("%s: %zu frames, %.0f agents per frame; map built in %.1f ms\n", scene.name.c_str(),
-              frames.size(), mean_agents, map_ms);
+  std::printf("%s: %zu frames, %.0f agents per frame; map built in %.1f ms\n",
+              printable(scene.name, 80).c_str(), frames.size(), mean_agents, map_ms);
   std::printf(
       "driving score of one frame (observation, PDM-Closed, human, one plan), one thread:\n");
   std::printf("  median over frames %.3f ms, slowest frame %.3f ms (each frame: median of %d)\n",

@@ -167,9 +167,9 @@ Action add_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "Replan latency per stage on your weights and scene");
   cmd->add_option("--model", o->model, "Weight file (.safetensors)")->check(CLI::ExistingFile);
-  cmd->add_option("--planner", o->planner,
-                  "Instead of --model: your planner's command; prints the protocol's overhead "
-                  "on top of its compute");
+  add_planner_option(*cmd, o->planner,
+                     "Instead of --model: your planner's command; prints the protocol's overhead "
+                     "on top of its compute");
   add_planner_timeout_option(*cmd, o->planner_timeout_s);
   cmd->add_flag("--plan-only", o->plan_only,
                 "With --planner: ask for the plans only, as eval does (default: every output)");

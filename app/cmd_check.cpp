@@ -62,7 +62,11 @@ CheckOutcome compare_case(const check::SnapshotCase& c, const image::RgbaImage& 
   o.name = c.name;
   o.candidate = candidate;
   const image::CompareTolerance tol{c.channel_tolerance, c.threshold};
-  const std::string difference = fs::path(candidate).replace_extension("").string() + ".diff.png";
+  // In a folder of their own: case names hold no slash, so no case's candidate is another's
+  // difference image.
+  const fs::path candidate_path(candidate);
+  const std::string difference =
+      (candidate_path.parent_path() / "differences" / candidate_path.filename()).string();
   std::error_code ec;
   fs::remove(difference, ec);  // one of an earlier run would be taken for this run's
   if (!fs::exists(c.golden)) {
@@ -97,6 +101,7 @@ CheckOutcome compare_case(const check::SnapshotCase& c, const image::RgbaImage& 
   }
   o.status = Status::Failed;
   o.difference = difference;
+  fs::create_directories(fs::path(difference).parent_path());
   image::write_png(o.difference, image::difference_image(img, golden, tol));
   o.message = "does not match " + c.golden + ": " + r.describe();
   return o;
@@ -122,6 +127,24 @@ CheckOutcome differs_case(const check::SnapshotCase& c, const check::SnapshotCas
     o.message = "differs from " + other.golden + ": " + r.describe();
   }
   return o;
+}
+
+// Candidates written into the folder of a golden would overwrite it (a failed check would then
+// pass the next run): --out may hold none of the suite's goldens, at any depth.
+void refuse_out_holding_goldens(const check::SnapshotSuite& suite, const std::string& out) {
+  std::error_code ec;
+  fs::path dir = fs::weakly_canonical(fs::absolute(out), ec);
+  if (ec) return;
+  if (dir.filename().empty()) dir = dir.parent_path();  // "DIR/"
+  for (const check::SnapshotCase& c : suite.cases) {
+    const fs::path golden = fs::weakly_canonical(fs::absolute(c.golden), ec);
+    if (ec) continue;
+    const auto [d, g] = std::mismatch(dir.begin(), dir.end(), golden.begin(), golden.end());
+    if (d == dir.end() && g != golden.end()) {
+      throw UsageError("--out", out + " holds the golden " + c.golden + " of case '" + c.name +
+                                    "': the candidates would overwrite it (give another folder)");
+    }
+  }
 }
 
 std::vector<const check::SnapshotCase*> chosen_cases(const check::SnapshotSuite& suite,
@@ -152,6 +175,7 @@ int run_check(const CheckOptions& o) {
   }
   const check::SnapshotSuite suite = check::load_snapshot_suite(o.suite, vars);
   const auto chosen = chosen_cases(suite, o);
+  refuse_out_holding_goldens(suite, o.out);
   fs::create_directories(o.out);
   const auto context = HeadlessContext::create();
   std::vector<CheckOutcome> outcomes;

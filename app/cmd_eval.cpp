@@ -30,6 +30,7 @@
 #include "inference_options.hpp"
 #include "planner_options.hpp"
 #include "progress_bar.hpp"
+#include "terminal_escaping.hpp"
 #include "usage_error.hpp"
 #include "view_options.hpp"
 
@@ -159,7 +160,7 @@ int run_closed_loop_eval(const EvalOptions& o, const eval::RunSpec& spec,
   plan.closed_loop = o.closed_loop;
   std::optional<eval::RunStore> store;
   if (!o.resume.empty()) store = eval::RunStore::open(o.resume, plan);
-  ProgressBar bar(std::cerr, !o.quiet);
+  ProgressBar bar(raw_stderr(), !o.quiet);
   eval::ClosedLoopOutcome run;
   try {
     run = eval::run_closed_loop_units(
@@ -263,7 +264,7 @@ int run_eval(const EvalOptions& o) {
   std::optional<eval::RunStore> store;
   if (!o.resume.empty()) store = eval::RunStore::open(o.resume, plan);
 
-  ProgressBar bar(std::cerr, !o.quiet);
+  ProgressBar bar(raw_stderr(), !o.quiet);
   eval::RunHooks hooks;
   hooks.progress = [&](double done, const std::string& what) { bar.update(done, what); };
   hooks.warning = [](const std::string& m) { std::cerr << "gwdebug: " << m << "\n"; };
@@ -311,22 +312,29 @@ struct MergeOptions {
   bool partial = false;
 };
 
+// The counts, a short summary of the missing and duplicated units, and without --partial the
+// refusal of a run with units missing.
+void report_merge(const MergeOptions& o, const eval::RunPlan& plan, std::size_t found,
+                  const eval::UnitTally& missing, const eval::UnitTally& duplicated) {
+  const std::size_t expected = plan.units();
+  std::cerr << "gwdebug eval merge: " << found << " of " << expected << " units found, "
+            << missing.size() << " missing, " << duplicated.size() << " duplicated\n";
+  for (const std::string& line : duplicated.summary(plan, "duplicated"))
+    std::cerr << "  " << line << "\n";
+  for (const std::string& line : missing.summary(plan, "missing"))
+    std::cerr << "  " << line << "\n";
+  if (!missing.empty() && !o.partial) {
+    throw UsageError(o.dirs.front(), std::to_string(missing.size()) + " of " +
+                                         std::to_string(expected) +
+                                         " units missing (first: " + missing.first.front() +
+                                         "); wait for every shard, or --partial");
+  }
+}
+
 int run_closed_loop_merge(const MergeOptions& o) {
   const eval::MergedClosedLoop m = eval::merge_closed_loop_runs(o.dirs);
   const std::size_t expected = m.plan.units();
-  std::cerr << "gwdebug eval merge: " << m.found << " of " << expected << " units found, "
-            << m.missing.size() << " missing, " << m.duplicated.size() << " duplicated\n";
-  constexpr std::size_t kListed = 20;
-  for (std::size_t i = 0; i < m.missing.size() && i < kListed; ++i)
-    std::cerr << "  missing: " << m.missing[i] << "\n";
-  if (m.missing.size() > kListed)
-    std::cerr << "  ... and " << m.missing.size() - kListed << " more\n";
-  if (!m.missing.empty() && !o.partial) {
-    throw UsageError(o.dirs.front(), std::to_string(m.missing.size()) + " of " +
-                                         std::to_string(expected) +
-                                         " units missing (first: " + m.missing.front() +
-                                         "); wait for every shard, or --partial");
-  }
+  report_merge(o, m.plan, m.found, m.missing, m.duplicated);
   if (m.units.empty()) throw UsageError(o.dirs.front(), "no finished units to merge");
   const std::string preface = m.missing.empty()
                                   ? ""
@@ -342,18 +350,7 @@ int run_merge(const MergeOptions& o) {
     return run_closed_loop_merge(o);
   const eval::MergedRun m = eval::merge_runs(o.dirs);
   const std::size_t expected = m.plan.units();
-  std::cerr << "gwdebug eval merge: " << m.found << " of " << expected << " units found, "
-            << m.missing.size() << " missing, " << m.duplicated.size() << " duplicated\n";
-  for (const std::string& d : m.duplicated) std::cerr << "  duplicated: " << d << "\n";
-  if (!m.missing.empty()) {
-    for (const std::string& u : m.missing) std::cerr << "  missing: " << u << "\n";
-    if (!o.partial) {
-      throw UsageError(o.dirs.front(), std::to_string(m.missing.size()) + " of " +
-                                           std::to_string(expected) +
-                                           " units missing (first: " + m.missing.front() +
-                                           "); wait for every shard, or --partial");
-    }
-  }
+  report_merge(o, m.plan, m.found, m.missing, m.duplicated);
   if (m.rows.empty()) throw UsageError(o.dirs.front(), "no finished units to merge");
   int frames = 0;
   for (const auto& r : m.rows) frames = std::max(frames, r.frames);
@@ -409,9 +406,9 @@ Action add_eval_command(CLI::App& app) {
   cmd->add_option("--jobs", o->jobs, "Threads, one head each (replan times compare within a run)")
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
-  cmd->add_option("--planner", o->planner,
-                  "A row for your planner: a command speaking docs/planner-protocol.md, e.g. "
-                  "\"python3 -m graphworld.serve --weights W\"");
+  add_planner_option(*cmd, o->planner,
+                     "A row for your planner: a command speaking docs/planner-protocol.md, e.g. "
+                     "\"python3 -m graphworld.serve --weights W\"");
   add_planner_timeout_option(*cmd, o->planner_timeout_s);
   o->inference.add_to(*cmd);
   cmd->get_option("--exclude")->allow_extra_args(false);

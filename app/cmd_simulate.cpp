@@ -159,8 +159,8 @@ Action add_simulate_command(CLI::App& app) {
   cmd->add_option("--baseline", o->baseline,
                   "Drive with a baseline instead of the model: cv (constant velocity), "
                   "pdm-closed, or human (the logged ego's poses from wherever the ego is)");
-  cmd->add_option("--planner", o->planner,
-                  "Drive with your planner: a command speaking docs/planner-protocol.md");
+  add_planner_option(*cmd, o->planner,
+                     "Drive with your planner: a command speaking docs/planner-protocol.md");
   add_planner_timeout_option(*cmd, o->planner_timeout_s);
   cmd->add_flag("--quiet", o->quiet, "No progress");
   o->inference.add_to(*cmd);

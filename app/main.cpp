@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "gw/load_error.hpp"
 #include "snapshot.hpp"
+#include "terminal_escaping.hpp"
 #include "usage_error.hpp"
 #include "view_options.hpp"
 #include "window.hpp"
@@ -33,6 +34,7 @@ std::string dash_file_hint(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const gw::app::TerminalEscaping escaping;
   // Eigen allocates its GEMM blocking buffers on every large product; keep such blocks in the heap
   // instead of fresh mmap pages so that a replan does not pay page faults each time.
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
@@ -94,7 +96,7 @@ int main(int argc, char** argv) {
                  "smaller --k or a smaller scene)\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << gw::printable(e.what(), 1600) << "\n";
+    std::cerr << "error: " << gw::printable(e.what(), 600) << "\n";
     return 1;
   }
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "gw/load_error.hpp"
+
 namespace gw::app {
 
 void ProgressBar::update(double fraction, const std::string& label) {
@@ -21,7 +23,7 @@ void ProgressBar::update(double fraction, const std::string& label) {
                 static_cast<int>(left) / 60, static_cast<int>(left) % 60);
   out_ << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
        << std::string(static_cast<std::size_t>(kWidth - filled), '.') << "] " << time << "  "
-       << label.substr(0, 40) << "\033[K" << std::flush;
+       << printable(label, 40) << "\033[K" << std::flush;
 }
 
 void ProgressBar::finish() {

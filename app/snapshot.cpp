@@ -49,6 +49,21 @@ image::RgbaImage render_frame(debug::Session& session, viewer::ViewState& v, vie
       planner::PlannerOptions{}.start_timeout +
       std::chrono::milliseconds(static_cast<long long>(view.planner_timeout_s * 1000) + 1000);
   session.wait_for_planner(timeout);
+  // A planner fault is the run's result, not only a line in the picture: a check case or a CI
+  // job must see it in the exit status.
+  if (const debug::PlanQueue* q = session.external_planner()) {
+    const std::string where = view.scene + ": frame " + std::to_string(session.frame());
+    if (view.expect_planner_fault) {
+      if (q->fault().empty())
+        throw std::runtime_error(where + ": --expect-planner-fault: the planner did not fault");
+      return render(session, v, ui, ui_context, target, warmup);
+    }
+    if (!q->fault().empty()) throw std::runtime_error(where + ": planner: " + q->fault());
+    if (session.plan_source() == debug::PlanSource::Planner && !session.has_plan()) {
+      throw std::runtime_error(where + ": the planner gave no plan within " +
+                               std::to_string(timeout.count() / 1000) + " s");
+    }
+  }
   if (!session.plan_problem().empty()) {
     throw std::runtime_error(view.scene + ": " + session.plan_problem());
   }

@@ -60,10 +60,14 @@ void ViewOptions::add_to(CLI::App& app) {
                                        : "must be WIDTHxHEIGHT, each in [64, 8192]: " + s;
           },
           "WxH"));
-  app.add_option("--planner", planner,
-                 "Replan with your planner: a command speaking docs/planner-protocol.md, e.g. "
-                 "\"python3 -m graphworld.serve --weights W\"");
+  add_planner_option(app, planner,
+                     "Replan with your planner: a command speaking docs/planner-protocol.md, e.g. "
+                     "\"python3 -m graphworld.serve --weights W\"");
   add_planner_timeout_option(app, planner_timeout_s);
+  app.add_flag("--expect-planner-fault", expect_planner_fault,
+               "Snapshot: the planner's fault is what the picture shows (exit 1 if it does not "
+               "fault); without it a planner fault fails the snapshot")
+      ->needs("--planner");
   app.add_option("--plan-source", plan_source,
                  "What the panels show: model (replan), recorded (the scene's recorded.*) or "
                  "planner (--planner)")

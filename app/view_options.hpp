@@ -53,6 +53,8 @@ struct ViewOptions {
   std::optional<int> branch_from;           // then branch the run from this frame of it
   std::optional<std::string> branch_drive;  // with this driver (default: --drive)
   double planner_timeout_s = 10;
+  // Snapshot: the planner must fault (the picture shows how); without it a fault fails the run.
+  bool expect_planner_fault = false;
   InferenceOptions inference;
 
   void add_to(CLI::App& app);

@@ -6,6 +6,7 @@
 #include <backends/imgui_impl_glfw.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -80,7 +81,12 @@ void save_screenshot(int w, int h, const std::string& path) {
 
 std::string screenshot_name(const debug::Session& s) {
   char name[256];
-  std::snprintf(name, sizeof name, "gwdebug-%s-frame%03zu.png", s.scene().name.c_str(), s.frame());
+  // The scene's name comes from its file: only letters, digits, '-', '_' and '.' reach a file name.
+  std::string stem = s.scene().name.substr(0, 120);
+  for (char& c : stem) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+  }
+  std::snprintf(name, sizeof name, "gwdebug-%s-frame%03zu.png", stem.c_str(), s.frame());
   return name;
 }
 

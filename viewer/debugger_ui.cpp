@@ -50,7 +50,7 @@ void DebuggerUi::draw(debug::Session& s, ViewState& v, HostLink& host, float wid
     if (v.panel_shown(p.id, p.opt_in)) shown.push_back(&p);
   }
   const bool menu = shown.size() > 1;
-  const float menu_h = menu ? menu_bar_.draw(s, v, host, panels_) : 0.0f;
+  const float menu_h = menu_bar_.draw(s, v, host, panels_, menu);
   const auto places = compute_layout(width, height, menu_h, shown, v.splits, ui_scale());
   PanelContext c{s, v, host, dt};
   LayoutSplits moved = v.splits;

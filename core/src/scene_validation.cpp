@@ -392,6 +392,24 @@ void validate_scene_tensors(const Scene& s, const SafeTensorsFile& tensors) {
                           (std::isnan(t.at(*bad)) ? "NaN" : "infinite"));
     }
     if (parsed->kind == tensor_names::kRecordedNeighbours) check_neighbour_rows(t, n_agents, file);
+    // Confidences are probabilities; recorded trajectories stay within the coordinate bound.
+    const bool confidence = parsed->kind == tensor_names::kRecordedPlanConfidence ||
+                            parsed->kind == tensor_names::kRecordedMotionConfidence;
+    const bool metres = parsed->kind == tensor_names::kRecordedPlan ||
+                        parsed->kind == tensor_names::kRecordedMotions;
+    if (confidence || metres) {
+      for (std::size_t k = 0; k < t.numel(); ++k) {
+        const double v = t.at(k);
+        if (confidence ? !(v >= 0 && v <= 1) : std::abs(v) > kMaxSceneCoordinate) {
+          char value[32];
+          std::snprintf(value, sizeof value, "%g", v);
+          throw LoadError(file, field,
+                          "element " + std::to_string(k) + " is " + value +
+                              (confidence ? ": expected a confidence in [0, 1]"
+                                          : ": beyond the scene coordinate bound (1e7 m)"));
+        }
+      }
+    }
     if (parsed->kind == tensor_names::kRecordedWorldState && t.shape[0] < 2) {
       throw LoadError(file, field,
                       "expected S + 1 >= 2 solver states (W_cur and at least one step), found " +

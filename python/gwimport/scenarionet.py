@@ -50,9 +50,11 @@ class ImportError_(ValueError):
     pass
 
 
-def _printable(text, limit=1000):
-    """Text from the input made safe for a terminal: control characters escaped, length capped."""
-    out = "".join(c if c >= " " and c != "\x7f" else f"\\x{ord(c):02x}" for c in text[:limit])
+def _printable(text, limit=280):
+    """Text from the input made safe for a terminal: control characters (C0, DEL, C1) escaped,
+    length capped so that an error stays one readable line."""
+    out = "".join(c if c >= " " and not "\x7f" <= c <= "\x9f" else f"\\x{ord(c):02x}"
+                  for c in text[:limit])
     return out + (f"... ({len(text) - limit} more characters)" if len(text) > limit else "")
 
 
@@ -304,10 +306,17 @@ def _future(t, idx, k, future_steps):
     return out
 
 
+MAX_AGENT_SIZE_M = 100  # the scene rules' bound on a box's length and width
+
+
 def _agent_size(t, i):
+    """The step's box, else the median of the track's plausible ones, else None (dropped)."""
     l, w, h = t["length"][i], t["width"][i], t["height"][i]
-    if not (np.isfinite(l) and np.isfinite(w) and l > 0 and w > 0):
-        ok = t["valid"] & np.isfinite(t["length"]) & (t["length"] > 0) & (t["width"] > 0)
+    if not (np.isfinite(l) and np.isfinite(w) and 0 < l <= MAX_AGENT_SIZE_M
+            and 0 < w <= MAX_AGENT_SIZE_M):
+        ok = (t["valid"] & np.isfinite(t["length"]) & np.isfinite(t["width"]) & (t["length"] > 0)
+              & (t["width"] > 0) & (t["length"] <= MAX_AGENT_SIZE_M)
+              & (t["width"] <= MAX_AGENT_SIZE_M))
         if not ok.any():
             return None
         l, w = float(np.median(t["length"][ok])), float(np.median(t["width"][ok]))
@@ -315,16 +324,19 @@ def _agent_size(t, i):
     return (float(l), float(w), float(h))
 
 
-def _ego_size(ego):
-    """(length, width, height) and whether length and width came swapped."""
+def _ego_size(path, sdc, ego):
+    """(length, width, height) and whether length and width came swapped. A size the scene rules
+    refuse (length and width in (0, 100] m) is the file's error, never replaced by a default."""
     ego_l = float(np.median(ego["length"][ego["valid"]]))
     ego_w = float(np.median(ego["width"][ego["valid"]]))
     ego_h = float(np.median(ego["height"][ego["valid"]]))
+    for what, v in (("length", ego_l), ("width", ego_w)):
+        if not (math.isfinite(v) and 0 < v <= 100):
+            fail(path, f"tracks.{sdc}.{what}",
+                 f"the ego's median {what} over its valid steps is {v:g} m: expected (0, 100] m")
     swapped = ego_w > ego_l  # nuScenes pickles can carry the ego's length and width swapped
     if swapped:
         ego_l, ego_w = ego_w, ego_l
-    if not (ego_l > 0 and ego_w > 0 and math.isfinite(ego_l) and math.isfinite(ego_w)):
-        ego_l, ego_w = 4.084, 1.85
     if not (ego_h > 0 and math.isfinite(ego_h)):
         ego_h = 1.56
     return (ego_l, ego_w, ego_h), swapped
@@ -402,7 +414,7 @@ def _add_frames(w, ego, tracks, classes, ids, idx, ts, period, future_steps, dro
                 continue
             sz = _agent_size(t, i)
             if sz is None:
-                dropped["agent states without a size"] += 1
+                dropped["agent states without a plausible size"] += 1
                 continue
             agents.append({"id": ids[key], "class": cls, "size": sz, "pose": _pose(t, i),
                            "velocity": tuple(float(v) for v in t["velocity"][i]),
@@ -434,7 +446,7 @@ def convert(path, period=0.5, future_steps=12):
     idx = _kept_steps(path, sdc, ego, length, stride)
     dropped = Counter()
     ids, classes = _track_ids_and_classes(tracks, idx, dropped)
-    ego_size, swapped = _ego_size(ego)
+    ego_size, swapped = _ego_size(path, sdc, ego)
 
     dataset = str(meta.get("dataset", "scenarionet"))
     scenario_id = str(meta.get("scenario_id", sc.get("id", os.path.basename(path))))
@@ -492,6 +504,8 @@ def main(argv=None):
     ap.add_argument("--period", type=float, default=0.5, help="scene period, seconds")
     ap.add_argument("--future-steps", type=int, default=12)
     ap.add_argument("--force", action="store_true", help="replace scenes already in the folder")
+    ap.add_argument("--staging", help="write the scenes here instead; gwdebug import checks them "
+                    "by the scene rules and then moves them into --out")
     a = ap.parse_args(argv)
     # Values are checked for finiteness and range where they are read; numpy's own warnings
     # (NaN in a cast, a comparison with an array) would only add lines before the one-line error.
@@ -522,9 +536,10 @@ def main(argv=None):
             if os.path.lexists(out) and not a.force:
                 raise ImportError_(f"{out}: already exists (pass --force to replace it)")
             written[out] = f
-            w.write(out)
-            print("\n".join(summary))
-            print(f"  wrote {out}")
+            w.write(os.path.join(a.staging, os.path.basename(out)) if a.staging else out)
+            print("\n".join(_printable(line) for line in summary))
+            if not a.staging:
+                print(f"  wrote {out}")
     except (ImportError_, OSError) as e:
         print(f"error: {_printable(str(e))}", file=sys.stderr)
         return 1

@@ -88,11 +88,11 @@ def main():
     with open(html) as f:
         page = f.read()
     check("the HTML names the failing case", "FAILED: urban" in page, "no 'FAILED: urban'")
-    with open(os.path.join(cand, "urban.diff.png"), "rb") as f:
+    with open(os.path.join(cand, "differences", "urban.png"), "rb") as f:
         diff = base64.b64encode(f.read()).decode()
     section = page[page.find('id="urban"'):]
     check("the HTML embeds the difference image",
-          f'<figure class="difference"><img alt="difference" title="{cand}/urban.diff.png" '
+          f'<figure class="difference"><img alt="difference" title="{cand}/differences/urban.png" '
           f'src="data:image/png;base64,{diff}"' in section, "not the diff PNG's bytes")
     check("the passed cases are listed", "<li>merge: matches" in page, "")
 
@@ -143,6 +143,30 @@ def main():
     check("a differs_from proof fails when the pictures are equal", r.returncode == 3 and
           "FAILED merge_again differs from merge: the picture matches" in r.stderr and
           "its options changed nothing visible" in r.stderr, r.stdout + r.stderr)
+    # No case's candidate is another's difference image: "urban.diff" beside the failing "urban".
+    clash = json.loads(json.dumps(suite))
+    clash["cases"].append({"name": "urban.diff", "scene": f"{builtin}/highway_merge.gwscene.json",
+                           "golden": "goldens/highway_merge.png"})
+    p = os.path.join(out, "clash.json")
+    with open(p, "w") as f:
+        json.dump(clash, f)
+    with open(os.path.join(mine, "urban_stop_and_go.png"), "rb") as f:
+        urban_golden = f.read()
+    shutil.copy(os.path.join(goldens, "k_1.png"), os.path.join(mine, "urban_stop_and_go.png"))
+    r = subprocess.run([gwdebug, "check", p, "--case", "urban", "--case", "urban.diff", "--out",
+                        cand], capture_output=True, text=True)
+    with open(os.path.join(cand, "urban.diff.png"), "rb") as f, \
+            open(os.path.join(mine, "highway_merge.png"), "rb") as g:
+        check("a case named like another's difference image keeps its candidate",
+              r.returncode == 3 and "ok urban.diff: matches" in r.stdout and f.read() == g.read() and
+              os.path.exists(os.path.join(cand, "differences", "urban.png")), r.stdout + r.stderr)
+    with open(os.path.join(mine, "urban_stop_and_go.png"), "wb") as f:
+        f.write(urban_golden)
+    # --out where the goldens are would overwrite a golden that does not match: refused.
+    for where in (mine, out):
+        r = subprocess.run([gwdebug, "check", path, "--out", where], capture_output=True, text=True)
+        check(f"--out {where} holding goldens is refused", r.returncode == 2 and
+              "holds the golden" in r.stderr and len(r.stderr.strip().splitlines()) <= 2, r.stderr)
     # A case whose options are wrong cannot run: an error, reported as such (exit 1).
     bad = json.loads(json.dumps(suite))
     bad["cases"][0]["options"] = ["--bogus"]

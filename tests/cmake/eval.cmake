@@ -42,12 +42,12 @@ add_test(NAME eval_per_frame_matches_the_table
                  $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/per_frame
                  ${BUILTIN}/urban_stop_and_go.gwscene.json ${BUILTIN}/highway_cut_in.gwscene.json
                  -- --model ${SMALL_WEIGHTS} --grid "tau=6,12 K=1,3")
-# The process orchestration around the same eval code (the shard counts, GNU parallel, Slurm) runs
-# in the Release build only: the sanitizer build keeps one shard and one merge case, whose code
-# paths these repeat.
+# The process orchestration around the same eval code (the shard counts, merges, GNU parallel,
+# Slurm) runs in the Release build only: in the sanitizer build gwcore_tests' RunStore and merge
+# cases and the error script below cover these code paths.
 if(GW_SANITIZE)
-  set(GW_SHARD_COUNTS 7)
-  set(GW_MERGE_COUNTS 3)
+  set(GW_SHARD_COUNTS "")
+  set(GW_MERGE_COUNTS "")
 else()
   set(GW_SHARD_COUNTS 2 3 7)
   set(GW_MERGE_COUNTS 1 3)
@@ -72,10 +72,12 @@ foreach(n ${GW_MERGE_COUNTS})
                    $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/merge_${n} ${n} ${BUILTIN}
                    -- --model ${SMALL_WEIGHTS} --grid "tau=6,12 K=1,3")
 endforeach()
-add_test(NAME eval_merge_with_baselines_equals_one_run
-         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_merge.py
-                 $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/merge_baselines 2 ${BUILTIN}
-                 -- --model ${SMALL_WEIGHTS})
+if(NOT GW_SANITIZE)
+  add_test(NAME eval_merge_with_baselines_equals_one_run
+           COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_merge.py
+                   $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/merge_baselines 2 ${BUILTIN}
+                   -- --model ${SMALL_WEIGHTS})
+endif()
 add_test(NAME eval_merge_and_resume_errors
          COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_merge_errors.py
                  $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/merge_errors ${SMALL_WEIGHTS}

@@ -22,6 +22,17 @@ gw_shared_data_test(cli_import_keeps_existing_scenes ${CMAKE_CURRENT_SOURCE_DIR}
                     $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/import_twice ${GW_SHARED_DATA})
 gw_shared_data_cli_test(import_ego_on_pickle 2 "--ego: applies to CommonRoad files only" import
                         ${GW_SHARED_DATA}/scenarionet --ego 3 -o ${GW_IMPORT_OUT})
+# What the Python importer writes is checked by the scene rules before any of it reaches -o: an
+# importer that writes a scene `gwdebug info` would refuse imports nothing.
+set(GW_REFUSED_IMPORT ${CMAKE_CURRENT_BINARY_DIR}/refused_import)
+add_test(NAME cli_import_checks_scenes_before_writing
+         COMMAND ${CMAKE_COMMAND} -E env GW_PYTHON=${CMAKE_CURRENT_SOURCE_DIR}/import/fake_importer.sh
+                 GW_BAD_SCENE=${BAD}/duplicate_id.gwscene.json
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 1
+                 "refused_import/duplicate_id.gwscene.json: frames\\[1\\].agents\\[1\\].id: duplicate track id 4 .*nothing was imported"
+                 $<TARGET_FILE:gwdebug> import ${CMAKE_CURRENT_BINARY_DIR}/runs_code.pkl
+                 -o ${GW_REFUSED_IMPORT})
+set_tests_properties(cli_import_checks_scenes_before_writing PROPERTIES FIXTURES_REQUIRED code_pickle)
 set(GW_CODE_PICKLE ${CMAKE_CURRENT_BINARY_DIR}/runs_code.pkl)
 add_test(NAME python_writes_code_pickle
          COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_code_pickle.py ${GW_CODE_PICKLE})

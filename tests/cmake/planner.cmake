@@ -21,6 +21,29 @@ gw_cli_test(eval_planner_not_found 1 "exited with status 127 during the handshak
             eval ${BUILTIN}/highway_cut_in.gwscene.json --quiet --planner "/nonexistent/planner")
 gw_cli_test(bench_planner_overhead 0 "protocol overhead +[0-9.]+ ms"
             bench ${BUILTIN}/highway_cut_in.gwscene.json --planner "${FAKE} ok" --repeat 20)
+# No planner process outlives gwdebug (clean exit, SIGTERM, SIGINT), and a crash is a crash even
+# when a background child of the planner still holds its stdout.
+add_test(NAME planner_processes_end_with_gwdebug
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/check_planner_processes.py
+                 $<TARGET_FILE:gwdebug> ${BUILTIN}/highway_cut_in.gwscene.json
+                 ${CMAKE_CURRENT_SOURCE_DIR}/planner/fake_planner.py)
+# A plan beyond the scene's coordinate bound is a fault naming the element, not an L2 of 4e38.
+gw_cli_test(eval_planner_huge_plan 1 "plan_traj: element \\[0, 2, 0\\] is 3e\\+38: beyond the scene coordinate bound"
+            eval ${BUILTIN}/highway_cut_in.gwscene.json --quiet --planner "${FAKE} huge")
+# A planner fault in a snapshot is the exit status, not only a line in the picture (and no picture).
+gw_cli_test(snapshot_planner_crash 1 "frame [0-9]+: planner: .*exited with status 139 while planning"
+            ${BUILTIN}/highway_cut_in.gwscene.json --planner "${FAKE} crash"
+            --snapshot ${CMAKE_CURRENT_BINARY_DIR}/never_planner_crash.png)
+gw_gl_test(cli_snapshot_planner_crash)
+gw_cli_test(snapshot_expected_fault_missing 1 "--expect-planner-fault: the planner did not fault"
+            ${BUILTIN}/highway_cut_in.gwscene.json --planner "${FAKE} ok" --expect-planner-fault
+            --snapshot ${CMAKE_CURRENT_BINARY_DIR}/never_expected_fault.png)
+gw_gl_test(cli_snapshot_expected_fault_missing)
+# An empty --planner is a usage error in every command that takes one.
+gw_cli_test(eval_empty_planner 2 "--planner: .*(missing|empty planner command)"
+            eval ${BUILTIN}/highway_cut_in.gwscene.json --quiet --planner=)
+gw_cli_test(snapshot_blank_planner 2 "--planner: empty planner command"
+            ${BUILTIN}/highway_cut_in.gwscene.json --planner " " --snapshot ${CMAKE_CURRENT_BINARY_DIR}/never.png)
 gw_cli_test(bench_needs_model_or_planner 2 "give either --model W or --planner CMD"
             bench ${BUILTIN}/highway_cut_in.gwscene.json)
 

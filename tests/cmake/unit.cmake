@@ -1,5 +1,6 @@
 # GoogleTest suites of the C++ code: core, scenes, model, viewer (no GL), and the benchmarks.
 gw_add_gtest(gwcore_tests
+  check/test_check_report.cpp
   core/test_bookmarks.cpp
   core/test_driving_command.cpp
   core/test_dtype.cpp

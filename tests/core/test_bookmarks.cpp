@@ -95,4 +95,36 @@ TEST(Bookmarks, AnUnreadableFileIsKeptBeforeNewBookmarksReplaceIt) {
   EXPECT_EQ(save_bookmarks_keeping_unreadable(dir.file("none.bookmarks.json"), {b}), "");
 }
 
+// A newer gwdebug's file (another version, fields this one does not know) is refused, so that
+// the panel never rewrites it without them; so is one with more bookmarks than the panel keeps.
+TEST(Bookmarks, FilesOfANewerVersionOrTooManyAreRefused) {
+  const test::TempDir dir;
+  const std::string path = dir.file("new.bookmarks.json");
+  auto field_of = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      load_bookmarks(path);
+    } catch (const LoadError& e) {
+      return e.field() + ": " + e.message();
+    }
+    return std::string("loaded");
+  };
+  const std::string one = R"({"frame": 1, "flow_t": 1, "note": "", "parameters": {}})";
+  EXPECT_EQ(field_of(R"({"version": 1, "bookmarks": [)" + one + "]}"), "loaded");
+  EXPECT_EQ(field_of(R"({"bookmarks": [)" + one + "]}"), "loaded");  // before versions
+  EXPECT_NE(field_of(R"({"version": 2, "bookmarks": []})").find("version: expected 1 to 1"),
+            std::string::npos);
+  EXPECT_EQ(field_of(R"({"version": 1, "folders": [], "bookmarks": []})"),
+            "folders: unknown field");
+  EXPECT_EQ(field_of(R"({"version": 1, "bookmarks": [{"frame": 1, "flow_t": 1, "note": "",
+            "parameters": {}, "color": "red"}]})"),
+            "bookmarks[0].color: unknown field");
+  // The count is checked before any bookmark is read: placeholders will do.
+  std::string many = R"({"version": 1, "bookmarks": [0)";
+  for (std::size_t i = 0; i < kMaxBookmarks; ++i) many += ",0";
+  EXPECT_EQ(field_of(many + "]}"), "bookmarks: expected at most 10000 bookmarks, found 10001");
+  std::vector<Bookmark> too_many(kMaxBookmarks + 1);
+  EXPECT_THROW(save_bookmarks(path, too_many), std::runtime_error);
+}
+
 }  // namespace gw::debug

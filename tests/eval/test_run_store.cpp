@@ -56,6 +56,13 @@ RunPlan two_by_two() {
   return p;
 }
 
+// `r` as row `row` of `plan` writes it.
+FrameResult of_row(FrameResult r, const RunPlan& plan, std::size_t row) {
+  r.method = plan.rows[row].label;
+  r.settings = plan.rows[row].settings;
+  return r;
+}
+
 std::string temp_dir(const std::string& name) {
   const auto d = std::filesystem::temp_directory_path() /
                  ("gw_run_store_" + name + "_" + std::to_string(::getpid()));
@@ -103,7 +110,33 @@ TEST(PerFrameCsv, NamesTheLineAndColumnOfWhatIsWrong) {
   std::string bad = line;
   bad.replace(bad.find(",0,"), 3, ",x,");
   EXPECT_EQ(error_of(header + bad),
-            "f.csv: line 2: frame: expected a whole number >= 0, found 'x'");
+            "f.csv: line 2: frame: expected a whole number in [0, 999999], found 'x'");
+  // Values no run writes: an L2 below zero or beyond the coordinate bound, a confidence outside
+  // [0, 1], a frame past any scene's; a long field is quoted short.
+  const auto replaced = [&](std::size_t column, const std::string& value) {
+    std::vector<std::string> fields;
+    std::string rest = line.substr(0, line.size() - 1), f;
+    // No quoted commas before the settings column; the settings field is quoted.
+    std::size_t start = 0;
+    for (std::size_t c = 0; c <= column; ++c) {
+      std::size_t end = rest.find(',', start);
+      if (rest[start] == '"') end = rest.find(',', rest.find('"', start + 1) + 1);
+      if (c == column) return header + rest.substr(0, start) + value + rest.substr(end) + "\n";
+      start = end + 1;
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of(replaced(5, "-5")),
+            "f.csv: line 2: l2_1s: expected a number in [0, 4e+07], found '-5'");
+  EXPECT_EQ(error_of(replaced(5, "1e308")),
+            "f.csv: line 2: l2_1s: expected a number in [0, 4e+07], found '1e308'");
+  EXPECT_EQ(error_of(replaced(21, "-3")),
+            "f.csv: line 2: confidence: expected a number in [0, 1], found '-3'");
+  EXPECT_EQ(error_of(replaced(1, "2147483647")),
+            "f.csv: line 2: frame: expected a whole number in [0, 999999], found '2147483647'");
+  EXPECT_EQ(error_of(replaced(5, std::string(900, '9') + "x")),
+            "f.csv: line 2: l2_1s: expected a number, found '" + std::string(40, '9') +
+                "... (861 more bytes)'");
   EXPECT_EQ(error_of(header + "\"a,0\n"), "f.csv: line 2: a quoted field is not closed");
   std::string nan_l2 = line;
   const auto l2 = nan_l2.find(",0.333");  // l2_1s of 1.0 / 3
@@ -152,8 +185,8 @@ TEST(RunStore, KeepsFinishedUnitsAndMergesThemInRunOrder) {
   const RunPlan plan = two_by_two();
   const RunStore store = RunStore::open(dir, plan);
   EXPECT_FALSE(store.load(0, 0));
-  store.save(1, 1, {scored("b", 0, 2.0)});
-  store.save(0, 0, {scored("a", 0, 1.0), scored("a", 1, 3.0)});
+  store.save(1, 1, {of_row(scored("b", 0, 2.0), plan, 1)});
+  store.save(0, 0, {of_row(scored("a", 0, 1.0), plan, 0), of_row(scored("a", 1, 3.0), plan, 0)});
   EXPECT_TRUE(store.load(0, 0));
   // Reopened for the same plan, the units are still there; another plan is refused.
   EXPECT_TRUE(RunStore::open(dir, plan).load(1, 1));
@@ -161,14 +194,14 @@ TEST(RunStore, KeepsFinishedUnitsAndMergesThemInRunOrder) {
   other.rows[0].label = "tau=6";
   EXPECT_THROW(RunStore::open(dir, other), LoadError);
   // A unit that is not its scene's frames is damaged.
-  store.save(0, 1, {scored("a", 0, 1.0)});
+  store.save(0, 1, {of_row(scored("a", 0, 1.0), plan, 0)});
   EXPECT_THROW(store.load(0, 1), LoadError);
   std::filesystem::remove(store.unit_path(0, 1));
 
   const MergedRun m = merge_runs({dir});
   EXPECT_EQ(m.found, 2u);
   EXPECT_EQ(m.missing.size(), 2u);
-  EXPECT_EQ(m.missing[0], "row 'tau=5' x scene 'b'");
+  EXPECT_EQ(m.missing.first[0], "row 'tau=5' x scene 'b'");
   ASSERT_EQ(m.rows.size(), 2u);
   EXPECT_EQ(m.rows[0].frames, 2);
   EXPECT_DOUBLE_EQ(m.rows[0].l2[0], (1.0 + 3.0) / 3.0 / 2.0);
@@ -203,6 +236,103 @@ TEST(ResultRanking, WorstFramesOfOneRowAcrossScenes) {
   EXPECT_EQ(by_col[0].index, 0u);
   EXPECT_EQ(by_col[1].index, 2u);
   EXPECT_TRUE(rank_results(rs, "tau=5 K=4", ResultCriterion::L2, 6).empty());
+}
+
+// A unit file says what planned it: its name carries the row's label, settings and source and the
+// scene, and its lines the row's method and settings.
+TEST(RunStore, AUnitIsFoundOnlyByTheRunThatPlannedIt) {
+  const std::string dir = temp_dir("identity");
+  const RunPlan plan = two_by_two();
+  RunStore::open(dir, plan).save(
+      0, 0, {of_row(scored("a", 0, 1.0), plan, 0), of_row(scored("a", 1, 3.0), plan, 0)});
+  // run.json gone, resumed with other weights: the old units are not this run's.
+  std::filesystem::remove(std::filesystem::path(dir) / "run.json");
+  RunPlan other = plan;
+  other.rows[0].source = "weights 02";
+  EXPECT_FALSE(RunStore::open(dir, other).load(0, 0));
+  EXPECT_NE(unit_key(plan, 0, 0), unit_key(other, 0, 0));
+  EXPECT_NE(unit_key(plan, 0, 0), unit_key(plan, 0, 1));
+  // The same settings written another way are the same unit.
+  RunPlan spelled = plan;
+  spelled.rows[0].settings = "tau=5.0 K=4";
+  EXPECT_EQ(unit_key(plan, 0, 0), unit_key(spelled, 0, 0));
+  std::filesystem::remove_all(dir);
+
+  // A renamed method or other settings in the unit's lines: damaged, naming the line and column.
+  const RunStore store = RunStore::open(dir, plan);
+  FrameResult renamed = of_row(scored("a", 1, 3.0), plan, 0);
+  renamed.method = "best planner";
+  store.save(0, 0, {of_row(scored("a", 0, 1.0), plan, 0), renamed});
+  try {
+    store.load(0, 0);
+    ADD_FAILURE() << "a renamed method was accepted";
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 3.method: expected 'tau=5', found 'best planner'"),
+              std::string::npos)
+        << e.what();
+  }
+  FrameResult resettled = of_row(scored("a", 1, 3.0), plan, 0);
+  resettled.settings = "K=8 tau=5.0";
+  store.save(0, 0, {of_row(scored("a", 0, 1.0), plan, 0), resettled});
+  EXPECT_THROW(store.load(0, 0), LoadError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RunPlan, RefusesOtherVersionsAndRunsTooLargeToCheck) {
+  const auto error_of_plan = [](const std::string& text) -> std::string {
+    try {
+      parse_run_plan(text, "run.json");
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const auto plan_text = [](int version, std::size_t rows, std::size_t scenes,
+                            std::size_t frames = 3) {
+    std::string t = R"({"format": "gwdebug eval run", "version": )" + std::to_string(version) +
+                    R"(, "period": 0.5, "rows": [)";
+    for (std::size_t r = 0; r < rows; ++r)
+      t += (r ? "," : "") + std::string(R"({"label": "a", "settings": "", "source": ""})");
+    t += R"(], "scenes": [)";
+    for (std::size_t k = 0; k < scenes; ++k)
+      t += (k ? "," : "") + std::string(R"({"name": "s", "frames": )") + std::to_string(frames) +
+           "}";
+    return t + "]}";
+  };
+  EXPECT_EQ(error_of_plan(plan_text(2, 1, 1)), "");
+  EXPECT_NE(error_of_plan(plan_text(1, 1, 1)).find("run.json: version: expected 2, found 1"),
+            std::string::npos);
+  EXPECT_NE(error_of_plan(plan_text(2, 1, 1, 0)).find("scenes[0].frames: expected 1 to"),
+            std::string::npos);
+  // The row count is checked before any row is read: placeholders will do.
+  std::string rows = R"({"format": "gwdebug eval run", "version": 2, "period": 0.5, "rows": [0)";
+  for (std::size_t r = 0; r < kMaxRunRows; ++r) rows += ",0";
+  EXPECT_NE(error_of_plan(rows + "]}").find("expected at most 10000 rows"), std::string::npos);
+  // 9 M units declared in a few hundred kB: refused before a single unit is looked for.
+  EXPECT_NE(error_of_plan(plan_text(2, 1001, 1000)).find("expected at most 1000000 units"),
+            std::string::npos);
+}
+
+TEST(UnitTally, StaysShortWhateverTheCount) {
+  RunPlan plan;
+  plan.period = 0.5;
+  for (int r = 0; r < 30; ++r) plan.rows.push_back({"r" + std::to_string(r), "", ""});
+  for (int k = 0; k < 1000; ++k) {
+    plan.scenes.push_back("s" + std::to_string(k));
+    plan.scene_frames.push_back(1);
+  }
+  UnitTally t;
+  for (std::size_t r = 0; r < plan.rows.size(); ++r)
+    for (std::size_t k = 0; k < plan.scenes.size(); ++k) t.add(plan, r, k);
+  EXPECT_EQ(t.size(), 30000u);
+  const auto lines = t.summary(plan, "missing");
+  ASSERT_EQ(lines.size(), 2 + UnitTally::kListed + 1);
+  EXPECT_EQ(lines[0].rfind("missing by row: 'r0' 1000, 'r1' 1000", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find("... and 10 more rows"), std::string::npos);
+  EXPECT_NE(lines[1].find("... and 980 more scenes"), std::string::npos);
+  EXPECT_EQ(lines[2], "missing: row 'r0' x scene 's0'");
+  EXPECT_EQ(lines.back(), "... and 29980 more units");
+  for (const auto& l : lines) EXPECT_LT(l.size(), 400u) << l;
 }
 
 }  // namespace gw::eval

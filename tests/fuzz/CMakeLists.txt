@@ -15,7 +15,8 @@ set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set(work ${CMAKE_CURRENT_BINARY_DIR})
 file(MAKE_DIRECTORY ${work}/crashes ${work}/cwd)
 
-foreach(name scene_json safetensors weights commonroad bookmarks per_frame_csv snapshot_suite)
+foreach(name scene_json safetensors weights commonroad bookmarks per_frame_csv snapshot_suite
+             planner_reply)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE gwcore)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

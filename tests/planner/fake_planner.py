@@ -12,7 +12,8 @@ from gwscene.planner_server import serve
 from gwscene.safetensors_io import encode_safetensors
 
 MODES = ("ok", "slow", "crash", "exit-in-handshake", "hang-in-handshake", "wrong-shape", "nan", "truncated", "hang",
-         "stdout-noise", "refuse", "bad-protocol", "crash-on-third")
+         "stdout-noise", "refuse", "bad-protocol", "crash-on-third",
+         "huge")
 
 
 def straight_plan(request, T):
@@ -63,6 +64,8 @@ def main():
             return {"plan_traj": plan[:, :5]}
         if mode == "nan":
             plan[0, 3, 1] = np.nan
+        if mode == "huge":
+            plan[0, 2, 0] = 3e38
         if mode == "stdout-noise":
             sys.__stdout__.write("loading weights... done\n")  # outside the protocol
             sys.__stdout__.flush()

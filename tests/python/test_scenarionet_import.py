@@ -108,6 +108,16 @@ class RestrictedUnpickler(unittest.TestCase):
             self.assertIn("tracks['ego'].state.position: step 2 is", str(cm.exception))
             self.assertIn("expected finite values within +-1e+07", str(cm.exception))
 
+    def test_an_implausible_ego_size_is_an_error_not_a_default(self):
+        for bad in (0.0, -4.0, 1e9, np.nan):
+            sc = safe_pickle.load(self.scenario(np.zeros((3, 2))))
+            sc["tracks"]["ego"]["state"]["length"] = np.full(3, bad)
+            with self.assertRaises(ImportError_) as cm:
+                convert(self.write(pickle.dumps(sc)))
+            self.assertIn("tracks.ego.length: the ego's median length over its valid steps is",
+                          str(cm.exception))
+            self.assertIn("expected (0, 100] m", str(cm.exception))
+
     def test_map_features_of_the_wrong_kind_are_an_error_not_an_empty_map(self):
         sc = safe_pickle.load(self.scenario(np.zeros((3, 2))))
         sc["map_features"] = [{"type": "LANE_SURFACE_STREET", "polyline": np.zeros((2, 3))}]

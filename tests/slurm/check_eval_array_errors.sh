@@ -41,4 +41,21 @@ if [ "$rc" -ne 2 ] || [ "$(tail -n 1 <<< "$said")" != \
 else
   echo "ok: a refused sbatch: $(tr '\n' ' ' <<< "$said")"
 fi
+# --sbatch is split as a shell splits words, quotes kept together, and nothing in it runs.
+expect "an unmatched quote in --sbatch" \
+  "--sbatch: cannot split '--comment='oops' into words (xargs: unmatched single quote)" \
+  --tasks 2 --out "$out.split" --sbatch "--comment='oops" s
+printf '#!/bin/sh\nfor a in "$@"; do printf "%%s\\n" "$a"; done >> "%s"\necho 42\n' \
+  "$out.args" > "$out.bin/sbatch"
+chmod +x "$out.bin/sbatch"
+rm -f "$out.args" "$out.pwned"
+said=$(PATH="$out.bin:$PATH" "$BASH" "$script" --tasks 2 --out "$out.quoted" \
+  --sbatch "--comment='my run' --partition=debug \$(touch $out.pwned)" s 2>&1)
+if grep -qx -- "--comment=my run" "$out.args" && grep -qx -- "--partition=debug" "$out.args" &&
+  grep -qx -- '$(touch' "$out.args" && [ ! -e "$out.pwned" ]; then
+  echo "ok: --sbatch \"--comment='my run'\" reaches sbatch as one word, and nothing ran"
+else
+  echo "error: --sbatch quoting: $said; sbatch got: $(tr '\n' '|' < "$out.args" 2>/dev/null)"
+  fails=1
+fi
 exit $fails

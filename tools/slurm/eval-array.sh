@@ -38,6 +38,14 @@ done
 [ $# -gt 0 ] || die "give the eval arguments (scenes, --model, --grid ...)"
 [ -z "$max_running" ] || [[ "$max_running" =~ ^[1-9][0-9]*$ ]] ||
   die "--max-running: expected a whole number >= 1, found '$max_running'"
+# --sbatch's words as a shell would split them (quotes and backslashes: "--comment='my run'" is
+# one word), but never run: xargs reads quotes and expands nothing ($(...) stays text).
+sbatch_extra=()
+if [ -n "$extra" ]; then
+  parsed=$(printf '%s' "$extra" | xargs -r printf '%s\036' 2>&1) ||
+    die "--sbatch: cannot split '$extra' into words (${parsed%%;*})"
+  mapfile -d $'\036' -t sbatch_extra < <(printf '%s' "$parsed")
+fi
 command -v sbatch > /dev/null || die "sbatch not found: run this on a Slurm login node"
 if [[ "$gwdebug" == */* ]]; then
   [ -x "$gwdebug" ] || die "--gwdebug: $gwdebug is not an executable file"
@@ -69,7 +77,6 @@ exec $gw eval merge$folders --csv $q_out/table.csv --markdown $q_out/table.md \\
 MERGE
 chmod +x "$out/eval-task.sh" "$out/merge.sh"
 
-read -r -a sbatch_extra <<< "$extra"
 array="1-$tasks${max_running:+%$max_running}"
 array_id=$(sbatch --parsable "${sbatch_extra[@]}" --job-name=gwdebug-eval --array="$array" \
   --output="$out/logs/task-%a.log" "$out/eval-task.sh") ||

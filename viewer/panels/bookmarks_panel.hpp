@@ -23,6 +23,8 @@ class BookmarksPanel {
   std::vector<debug::Bookmark> marks_;
   char note_[256] = {};
   bool unreadable_ = false;  // the file beside the scene did not load
+  // ... because of a version or fields this gwdebug does not know: never rewritten.
+  std::string foreign_;
 };
 
 }  // namespace gw::viewer

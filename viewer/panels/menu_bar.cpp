@@ -20,9 +20,9 @@ std::string folder_of(const std::string& path) {
 }  // namespace
 
 float MenuBar::draw(debug::Session& s, ViewState& v, HostLink& h,
-                    const std::vector<PanelSpec>& panels) {
+                    const std::vector<PanelSpec>& panels, bool shown) {
   float height = 0;
-  if (ImGui::BeginMainMenuBar()) {
+  if (shown && ImGui::BeginMainMenuBar()) {
     height = ImGui::GetWindowSize().y;
     if (ImGui::BeginMenu("File")) {
       if (ImGui::MenuItem("Open scene...", "Ctrl+O")) {

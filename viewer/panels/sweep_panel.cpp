@@ -368,7 +368,9 @@ void SweepPanel::draw(debug::Session& s, ViewState& v, HostLink& h) {
         try {
           save_sweep(v.state_dir, v.scene_path, v.model_path, running_);
         } catch (const std::exception& e) {
-          h.status += std::string("; error: the sweep is not kept: ") + e.what();
+          // First, and in the panel too: a status line cut at the window's edge must still say it.
+          error_ = std::string("the sweep is not kept for the next session: ") + e.what();
+          h.status = "error: " + error_ + " (" + h.status + ")";
         }
       }
       run_.reset();

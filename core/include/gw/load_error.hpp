@@ -8,7 +8,8 @@
 namespace gw {
 
 // Input quoted in a message, made safe to print: control characters (terminal escapes, NUL, line
-// breaks) as \xNN, and at most `max` characters (a 50 MB name would be a 50 MB error line).
+// breaks) as \xNN, C1 controls as \u00NN, and at most `max` characters (a 50 MB name would be a 50
+// MB error line).
 std::string printable(std::string_view text, std::size_t max = 200);
 
 // Every problem found while reading user-supplied files. The message is one line of the form
@@ -29,9 +30,10 @@ class LoadError : public std::runtime_error {
  private:
   static std::string compose(const std::string& file, const std::string& field,
                              const std::string& message) {
-    std::string out = printable(file, 400);
-    if (!field.empty()) out += ": " + printable(field, 400);
-    out += ": " + printable(message, 1000);
+    // One line a terminal shows whole: the parts capped, each with how much was left out.
+    std::string out = printable(file, 160);
+    if (!field.empty()) out += ": " + printable(field, 80);
+    out += ": " + printable(message, 280);
     return out;
   }
 

@@ -1,5 +1,6 @@
 #include "gw/check/check_report.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 
@@ -47,32 +48,63 @@ std::string embedded_png(const std::string& path, const std::string& what) {
 }  // namespace
 
 std::string xml_escape(const std::string& s) {
+  // XML 1.0 allows tab, line feed, carriage return, U+0020 to U+D7FF, U+E000 to U+FFFD and U+10000
+  // up; anything else (control characters, U+FFFE, U+FFFF, bytes that are no UTF-8) is not
+  // allowed even escaped, so it becomes U+FFFD.
+  static const std::string kReplacement = "\xef\xbf\xbd";
   std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // Control characters are not allowed in XML 1.0, even escaped.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') {
-          out += ' ';
-        } else {
-          out += c;
-        }
+  out.reserve(s.size());
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = byte(i);
+    if (c < 0x80) {
+      switch (c) {
+        case '&':
+          out += "&amp;";
+          break;
+        case '<':
+          out += "&lt;";
+          break;
+        case '>':
+          out += "&gt;";
+          break;
+        case '"':
+          out += "&quot;";
+          break;
+        case '\'':
+          out += "&apos;";
+          break;
+        default:
+          if (c < 0x20 && c != '\n' && c != '\t' && c != '\r') {
+            out += kReplacement;
+          } else {
+            out += static_cast<char>(c);
+          }
+      }
+      ++i;
+      continue;
     }
+    const std::size_t len = c >= 0xf0 ? 4 : c >= 0xe0 ? 3 : c >= 0xc0 ? 2 : 0;
+    std::uint32_t cp = len == 4 ? c & 0x07u : len == 3 ? c & 0x0fu : c & 0x1fu;
+    bool ok = len != 0 && c < 0xf5 && i + len <= s.size();
+    for (std::size_t k = 1; ok && k < len; ++k) {
+      ok = (byte(i + k) & 0xc0) == 0x80;
+      cp = (cp << 6) | (byte(i + k) & 0x3fu);
+    }
+    const std::uint32_t min = len == 4 ? 0x10000 : len == 3 ? 0x800 : 0x80;
+    ok = ok && cp >= min && cp <= 0x10ffff && !(cp >= 0xd800 && cp <= 0xdfff);
+    if (!ok) {  // no UTF-8: one replacement per byte
+      out += kReplacement;
+      ++i;
+      continue;
+    }
+    const bool allowed = cp != 0xfffe && cp != 0xffff && !(cp >= 0x80 && cp <= 0x9f);
+    if (allowed) {
+      out.append(s, i, len);
+    } else {
+      out += kReplacement;
+    }
+    i += len;
   }
   return out;
 }

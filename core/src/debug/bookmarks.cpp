@@ -47,9 +47,32 @@ std::vector<Bookmark> parse_bookmarks(std::string_view text, const std::string& 
   if (!j.is_object() || !j.contains("bookmarks") || !j["bookmarks"].is_array()) {
     throw LoadError(path, "bookmarks", "expected an array");
   }
+  // A version or a field this gwdebug does not know is refused, so that adding a bookmark never
+  // rewrites the file without what it does not understand.
+  if (j.contains("version")) {
+    const auto v = json_number_as<int>(j["version"]);
+    if (!v || *v < 1 || *v > kBookmarksVersion)
+      throw LoadError(path, "version",
+                      "expected 1 to " + std::to_string(kBookmarksVersion) + ", found " +
+                          printable(j["version"].dump(), 40) + " (a newer gwdebug's file?)");
+  }
+  for (const auto& [key, value] : j.items()) {
+    if (key != "version" && key != "bookmarks")
+      throw LoadError(path, printable(key, 40), "unknown field");
+  }
+  if (j["bookmarks"].size() > kMaxBookmarks)
+    throw LoadError(path, "bookmarks",
+                    "expected at most " + std::to_string(kMaxBookmarks) + " bookmarks, found " +
+                        std::to_string(j["bookmarks"].size()));
   for (std::size_t i = 0; i < j["bookmarks"].size(); ++i) {
     const json& b = j["bookmarks"][i];
     const std::string field = "bookmarks[" + std::to_string(i) + "]";
+    if (b.is_object()) {
+      for (const auto& [key, value] : b.items()) {
+        if (key != "frame" && key != "flow_t" && key != "note" && key != "parameters")
+          throw LoadError(path, field + "." + printable(key, 40), "unknown field");
+      }
+    }
     try {
       Bookmark m;
       m.frame = number_at<std::size_t>(b, "frame");
@@ -68,6 +91,8 @@ std::vector<Bookmark> parse_bookmarks(std::string_view text, const std::string& 
 }
 
 void save_bookmarks(const std::string& path, const std::vector<Bookmark>& marks) {
+  if (marks.size() > kMaxBookmarks)
+    throw std::runtime_error(path + ": at most " + std::to_string(kMaxBookmarks) + " bookmarks");
   json list = json::array();
   for (const Bookmark& m : marks) {
     list.push_back({{"frame", m.frame},
@@ -75,7 +100,7 @@ void save_bookmarks(const std::string& path, const std::vector<Bookmark>& marks)
                     {"note", m.note},
                     {"parameters", settings::to_json(m.settings)}});
   }
-  write_file_atomically(path, json{{"version", 1}, {"bookmarks", list}}.dump(
+  write_file_atomically(path, json{{"version", kBookmarksVersion}, {"bookmarks", list}}.dump(
                                   2, ' ', false, json::error_handler_t::replace) +
                                   "\n");
 }
@@ -93,7 +118,7 @@ std::vector<Bookmark> load_bookmarks(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return {};
   return reading_file(path, [&] {
-    return parse_bookmarks(FileBytes::read(path, kMaxJsonFileBytes)->text(), path);
+    return parse_bookmarks(FileBytes::read(path, kMaxBookmarksFileBytes)->text(), path);
   });
 }
 

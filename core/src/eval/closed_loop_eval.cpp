@@ -179,12 +179,10 @@ MergedClosedLoop merge_closed_loop_runs(const std::vector<std::string>& dirs) {
           throw LoadError(stores[i].closed_loop_unit_path(j, k), "",
                           "differs from " + stores[from].closed_loop_unit_path(j, k) +
                               " (the same unit with other results)");
-        out.duplicated.push_back("row '" + out.plan.rows[j].label + "' x scene '" +
-                                 out.plan.scenes[k] + "' in " + dirs[from] + " and " + dirs[i]);
+        out.duplicated.add(out.plan, j, k, " in " + dirs[from] + " and " + dirs[i]);
       }
       if (!unit) {
-        out.missing.push_back("row '" + out.plan.rows[j].label + "' x scene '" +
-                              out.plan.scenes[k] + "'");
+        out.missing.add(out.plan, j, k);
         continue;
       }
       ++out.found;

@@ -9,8 +9,10 @@
 #include <utility>
 
 #include "gw/eval/report.hpp"
+#include "gw/eval/run_store.hpp"
 #include "gw/input_file.hpp"
 #include "gw/load_error.hpp"
+#include "gw/scene_validation.hpp"
 
 namespace gw::eval {
 
@@ -100,6 +102,13 @@ bool split_line(std::string_view line, std::vector<std::string>& fields) {
   return !quoted;
 }
 
+// What a per-frame file may hold: every plan and log stays within the scene's coordinate bound,
+// a plan has at most 64 modes (the protocol's bound) and a replan takes less than a day.
+constexpr double kMaxL2Metres = 4 * kMaxSceneCoordinate;
+constexpr long long kMaxPlanSteps = 100000;
+constexpr long long kMaxPlanModes = 64;
+constexpr double kMaxReplanMs = 86400e3;
+
 class LineReader {
  public:
   LineReader(const std::string& source, std::size_t line, const std::vector<std::string>& names,
@@ -116,20 +125,36 @@ class LineReader {
     double v = 0;
     const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
     if (ec != std::errc() || end != f.data() + f.size() || !std::isfinite(v))
-      fail(c, "expected a number, found '" + f + "'");
+      fail(c, "expected a number, found '" + quoted(c) + "'");
     return v;
   }
 
-  // `absent` for an empty field; at most INT_MAX (steps, modes, frames all fit an int).
-  long long integer(std::size_t c, long long absent, long long lowest) const {
+  // NaN for an empty field; else a number in [lowest, highest].
+  double bounded(std::size_t c, double lowest, double highest) const {
+    const double v = number(c);
+    if (!std::isnan(v) && !(v >= lowest && v <= highest)) {
+      char range[64];
+      std::snprintf(range, sizeof range, "[%g, %g]", lowest, highest);
+      fail(c, std::string("expected a number in ") + range + ", found '" + quoted(c) + "'");
+    }
+    return v;
+  }
+
+  // `absent` for an empty field; else a whole number in [lowest, highest].
+  long long integer(std::size_t c, long long absent, long long lowest,
+                    long long highest = INT_MAX) const {
     const std::string& f = fields_[c];
     if (f.empty()) return absent;
     long long v = 0;
     const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-    if (ec != std::errc() || end != f.data() + f.size() || v < lowest || v > INT_MAX)
-      fail(c, "expected a whole number >= " + std::to_string(lowest) + ", found '" + f + "'");
+    if (ec != std::errc() || end != f.data() + f.size() || v < lowest || v > highest)
+      fail(c, "expected a whole number in [" + std::to_string(lowest) + ", " +
+                  std::to_string(highest) + "], found '" + quoted(c) + "'");
     return v;
   }
+
+  // The field as a message quotes it: control characters escaped, at most 40 characters.
+  std::string quoted(std::size_t c) const { return printable(fields_[c], 40); }
 
   [[noreturn]] void fail(std::size_t c, const std::string& message) const {
     throw LoadError(source_, "line " + std::to_string(line_) + ": " + names_[c], message);
@@ -146,7 +171,7 @@ class LineReader {
 std::optional<double> unit_score(const LineReader& in, std::size_t c) {
   const double v = in.number(c);
   if (std::isnan(v)) return std::nullopt;
-  if (v < 0 || v > 1) in.fail(c, "a score in [0, 1], found '" + in.text(c) + "'");
+  if (v < 0 || v > 1) in.fail(c, "a score in [0, 1], found '" + in.quoted(c) + "'");
   return v;
 }
 
@@ -171,21 +196,21 @@ FrameResult parse_result(const LineReader& in) {
   FrameResult r;
   r.scene = in.text(0);
   if (r.scene.empty()) in.fail(0, "empty");
-  r.frame = static_cast<std::size_t>(in.integer(1, -1, 0));
+  r.frame = static_cast<std::size_t>(in.integer(1, -1, 0, kMaxRunSceneFrames - 1));
   if (in.text(1).empty()) in.fail(1, "empty");
-  r.timestamp = in.number(2);
+  r.timestamp = in.bounded(2, -kMaxSceneTimestamp, kMaxSceneTimestamp);
   r.method = in.text(3);
   if (r.method.empty()) in.fail(3, "empty");
   r.settings = in.text(4);
   HorizonScores s;
   bool any = false;
   for (std::size_t h = 0; h < 6; ++h) {
-    s.l2[h] = in.number(5 + h);
+    s.l2[h] = in.bounded(5 + h, 0, kMaxL2Metres);
     s.collision[h] = in.number(11 + h);
     if (std::isfinite(s.l2[h]) != std::isfinite(s.collision[h]))
       in.fail(5 + h, "an L2 without its collision (or the other way round)");
     if (std::isfinite(s.collision[h]) && (s.collision[h] < 0 || s.collision[h] > 1))
-      in.fail(11 + h, "a fraction of steps in [0, 1], found '" + in.text(11 + h) + "'");
+      in.fail(11 + h, "a fraction of steps in [0, 1], found '" + in.quoted(11 + h) + "'");
     any = any || std::isfinite(s.l2[h]);
     for (std::size_t c : {23 + h, 29 + h}) {
       double& v = c < 29 ? s.collision_moving[h] : s.collision_static[h];
@@ -193,20 +218,20 @@ FrameResult parse_result(const LineReader& in) {
       if (std::isfinite(v) != std::isfinite(s.l2[h]))
         in.fail(c, "a collision share without its L2 (or the other way round)");
       if (std::isfinite(v) && (v < 0 || v > 1))
-        in.fail(c, "a fraction of steps in [0, 1], found '" + in.text(c) + "'");
+        in.fail(c, "a fraction of steps in [0, 1], found '" + in.quoted(c) + "'");
     }
   }
   if (any) r.scores = s;
   r.partner_id = in.integer(17, -1, 0);
   if (!in.text(18).empty()) {
     const auto c = parse_agent_class(in.text(18));
-    if (!c) in.fail(18, "not an agent class: '" + in.text(18) + "'");
+    if (!c) in.fail(18, "not an agent class: '" + in.quoted(18) + "'");
     r.partner_class = *c;
   }
-  r.partner_step = static_cast<int>(in.integer(19, -1, 0));
-  r.chosen_mode = static_cast<int>(in.integer(20, -1, 0));
-  r.confidence = in.number(21);
-  r.replan_ms = in.number(22);
+  r.partner_step = static_cast<int>(in.integer(19, -1, 0, kMaxPlanSteps));
+  r.chosen_mode = static_cast<int>(in.integer(20, -1, 0, kMaxPlanModes - 1));
+  r.confidence = in.bounded(21, 0, 1);
+  r.replan_ms = in.bounded(22, 0, kMaxReplanMs);
   if (in.columns() > kColumnsWithoutRole && !in.text(kColumnsWithoutRole).empty()) {
     const std::string& t = in.text(kColumnsWithoutRole);
     bool known = false;
@@ -220,7 +245,7 @@ FrameResult parse_result(const LineReader& in) {
       in.fail(kColumnsWithoutRole,
               "expected neighbour, trimmed, outside_tau, excluded, not_neighbour or entered_later, "
               "found '" +
-                  t + "'");
+                  in.quoted(kColumnsWithoutRole) + "'");
     }
     if (r.partner_id < 0) in.fail(kColumnsWithoutRole, "a partner role without a partner_id");
   }

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "gw/load_error.hpp"
+
 namespace gw::eval {
 
 namespace {
@@ -18,7 +20,9 @@ std::string num(double v, int decimals) {
 
 }  // namespace
 
-std::string csv_field(const std::string& s) {
+std::string csv_field(const std::string& raw) {
+  // Names come from files and planners: no terminal escapes or line breaks reach the CSV.
+  const std::string s = printable(raw, raw.size() + 1);
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);

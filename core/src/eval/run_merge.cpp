@@ -51,11 +51,10 @@ MergedRun merge_runs(const std::vector<std::string>& dirs) {
                           "differs from " + stores[from].unit_path(j, k) +
                               " (the same unit with other results)");
         }
-        out.duplicated.push_back("row '" + plan.rows[j].label + "' x scene '" + plan.scenes[k] +
-                                 "' in " + dirs[from] + " and " + dirs[i]);
+        out.duplicated.add(plan, j, k, " in " + dirs[from] + " and " + dirs[i]);
       }
       if (!unit) {
-        out.missing.push_back("row '" + plan.rows[j].label + "' x scene '" + plan.scenes[k] + "'");
+        out.missing.add(plan, j, k);
         continue;
       }
       ++out.found;

@@ -34,6 +34,18 @@ bool same_settings(const std::string& a, const std::string& b) {
 }
 
 constexpr const char* kFormat = "gwdebug eval run";
+// 2: unit files are named after what planned them (unit_key), so that no run finds another's.
+constexpr int kVersion = 2;
+
+// The same settings give the same text here, however the run.json wrote them.
+std::string canonical_settings(const std::string& text) {
+  if (text.empty()) return text;
+  try {
+    return settings::settings_words(settings::parse_settings_text(text, {}));
+  } catch (const std::invalid_argument&) {
+    return text;
+  }
+}
 
 std::string in_quotes(const std::string& s) {
   return "'" + s + "'";
@@ -42,7 +54,7 @@ std::string in_quotes(const std::string& s) {
 nlohmann::ordered_json plan_json(const RunPlan& p) {
   nlohmann::ordered_json j;
   j["format"] = kFormat;
-  j["version"] = 1;
+  j["version"] = kVersion;
   j["period"] = p.period;
   if (!p.score.empty()) j["score"] = p.score;
   if (!p.closed_loop.empty()) j["closed_loop"] = p.closed_loop;
@@ -73,6 +85,12 @@ RunPlan parse_run_plan(std::string_view text, const std::string& path) {
   using T = nlohmann::json::value_t;
   if (field(j, "format", "", T::string).get<std::string>() != kFormat)
     throw LoadError(path, "format", std::string("expected '") + kFormat + "'");
+  const auto& version = field(j, "version", "", T::number_unsigned);
+  if (version.get<std::uint64_t>() != static_cast<std::uint64_t>(kVersion)) {
+    throw LoadError(path, "version",
+                    "expected " + std::to_string(kVersion) + ", found " + version.dump() +
+                        " (a folder of another gwdebug version: give a new folder)");
+  }
   RunPlan p;
   p.period = field(j, "period", "", T::number_float).get<double>();
   if (!(p.period > 0) || !std::isfinite(p.period))
@@ -87,6 +105,10 @@ RunPlan parse_run_plan(std::string_view text, const std::string& path) {
       throw LoadError(path, "closed_loop", "expected \"nonreactive\" or \"reactive\"");
   }
   const auto& rows = field(j, "rows", "", T::array);
+  if (rows.size() > kMaxRunRows)
+    throw LoadError(path, "rows",
+                    "expected at most " + std::to_string(kMaxRunRows) + " rows, found " +
+                        std::to_string(rows.size()));
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string at = "rows[" + std::to_string(i) + "]";
     p.rows.push_back({field(rows[i], "label", at, T::string).get<std::string>(),
@@ -94,13 +116,24 @@ RunPlan parse_run_plan(std::string_view text, const std::string& path) {
                       field(rows[i], "source", at, T::string).get<std::string>()});
   }
   const auto& scenes = field(j, "scenes", "", T::array);
+  if (scenes.size() > kMaxRunScenes)
+    throw LoadError(path, "scenes",
+                    "expected at most " + std::to_string(kMaxRunScenes) + " scenes, found " +
+                        std::to_string(scenes.size()));
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const std::string at = "scenes[" + std::to_string(i) + "]";
     p.scenes.push_back(field(scenes[i], "name", at, T::string).get<std::string>());
     p.scene_frames.push_back(field(scenes[i], "frames", at, T::number_unsigned).get<std::size_t>());
+    if (p.scene_frames.back() < 1 || p.scene_frames.back() > kMaxRunSceneFrames)
+      throw LoadError(path, at + ".frames",
+                      "expected 1 to " + std::to_string(kMaxRunSceneFrames) + " frames");
   }
   if (p.rows.empty()) throw LoadError(path, "rows", "empty");
   if (p.scenes.empty()) throw LoadError(path, "scenes", "empty");
+  if (p.units() > kMaxRunUnits)
+    throw LoadError(path, "scenes",
+                    std::to_string(p.rows.size()) + " rows x " + std::to_string(p.scenes.size()) +
+                        " scenes: expected at most " + std::to_string(kMaxRunUnits) + " units");
   return p;
 }
 
@@ -194,9 +227,21 @@ std::string RunStore::manifest_path() const {
   return (fs::path(dir_) / "run.json").string();
 }
 
+std::string unit_key(const RunPlan& plan, std::size_t row, std::size_t scene) {
+  const RunRow& r = plan.rows.at(row);
+  char period[32];
+  std::snprintf(period, sizeof period, "%.9g", plan.period);
+  const std::string what = r.label + '\n' + canonical_settings(r.settings) + '\n' + r.source +
+                           '\n' + plan.score + '\n' + plan.closed_loop + '\n' + period + '\n' +
+                           plan.scenes.at(scene) + '\n' +
+                           std::to_string(plan.scene_frames.at(scene));
+  return fnv1a_hex(what).substr(0, 12);
+}
+
 std::string RunStore::unit_path(std::size_t row, std::size_t scene) const {
-  char name[48];
-  std::snprintf(name, sizeof name, "row%04zu-scene%06zu.csv", row + 1, scene + 1);
+  char name[72];
+  std::snprintf(name, sizeof name, "row%04zu-scene%06zu-%s.csv", row + 1, scene + 1,
+                unit_key(plan_, row, scene).c_str());
   return (fs::path(dir_) / "units" / name).string();
 }
 
@@ -211,13 +256,28 @@ std::optional<std::vector<FrameResult>> RunStore::load(std::size_t row, std::siz
                     "holds " + std::to_string(results.size()) + " frames, scene " +
                         in_quotes(name) + " has " + std::to_string(plan_.scene_frames[scene]));
   }
+  const RunRow& planned = plan_.rows[row];
+  // A planner's rows carry its own name; every other row is named by its label.
+  const bool own_name = planned.source.rfind("planner", 0) == 0;
   for (std::size_t i = 0; i < results.size(); ++i) {
-    if (results[i].scene != name || results[i].frame != i) {
-      throw LoadError(path, "line " + std::to_string(i + 2),
-                      "expected scene " + in_quotes(name) + " frame " + std::to_string(i) +
-                          ", found " + in_quotes(results[i].scene) + " frame " +
-                          std::to_string(results[i].frame));
+    const FrameResult& r = results[i];
+    const std::string line = "line " + std::to_string(i + 2);
+    if (r.scene != name || r.frame != i) {
+      throw LoadError(path, line,
+                      "expected scene " + in_quotes(printable(name, 80)) + " frame " +
+                          std::to_string(i) + ", found " + in_quotes(printable(r.scene, 80)) +
+                          " frame " + std::to_string(r.frame));
     }
+    const std::string& method = own_name ? results.front().method : planned.label;
+    if (r.method != method)
+      throw LoadError(path, line + ".method",
+                      "expected " + in_quotes(printable(method, 80)) + ", found " +
+                          in_quotes(printable(r.method, 80)));
+    if (!planned.settings.empty() && !same_settings(r.settings, planned.settings))
+      throw LoadError(path, line + ".settings",
+                      "expected this row's settings " +
+                          in_quotes(printable(planned.settings, 120)) + ", found " +
+                          in_quotes(printable(r.settings, 120)));
   }
   return results;
 }
@@ -228,8 +288,9 @@ void RunStore::save(std::size_t row, std::size_t scene,
 }
 
 std::string RunStore::closed_loop_unit_path(std::size_t row, std::size_t scene) const {
-  char name[56];
-  std::snprintf(name, sizeof name, "row%04zu-scene%06zu.closed_loop.json", row + 1, scene + 1);
+  char name[80];
+  std::snprintf(name, sizeof name, "row%04zu-scene%06zu-%s.closed_loop.json", row + 1, scene + 1,
+                unit_key(plan_, row, scene).c_str());
   return (fs::path(dir_) / "units" / name).string();
 }
 
@@ -253,6 +314,44 @@ void RunStore::save_closed_loop(std::size_t row, std::size_t scene,
 
 std::string file_fingerprint(const std::string& path) {
   return fnv1a_hex(FileBytes::read(path, kMaxBinaryFileBytes)->text());
+}
+
+void UnitTally::add(const RunPlan& plan, std::size_t row, std::size_t scene,
+                    const std::string& detail) {
+  ++count;
+  ++by_row[row];
+  ++by_scene[scene];
+  if (first.size() < kListed) {
+    first.push_back("row " + in_quotes(printable(plan.rows[row].label, 60)) + " x scene " +
+                    in_quotes(printable(plan.scenes[scene], 60)) + detail);
+  }
+}
+
+std::vector<std::string> UnitTally::summary(const RunPlan& plan, const std::string& what) const {
+  std::vector<std::string> lines;
+  if (empty()) return lines;
+  const auto counts = [&](const std::map<std::size_t, std::size_t>& by, const char* kind,
+                          const std::vector<std::string>& names) {
+    std::string line = what + " by " + kind + ":";
+    std::size_t shown = 0;
+    for (const auto& [index, n] : by) {
+      if (shown++ == kListed) {
+        line += " ... and " + std::to_string(by.size() - kListed) + " more " + kind + "s";
+        break;
+      }
+      line += (shown > 1 ? ", " : " ") + in_quotes(printable(names[index], 40)) + " " +
+              std::to_string(n);
+    }
+    return line;
+  };
+  std::vector<std::string> row_names;
+  for (const RunRow& r : plan.rows) row_names.push_back(r.label);
+  lines.push_back(counts(by_row, "row", row_names));
+  lines.push_back(counts(by_scene, "scene", plan.scenes));
+  for (const std::string& u : first) lines.push_back(what + ": " + u);
+  if (count > first.size())
+    lines.push_back("... and " + std::to_string(count - first.size()) + " more units");
+  return lines;
 }
 
 }  // namespace gw::eval

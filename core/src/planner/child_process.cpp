@@ -7,7 +7,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
@@ -21,10 +24,60 @@ namespace {
 constexpr std::size_t kTailLines = 6;
 constexpr std::size_t kMaxLineBytes = 400;
 
+// While the reply is awaited, how often we look whether the child is still alive: a crashed
+// planner whose background child still holds its stdout never closes the pipe.
+constexpr int kLivenessPollMs = 50;
+
+// The process groups of the children alive now, so that every way out of the debugger ends them:
+// the destructors on a normal exit, exit() through atexit, and SIGINT, SIGTERM and SIGHUP through a
+// handler (async-signal-safe: atomics and kill only).
+constexpr std::size_t kMaxGroups = 256;
+std::atomic<pid_t> g_groups[kMaxGroups];
+
+void kill_registered_groups() {
+  for (auto& g : g_groups) {
+    const pid_t p = g.load();
+    if (p > 0) ::kill(-p, SIGKILL);
+  }
+}
+
+extern "C" void end_children_and_reraise(int sig) {
+  kill_registered_groups();
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
 // Writing to a child that has exited must be an error we report, not SIGPIPE ending the debugger.
-void ignore_sigpipe_once() {
+// A termination signal the program leaves at its default ends the children first.
+void install_handlers_once() {
   static std::once_flag once;
-  std::call_once(once, [] { ::signal(SIGPIPE, SIG_IGN); });
+  std::call_once(once, [] {
+    ::signal(SIGPIPE, SIG_IGN);
+    std::atexit(kill_registered_groups);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction old {};
+      if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_DFL) {
+        struct sigaction sa {};
+        sa.sa_handler = end_children_and_reraise;
+        sigemptyset(&sa.sa_mask);
+        ::sigaction(sig, &sa, nullptr);
+      }
+    }
+  });
+}
+
+void register_group(pid_t p) {
+  for (auto& g : g_groups) {
+    pid_t empty = 0;
+    if (g.compare_exchange_strong(empty, p)) return;
+  }
+}
+
+void unregister_group(pid_t p) {
+  for (auto& g : g_groups) {
+    pid_t mine = p;
+    if (g.compare_exchange_strong(mine, 0)) return;
+  }
 }
 
 void make_pipe(int fds[2]) {
@@ -40,7 +93,7 @@ int remaining_ms(Clock::time_point deadline) {
 }  // namespace
 
 ChildProcess::ChildProcess(const std::string& command) {
-  ignore_sigpipe_once();
+  install_handlers_once();
   int in[2], out[2], err[2];
   make_pipe(in);
   make_pipe(out);
@@ -79,6 +132,7 @@ ChildProcess::ChildProcess(const std::string& command) {
     in_ = out_ = err_ = -1;
     throw std::runtime_error(std::string("cannot start /bin/sh: ") + std::strerror(rc));
   }
+  register_group(pid_);
   for (int fd : {in_, out_, err_}) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
   // A reply with every trace tensor is ~100 kB at N = 64, more than the default 64 kB pipe: the
   // planner would block mid-write until we read. 1 MiB is the unprivileged maximum.
@@ -87,6 +141,12 @@ ChildProcess::ChildProcess(const std::string& command) {
 
 ChildProcess::~ChildProcess() {
   kill_now();
+  // What the shell started in the background may outlive the shell itself: end the whole group
+  // (its id stays reserved while any member lives, so this reaches no one else).
+  if (pid_ > 0) {
+    ::kill(-pid_, SIGKILL);
+    unregister_group(pid_);
+  }
   for (int fd : {in_, out_, err_}) {
     if (fd >= 0) ::close(fd);
   }
@@ -167,8 +227,19 @@ bool ChildProcess::read_exact(std::size_t n, std::string& out, Clock::time_point
       drain_stderr();
       return false;
     }
-    ::poll(fds, err_ >= 0 ? 2 : 1, left);
+    const int ready = ::poll(fds, err_ >= 0 ? 2 : 1, std::min(left, kLivenessPollMs));
     if (fds[1].revents) drain_stderr();
+    // Nothing to read and the child is gone: what it wrote is all there is, whoever else still
+    // holds the pipe.
+    if (ready == 0 && !running()) {
+      const ssize_t last = ::read(out_, out.data() + done, n - done);
+      if (last > 0) {
+        done += static_cast<std::size_t>(last);
+        continue;
+      }
+      drain_stderr();
+      return false;
+    }
   }
   return true;
 }

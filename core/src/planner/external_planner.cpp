@@ -102,7 +102,7 @@ void ExternalPlanner::fail(FaultKind kind, const std::string& what) {
     if (kind != FaultKind::Refused) child_->kill_now();
     // A refusal carries the planner's own message; for the rest, its last words on stderr.
     const std::string tail = kind == FaultKind::Refused ? "" : child_->stderr_tail();
-    if (!tail.empty()) line += "; its stderr: " + printable(tail, 600);
+    if (!tail.empty()) line += "; its stderr: " + printable(tail, 160);
     if (kind != FaultKind::Refused) child_.reset();
   }
   throw PlannerFault(kind, line);

@@ -6,6 +6,7 @@
 
 #include "gw/load_error.hpp"
 #include "gw/model/neighbour_selection.hpp"
+#include "gw/scene_validation.hpp"
 #include "gw/settings/settings_io.hpp"
 
 namespace gw::planner {
@@ -79,6 +80,47 @@ void add_mat(SafeTensorsWriter& w, const std::string& name, std::vector<std::int
         std::span<const float>(m.data(), static_cast<std::size_t>(m.size())));
 }
 
+// "i, j, k" of the flat element `flat` of `t`.
+std::string element_index(const TensorView& t, std::size_t flat) {
+  std::string at;
+  for (std::size_t i = t.shape.size(); i-- > 0;) {
+    const auto extent = static_cast<std::size_t>(t.shape[i]);
+    at = std::to_string(flat % extent) + (at.empty() ? "" : ", ") + at;
+    flat /= extent;
+  }
+  return at;
+}
+
+// Trajectories in metres stay within the scene's coordinate bound: a plan of 3e38 m is a fault,
+// not an L2 of 4e38.
+void check_coordinates(const TensorView& t, const std::string& name) {
+  static_assert(kMaxSceneCoordinate == 1e7, "the message below names the bound");
+  const std::vector<float> v = t.to_floats();
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (std::abs(v[k]) > kMaxSceneCoordinate) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", static_cast<double>(v[k]));
+      throw LoadError(kReply, name,
+                      "element [" + element_index(t, k) + "] is " + value +
+                          ": beyond the scene coordinate bound (1e7 m)");
+    }
+  }
+}
+
+// Confidences are probabilities: the debugger shows and compares them as such.
+void check_confidences(const TensorView& t, const std::string& name) {
+  const std::vector<float> v = t.to_floats();
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (!(v[k] >= 0 && v[k] <= 1)) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", static_cast<double>(v[k]));
+      throw LoadError(kReply, name,
+                      "element [" + element_index(t, k) + "] is " + value +
+                          ": expected a confidence in [0, 1]");
+    }
+  }
+}
+
 // The reply's tensor `name` with exactly `shape` (-1: any size there), finite; null when absent.
 const TensorView* reply_tensor(const SafeTensorsFile& reply, const std::string& name,
                                const std::vector<std::int64_t>& shape) {
@@ -93,15 +135,9 @@ const TensorView* reply_tensor(const SafeTensorsFile& reply, const std::string& 
     throw LoadError(kReply, name, "expected shape " + want + "], found " + t->shape_string());
   }
   if (const auto bad = t->first_non_finite()) {
-    std::string at;
-    std::size_t rest = *bad;
-    for (std::size_t i = t->shape.size(); i-- > 0;) {
-      const auto extent = static_cast<std::size_t>(t->shape[i]);
-      at = std::to_string(rest % extent) + (at.empty() ? "" : ", ") + at;
-      rest /= extent;
-    }
     throw LoadError(kReply, name,
-                    "element [" + at + "] is " + (std::isnan(t->at(*bad)) ? "NaN" : "infinite"));
+                    "element [" + element_index(*t, *bad) + "] is " +
+                        (std::isnan(t->at(*bad)) ? "NaN" : "infinite"));
   }
   return t;
 }
@@ -130,10 +166,12 @@ std::string bye_message() {
 PlannerInfo parse_hello(const SafeTensorsFile& reply) {
   const std::string type = metadata_or(reply, "gw.type", "");
   if (type == "error")
-    throw LoadError(kHello, "",
-                    "the planner refused: " + metadata_or(reply, "message", "(no message)"));
+    throw LoadError(
+        kHello, "",
+        "the planner refused: " + printable(metadata_or(reply, "message", "(no message)"), 200));
   if (type != "hello")
-    throw LoadError(kHello, "__metadata__.gw.type", "expected 'hello', found '" + type + "'");
+    throw LoadError(kHello, "__metadata__.gw.type",
+                    "expected 'hello', found '" + printable(type, 40) + "'");
   const std::string protocol = metadata_or(reply, "gw.protocol", "");
   if (protocol != kProtocolVersion) {
     throw LoadError(kHello, "__metadata__.gw.protocol",
@@ -169,11 +207,12 @@ std::string reset_message(std::uint64_t id, const Scene& scene, std::size_t star
 void parse_reset_reply(const SafeTensorsFile& reply, std::uint64_t id) {
   const std::string type = metadata_or(reply, "gw.type", "");
   if (type == "error")
-    throw LoadError(
-        kReply, "",
-        "the planner failed to reset: " + metadata_or(reply, "message", "(no message)"));
+    throw LoadError(kReply, "",
+                    "the planner failed to reset: " +
+                        printable(metadata_or(reply, "message", "(no message)"), 200));
   if (type != "reset")
-    throw LoadError(kReply, "__metadata__.gw.type", "expected 'reset', found '" + type + "'");
+    throw LoadError(kReply, "__metadata__.gw.type",
+                    "expected 'reset', found '" + printable(type, 40) + "'");
   if (metadata_or(reply, "gw.id", "") != std::to_string(id))
     throw LoadError(
         kReply, "__metadata__.gw.id",
@@ -236,10 +275,12 @@ ReplyInfo parse_plan_reply(const SafeTensorsFile& reply, std::uint64_t id,
                            model::Trace& trace) {
   const std::string type = metadata_or(reply, "gw.type", "");
   if (type == "error")
-    throw LoadError(kReply, "",
-                    "the planner failed: " + metadata_or(reply, "message", "(no message)"));
+    throw LoadError(
+        kReply, "",
+        "the planner failed: " + printable(metadata_or(reply, "message", "(no message)"), 200));
   if (type != "plan")
-    throw LoadError(kReply, "__metadata__.gw.type", "expected 'plan', found '" + type + "'");
+    throw LoadError(kReply, "__metadata__.gw.type",
+                    "expected 'plan', found '" + printable(type, 40) + "'");
   if (metadata_or(reply, "gw.id", "") != std::to_string(id)) {
     throw LoadError(
         kReply, "__metadata__.gw.id",
@@ -269,10 +310,12 @@ ReplyInfo parse_plan_reply(const SafeTensorsFile& reply, std::uint64_t id,
   if (M_ego < 1 || M_ego > 64)
     throw LoadError(kReply, "plan_traj", "expected 1 to 64 modes, found " + std::to_string(M_ego));
 
+  check_coordinates(*plan, "plan_traj");
   trace = model::Trace{};
   model::Decoded& d = trace.decoded;
   d.plan_traj = as_mat(*plan, M_ego, T * 2);
   if (const TensorView* p = reply_tensor(reply, "plan_prob", {M_ego})) {
+    check_confidences(*p, "plan_prob");
     d.plan_prob = as_mat(*p, 1, M_ego);
   } else {
     d.plan_prob = nn::Vec::Constant(M_ego, 1.0f / static_cast<float>(M_ego));
@@ -284,9 +327,12 @@ ReplyInfo parse_plan_reply(const SafeTensorsFile& reply, std::uint64_t id,
   const std::int64_t M = alpha ? alpha->shape[1] : -1;
   if (alpha) d.alpha = as_mat(*alpha, N, M);
   if (const TensorView* m = reply_tensor(reply, "motion_traj", {N, M, T, 2})) {
+    check_coordinates(*m, "motion_traj");
     d.motion_traj = as_mat(*m, N * m->shape[1], T * 2);
-    if (const TensorView* p = reply_tensor(reply, "motion_prob", {N, m->shape[1]}))
+    if (const TensorView* p = reply_tensor(reply, "motion_prob", {N, m->shape[1]})) {
+      check_confidences(*p, "motion_prob");
       d.motion_prob = as_mat(*p, N, m->shape[1]);
+    }
   }
 
   model::NeighbourSelection& sel = trace.selection;

@@ -127,7 +127,7 @@ class Generator {
  public:
   Generator(const map::RoadMap& map, const Observation& obs, const sim::VehicleParameters& vehicle,
             const std::vector<double>& targets)
-      : map_(map), obs_(obs), vehicle_(vehicle), targets_(targets) {
+      : obs_(obs), vehicle_(vehicle), targets_(targets) {
     // Only red lanes are obstacles.
     for (const auto& red : obs.red_lanes) {
       for (int lane : red) {
@@ -239,7 +239,6 @@ class Generator {
     return info.first_speed * std::cos(relative);
   }
 
-  const map::RoadMap& map_;
   const Observation& obs_;
   const sim::VehicleParameters& vehicle_;
   const std::vector<double>& targets_;

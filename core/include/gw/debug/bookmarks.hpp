@@ -9,6 +9,12 @@
 
 namespace gw::debug {
 
+inline constexpr int kBookmarksVersion = 1;
+// A file may hold this many; the panel adds no more.
+inline constexpr std::size_t kMaxBookmarks = 10000;
+// 10000 bookmarks with long notes; a larger file is refused before it is read.
+inline constexpr std::size_t kMaxBookmarksFileBytes = 16u << 20;
+
 // A moment worth coming back to: frame, parameters, flow time and a note.
 struct Bookmark {
   std::size_t frame = 0;
@@ -20,7 +26,8 @@ struct Bookmark {
 
 // Beside the scene: NAME.gwscene.json -> NAME.bookmarks.json.
 std::string bookmarks_path_for(const std::string& scene_path);
-// A missing file is an empty list; a malformed one throws LoadError(path, field, ...).
+// A missing file is an empty list; a malformed one, one of a newer version or with fields this
+// version does not know, or with more than kMaxBookmarks, throws LoadError(path, field, ...).
 std::vector<Bookmark> load_bookmarks(const std::string& path);
 // The bookmarks in a file's text; `path` names it in errors.
 std::vector<Bookmark> parse_bookmarks(std::string_view text, const std::string& path);

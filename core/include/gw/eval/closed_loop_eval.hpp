@@ -42,7 +42,7 @@ struct MergedClosedLoop {
   RunPlan plan;
   std::vector<ClosedLoopUnitRecord> units;
   std::size_t found = 0;
-  std::vector<std::string> missing, duplicated;
+  UnitTally missing, duplicated;
 };
 MergedClosedLoop merge_closed_loop_runs(const std::vector<std::string>& dirs);
 

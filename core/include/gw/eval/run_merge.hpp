@@ -12,11 +12,11 @@ namespace gw::eval {
 // results a single run computes, in the same order, so the tables are equal bit for bit.
 struct MergedRun {
   RunPlan plan;
-  std::vector<EvalRow> rows;            // rows with at least one unit found
-  std::vector<FrameResult> per_frame;   // row-major, scene then frame order
-  std::size_t found = 0;                // distinct units found
-  std::vector<std::string> missing;     // "row 'tau=5 K=4' x scene 'highway_merge'"
-  std::vector<std::string> duplicated;  // the same unit in more than one folder (equal results)
+  std::vector<EvalRow> rows;           // rows with at least one unit found
+  std::vector<FrameResult> per_frame;  // row-major, scene then frame order
+  std::size_t found = 0;               // distinct units found
+  UnitTally missing;
+  UnitTally duplicated;  // the same unit in more than one folder (equal results)
 };
 
 // Throws LoadError naming the folder whose run.json differs from the first folder's (mixed

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,6 +11,12 @@
 #include "gw/eval/frame_result.hpp"
 
 namespace gw::eval {
+
+// What a run.json may declare (eval merge checks every unit of it).
+inline constexpr std::size_t kMaxRunRows = 10000;
+inline constexpr std::size_t kMaxRunScenes = 1000000;
+inline constexpr std::size_t kMaxRunSceneFrames = 1000000;
+inline constexpr std::size_t kMaxRunUnits = 1000000;
 
 // One row of a run as it is planned: its label, its settings (debug::describe_settings) and what
 // plans it ("weights FINGERPRINT", "planner: COMMAND", "recorded", "" for constant velocity).
@@ -33,6 +40,21 @@ struct RunPlan {
 // The first difference that keeps two plans from being one run ("" when there is none), said
 // from `b`'s side: "row 2 'tau=5 K=4': settings are 'tau=5 K=4 S=2' here, 'tau=5 K=4 S=1' there".
 std::string plan_conflict(const RunPlan& a, const RunPlan& b);
+
+// Units a message is about (missing or duplicated in a merge): how many, the first few, and how
+// many per row and per scene, so that a message stays short whatever the run declares.
+struct UnitTally {
+  static constexpr std::size_t kListed = 20;
+  std::size_t count = 0;
+  std::vector<std::string> first;  // the first kListed: "row 'tau=5' x scene 'a'" and a detail
+  std::map<std::size_t, std::size_t> by_row, by_scene;
+  void add(const RunPlan& plan, std::size_t row, std::size_t scene, const std::string& detail = "");
+  std::size_t size() const { return count; }
+  bool empty() const { return count == 0; }
+  // Lines for stderr: "WHAT by row: 'a' 3, 'b' 1", the same by scene (kListed of each at most),
+  // then the first units.
+  std::vector<std::string> summary(const RunPlan& plan, const std::string& what) const;
+};
 
 // A folder of finished units (eval --resume DIR): DIR/run.json holds the plan, DIR/units/ one
 // per-frame CSV per finished unit, each written atomically, so a run killed at any point leaves
@@ -63,6 +85,11 @@ class RunStore {
   std::string dir_;
   RunPlan plan_;
 };
+
+// 12 hex digits naming what plans a unit (its row's label, settings and source, the scene, the
+// scoring): part of the unit's file name, so that a folder whose run.json is gone or replaced never
+// passes one run's units off as another's.
+std::string unit_key(const RunPlan& plan, std::size_t row, std::size_t scene);
 
 // A run.json's text, named `path` in messages. Throws LoadError naming the field.
 RunPlan parse_run_plan(std::string_view text, const std::string& path);
