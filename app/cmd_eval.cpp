@@ -42,6 +42,8 @@ namespace {
 struct TableOutputs {
   std::string csv, markdown, per_frame, title;
   std::vector<int> horizons{1, 2, 3, 4, 5, 6};
+  double ci = 95;      // percent; 0: no intervals
+  std::string paired;  // the row the others are paired with ("" : the first)
 
   void add_to(CLI::App& cmd, const char* per_frame_help) {
     cmd.add_option("--csv", csv, "Write every row with all columns as CSV");
@@ -53,6 +55,13 @@ struct TableOutputs {
     cmd.add_option("--horizons", horizons, "Seconds shown in the Markdown table (1..6)")
         ->delimiter(',')
         ->allow_extra_args(false);
+    cmd.add_option("--ci", ci,
+                   "Confidence level (percent) of the intervals beside every mean, from a "
+                   "bootstrap over scenes (default 95; 0: none)")
+        ->check(CLI::Range(0.0, 99.9));
+    cmd.add_option("--paired", paired,
+                   "The row every other row is compared with, frame by frame (default: the "
+                   "first row)");
   }
 
   void check() const {
@@ -62,15 +71,46 @@ struct TableOutputs {
   }
 
   // Prints the Markdown report and writes the files asked for.
+  // The row --paired names (the first without it); a usage error naming the rows otherwise.
+  std::size_t paired_row(const std::vector<eval::EvalRow>& rows) const {
+    if (paired.empty()) return 0;
+    std::string names;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (rows[i].method == paired) return i;
+      names += (names.empty() ? "" : ", ") + rows[i].method;
+    }
+    throw UsageError("--paired", "no row '" + paired + "' (rows: " + names + ")");
+  }
+
   void write(const std::string& preface, const std::vector<eval::EvalRow>& rows,
              const std::vector<eval::FrameResult>& frames, const std::string& footer) const {
+    std::optional<eval::TableStatistics> stats;
+    const std::size_t base = paired_row(rows);
+    if (ci > 0) {
+      eval::Bootstrap b;
+      b.level = ci / 100;
+      stats = eval::table_statistics(rows, frames, b, base);
+    }
+    const eval::TableStatistics* st = stats ? &*stats : nullptr;
     std::string md = title.empty() ? "" : "### " + title + "\n\n";
-    md += preface + eval::markdown_table(rows, horizons, horizons.size() == 6, true);
-    if (const std::string d = eval::driving_table(rows); !d.empty())
+    md += preface + eval::markdown_table(rows, horizons, horizons.size() == 6, true, st);
+    if (st) {
+      char level[16];
+      std::snprintf(level, sizeof level, "%g", ci);
+      md += "\nIn brackets: " + std::string(level) + " % intervals from " +
+            std::to_string(st->bootstrap.resamples) + " bootstrap resamples of the " +
+            std::to_string(st->scenes) +
+            " scenes (frames of a scene are not independent; fixed seed; none with fewer than "
+            "two scenes).\n";
+      if (const std::string p = eval::paired_table(rows, *st, horizons, horizons.size() == 6);
+          !p.empty())
+        md += "\n" + p;
+    }
+    if (const std::string d = eval::driving_table(rows, st); !d.empty())
       md += "\nNAVSIM driving score (means over the frames scored; docs/driving-score.md):\n\n" + d;
     md += "\n" + footer;
     std::cout << md;
-    if (!csv.empty()) write_file_atomically(csv, eval::csv_table(rows));
+    if (!csv.empty()) write_file_atomically(csv, eval::csv_table(rows, st));
     if (!per_frame.empty()) write_file_atomically(per_frame, eval::per_frame_csv(frames));
     if (!markdown.empty()) write_file_atomically(markdown, md);
   }

@@ -79,6 +79,7 @@ set(GW_CORE_PLUMBING_SOURCES
   src/eval/driving_scores.cpp
   src/eval/closed_loop_eval.cpp
   src/eval/closed_loop_unit.cpp
+  src/eval/confidence.cpp
   src/eval/evaluation.cpp
   src/eval/frame_result.cpp
   src/eval/partner_roles.cpp

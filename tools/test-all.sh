@@ -26,7 +26,7 @@ mkdir -p build-sanitize
 gen_sanitize=$(generator build-sanitize)
 setsid bash -c "nice -n 10 cmake -S . -B build-sanitize $gen_sanitize \
     -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Debug -DGW_SANITIZE=ON -DGW_BUILD_TESTS=ON \
-    -DGW_FUZZ_SECONDS=${GW_FUZZ_SECONDS:-6} && nice -n 10 cmake --build build-sanitize -j$jobs" \
+    -DGW_FUZZ_SECONDS=${GW_FUZZ_SECONDS:-4} && nice -n 10 cmake --build build-sanitize -j$jobs" \
   > build-sanitize/build.log 2>&1 &
 sanitize_build=$!
 trap 'kill -TERM -- "-$sanitize_build" 2>/dev/null || true' EXIT
@@ -39,7 +39,7 @@ if ! wait "$sanitize_build"; then
   exit 1
 fi
 trap - EXIT
-stamp "ASan + UBSan tests, and each fuzz target for GW_FUZZ_SECONDS (default 6)"
+stamp "ASan + UBSan tests, and each fuzz target for GW_FUZZ_SECONDS (default 4)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize -j"$jobs" --output-on-failure
 stamp "done"

@@ -50,6 +50,8 @@ LIMITS = {
     "array_elements": 1 << 25,      # one array
     "array_bytes_total": 2 << 30,   # all arrays built while loading
     "expanded_values": 1 << 23,     # values seen by a reader that follows every reference
+    "nesting": 1000,                # open marks: containers within containers
+    "stack": 50000,                 # the unpickler's stack (open containers, 1000-item batches)
 }
 
 # Array element types a scenario uses: booleans, numbers, fixed-size strings.
@@ -259,6 +261,20 @@ def _checked_tree(root):
     return replaced.get(id(root), root)
 
 
+def _stack_depth_after(op, depth, marks):
+    """The unpickler's stack depth (not counting marks) after `op`; `marks` holds the depth at
+    each open mark."""
+    before, after = op.stack_before, op.stack_after
+    if pickletools.markobject in after:
+        marks.append(depth)
+        return depth
+    if pickletools.stackslice in before:
+        below = before.index(pickletools.markobject)  # items under the mark that op also takes
+        start = marks.pop() if marks else 0
+        return max(0, start - below + len(after))
+    return max(0, depth - len(before) + len(after))
+
+
 def _short(e):
     return f"{type(e).__name__}: {str(e)[:200]}"
 
@@ -283,10 +299,19 @@ def loads(data, path):
         # Memo slots are numbered as objects are stored; CPython sizes its memo by the largest
         # number it is given, so one LONG_BINPUT 175726962 in a 4 kB file costs 1.4 GB and
         # seconds. Picklers number from 0 up, never past the opcodes before.
+        # The unpickler's stack grows with every container still open: its depth is how deep
+        # the data nests. A few MB nested a million deep take seconds and hundreds of MB to
+        # build and walk; the scan refuses them first.
+        depth, marks = 0, []
         for count, (op, arg, _) in enumerate(pickletools.genops(data)):
             if op.name in ("PUT", "BINPUT", "LONG_BINPUT") and int(arg) > count:
                 raise RefusedPickle(f"{path}: memo slot {arg} at opcode {count}: not written by a "
                                     "pickler (refused: it would allocate a memo that large)")
+            depth = _stack_depth_after(op, depth, marks)
+            if len(marks) > LIMITS["nesting"] or depth > LIMITS["stack"]:
+                raise RefusedPickle(f"{path}: nested too deep at opcode {count} ({len(marks)} "
+                                    f"open containers, {depth} values pending; a scenario nests "
+                                    "a few levels)")
     except RefusedPickle:
         raise
     except (ValueError, EOFError, UnicodeDecodeError, OverflowError) as e:

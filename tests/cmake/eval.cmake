@@ -78,17 +78,21 @@ if(NOT GW_SANITIZE)
                    $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/merge_baselines 2 ${BUILTIN}
                    -- --model ${SMALL_WEIGHTS})
 endif()
-add_test(NAME eval_merge_and_resume_errors
-         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_merge_errors.py
-                 $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/merge_errors ${SMALL_WEIGHTS}
-                 ${PROJECT_SOURCE_DIR}/assets/models/graphworld-demo.safetensors ${BUILTIN}/highway_cut_in.gwscene.json
-                 ${BUILTIN}/highway_merge.gwscene.json)
-# eval --resume: SIGKILL halfway through a slow planner's row, then finish the rest.
-add_test(NAME eval_resume_after_sigkill
-         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_resume.py
-                 $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/resume
-                 "${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/fake_planner.py --delay-ms 3"
-                 ${BUILTIN} -- --model ${SMALL_WEIGHTS})
+# The error paths of merge and resume, and resume after SIGKILL: orchestration around code that
+# gwcore_tests' RunStore cases run under the sanitizers; the Release tree runs these.
+if(NOT GW_SANITIZE)
+  add_test(NAME eval_merge_and_resume_errors
+           COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_merge_errors.py
+                   $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/merge_errors ${SMALL_WEIGHTS}
+                   ${PROJECT_SOURCE_DIR}/assets/models/graphworld-demo.safetensors ${BUILTIN}/highway_cut_in.gwscene.json
+                   ${BUILTIN}/highway_merge.gwscene.json)
+  # eval --resume: SIGKILL halfway through a slow planner's row, then finish the rest.
+  add_test(NAME eval_resume_after_sigkill
+           COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/check_resume.py
+                   $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/resume
+                   "${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/fake_planner.py --delay-ms 3"
+                   ${BUILTIN} -- --model ${SMALL_WEIGHTS})
+endif()
 if(NOT GW_SANITIZE)
   # A real single-node Slurm (slurmctld, slurmd and munged started by the test): a 4-task array
   # of tools/slurm/eval-array.sh and its merge equal a single run. Skipped (77) without root or

@@ -19,6 +19,7 @@ gw_add_gtest(gwcore_tests
   core/test_scene_fuzz.cpp
   core/test_scene_io.cpp
   core/test_scene_validation.cpp
+  eval/test_confidence.cpp
   eval/test_evaluation.cpp
   eval/test_run_store.cpp
   eval/test_run_spec.cpp

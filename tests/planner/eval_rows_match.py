@@ -1,5 +1,6 @@
 """`gwdebug eval --planner` with the served PyTorch reference gives the C++ head's row: every
-metric column equal to the CSV's 4 decimals (the replan time aside). Usage: GWDEBUG PYTHON SCENES"""
+metric column and its interval equal to the CSV's 4 decimals (the replan time aside), and every
+paired difference from the head zero. Usage: GWDEBUG PYTHON SCENES"""
 
 import csv
 import os
@@ -20,7 +21,11 @@ with tempfile.TemporaryDirectory() as tmp:
 assert len(rows) == 2, rows
 head, external = rows
 assert external["method"].startswith("graphworld-reference"), external["method"]
-diff = [k for k in head if k not in ("method", "replan_ms") and head[k] != external[k]]
+# The paired differences (d_*) are the served reference's minus the head's: zero where defined.
+paired = [k for k in head if k.startswith("d_")]
+diff = [k for k in head if k not in ("method", "replan_ms") and k not in paired and
+        head[k] != external[k]]
+diff += [k for k in paired if external[k] not in ("", "0.0000", "-0.0000")]
 for k in diff:
     print(f"{k}: C++ head {head[k]}, served reference {external[k]}")
 print(f"{len(head) - 2} columns compared over {head['frames']} frames; "

@@ -199,6 +199,31 @@ class RestrictedUnpickler(unittest.TestCase):
         self.assertRegex(str(cm.exception), path + ": memo slot 175726962 at opcode [0-9]+: not "
                          "written by a pickler")
 
+    def test_data_nested_too_deep_is_refused_before_it_is_built(self):
+        # A few MB nested a million deep took 8 s and 360 MB to build and walk.
+        import time
+        for deep in (self._nested_lists(300000), self._nested_marks(5000)):
+            path = self.write(deep)
+            t0 = time.monotonic()
+            with self.assertRaises(safe_pickle.RefusedPickle) as cm:
+                safe_pickle.load(path)
+            self.assertIn("nested too deep", str(cm.exception))
+            self.assertLess(len(str(cm.exception)), 300)
+            print(f"refused {len(deep)} bytes in {time.monotonic() - t0:.2f} s")
+        # What a scenario holds (batches of 1000, a few levels) still loads.
+        wide = {"tracks": {str(i): {"state": {"v": [float(j) for j in range(3)]}} for i in range(3000)}}
+        self.assertEqual(len(safe_pickle.load(self.write(pickle.dumps(wide)))["tracks"]), 3000)
+
+    @staticmethod
+    def _nested_lists(depth):
+        # [[[...]]] as the opcodes themselves: building it with Python would hit the recursion limit.
+        return (b"\x80\x04" + b"]" * depth + b"a" * (depth - 1) + b".")
+
+    @staticmethod
+    def _nested_marks(depth):
+        # ((((...)))) of tuples: MARK opened and closed depth times.
+        return b"\x80\x04" + b"(" * depth + b")" + b"t" * (depth - 1) + b"."
+
     def test_the_same_data_named_over_and_over_is_refused(self):
         self.assertIn("following its references gives more than 8388608 values",
                       self.refusal({"map_features": {"1": {"polyline": _nested_references(40)}}}))

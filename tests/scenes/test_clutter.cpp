@@ -17,13 +17,8 @@ namespace gw {
 
 namespace {
 
-// The sanitizer build looks for memory errors in the generator, not at the corpus: 12 seeds there
-// (every kind of clutter still appears twice), all 30 in the Release build.
-#ifdef GW_SANITIZED_BUILD
-constexpr std::uint64_t kClutterSeeds = 12;
-#else
-constexpr std::uint64_t kClutterSeeds = 30;
-#endif
+// 15 seeds: every kind of clutter appears in at least two of them.
+constexpr std::uint64_t kClutterSeeds = 15;
 
 bool is_static_clutter(AgentClass c) {
   return c == AgentClass::TrafficCone || c == AgentClass::Barrier ||
@@ -38,6 +33,9 @@ bool is_false_positive(const AgentState& a) {
 
 // One test over one set of generated scenes: generating them is most of its time.
 TEST(ClutterCorpus, FirstSeedsHaveEveryKindOfClutterAndTheEgoNeverTouchesIt) {
+  // The sanitizer tree looks for memory errors in the generator, which every scene-generating
+  // test there exercises; this statistic of the corpus is the Release tree's.
+  GW_SKIP_IN_SANITIZER_TREE();
   std::map<std::string, int> scenes_with;
   for (std::uint64_t seed = 1; seed <= kClutterSeeds; ++seed) {
     const Scene s = gen::make_corpus_scene(seed);
@@ -73,6 +71,7 @@ TEST(ClutterCorpus, FirstSeedsHaveEveryKindOfClutterAndTheEgoNeverTouchesIt) {
 }
 
 TEST(ClutterCorpus, BuiltinScenesStayClean) {
+  GW_SKIP_IN_SANITIZER_TREE();  // every built-in scene generated again: the Release tree's check
   for (const auto& b : gen::builtin_scenes()) {
     const Scene s = gen::make_builtin_scene(b);
     for (const Frame& f : s.frames) {

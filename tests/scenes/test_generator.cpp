@@ -46,6 +46,7 @@ TEST(Path, ArcLengthPoseAndProjection) {
 }
 
 TEST(Generator, SameSeedSameSceneDifferentSeedDifferentScene) {
+  GW_SKIP_IN_SANITIZER_TREE();  // ten scenes generated: the Release tree's check
   const auto& b = builtin("highway_merge");
   const std::string a = scene_to_json(gen::make_builtin_scene(b), "");
   EXPECT_EQ(a, scene_to_json(gen::make_builtin_scene(b), ""));
@@ -57,6 +58,7 @@ TEST(Generator, SameSeedSameSceneDifferentSeedDifferentScene) {
 
 // The shipped files are exactly what the generator writes today.
 TEST(Generator, ShippedBuiltinScenesRegenerateByteForByte) {
+  GW_SKIP_IN_SANITIZER_TREE();  // what the shipped build writes: the Release tree's check
   test::TempDir dir;
   for (const auto& b : gen::builtin_scenes()) {
     const std::string shipped =

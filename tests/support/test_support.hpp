@@ -13,6 +13,14 @@
 #include "gw/load_error.hpp"
 #include "gw/scene.hpp"
 
+// A test whose work the Release tree checks and the sanitizer tree only repeats more slowly
+// (statistics of generated corpora, byte-for-byte outputs): skipped there, saying so.
+#ifdef GW_SANITIZED_BUILD
+#define GW_SKIP_IN_SANITIZER_TREE() GTEST_SKIP() << "checked in the Release tree"
+#else
+#define GW_SKIP_IN_SANITIZER_TREE() static_cast<void>(0)
+#endif
+
 namespace gw::test {
 
 // Two frames, two agents, one map element of each type: every field the format has.
