@@ -41,13 +41,15 @@ def crowded(name, frames, agents_per_frame, agent_futures=True):
     return w
 
 
-def main(out_dir):
+def main(out_dir, small_only=False):
     os.makedirs(out_dir, exist_ok=True)
     scene("huge_divider", [[-1e7, 3.5], [1e7, 3.5]]).write(os.path.join(out_dir, "huge_divider.gwscene.json"))
     scene("far_map", [[0, 3.5], [0, 2.0 ** 62]]).write(os.path.join(out_dir, "far_map.gwscene.json"))
+    if small_only:  # --small: the sanitizer tree's tests use only these two
+        return
     crowded("crowd", 3, 10000).write(os.path.join(out_dir, "crowd.gwscene.json"))
     crowded("long", 2000, 40, agent_futures=False).write(os.path.join(out_dir, "long.gwscene.json"))
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    main(sys.argv[1], "--small" in sys.argv[2:])

@@ -2,7 +2,8 @@
 # line naming the file and field (issue 14). The inputs are written at test time.
 set(GW_HOSTILE_DIR ${CMAKE_CURRENT_BINARY_DIR}/hostile)
 add_test(NAME python_writes_hostile_scenes
-         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_hostile_scenes.py ${GW_HOSTILE_DIR})
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_hostile_scenes.py ${GW_HOSTILE_DIR}
+                 $<$<BOOL:${GW_SANITIZE}>:--small>)
 set_tests_properties(python_writes_hostile_scenes PROPERTIES FIXTURES_SETUP hostile_scenes)
 
 # A 20,000 km divider used to take minutes and gigabytes (the dashed line was walked in full);
@@ -19,6 +20,21 @@ set_tests_properties(cli_snapshot_huge_divider cli_info_map_point_past_the_bound
 # 1.1 GB for 10,000 km of divider alone).
 set_property(TEST cli_snapshot_huge_divider APPEND PROPERTY ENVIRONMENT GW_EXPECT_TIMEOUT=15)
 
+# Names from files reach the terminal with their control characters escaped.
+add_test(NAME cli_terminal_escapes_are_escaped
+         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_terminal_escapes.py
+                 $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/terminal_escapes)
+set_tests_properties(cli_terminal_escapes_are_escaped PROPERTIES
+                     ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/python)
+# 500,000 map points used to cost about 0.4 GB of map geometry in a snapshot; what a frame builds
+# is now bounded by what the view shows.
+if(NOT GW_SANITIZE)
+  add_test(NAME snapshot_memory_is_bounded_by_the_view
+           COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_map_memory.py
+                   $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/map_memory)
+  set_tests_properties(snapshot_memory_is_bounded_by_the_view PROPERTIES
+                       ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/python)
+endif()
 # A crowd of 10,000 agents used to take 9-19 s and 0.9 GB (a mesh for every car, quadratic
 # lookups by id); the nearest 300 now get meshes and the rest flat boxes.
 gw_snapshot_cli_test(snapshot_crowd 0 "wrote .*crowd.png"

@@ -14,12 +14,16 @@ set_tests_properties(cli_bench_score_frame_without_future PROPERTIES FIXTURES_RE
 gw_shared_data_cli_test(import_commonroad_ego 0 "ego from the planning problem 458, recorded track of obstacle 373|ego from the recorded track of obstacle 373"
                         import ${GW_SHARED_DATA}/commonroad/USA_US101-4_1_T-1.xml --ego 373
                         -o ${GW_IMPORT_OUT}/ego373 --force)
-gw_shared_data_cli_test(import_scenarionet_folder 0 "waymo_eb4b91b10ca94ff2: 40 frames" import
-                        ${GW_SHARED_DATA}/scenarionet -o ${GW_IMPORT_OUT}/scenarionet --force)
-set_tests_properties(cli_import_scenarionet_folder PROPERTIES FIXTURES_SETUP imported_scenarionet)
-# The user's scenes are never replaced without --force, nor by another input of the same run.
-gw_shared_data_test(cli_import_keeps_existing_scenes ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_twice.sh
-                    $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/import_twice ${GW_SHARED_DATA})
+# The ScenarioNet imports are Python's work (numpy, shapely) with a scene check at the end: the
+# Release tree runs them; the sanitizer tree checks the C++ side with the stand-in importer below.
+if(NOT GW_SANITIZE)
+  gw_shared_data_cli_test(import_scenarionet_folder 0 "waymo_eb4b91b10ca94ff2: 40 frames" import
+                          ${GW_SHARED_DATA}/scenarionet -o ${GW_IMPORT_OUT}/scenarionet --force)
+  set_tests_properties(cli_import_scenarionet_folder PROPERTIES FIXTURES_SETUP imported_scenarionet)
+  # The user's scenes are never replaced without --force, nor by another input of the same run.
+  gw_shared_data_test(cli_import_keeps_existing_scenes ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_twice.sh
+                      $<TARGET_FILE:gwdebug> ${CMAKE_CURRENT_BINARY_DIR}/import_twice ${GW_SHARED_DATA})
+endif()
 gw_shared_data_cli_test(import_ego_on_pickle 2 "--ego: applies to CommonRoad files only" import
                         ${GW_SHARED_DATA}/scenarionet --ego 3 -o ${GW_IMPORT_OUT})
 # What the Python importer writes is checked by the scene rules before any of it reaches -o: an

@@ -16,10 +16,16 @@ gw_shared_data_test(python_scenarionet_samples ${CMAKE_COMMAND} -E env GW_SHARED
                     ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/shared_data_scenarionet.py -v)
 
 set(GW_TINY_MODEL ${CMAKE_CURRENT_BINARY_DIR}/tiny_model/weights.safetensors)
+# Three of the built-in scenes: the command end to end, not the model's quality, is under test.
+set(GW_TINY_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/tiny_corpus)
+file(MAKE_DIRECTORY ${GW_TINY_CORPUS})
+foreach(name highway_merge urban_stop_and_go pedestrian_crossing)
+  file(CREATE_LINK ${BUILTIN}/${name}.gwscene.json ${GW_TINY_CORPUS}/${name}.gwscene.json SYMBOLIC)
+endforeach()
 add_test(NAME python_trains_tiny_model
          COMMAND ${CMAKE_COMMAND} -E env GW_EXPECT_TIMEOUT=600
                  ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 0 "^wrote .*tiny_model/weights.safetensors"
-                 ${GW_PYTHON_ENV} ${GW_PYTHON} -m graphworld.train --corpus ${BUILTIN}
+                 ${GW_PYTHON_ENV} ${GW_PYTHON} -m graphworld.train --corpus ${GW_TINY_CORPUS}
                  --out ${GW_TINY_MODEL} --epochs1 1 --epochs2 1 --batch 32 --max-agents 8)
 set_tests_properties(python_trains_tiny_model PROPERTIES FIXTURES_SETUP tiny_model)
 add_test(NAME python_train_without_scenes

@@ -160,7 +160,7 @@ TEST(RunPlan, ConflictsNameWhatDiffers) {
   EXPECT_EQ(plan_conflict(a, a), "");
   RunPlan b = a;
   b.period = 0.1;
-  EXPECT_EQ(plan_conflict(a, b), "the period is 0.100000 s here, 0.500000 s there");
+  EXPECT_EQ(plan_conflict(a, b), "the period is 0.1 s here, 0.5 s there");
   b = a;
   b.rows[1].settings = "K=4 tau=10.0 S=1";
   EXPECT_EQ(plan_conflict(a, b),

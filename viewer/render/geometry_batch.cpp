@@ -118,20 +118,47 @@ void GeometryBatch::segment(const V2& a, const V2& b, float width, const Rgba& c
   triangle(p0, p2, p3, col);
 }
 
+bool GeometryBatch::in_view(const V2& a, const V2& b, float pad) const {
+  return std::max(a.x(), b.x()) + pad >= clip_lo_.x() &&
+         std::min(a.x(), b.x()) - pad <= clip_hi_.x() &&
+         std::max(a.y(), b.y()) + pad >= clip_lo_.y() &&
+         std::min(a.y(), b.y()) - pad <= clip_hi_.y();
+}
+
 void GeometryBatch::polyline(const std::vector<V2>& pts, float width, const Rgba& col, float z,
                              bool closed) {
   if (pts.size() < 2) return;
-  // Segments with small discs at the joints: no gaps at bends, cheap and driver-independent.
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) segment(pts[i], pts[i + 1], width, col, z);
-  if (closed) segment(pts.back(), pts.front(), width, col, z);
-  if (col.a >= 0.999f) {
-    for (std::size_t i = 1; i + 1 < pts.size(); ++i) disc(pts[i], 0.5f * width, col, z, 8);
+  // Vertices closer than half a pixel to the last one kept are merged (the last always stays).
+  kept_.clear();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (kept_.empty() || i + 1 == pts.size() || (pts[i] - kept_.back()).norm() >= min_step_)
+      kept_.push_back(pts[i]);
   }
+  // Segments with small discs at the joints that bend: no gaps there, cheap and
+  // driver-independent. Where the line turns by under 3 degrees, or is under a pixel wide, the gap
+  // is far below a pixel, and a disc would be most of a long line's triangles.
+  const bool joints = col.a >= 0.999f && width > 2 * min_step_;
+  constexpr float kBendSine = 0.052f;  // sin 3°
+  for (std::size_t i = 0; i + 1 < kept_.size(); ++i) {
+    if (!in_view(kept_[i], kept_[i + 1], width)) continue;
+    segment(kept_[i], kept_[i + 1], width, col, z);
+    if (!joints || i == 0) continue;
+    const V2 in = kept_[i] - kept_[i - 1], out = kept_[i + 1] - kept_[i];
+    const float cross = in.x() * out.y() - in.y() * out.x();
+    const float dot = in.dot(out);
+    if (dot < 0 || std::abs(cross) > kBendSine * in.norm() * out.norm())
+      disc(kept_[i], 0.5f * width, col, z, 8);
+  }
+  if (closed && in_view(kept_.back(), kept_.front(), width))
+    segment(kept_.back(), kept_.front(), width, col, z);
 }
 
 void GeometryBatch::dashed(const std::vector<V2>& pts, float width, float dash, float gap,
                            const Rgba& col, float z) {
   if (dash <= 0 || gap <= 0) return polyline(pts, width, col, z);
+  // Dashes under a pixel: a solid line as light as the dashes are on average.
+  if (dash + gap < 4 * min_step_)
+    return polyline(pts, width, col.with_alpha(col.a * dash / (dash + gap)), z);
   // Walk the polyline with the pattern's state carried across vertices; only the part of each
   // segment inside the clip box is walked (the pattern's phase is kept across the part cut off).
   bool on = true;
@@ -189,6 +216,13 @@ void GeometryBatch::ring(const V2& c, float radius, float width, const Rgba& col
 }
 
 void GeometryBatch::convex_polygon(const std::vector<V2>& pts, const Rgba& col, float z) {
+  if (pts.empty()) return;
+  V2 lo = pts[0], hi = pts[0];
+  for (const V2& p : pts) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  if (!in_view(lo, hi, 0)) return;
   for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
     triangle(V3(pts[0].x(), pts[0].y(), z), V3(pts[i].x(), pts[i].y(), z),
              V3(pts[i + 1].x(), pts[i + 1].y(), z), col);

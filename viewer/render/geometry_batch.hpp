@@ -19,11 +19,14 @@ class GeometryBatch {
   using V3 = Eigen::Vector3f;
 
   void clear() { vertices_.clear(); }
-  // Dashed lines are cut to this box (what can be seen, with a margin): their work is then bounded
-  // by the visible length, not by the line's, which a recording may make thousands of km long.
-  void set_dash_clip(const V2& lo, const V2& hi) {
+  // What the view can see: a box with a margin, and the size of a pixel (0: unknown, as in the
+  // chase view). Lines and polygons outside the box make no triangles, dashed lines are cut to it,
+  // and a line's vertices closer than half a pixel are merged, so that what a frame builds is
+  // bounded by what it draws, not by the map (a recording may hold millions of points).
+  void set_view(const V2& lo, const V2& hi, float metres_per_pixel) {
     clip_lo_ = lo;
     clip_hi_ = hi;
+    min_step_ = 0.5f * metres_per_pixel;
   }
   bool empty() const { return vertices_.empty(); }
 
@@ -57,8 +60,12 @@ class GeometryBatch {
     float x, y, z, nx, ny, nz, r, g, b, a;
   };
   void ensure_gl();
+  // Whether the box around a and b, grown by `pad`, meets the view.
+  bool in_view(const V2& a, const V2& b, float pad) const;
   std::vector<Vertex> vertices_;
   V2 clip_lo_{-1e30f, -1e30f}, clip_hi_{1e30f, 1e30f};
+  float min_step_ = 0;
+  std::vector<V2> kept_;  // polyline's merged vertices, kept between calls
   GLuint vao_ = 0, vbo_ = 0;
   std::unique_ptr<ShaderProgram> program_;
   GLint mvp_loc_ = -1, lit_loc_ = -1;

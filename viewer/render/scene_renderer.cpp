@@ -132,6 +132,13 @@ void SceneRenderer::add_road(const std::shared_ptr<const Scene>& shared) {
     const auto at = [&](std::size_t j) {
       return Eigen::Vector3f(area_triangles_[j].x(), area_triangles_[j].y(), z);
     };
+    const V2 lo =
+        area_triangles_[i].cwiseMin(area_triangles_[i + 1]).cwiseMin(area_triangles_[i + 2]);
+    const V2 hi =
+        area_triangles_[i].cwiseMax(area_triangles_[i + 1]).cwiseMax(area_triangles_[i + 2]);
+    if (hi.x() < view_lo_.x() || lo.x() > view_hi_.x() || hi.y() < view_lo_.y() ||
+        lo.y() > view_hi_.y())
+      continue;  // out of view
     ground_.triangle(at(i), at(i + 1), at(i + 2), palette::kRoadSurface);
   }
   for (std::int64_t id : scene.route) {
@@ -555,16 +562,17 @@ void SceneRenderer::render(const debug::Session& s, const ViewState& v, int widt
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (!s.has_scene() || s.frame_count() == 0) return;
 
-  // What the camera can see, generously: the BEV picture's half diagonal, or the chase camera's
-  // horizon; dashed lines are cut to it.
+  // What the camera can see, with a margin: 1.5 times the BEV picture's half diagonal (the view
+  // turns with the ego), or the chase camera's horizon; map lines and areas are cut to it.
   const float half_view =
       chase_ ? 2000.0f
-             : 2.0f * std::hypot(static_cast<float>(width), static_cast<float>(height)) /
+             : 0.75f * std::hypot(static_cast<float>(width), static_cast<float>(height)) /
                    std::max(v.camera.pixels_per_metre, 0.1f);
   const Eigen::Vector2f margin(half_view, half_view);
   view_lo_ = v.camera.centre - margin;
   view_hi_ = v.camera.centre + margin;
-  ground_.set_dash_clip(view_lo_, view_hi_);
+  ground_.set_view(view_lo_, view_hi_,
+                   chase_ ? 0.0f : 1.0f / std::max(v.camera.pixels_per_metre, 0.1f));
   if (v.show_road) add_road(s.scene_ptr());
   add_map(s.scene());
   add_signals(s, labels);

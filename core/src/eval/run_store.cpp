@@ -148,8 +148,10 @@ RunPlan read_plan(const std::string& path) {
 
 std::string plan_conflict(const RunPlan& a, const RunPlan& b) {
   if (std::abs(a.period - b.period) > 1e-9) {
-    return "the period is " + std::to_string(b.period) + " s here, " + std::to_string(a.period) +
-           " s there";
+    char here[32], there[32];
+    std::snprintf(here, sizeof here, "%g", b.period);
+    std::snprintf(there, sizeof there, "%g", a.period);
+    return std::string("the period is ") + here + " s here, " + there + " s there";
   }
   if (a.score != b.score) {
     const auto said = [](const std::string& s) {
