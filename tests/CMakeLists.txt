@@ -11,6 +11,12 @@ endif()
 # The code under test is built as shipped (core at -O3); the test code itself gains nothing from
 # -O3 but compile time, about a third of the Release build's.
 add_compile_options($<$<CONFIG:Release>:-O1>)
+# The sanitizer tree keeps line tables (-g1) for the code under test, whose reports need them; the
+# test code's own frames show by function name, and building it without them saves a quarter of
+# its compile time.
+if(GW_SANITIZE)
+  add_compile_options(-g0)
+endif()
 
 set(BUILTIN ${PROJECT_SOURCE_DIR}/scenes/builtin)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)

@@ -22,11 +22,14 @@ gw_cli_test(eval_planner_not_found 1 "exited with status 127 during the handshak
 gw_cli_test(bench_planner_overhead 0 "protocol overhead +[0-9.]+ ms"
             bench ${BUILTIN}/highway_cut_in.gwscene.json --planner "${FAKE} ok" --repeat 20)
 # No planner process outlives gwdebug (clean exit, SIGTERM, SIGINT), and a crash is a crash even
-# when a background child of the planner still holds its stdout.
-add_test(NAME planner_processes_end_with_gwdebug
-         COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/check_planner_processes.py
-                 $<TARGET_FILE:gwdebug> ${BUILTIN}/highway_cut_in.gwscene.json
-                 ${CMAKE_CURRENT_SOURCE_DIR}/planner/fake_planner.py)
+# when a background child of the planner still holds its stdout. Release only: processes and
+# signals, nothing the sanitizers look at.
+if(NOT GW_SANITIZE)
+  add_test(NAME planner_processes_end_with_gwdebug
+           COMMAND ${GW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/planner/check_planner_processes.py
+                   $<TARGET_FILE:gwdebug> ${BUILTIN}/highway_cut_in.gwscene.json
+                   ${CMAKE_CURRENT_SOURCE_DIR}/planner/fake_planner.py)
+endif()
 # A plan beyond the scene's coordinate bound is a fault naming the element, not an L2 of 4e38.
 gw_cli_test(eval_planner_huge_plan 1 "plan_traj: element \\[0, 2, 0\\] is 3e\\+38: beyond the scene coordinate bound"
             eval ${BUILTIN}/highway_cut_in.gwscene.json --quiet --planner "${FAKE} huge")

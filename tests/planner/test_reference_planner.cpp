@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/test_support.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -57,6 +59,7 @@ std::vector<Case> cases() {
 }
 
 TEST(ReferencePlanner, MatchesTheCppHeadTo1e5) {
+  GW_SKIP_IN_SANITIZER_TREE();  // PyTorch's work; the C++ side's parity: cpp_matches_reference_*
   const std::string weights = test::source_dir() + "/assets/models/graphworld-demo.safetensors";
   planner::ExternalPlanner external(test::reference_planner(weights));
   EXPECT_NE(external.name().find("graphworld-reference"), std::string::npos);
@@ -91,6 +94,7 @@ TEST(ReferencePlanner, MatchesTheCppHeadTo1e5) {
 // A minimum detection score reaches the planner with the agents' scores (inputs.agent_score), and
 // both leave the same weak detections out of ECIG.
 TEST(ReferencePlanner, MinScoreLeavesTheSameDetectionsOut) {
+  GW_SKIP_IN_SANITIZER_TREE();  // PyTorch's work; the C++ side's parity: cpp_matches_reference_*
   const std::string weights = test::source_dir() + "/assets/models/graphworld-demo.safetensors";
   planner::ExternalPlanner external(test::reference_planner(weights));
   debug::FramePlanner head(model::ModelWeights::load(weights));
@@ -118,6 +122,7 @@ TEST(ReferencePlanner, MinScoreLeavesTheSameDetectionsOut) {
 // The flow-time slider through the planner: at t = 0.3 and 0.7 the reference answers with the
 // plan decoded from W(t), and it equals the C++ head's probe at the same t.
 TEST(ReferencePlanner, FlowTimeProbeMatchesTheCppHead) {
+  GW_SKIP_IN_SANITIZER_TREE();  // PyTorch's work; the C++ side's parity: cpp_matches_reference_*
   const std::string weights = test::source_dir() + "/assets/models/graphworld-demo.safetensors";
   planner::ExternalPlanner external(test::reference_planner(weights));
   EXPECT_TRUE(external.info().settings.count("flow_t"));

@@ -142,7 +142,7 @@ void draw_closed_loop_panel(debug::Session& s, ViewState& v, HostLink& h) {
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 11);
   ImGui::Combo("drives", &st.driver, kDrivers, IM_ARRAYSIZE(kDrivers));
   probe::item("closed_loop/driver");
-  ImGui::SameLine();
+  same_line_if_fits(checkbox_width("reactive"));
   ImGui::Checkbox("reactive", &st.reactive);
   probe::item("closed_loop/reactive");
   if (ImGui::IsItemHovered())
@@ -178,12 +178,12 @@ void draw_closed_loop_panel(debug::Session& s, ViewState& v, HostLink& h) {
       show_scene(s, v, st.first, 0);
     probe::item("closed_loop/open_run");
     if (st.branch && s.scene_ptr() != st.branch) {
-      ImGui::SameLine();
+      same_line_if_fits(button_width("Open the branch"));
       if (ImGui::Button("Open the branch")) show_scene(s, v, st.branch, 0);
       probe::item("closed_loop/open_branch");
     }
     if (st.log && s.scene_ptr() != st.log) {
-      ImGui::SameLine();
+      same_line_if_fits(button_width("Back to the log"));
       if (ImGui::Button("Back to the log")) {
         const std::size_t at = open_run ? open_run->start_frame + s.frame() : s.frame();
         show_scene(s, v, st.log, at);

@@ -21,6 +21,13 @@ inline ImU32 to_imu32(const Rgba& c) {
   return c.packed();
 }
 
+// ImGui::SameLine() when the next item, `width` pixels wide, still fits on the line; otherwise it
+// starts a line of its own (a narrow panel wraps its buttons instead of cutting them off).
+void same_line_if_fits(float width);
+// The width of a button or a checkbox labelled `label`.
+float button_width(const char* label);
+float checkbox_width(const char* label);
+
 // "q3", "#12": a prefix and a number (GCC 12 warns falsely on "literal" + std::to_string).
 std::string numbered(const char* prefix, long long n);
 inline std::string agent_label(std::int64_t id) {
